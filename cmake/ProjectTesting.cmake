@@ -1,0 +1,15 @@
+# moos_unit_test(<name> SOURCES <files...> LIBS <targets...> [LABELS <labels...>])
+# One Boost.Test executable per call, registered with CTest under its own name.
+function(moos_unit_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS;ENV" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} Boost::unit_test_framework project_warnings)
+  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  add_test(NAME ${name} COMMAND ${name} --color_output=no --log_level=warning)
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}"
+    ENVIRONMENT "MOOSIVP_BIN=${CMAKE_BINARY_DIR}/bin;MOOSIVP_SOURCE=${CMAKE_SOURCE_DIR};MOOSIVP_SHARED=${CMAKE_SOURCE_DIR}/../shared;${T_ENV}")
+endfunction()
