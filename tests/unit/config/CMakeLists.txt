@@ -1,0 +1,1 @@
+moos_unit_test(test_mission_file SOURCES test_mission_file.cpp LIBS moos_config LABELS unit)
