@@ -1,0 +1,195 @@
+// The MOOS application base class (users guide ch. 4, spec §9.4, essentials.md §1.5-1.6).
+// Derive, override OnStartUp / OnConnectToServer / OnNewMail / Iterate, declare parameters in
+// Params() and variables in Interface() in the constructor, and call Main() from main():
+//
+//   int main(int argc, char* argv[]) { MyApp app; return app.Main(argc, argv, "pMyApp"); }
+//
+// Lifecycle: read the mission file (time warp, ticks, the parameter table), OnStartUp(),
+// connect; then, on the app thread only: OnConnectToServer() after every (re)connect,
+// OnDisconnectFromServer() after every loss, mail sorted by time into OnNewMail() before
+// each Iterate(), and <APPNAME>_STATUS every 2 s of MOOS time while connected. All virtuals
+// run on the app thread, so app state needs no locking.
+//
+// App logic is testable without a MOOSDB: StartUp() with an InProcessComms, then Step().
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <ostream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "AppCommandLine.h"
+#include "InterfaceTable.h"
+#include "MOOSComms.h"
+#include "MOOSMsg.h"
+#include "MOOSTime.h"
+#include "MissionReader.h"
+#include "ParamTable.h"
+
+class CMOOSApp {
+ public:
+  CMOOSApp();
+  virtual ~CMOOSApp();
+  CMOOSApp(const CMOOSApp&) = delete;
+  CMOOSApp& operator=(const CMOOSApp&) = delete;
+
+  // The standard main(): parses the command line, answers --help/--example/--interface/
+  // --version (exit code 0), then runs under the alias or `default_name`. Returns the
+  // process exit code (0 after a normal quit).
+  int Main(int argc, char* argv[], const std::string& default_name);
+
+  // Runs the app until RequestQuit() (or Iterate/OnStartUp returning false with
+  // --moos_quit_on_iterate_fail). The argc/argv form also applies the core switches.
+  bool Run(const std::string& name, const std::string& mission_file);
+  bool Run(const std::string& name, const std::string& mission_file, int argc, char* argv[]);
+  // Thread-safe; Run() returns after the current step.
+  void RequestQuit();
+
+  // Step-wise lifecycle without sockets (unit tests, embedding). StartUp reads the
+  // configuration from `mission` exactly as Run would, attaches `comms` (which must outlive
+  // the app or the next StartUp), and calls OnStartUp(). Step() does one loop turn:
+  // connection events, all waiting mail into OnNewMail(), Iterate(), _STATUS when due.
+  bool StartUp(const std::string& name, const MissionFile& mission, MOOSComms& comms);
+  bool Step();
+
+  // Posting. Names the app posts are listed in its _STATUS `Publishing=` field.
+  bool Notify(const std::string& var, double value, double time = -1);
+  bool Notify(const std::string& var, double value, const std::string& source_aux,
+              double time = -1);
+  bool Notify(const std::string& var, const std::string& value, double time = -1);
+  bool Notify(const std::string& var, const std::string& value, const std::string& source_aux,
+              double time = -1);
+  bool Notify(const std::string& var, const char* value, double time = -1);
+  bool Notify(const std::string& var, const char* value, const std::string& source_aux,
+              double time = -1);
+  bool Notify(const std::string& var, const void* data, size_t size, double time = -1);
+  bool Notify(const std::string& var, const void* data, size_t size,
+              const std::string& source_aux, double time = -1);
+  bool Notify(const std::string& var, const std::vector<unsigned char>& data, double time = -1);
+  bool Notify(const std::string& var, const std::vector<unsigned char>& data,
+              const std::string& source_aux, double time = -1);
+
+  // Subscriptions are kept by the comms layer and restored after a reconnect, so
+  // registering once (in OnStartUp or OnConnectToServer) is enough.
+  bool Register(const std::string& var, double interval = 0);
+  bool Register(const std::string& var_pattern, const std::string& app_pattern, double interval);
+  bool UnRegister(const std::string& var);
+  bool UnRegister(const std::string& var_pattern, const std::string& app_pattern);
+  bool ServerRequest(const std::string& what, MOOSMSG_LIST& answers, double timeout_s = 2.0);
+
+  // Run name (alias), used for the ProcessConfig block and <APPNAME>_STATUS.
+  const std::string& GetAppName() const { return app_name_; }
+  // Name registered with the DB: the run name unless --moos_name= is given.
+  const std::string& GetMOOSName() const { return moos_name_; }
+  std::string GetCommunityName() const;
+  bool IsConnected() const;
+  const std::string& GetServerHost() const { return server_host_; }
+  int GetServerPort() const { return server_port_; }
+
+  double GetAppFreq() const { return app_tick_; }
+  // AppTick in Hz of MOOS time (<= 0: as fast as possible); max_hz caps modes 1 and 2.
+  void SetAppFreq(double hz, double max_hz = -1);
+  double GetCommsFreq() const { return comms_tick_; }
+  void SetCommsFreq(double hz) { comms_tick_ = hz; }
+  int GetIterateMode() const { return iterate_mode_; }
+  void SetIterateMode(int mode);
+  double GetAppStartTime() const { return start_time_; }
+  // Shown in _STATUS as AppErrorFlag / AppErrorReason.
+  void SetAppError(bool error, const std::string& reason = "");
+
+  // Declarations (fill them in the derived constructor).
+  ParamTable& Params() { return params_; }
+  InterfaceTable& Interface() { return interface_; }
+  // One paragraph printed at the top of --help.
+  void SetAppSynopsis(const std::string& text) { synopsis_ = text; }
+  // Apps that parse their block by hand call this so undeclared names are not refused.
+  void AllowUndeclaredParams() { strict_params_ = false; }
+  // An app that can run with host/port from its command line only (uPokeDB, uXMS).
+  void SetMissionFileRequired(bool required) { mission_required_ = required; }
+  const AppCommandLine& CommandLine() const { return command_line_; }
+
+  // --help / --example / --interface / --version texts.
+  virtual void PrintHelp(std::ostream& out) const;
+  virtual void PrintExample(std::ostream& out) const;
+  virtual void PrintInterface(std::ostream& out) const;
+  virtual void PrintVersion(std::ostream& out) const;
+
+ protected:
+  virtual bool OnStartUp() { return true; }
+  virtual bool OnConnectToServer() { return true; }
+  virtual bool OnDisconnectFromServer() { return true; }
+  virtual bool OnNewMail(MOOSMSG_LIST& /*mail*/) { return true; }
+  virtual bool Iterate() { return true; }
+  // With --moos_filter_command / CatchCommandMessages: mail on <APPNAME>_CMD goes here.
+  virtual bool OnCommandMsg(CMOOSMsg /*msg*/) { return true; }
+  // The value of <APPNAME>_STATUS (spec §9.4). Overriders should extend the base string.
+  virtual std::string MakeStatusString();
+  // A configuration problem ("file:line: what"). The base prints it on stderr;
+  // AppCastingMOOSApp turns it into an appcast configuration warning.
+  virtual void OnConfigWarning(const std::string& warning);
+
+  // The parameters the framework itself reads from every block (AppTick, CommsTick,
+  // MaxAppTick, IterateMode, moos_*...). Subclass frameworks add theirs here.
+  ParamTable& BaseParams() { return base_params_; }
+  MOOSComms* Comms() { return comms_; }
+
+  MissionReader m_MissionReader;
+
+ private:
+  void DeclareBaseParams();
+  bool Configure(const std::string& name, const MissionFile& mission);
+  void Attach(MOOSComms& comms);
+  bool HandleConnectionEvents();
+  bool DeliverMail();
+  bool DoIterate();
+  void PostStatusIfDue();
+  void Loop();
+  void Wake();
+  bool RecordPost(const std::string& var, bool ok);
+
+  std::string app_name_;
+  std::string moos_name_;
+  std::string synopsis_;
+  std::string server_host_ = "localhost";
+  int server_port_ = 9000;
+  double app_tick_ = 5;
+  double max_app_tick_ = 5;
+  double comms_tick_ = 5;
+  int iterate_mode_ = 0;
+  double time_warp_ = 1;
+  bool sort_mail_ = true;
+  bool catch_commands_ = false;
+  bool quit_on_iterate_fail_ = false;
+  bool quiet_ = false;
+  bool no_comms_ = false;
+  bool strict_params_ = true;
+  bool mission_required_ = true;
+  bool app_error_ = false;
+  std::string app_error_reason_;
+  double start_time_ = 0;
+  double last_status_time_ = -1;
+
+  ParamTable params_;
+  ParamTable base_params_;
+  InterfaceTable interface_;
+  AppCommandLine command_line_;
+
+  MOOSComms* comms_ = nullptr;
+  std::unique_ptr<MOOSComms> owned_comms_;
+  std::set<std::string> published_;
+  std::set<std::string> subscribed_;
+  mutable std::mutex names_mutex_;
+
+  // Set by comms callbacks (comms thread), consumed on the app thread.
+  std::mutex wake_mutex_;
+  std::condition_variable wake_cv_;
+  bool woken_ = false;
+  std::atomic<int> connects_pending_{0};
+  std::atomic<int> disconnects_pending_{0};
+  std::atomic<bool> quit_{false};
+  bool was_connected_ = false;
+};
