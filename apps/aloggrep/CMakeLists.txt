@@ -1,0 +1,2 @@
+add_executable(aloggrep main.cpp)
+target_link_libraries(aloggrep PRIVATE alog project_warnings)

@@ -1,0 +1,140 @@
+#include "AlogGrepper.h"
+
+#include <algorithm>
+#include <ostream>
+#include <unordered_set>
+
+#include "AlogReader.h"
+#include "MBUtils.h"
+#include "NumberFormat.h"
+#include "OutputBuffer.h"
+
+namespace {
+
+struct KeptLine {
+  double time;
+  std::string text;
+};
+
+}  // namespace
+
+bool parseGrepColumns(const std::string& spec, std::vector<GrepColumn>& columns) {
+  columns.clear();
+  for (const std::string& raw : parseString(spec, ':')) {
+    const std::string word = tolower(stripBlankEnds(raw));
+    if (word == "time" || word == "t") {
+      columns.push_back(GrepColumn::Time);
+    } else if (word == "var" || word == "variable") {
+      columns.push_back(GrepColumn::Var);
+    } else if (word == "src" || word == "source") {
+      columns.push_back(GrepColumn::Src);
+    } else if (word == "val" || word == "value" || word == "v") {
+      columns.push_back(GrepColumn::Val);
+    } else {
+      return false;
+    }
+  }
+  return !columns.empty();
+}
+
+void printFilterReport(std::ostream& os, const FilterTally& t, bool show_resorts) {
+  const uint64_t lines = t.lines_kept + t.lines_dropped;
+  const uint64_t chars = t.chars_kept + t.chars_dropped;
+  if (show_resorts) os << "        Total re-sorts: " << t.resorts << "\n";
+  os << "  Total lines retained: " << t.lines_kept << " (" << percentOf(t.lines_kept, lines)
+     << "%)\n";
+  os << "  Total lines excluded: " << t.lines_dropped << " ("
+     << percentOf(t.lines_dropped, lines) << "%)\n";
+  os << "  Total chars retained: " << t.chars_kept << " (" << percentOf(t.chars_kept, chars)
+     << "%)\n";
+  os << "  Total chars excluded: " << t.chars_dropped << " ("
+     << percentOf(t.chars_dropped, chars) << "%)\n";
+  os << "    Variables retained: (" << t.kept_vars.size() << ")";
+  const char* sep = " ";
+  for (const auto& v : t.kept_vars) {
+    os << sep << v;
+    sep = ", ";
+  }
+  os << "\n";
+}
+
+bool AlogGrepper::render(const AlogEntry& entry, std::string& text) const {
+  text.clear();
+  if (options_.columns.empty()) {
+    text.assign(entry.line);
+    return true;
+  }
+  std::string value(trimmedValue(entry));
+  if (!options_.subpattern.empty()) {
+    std::string field;
+    if (!tokParse(value, options_.subpattern, ',', '=', field)) return false;
+    value = stripBlankEnds(field);
+  }
+  for (size_t i = 0; i < options_.columns.size(); ++i) {
+    if (i > 0) text.push_back(options_.separator);
+    switch (options_.columns[i]) {
+      case GrepColumn::Time: text.append(entry.time); break;
+      case GrepColumn::Var: text.append(entry.var); break;
+      case GrepColumn::Src: text.append(entry.src); break;
+      case GrepColumn::Val: text.append(value); break;
+    }
+  }
+  return true;
+}
+
+void AlogGrepper::run(AlogReader& reader, OutputBuffer& out) {
+  const bool copy_header = options_.columns.empty() && options_.pick == GrepPick::All;
+  const bool buffered = options_.sort;
+  std::vector<KeptLine> kept;
+  std::unordered_set<std::string> seen;
+  std::string text;
+  std::string final_text;
+  bool have_final = false;
+  double latest = 0;
+  bool any_kept = false;
+
+  AlogEntry entry;
+  AlogLineKind kind;
+  while (reader.next(entry, kind)) {
+    if (kind == AlogLineKind::Comment) {
+      if (copy_header) out.writeLine(entry.line);
+      continue;
+    }
+    if (kind != AlogLineKind::Entry) continue;
+    if (!options_.patterns.matchesEntry(entry.var, entry.src)) {
+      ++tally_.lines_dropped;
+      tally_.chars_dropped += entry.line.size();
+      continue;
+    }
+    if (!render(entry, text)) continue;
+    // Out-of-order entries are counted before duplicates go: that is what sorting fixed.
+    if (options_.sort) {
+      if (any_kept && entry.timestamp < latest) ++tally_.resorts;
+      if (!any_kept || entry.timestamp > latest) latest = entry.timestamp;
+    }
+    any_kept = true;
+    if (options_.remove_duplicates && !seen.insert(std::string(entry.line)).second) continue;
+    ++tally_.lines_kept;
+    tally_.chars_kept += entry.line.size();
+    if (tally_.kept_vars.size() < 100000) tally_.kept_vars.emplace(entry.var);
+
+    if (options_.pick == GrepPick::First) {
+      out.writeLine(text);
+      return;
+    }
+    if (options_.pick == GrepPick::Final) {
+      final_text = text;
+      have_final = true;
+    } else if (buffered) {
+      kept.push_back({entry.timestamp, text});
+    } else {
+      out.writeLine(text);
+    }
+  }
+  if (have_final) out.writeLine(final_text);
+  if (buffered) {
+    std::stable_sort(kept.begin(), kept.end(),
+                     [](const KeptLine& a, const KeptLine& b) { return a.time < b.time; });
+    for (const auto& k : kept) out.writeLine(k.text);
+  }
+}

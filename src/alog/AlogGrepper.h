@@ -1,0 +1,61 @@
+// aloggrep's logic: keep the entries whose variable or source matches, optionally sorted,
+// de-duplicated, reduced to chosen columns, to one sub-field, or to the first/final match.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "AlogEntry.h"
+#include "NamePattern.h"
+
+class AlogReader;
+class OutputBuffer;
+
+enum class GrepColumn { Time, Var, Src, Val };
+enum class GrepPick { All, First, Final };
+
+struct GrepOptions {
+  NamePatternList patterns;
+  bool sort = false;               // --sort, -s
+  bool remove_duplicates = false;  // --duplicates, -d
+  bool report = true;              // off with --no_report, -q
+  std::vector<GrepColumn> columns;  // empty: whole lines; else --format=...
+  char separator = ' ';            // --cso ':' , --csc ','
+  std::string subpattern;          // --subpat=FIELD
+  GrepPick pick = GrepPick::All;   // --first, --final
+};
+
+// Parses a --format value ("time:val", "val", "time:var:src:val"); false if unknown.
+bool parseGrepColumns(const std::string& spec, std::vector<GrepColumn>& columns);
+
+struct FilterTally {
+  uint64_t lines_kept = 0;
+  uint64_t lines_dropped = 0;
+  uint64_t chars_kept = 0;
+  uint64_t chars_dropped = 0;
+  uint64_t resorts = 0;
+  std::set<std::string> kept_vars;
+};
+
+// The closing report aloggrep and alogrm print (resorts only when sorting).
+void printFilterReport(std::ostream& os, const FilterTally& tally, bool show_resorts);
+
+class AlogGrepper {
+ public:
+  explicit AlogGrepper(GrepOptions options) : options_(std::move(options)) {}
+
+  // Streams `reader` into `out`. Header lines are copied unless columns are chosen or a
+  // single (first/final) line is asked for.
+  void run(AlogReader& reader, OutputBuffer& out);
+  const FilterTally& tally() const { return tally_; }
+
+ private:
+  // The text written for one kept entry; false if --subpat finds no such field.
+  bool render(const AlogEntry& entry, std::string& text) const;
+
+  GrepOptions options_;
+  FilterTally tally_;
+};

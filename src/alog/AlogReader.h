@@ -1,0 +1,66 @@
+// Streams an .alog file line by line through one large buffer, so memory stays flat in
+// the file size and lines come out as views (no per-line allocation). It also keeps the
+// damage report every tool gives: the first line that is not a valid entry.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "AlogEntry.h"
+
+class AlogReader {
+ public:
+  AlogReader() = default;
+  ~AlogReader();
+  AlogReader(const AlogReader&) = delete;
+  AlogReader& operator=(const AlogReader&) = delete;
+
+  // Opens `path` for reading; false (see error()) if it cannot be opened.
+  bool open(const std::string& path);
+
+  // The next line without its '\n'. A last line with no '\n' is the mark of a truncated
+  // file: it is returned but counted as bad. False at the end of the input.
+  bool nextLine(std::string_view& line);
+
+  // The next line parsed; Malformed lines (and a truncated last line) are recorded as bad.
+  // The LOGSTART header value is captured on the way.
+  bool next(AlogEntry& entry, AlogLineKind& kind);
+
+  // Convenience for tools that only want entries: skips comment, blank and bad lines.
+  bool nextEntry(AlogEntry& entry);
+
+  uint64_t lineNumber() const { return line_number_; }
+  // 0 when every line so far was fine.
+  uint64_t firstBadLine() const { return first_bad_line_; }
+  uint64_t badLineCount() const { return bad_lines_; }
+  void markBadLine();
+  // True once a read(2) failed (I/O error): the rest of the file is unknown.
+  bool readFailed() const { return read_failed_; }
+  // The LOGSTART value from the header, once it has been read.
+  std::optional<double> logStart() const { return log_start_; }
+  const std::string& error() const { return error_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  bool refill();
+
+  int fd_ = -1;
+  std::string path_;
+  std::string error_;
+  std::vector<char> buffer_;
+  size_t begin_ = 0;  // first unread byte in buffer_
+  size_t end_ = 0;    // one past the last valid byte in buffer_
+  bool eof_ = false;
+  bool read_failed_ = false;
+  bool last_line_truncated_ = false;
+  uint64_t line_number_ = 0;
+  uint64_t first_bad_line_ = 0;
+  uint64_t bad_lines_ = 0;
+  std::optional<double> log_start_;
+};
+
+// Reads LOGSTART from a header line such as "%% LOGSTART           17972247333.25286".
+std::optional<double> parseLogStartLine(std::string_view line);

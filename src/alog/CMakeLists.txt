@@ -1,0 +1,11 @@
+add_library(alog STATIC
+  AlogEntry.cpp
+  AlogFormat.cpp
+  AlogGrepper.cpp
+  AlogReader.cpp
+  NamePattern.cpp
+  NumberFormat.cpp
+  OutputBuffer.cpp
+  ToolCommandLine.cpp)
+target_include_directories(alog PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(alog PUBLIC moos_util PRIVATE project_warnings)

@@ -1,0 +1,14 @@
+// Number renderings shared by the tools' reports.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+// 1234567 -> "1,234,567".
+std::string withCommas(uint64_t value);
+
+// Fixed-point with `decimals` digits ("%.2f").
+std::string fixedDecimals(double value, int decimals);
+
+// 100 * part / whole with two decimals; "0.00" when whole is 0.
+std::string percentOf(double part, double whole);

@@ -1,0 +1,83 @@
+#include "ToolCommandLine.h"
+
+#include <sys/stat.h>
+
+#include <charconv>
+#include <iostream>
+
+#include "AlogReader.h"
+
+namespace {
+constexpr std::string_view kRelease = "24.8";
+}
+
+bool handleCommonOption(const ToolInfo& tool, std::string_view arg) {
+  if (arg == "--help" || arg == "-h") {
+    std::cout << tool.usage;
+    return true;
+  }
+  if (arg == "--version" || arg == "-v") {
+    printVersion(tool);
+    return true;
+  }
+  if (arg == "--web" || arg == "-w") {
+    std::cout << "The " << tool.name
+              << " documentation is the MOOS-IvP users guide, chapter \"The " << tool.name
+              << " Tool\".\n";
+    return true;
+  }
+  return false;
+}
+
+void printVersion(const ToolInfo& tool) {
+  std::cout << tool.name << " (MOOS-IvP compatible, release " << kRelease << ")\n";
+}
+
+bool isAlogFileName(std::string_view arg) {
+  return arg.size() > 5 && arg.substr(arg.size() - 5) == ".alog";
+}
+
+bool isNumberArg(std::string_view arg) {
+  if (arg.empty()) return false;
+  double value = 0;
+  const char* first = arg.data() + (arg.front() == '+' ? 1 : 0);
+  auto [ptr, ec] = std::from_chars(first, arg.data() + arg.size(), value);
+  return ec == std::errc() && ptr == arg.data() + arg.size();
+}
+
+bool optionValue(std::string_view arg, std::string_view name, std::string& value) {
+  if (arg.size() <= name.size() || arg.substr(0, name.size()) != name ||
+      arg[name.size()] != '=') {
+    return false;
+  }
+  value = std::string(arg.substr(name.size() + 1));
+  return true;
+}
+
+void reportBadArgument(const ToolInfo& tool, std::string_view arg) {
+  std::cerr << tool.name << ": unrecognized argument: " << arg << " (see " << tool.name
+            << " --help)\n";
+}
+
+bool reportInputDamage(const ToolInfo& tool, const AlogReader& reader) {
+  bool damaged = false;
+  if (reader.readFailed()) {
+    std::cerr << tool.name << ": " << reader.error() << "\n";
+    damaged = true;
+  }
+  if (reader.firstBadLine() != 0) {
+    std::cerr << tool.name << ": " << reader.path() << ": damaged or truncated input, first bad line "
+              << reader.firstBadLine() << " (" << reader.badLineCount() << " bad lines skipped)\n";
+    damaged = true;
+  }
+  return damaged;
+}
+
+bool confirmOverwrite(const std::string& path) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) return true;
+  std::cout << path << " exists. Replace? (y/n) " << std::flush;
+  std::string answer;
+  if (!std::getline(std::cin, answer)) return false;
+  return !answer.empty() && (answer[0] == 'y' || answer[0] == 'Y');
+}

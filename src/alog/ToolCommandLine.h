@@ -1,0 +1,36 @@
+// What every alog tool's command line shares: --help/-h, --version/-v, --web/-w, telling
+// .alog file names from other words, and the damage report at the end of a run.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+class AlogReader;
+
+struct ToolInfo {
+  std::string_view name;   // e.g. "aloggrep"
+  std::string_view usage;  // the full --help text
+};
+
+// Handles --help/-h, --version/-v and --web/-w: prints and returns true (exit 0).
+bool handleCommonOption(const ToolInfo& tool, std::string_view arg);
+
+void printVersion(const ToolInfo& tool);
+
+bool isAlogFileName(std::string_view arg);
+
+// "12", "-3.5": a plain number the way the tools take times and windows.
+bool isNumberArg(std::string_view arg);
+
+// For options written "--name=value": true and `value` set when `arg` has that prefix.
+bool optionValue(std::string_view arg, std::string_view name, std::string& value);
+
+// Prints "<tool>: unrecognized argument: X" with a pointer to --help on stderr.
+void reportBadArgument(const ToolInfo& tool, std::string_view arg);
+
+// After a run: if the reader met damage, says so on stderr (file and first bad line) and
+// returns true so the tool exits non-zero. Also reports read errors.
+bool reportInputDamage(const ToolInfo& tool, const AlogReader& reader);
+
+// Asks on the terminal before overwriting an existing file; true to go ahead.
+bool confirmOverwrite(const std::string& path);
