@@ -1,1 +1,2 @@
 add_subdirectory(aloggrep)
+add_subdirectory(alogscan)
