@@ -1,2 +1,3 @@
+add_subdirectory(nsplug)
 add_subdirectory(aloggrep)
 add_subdirectory(alogscan)
