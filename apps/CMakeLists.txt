@@ -1,3 +1,4 @@
 add_subdirectory(nsplug)
 add_subdirectory(aloggrep)
 add_subdirectory(alogscan)
+add_subdirectory(alogclip)

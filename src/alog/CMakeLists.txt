@@ -1,4 +1,5 @@
 add_library(alog STATIC
+  AlogClipper.cpp
   AlogEntry.cpp
   AlogFormat.cpp
   AlogGrepper.cpp
