@@ -1,0 +1,56 @@
+// The bytes the DB owes one client, already in wire form: complete packets followed by at
+// most one open packet that mail is still being added to. Keeping mail encoded means a
+// message is encoded once per delivery and the socket gets the whole backlog in one write.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "MOOSMsg.h"
+
+namespace moos::db {
+
+class ClientOutbox {
+ public:
+  // An open packet grows to at most this many bytes before the next message starts another,
+  // so a long backlog reaches the client as several moderate packets.
+  static constexpr size_t kPacketSoftLimit = 4u << 20;
+
+  // `led_by_null`: packets open with a placeholder NULL message that replyTo() stamps, as
+  // every reply to a synchronous client must start with one (spec §5).
+  explicit ClientOutbox(bool led_by_null) : led_by_null_(led_by_null) {}
+
+  // Appends one encoded message (from moos::wire::appendMessage) to the open packet.
+  void addEncoded(std::string_view message);
+  void add(const CMOOSMsg& message);
+  // Queues `message` as a packet of its own, closing any open packet first (used for the
+  // WELCOME, which must arrive before anything else and is not a reply).
+  void addPacket(const CMOOSMsg& message);
+  // Closes the open packet and opens a new one whose first message is `lead` (the TIMING
+  // echo of an asynchronous client must lead its packet, spec §6.3).
+  void startPacketWith(const CMOOSMsg& lead);
+  // Synchronous reply: stamps the leading NULL with `db_time` and closes the packet, opening
+  // one first if nothing was held, so every request gets exactly one reply.
+  void replyTo(double db_time);
+  // Moves every complete packet into `out` (appended). For asynchronous clients the open
+  // packet is closed first; a synchronous client's held mail stays until its next request.
+  void takeReady(std::string& out);
+  bool hasReady() const;
+
+  size_t bytes() const { return buf_.size(); }
+  size_t messagesHeld() const { return open_count_; }
+
+ private:
+  void open();
+  void close();
+
+  bool led_by_null_;
+  std::string buf_;
+  size_t open_start_ = kNoOpen;  // offset of the open packet's header in buf_
+  int32_t open_count_ = 0;
+  static constexpr size_t kNoOpen = static_cast<size_t>(-1);
+};
+
+}  // namespace moos::db

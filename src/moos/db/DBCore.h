@@ -1,0 +1,109 @@
+// The MOOSDB's semantics without sockets (spec §4.2, §5-§7): admission of clients, the
+// variable store with its type lock, subscriptions with intervals, wildcard filters,
+// server requests, the DB_* variables, and the mail each client is owed, kept as wire
+// bytes in its ClientOutbox. The server feeds it decoded packets and writes out what
+// takeReady() returns; unit tests drive it directly with a fake clock.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "DBClient.h"
+#include "DBVariable.h"
+#include "MOOSMsg.h"
+#include "ResponsePolicy.h"
+
+namespace moos::db {
+
+struct DBCoreOptions {
+  std::string community = "#1";
+  std::string hostname = "localhost";  // WELCOME source_aux "hostname=<host>"
+  // Bytes a client may have queued and not yet handed to its socket; going over cuts it off.
+  // One message is always accepted into an empty queue, so a single large message fits.
+  size_t max_client_queue = 32u << 20;
+  ResponsePolicy response;
+  std::function<double()> clock;                      // DB time (warped); default MOOSLocalTime
+  std::function<void(const std::string&)> log;        // console lines; default: none
+};
+
+class DBCore {
+ public:
+  explicit DBCore(DBCoreOptions options);
+  ~DBCore();
+  DBCore(const DBCore&) = delete;
+  DBCore& operator=(const DBCore&) = delete;
+
+  struct Admission {
+    ClientId id = 0;           // 0 = refused
+    std::string refusal;       // why, when refused
+    std::string poison_packet; // the POISON to send before closing, when refused
+  };
+  // Handles the handshake packet's messages (spec §4.2). On success the WELCOME is the first
+  // thing in the new client's outbox and DB_EVENT connected=<name> has been posted.
+  Admission admit(const std::vector<CMOOSMsg>& handshake);
+  // Forgets a client: subscriptions, filters and mail; posts DB_EVENT disconnected=<name>.
+  void disconnect(ClientId id);
+
+  // Processes one packet from a client (spec §5, §6.2, §7).
+  void handlePacket(ClientId id, std::vector<CMOOSMsg>& messages);
+  // The periodic DB_TIME/DB_UPTIME/DB_CLIENTS/DB_VARSUMMARY/DB_QOS/DB_RWSUMMARY refresh.
+  void publishStatus();
+
+  // Clients that have bytes ready since the last call (each listed once).
+  void takeDirty(std::vector<ClientId>& out);
+  // Appends the client's complete packets to `out`.
+  void takeReady(ClientId id, std::string& out);
+  // Clients that went over their queue bound since the last call, with the reason.
+  void takeCutOff(std::vector<std::pair<ClientId, std::string>>& out);
+
+  const DBClient* client(ClientId id) const;
+  size_t clientCount() const { return clients_.size(); }
+  const std::string& dbName() const { return db_name_; }
+  const std::string& community() const { return options_.community; }
+  double now() const { return options_.clock(); }
+
+ private:
+  DBVariable& variable(const std::string& name);
+  std::vector<DBVariable*> sortedVariables();
+  std::vector<DBClient*> clientsNewestFirst() const;
+
+  void notify(DBClient* from, CMOOSMsg& msg);
+  void registerVar(DBClient& c, const std::string& name, double interval);
+  void unregisterVar(DBClient& c, const std::string& name);
+  void wildcardRegister(DBClient& c, const CMOOSMsg& msg);
+  void wildcardUnregister(DBClient& c, const CMOOSMsg& msg);
+  void serverRequest(DBClient& c, const CMOOSMsg& msg);
+  void clearAll();
+  void refreshFilterMatches(DBVariable& v, const std::string& writer);
+  void deliver(DBClient& c, std::string_view encoded);
+  void queueCurrentValue(DBClient& c, DBVariable& v, double now);
+  void post(const std::string& key, const std::string& value);
+  void post(const std::string& key, double value);
+  void markDirty(DBClient& c);
+
+  // Reports (DBReports.cpp).
+  std::string clientsReport() const;
+  std::string varSummaryReport();
+  std::string qosReport() const;
+  std::string rwSummaryReport();
+  std::string procSummary(DBClient& c);
+  std::vector<std::string> subscribedNames(const DBClient& c);
+
+  DBCoreOptions options_;
+  std::string db_name_;
+  double start_time_;
+  ClientId next_id_ = 1;
+  uint64_t filter_generation_ = 1;
+  std::unordered_map<std::string, std::unique_ptr<DBVariable>> vars_;
+  std::map<ClientId, std::unique_ptr<DBClient>> clients_;  // ascending id = connect order
+  std::vector<ClientId> dirty_;
+  std::vector<std::pair<ClientId, std::string>> cut_off_;
+  std::string scratch_;  // one encoding of a NOTIFY shared by all its deliveries
+};
+
+}  // namespace moos::db

@@ -1,0 +1,421 @@
+// The event loop: accept, read, dispatch to the core, write, timers (spec §3-§6). Every
+// connection lives in `connections_` until it is closed; async handlers hold a shared_ptr
+// so a connection outlives its last pending operation. Nothing here blocks: handshakes of
+// all new connections proceed side by side, and a peer that stops reading only fills its
+// own bounded outbox.
+#include "DBServer.h"
+
+#include <boost/asio.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <unordered_map>
+
+#include "MOOSTime.h"
+#include "WireCodec.h"
+
+namespace moos::db {
+
+namespace asio = boost::asio;
+using tcp = asio::ip::tcp;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+constexpr size_t kReadChunk = 64u << 10;          // minimum free space offered to each read
+constexpr double kSweepSeconds = 0.1;             // time-out checks
+constexpr double kClosingGraceSeconds = 2.0;      // how long a POISONed peer may linger
+constexpr size_t kIdleBufferKeep = 256u << 10;    // read buffers shrink back after big packets
+
+double secondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+}  // namespace
+
+class Connection;
+
+class DBServer::Impl {
+ public:
+  Impl(DBServerOptions options, std::function<void(const std::string&)> log)
+      : options_(std::move(options)),
+        log_(std::move(log)),
+        core_(coreOptions()),
+        acceptor_(io_),
+        sweep_(io_),
+        status_(io_),
+        signals_(io_, SIGINT, SIGTERM) {}
+
+  int listen(std::string& error);
+  void run();
+  void stop() { asio::post(io_, [this] { shutdown(); }); }
+
+  // Called at the end of every handler that may have produced mail or cut-offs.
+  void flushAll();
+  void admitted(ClientId id, const std::shared_ptr<Connection>& c) { serving_[id] = c; }
+  void closed(Connection* c, ClientId id);
+  void log(const std::string& line) { log_(line); }
+
+  DBCore& core() { return core_; }
+  const DBServerOptions& options() const { return options_; }
+  size_t maxPacket() const { return options_.max_message_size + wire::kPacketHeaderSize; }
+
+ private:
+  DBCoreOptions coreOptions() {
+    DBCoreOptions o = options_.core;
+    if (!o.log) o.log = log_;
+    return o;
+  }
+  void accept();
+  void scheduleSweep();
+  void scheduleStatus();
+  void shutdown();
+
+  DBServerOptions options_;
+  std::function<void(const std::string&)> log_;
+  DBCore core_;
+  asio::io_context io_{1};
+  tcp::acceptor acceptor_;
+  asio::steady_timer sweep_;
+  asio::steady_timer status_;
+  asio::signal_set signals_;
+  std::unordered_map<Connection*, std::shared_ptr<Connection>> connections_;
+  std::unordered_map<ClientId, std::weak_ptr<Connection>> serving_;
+  std::vector<ClientId> dirty_scratch_;
+  std::vector<std::pair<ClientId, std::string>> cut_scratch_;
+  bool flushing_ = false;
+  bool stopping_ = false;
+
+  friend class Connection;
+};
+
+class Connection : public std::enable_shared_from_this<Connection> {
+ public:
+  Connection(DBServer::Impl& server, tcp::socket socket)
+      : server_(server), socket_(std::move(socket)), accepted_(Clock::now()) {
+    boost::system::error_code ec;
+    socket_.set_option(tcp::no_delay(true), ec);
+    auto ep = socket_.remote_endpoint(ec);
+    peer_ = ec ? "unknown peer" : ep.address().to_string() + ":" + std::to_string(ep.port());
+    last_heard_ = accepted_;
+  }
+
+  void start() { read(); }
+
+  // Starts a write of everything the core has ready, unless one is in flight: completion
+  // picks up whatever accumulated meanwhile, so a busy client gets its backlog in one write.
+  void flush() {
+    if (writing_ || closed_ || stage_ != Stage::Serving) return;
+    server_.core().takeReady(id_, out_);
+    if (out_.empty()) return;
+    writing_ = true;
+    auto self = shared_from_this();
+    asio::async_write(socket_, asio::buffer(out_),
+                      [self](const boost::system::error_code& ec, size_t) {
+                        self->writing_ = false;
+                        self->out_.clear();
+                        if (ec) {
+                          self->close("write failed: " + ec.message());
+                        } else {
+                          self->flush();
+                        }
+                        self->server_.flushAll();
+                      });
+  }
+
+  // Closes the connection and forgets the client; `why` goes to the log.
+  void close(const std::string& why) {
+    if (closed_) return;
+    closed_ = true;
+    server_.log("closing " + describe() + ": " + why);
+    boost::system::error_code ec;
+    socket_.shutdown(tcp::socket::shutdown_both, ec);
+    socket_.close(ec);
+    server_.closed(this, id_);
+  }
+
+  // Periodic check (real time): handshake deadline, silent client, lingering POISONed peer.
+  void sweep() {
+    if (closed_) return;
+    const auto& o = server_.options();
+    if (stage_ == Stage::Banner || stage_ == Stage::Handshake) {
+      if (secondsSince(accepted_) > o.handshake_timeout)
+        close(stage_ == Stage::Banner ? "no banner within the handshake time-out"
+                                      : "no handshake within the handshake time-out");
+    } else if (stage_ == Stage::Serving) {
+      if (secondsSince(last_heard_) > o.client_timeout)
+        close("silent for more than " + std::to_string(o.client_timeout) + " s");
+    } else if (secondsSince(last_heard_) > kClosingGraceSeconds) {
+      close("refused peer did not disconnect");
+    }
+  }
+
+ private:
+  enum class Stage { Banner, Handshake, Serving, Refused };
+
+  std::string describe() const {
+    return name_.empty() ? peer_ : "\"" + name_ + "\" (" + peer_ + ")";
+  }
+
+  void read() {
+    if (closed_) return;
+    if (buf_.size() - tail_ < kReadChunk) {
+      // Move unread bytes to the front before growing, so a buffer only grows for big packets.
+      if (head_ > 0) {
+        std::memmove(buf_.data(), buf_.data() + head_, tail_ - head_);
+        tail_ -= head_;
+        head_ = 0;
+      }
+      if (buf_.size() - tail_ < kReadChunk) buf_.resize(std::max(tail_ + kReadChunk, want_));
+    }
+    auto self = shared_from_this();
+    socket_.async_read_some(asio::buffer(buf_.data() + tail_, buf_.size() - tail_),
+                            [self](const boost::system::error_code& ec, size_t n) {
+                              self->onRead(ec, n);
+                              self->server_.flushAll();
+                            });
+  }
+
+  void onRead(const boost::system::error_code& ec, size_t n) {
+    if (closed_) return;
+    if (ec) {
+      close(ec == asio::error::eof ? "peer closed the connection" : "read failed: " + ec.message());
+      return;
+    }
+    tail_ += n;
+    last_heard_ = Clock::now();
+    if (stage_ == Stage::Refused) {
+      head_ = tail_ = 0;  // a refused peer's bytes are read only to notice its EOF
+    } else {
+      consume();
+    }
+    if (closed_) return;
+    if (head_ == tail_) {
+      head_ = tail_ = 0;
+      if (buf_.size() > kIdleBufferKeep) {
+        buf_.resize(kIdleBufferKeep);
+        buf_.shrink_to_fit();
+      }
+    }
+    read();
+  }
+
+  // Handles every complete unit (banner, packet) in the buffer.
+  void consume() {
+    while (!closed_ && stage_ != Stage::Refused) {
+      std::string_view pending(buf_.data() + head_, tail_ - head_);
+      if (stage_ == Stage::Banner) {
+        // Exactly 32 bytes, however many segments they arrive in.
+        if (pending.size() < wire::kBannerSize) return;
+        if (!wire::bannerAccepted(pending.substr(0, wire::kBannerSize))) {
+          close("wrong protocol banner");
+          return;
+        }
+        head_ += wire::kBannerSize;
+        stage_ = Stage::Handshake;
+        continue;
+      }
+      uint32_t total = 0;
+      std::string why;
+      switch (wire::framePacket(pending, server_.maxPacket(), total, why)) {
+        case wire::FrameStatus::Bad:
+          close(why);
+          return;
+        case wire::FrameStatus::NeedMore:
+          want_ = total;  // grows the buffer to the packet size on the next read
+          return;
+        case wire::FrameStatus::Complete:
+          break;
+      }
+      want_ = 0;
+      messages_.clear();
+      if (!wire::decodePacket(pending.substr(0, total), messages_, why)) {
+        close("undecodable packet: " + why);
+        return;
+      }
+      head_ += total;
+      if (stage_ == Stage::Handshake)
+        handshake();
+      else
+        server_.core().handlePacket(id_, messages_);
+    }
+  }
+
+  void handshake() {
+    DBCore::Admission a = server_.core().admit(messages_);
+    if (!a.id) {
+      server_.log("refusing " + peer_ + ": " + a.refusal);
+      stage_ = Stage::Refused;
+      out_ = std::move(a.poison_packet);
+      writing_ = true;
+      auto self = shared_from_this();
+      // Send the POISON, then half-close and wait (briefly, see sweep) for the peer's EOF
+      // so the POISON is not destroyed by a reset.
+      asio::async_write(socket_, asio::buffer(out_),
+                        [self](const boost::system::error_code& ec, size_t) {
+                          self->writing_ = false;
+                          boost::system::error_code ignored;
+                          if (ec)
+                            self->close("write failed: " + ec.message());
+                          else
+                            self->socket_.shutdown(tcp::socket::shutdown_send, ignored);
+                        });
+      return;
+    }
+    id_ = a.id;
+    name_ = messages_.front().m_sVal;
+    stage_ = Stage::Serving;
+    const DBClient* c = server_.core().client(id_);
+    server_.log("connected " + describe() + (c && c->async ? " (asynchronous)" : " (synchronous)"));
+    server_.admitted(id_, shared_from_this());
+  }
+
+  DBServer::Impl& server_;
+  tcp::socket socket_;
+  std::string peer_;
+  std::string name_;
+  ClientId id_ = 0;
+  Stage stage_ = Stage::Banner;
+  bool closed_ = false;
+  bool writing_ = false;
+  Clock::time_point accepted_;
+  Clock::time_point last_heard_;
+  std::vector<char> buf_;
+  size_t head_ = 0, tail_ = 0;
+  size_t want_ = 0;
+  std::vector<CMOOSMsg> messages_;
+  std::string out_;
+};
+
+int DBServer::Impl::listen(std::string& error) {
+  boost::system::error_code ec;
+  auto address = asio::ip::make_address(options_.host, ec);
+  if (ec) {
+    error = "bad listen address \"" + options_.host + "\": " + ec.message();
+    return 0;
+  }
+  tcp::endpoint ep(address, static_cast<unsigned short>(options_.port));
+  acceptor_.open(ep.protocol(), ec);
+  if (!ec) acceptor_.set_option(tcp::acceptor::reuse_address(true), ec);
+  if (!ec) acceptor_.bind(ep, ec);
+  if (!ec) acceptor_.listen(asio::socket_base::max_listen_connections, ec);
+  if (ec) {
+    error = "cannot listen on " + options_.host + ":" + std::to_string(options_.port) + ": " +
+            ec.message();
+    return 0;
+  }
+  return acceptor_.local_endpoint().port();
+}
+
+void DBServer::Impl::accept() {
+  acceptor_.async_accept([this](const boost::system::error_code& ec, tcp::socket socket) {
+    if (stopping_) return;
+    if (ec) {
+      // Out of descriptors and the like: say so and try again shortly instead of spinning.
+      log("accept failed: " + ec.message());
+      auto retry = std::make_shared<asio::steady_timer>(io_, std::chrono::milliseconds(100));
+      retry->async_wait([this, retry](const boost::system::error_code&) { accept(); });
+      return;
+    }
+    auto c = std::make_shared<Connection>(*this, std::move(socket));
+    connections_[c.get()] = c;
+    c->start();
+    accept();
+  });
+}
+
+void DBServer::Impl::scheduleSweep() {
+  sweep_.expires_after(std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(kSweepSeconds)));
+  sweep_.async_wait([this](const boost::system::error_code& ec) {
+    if (ec || stopping_) return;
+    std::vector<std::shared_ptr<Connection>> all;
+    all.reserve(connections_.size());
+    for (auto& [p, c] : connections_) all.push_back(c);
+    for (auto& c : all) c->sweep();
+    flushAll();
+    scheduleSweep();
+  });
+}
+
+void DBServer::Impl::scheduleStatus() {
+  // The refresh period is in MOOS time, so it shrinks with the warp (spec §8.3).
+  const double real = options_.status_period / GetMOOSTimeWarp();
+  status_.expires_after(
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(real)));
+  status_.async_wait([this](const boost::system::error_code& ec) {
+    if (ec || stopping_) return;
+    core_.publishStatus();
+    flushAll();
+    scheduleStatus();
+  });
+}
+
+void DBServer::Impl::flushAll() {
+  if (flushing_) return;
+  flushing_ = true;
+  for (;;) {
+    cut_scratch_.clear();
+    core_.takeCutOff(cut_scratch_);
+    for (auto& [id, why] : cut_scratch_) {
+      auto it = serving_.find(id);
+      if (it == serving_.end()) continue;
+      if (auto c = it->second.lock()) c->close(why);
+    }
+    dirty_scratch_.clear();
+    core_.takeDirty(dirty_scratch_);
+    if (dirty_scratch_.empty() && cut_scratch_.empty()) break;
+    for (ClientId id : dirty_scratch_) {
+      auto it = serving_.find(id);
+      if (it == serving_.end()) continue;
+      if (auto c = it->second.lock()) c->flush();
+    }
+  }
+  flushing_ = false;
+}
+
+void DBServer::Impl::closed(Connection* c, ClientId id) {
+  if (id) {
+    serving_.erase(id);
+    core_.disconnect(id);
+  }
+  // Defer the release: the caller is a member function of *c.
+  auto it = connections_.find(c);
+  if (it != connections_.end()) {
+    asio::post(io_, [keep = std::move(it->second)] {});
+    connections_.erase(it);
+  }
+}
+
+void DBServer::Impl::shutdown() {
+  if (stopping_) return;
+  stopping_ = true;
+  boost::system::error_code ec;
+  acceptor_.close(ec);
+  sweep_.cancel();
+  status_.cancel();
+  signals_.cancel();
+  std::vector<std::shared_ptr<Connection>> all;
+  for (auto& [p, c] : connections_) all.push_back(c);
+  for (auto& c : all) c->close("server shutting down");
+  io_.stop();
+}
+
+void DBServer::Impl::run() {
+  signals_.async_wait([this](const boost::system::error_code& ec, int signo) {
+    if (ec) return;
+    log("caught signal " + std::to_string(signo) + ", shutting down");
+    shutdown();
+  });
+  accept();
+  scheduleSweep();
+  scheduleStatus();
+  io_.run();
+}
+
+DBServer::DBServer(DBServerOptions options, std::function<void(const std::string&)> log)
+    : impl_(std::make_unique<Impl>(std::move(options), std::move(log))) {}
+DBServer::~DBServer() = default;
+int DBServer::listen(std::string& error) { return impl_->listen(error); }
+void DBServer::run() { impl_->run(); }
+void DBServer::stop() { impl_->stop(); }
+
+}  // namespace moos::db
