@@ -1,0 +1,658 @@
+#include "MOOSAsyncCommClient.h"
+
+#include <unistd.h>
+
+#include <boost/asio.hpp>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "MBUtils.h"
+#include "MOOSTime.h"
+#include "SkewEstimator.h"
+#include "SubscriptionSet.h"
+#include "WireCodec.h"
+
+namespace asio = boost::asio;
+using tcp = asio::ip::tcp;
+
+namespace {
+
+constexpr double kHeartbeatPeriod = 1.0;     // real seconds between TIMING messages (§6.1)
+constexpr auto kHeartbeatCheck = std::chrono::milliseconds(333);
+constexpr size_t kReadChunk = 256 * 1024;
+
+std::string localHostName() {
+  char buf[256] = {};
+  if (gethostname(buf, sizeof(buf) - 1) != 0) return {};
+  return buf;
+}
+
+bool isSubscriptionMessage(const CMOOSMsg& m) {
+  return m.m_cMsgType == MOOS_REGISTER || m.m_cMsgType == MOOS_UNREGISTER ||
+         m.m_cMsgType == MOOS_WILDCARD_REGISTER || m.m_cMsgType == MOOS_WILDCARD_UNREGISTER;
+}
+
+std::chrono::steady_clock::duration seconds(double s) {
+  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(s < 0 ? 0 : s));
+}
+
+}  // namespace
+
+class MOOSAsyncCommClient::Impl {
+ public:
+  explicit Impl(MOOSAsyncCommClient& owner) : owner_(owner) {}
+
+  bool start(const MOOSClientOptions& options);
+  void close(bool flush);
+  bool flush(double timeout_s);
+  bool waitConnected(double timeout_s);
+
+  bool post(CMOOSMsg& msg, bool keep_id = false);
+  bool subscribe(CMOOSMsg msg, bool recorded);
+  bool fetch(MOOSMSG_LIST& mail);
+  bool hasMail() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return !inbox_.empty();
+  }
+  bool serverRequest(const std::string& what, MOOSMSG_LIST& answers, double timeout_s);
+
+  // Everything below the lock is shared between the caller threads and the comms thread.
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  SubscriptionSet subs_;
+  bool connected_ = false;
+  bool poisoned_ = false;
+  bool running_ = false;
+  bool stopping_ = false;
+  std::string poison_reason_;
+  std::string community_;
+  std::string db_host_;
+  size_t dropped_ = 0;
+  MOOSClientOptions opt_;
+
+ private:
+  // Comms-thread side.
+  void connect();
+  void scheduleRetry();
+  void onHandshakeSent(uint64_t gen);
+  void readMore(uint64_t gen);
+  void onRead(uint64_t gen, size_t n);
+  bool handleWelcome(const std::vector<CMOOSMsg>& msgs);
+  void handlePacket(std::vector<CMOOSMsg>& msgs);
+  void kickWrite();
+  void heartbeat(uint64_t gen);
+  void fail(uint64_t gen, const std::string& why);
+  void stamp(CMOOSMsg& m);  // caller holds mutex_
+  void requestKick();       // caller holds mutex_
+  void say(const std::string& text) const {
+    if (!opt_.quiet) std::fprintf(stderr, "%s\n", text.c_str());
+  }
+
+  MOOSAsyncCommClient& owner_;
+  asio::io_context io_;
+  std::optional<asio::executor_work_guard<asio::io_context::executor_type>> work_;
+  tcp::resolver resolver_{io_};
+  tcp::socket socket_{io_};
+  asio::steady_timer retry_timer_{io_};
+  asio::steady_timer heartbeat_timer_{io_};
+  asio::steady_timer handshake_timer_{io_};
+  asio::steady_timer pacing_timer_{io_};
+  std::thread thread_;
+
+  // Shared, under mutex_.
+  std::deque<CMOOSMsg> outbox_;
+  size_t outbox_bytes_ = 0;
+  std::vector<CMOOSMsg> inflight_;  // being written; re-queued if the write fails
+  bool writing_ = false;
+  bool kick_pending_ = false;
+  bool read_paused_ = false;
+  MOOSMSG_LIST inbox_;
+  size_t inbox_bytes_ = 0;
+  int32_t next_id_ = 0;
+
+  // Comms thread only.
+  uint64_t gen_ = 0;  // connection attempt number; stale handlers compare against it
+  bool awaiting_welcome_ = false;
+  std::string write_buf_;
+  std::string read_buf_;
+  std::vector<char> chunk_ = std::vector<char>(kReadChunk);
+  double last_timing_real_ = 0;
+  double write_pacing_s_ = 0;
+  bool db_async_ = true;
+  SkewEstimator skew_;
+};
+
+bool MOOSAsyncCommClient::Impl::start(const MOOSClientOptions& options) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (running_ || options.name.empty() || options.port <= 0 || options.port > 65535) return false;
+  opt_ = options;
+  running_ = true;
+  stopping_ = false;
+  work_.emplace(io_.get_executor());
+  asio::post(io_, [this] { connect(); });
+  thread_ = std::thread([this] { io_.run(); });
+  return true;
+}
+
+void MOOSAsyncCommClient::Impl::close(bool flush_first) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!running_) return;
+  }
+  if (flush_first) flush(1.0);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+    connected_ = false;
+  }
+  cv_.notify_all();
+  asio::post(io_, [this] {
+    boost::system::error_code ec;
+    socket_.close(ec);
+    resolver_.cancel();
+    retry_timer_.cancel();
+    heartbeat_timer_.cancel();
+    handshake_timer_.cancel();
+    pacing_timer_.cancel();
+    work_.reset();
+    io_.stop();
+  });
+  if (thread_.joinable()) thread_.join();
+  std::lock_guard<std::mutex> lock(mutex_);
+  running_ = false;
+}
+
+bool MOOSAsyncCommClient::Impl::flush(double timeout_s) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return cv_.wait_for(lock, seconds(timeout_s), [this] {
+    return (outbox_.empty() && !writing_) || !connected_ || stopping_;
+  }) && outbox_.empty() && !writing_;
+}
+
+bool MOOSAsyncCommClient::Impl::waitConnected(double timeout_s) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  cv_.wait_for(lock, seconds(timeout_s), [this] { return connected_ || poisoned_ || stopping_; });
+  return connected_;
+}
+
+void MOOSAsyncCommClient::Impl::stamp(CMOOSMsg& m) {
+  m.m_sSrc = opt_.name;
+  if (m.m_nID != MOOS_ID_SERVER_REQUEST) m.m_nID = next_id_++;
+  if (m.m_dfTime < 0) m.m_dfTime = MOOSTime();
+}
+
+void MOOSAsyncCommClient::Impl::requestKick() {
+  if (kick_pending_ || !connected_) return;
+  kick_pending_ = true;
+  asio::post(io_, [this] {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      kick_pending_ = false;
+    }
+    kickWrite();
+  });
+}
+
+bool MOOSAsyncCommClient::Impl::post(CMOOSMsg& msg, bool keep_id) {
+  if (msg.m_sKey.empty()) return false;
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (!running_ || stopping_) return false;
+  if (!keep_id) msg.m_nID = 0;  // any non-request id: stamp() numbers it
+  stamp(msg);
+  size_t size = msg.GetSizeInBytesWhenSerialised();
+  // Connected: wait for room (the comms thread drains the outbox). Disconnected: the
+  // oldest mail gives way, counted, since nobody can drain it.
+  cv_.wait(lock, [&] {
+    return !connected_ || stopping_ || outbox_.empty() ||
+           outbox_bytes_ + size <= opt_.max_outbox_bytes;
+  });
+  if (stopping_) return false;
+  while (!connected_ && !outbox_.empty() && outbox_bytes_ + size > opt_.max_outbox_bytes) {
+    outbox_bytes_ -= outbox_.front().GetSizeInBytesWhenSerialised();
+    outbox_.pop_front();
+    ++dropped_;
+  }
+  outbox_.push_back(msg);
+  outbox_bytes_ += size;
+  requestKick();
+  return true;
+}
+
+// Subscription changes go on the wire only while connected; the record in subs_ is what a
+// reconnect restores.
+bool MOOSAsyncCommClient::Impl::subscribe(CMOOSMsg msg, bool recorded) {
+  if (!recorded) return false;
+  if (!connected_ || stopping_) return true;
+  stamp(msg);
+  outbox_bytes_ += msg.GetSizeInBytesWhenSerialised();
+  outbox_.push_back(std::move(msg));
+  requestKick();
+  return true;
+}
+
+bool MOOSAsyncCommClient::Impl::fetch(MOOSMSG_LIST& mail) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  bool any = !inbox_.empty();
+  mail.splice(mail.end(), inbox_);
+  inbox_bytes_ = 0;
+  if (read_paused_) {
+    read_paused_ = false;
+    uint64_t gen = gen_;
+    asio::post(io_, [this, gen] { readMore(gen); });
+  }
+  return any;
+}
+
+bool MOOSAsyncCommClient::Impl::serverRequest(const std::string& what, MOOSMSG_LIST& answers,
+                                              double timeout_s) {
+  CMOOSMsg q(MOOS_SERVER_REQUEST, what, std::string());
+  q.m_nID = MOOS_ID_SERVER_REQUEST;
+  if (!post(q, true)) return false;
+  auto has_answer = [this] {
+    for (const CMOOSMsg& m : inbox_)
+      if (m.m_nID == MOOS_ID_SERVER_REQUEST) return true;
+    return false;
+  };
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (!cv_.wait_for(lock, seconds(timeout_s), [&] { return has_answer() || stopping_; }))
+    return false;
+  // All answers come in the one reply packet, which is queued whole, so they are all here.
+  for (auto it = inbox_.begin(); it != inbox_.end();) {
+    if (it->m_nID == MOOS_ID_SERVER_REQUEST) {
+      inbox_bytes_ -= std::min(inbox_bytes_, it->GetSizeInBytesWhenSerialised());
+      answers.splice(answers.end(), inbox_, it++);
+    } else {
+      ++it;
+    }
+  }
+  return !answers.empty();
+}
+
+void MOOSAsyncCommClient::Impl::connect() {
+  uint64_t gen = ++gen_;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (stopping_ || poisoned_) return;
+  }
+  resolver_.async_resolve(
+      opt_.host, std::to_string(opt_.port),
+      [this, gen](const boost::system::error_code& ec, tcp::resolver::results_type results) {
+        if (gen != gen_) return;
+        if (ec) return fail(gen, "cannot resolve " + opt_.host + ": " + ec.message());
+        asio::async_connect(
+            socket_, results, [this, gen](const boost::system::error_code& ec2, const tcp::endpoint&) {
+              if (gen != gen_) return;
+              if (ec2) return fail(gen, "");  // DB not up (yet): retry quietly
+              boost::system::error_code ignored;
+              socket_.set_option(tcp::no_delay(true), ignored);
+              // Skew is reset before the handshake stamps its time (§4.1 step 2).
+              SetMOOSSkew(0);
+              CMOOSMsg hello(MOOS_DATA, "asynchronous", opt_.name, MOOSLocalTime());
+              std::vector<CMOOSMsg> one{hello};
+              write_buf_ = moos::wire::banner() + moos::wire::encodePacket(one);
+              awaiting_welcome_ = true;
+              read_buf_.clear();
+              handshake_timer_.expires_after(seconds(opt_.handshake_timeout_s));
+              handshake_timer_.async_wait([this, gen](const boost::system::error_code& e) {
+                if (!e && gen == gen_ && awaiting_welcome_) fail(gen, "no welcome from the DB");
+              });
+              asio::async_write(socket_, asio::buffer(write_buf_),
+                                [this, gen](const boost::system::error_code& e, size_t) {
+                                  if (gen != gen_) return;
+                                  if (e) return fail(gen, "handshake: " + e.message());
+                                  readMore(gen);
+                                });
+            });
+      });
+}
+
+void MOOSAsyncCommClient::Impl::scheduleRetry() {
+  retry_timer_.expires_after(seconds(opt_.reconnect_interval_s));
+  retry_timer_.async_wait([this](const boost::system::error_code& ec) {
+    if (!ec) connect();
+  });
+}
+
+void MOOSAsyncCommClient::Impl::fail(uint64_t gen, const std::string& why) {
+  if (gen != gen_) return;
+  ++gen_;  // invalidates every handler of this connection
+  boost::system::error_code ignored;
+  socket_.close(ignored);
+  handshake_timer_.cancel();
+  heartbeat_timer_.cancel();
+  pacing_timer_.cancel();
+  awaiting_welcome_ = false;
+  read_buf_.clear();
+  bool was_connected = false;
+  bool retry = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    was_connected = connected_;
+    connected_ = false;
+    // A failed write may not have reached the DB: send it again after reconnecting.
+    for (auto it = inflight_.rbegin(); it != inflight_.rend(); ++it) {
+      outbox_bytes_ += it->GetSizeInBytesWhenSerialised();
+      outbox_.push_front(std::move(*it));
+    }
+    inflight_.clear();
+    writing_ = false;
+    read_paused_ = false;
+    retry = !stopping_ && !poisoned_;
+  }
+  cv_.notify_all();
+  if (was_connected) {
+    say("MOOS client " + opt_.name + ": connection to " + opt_.host + ":" +
+        std::to_string(opt_.port) + " lost" + (why.empty() ? "" : " (" + why + ")"));
+    owner_.FireDisconnect();
+  } else if (!why.empty()) {
+    say("MOOS client " + opt_.name + ": " + why);
+  }
+  if (retry) scheduleRetry();
+}
+
+void MOOSAsyncCommClient::Impl::readMore(uint64_t gen) {
+  if (gen != gen_) return;
+  socket_.async_read_some(asio::buffer(chunk_),
+                          [this, gen](const boost::system::error_code& ec, size_t n) {
+                            if (gen != gen_) return;
+                            if (ec) return fail(gen, ec == asio::error::eof ? "" : ec.message());
+                            onRead(gen, n);
+                          });
+}
+
+void MOOSAsyncCommClient::Impl::onRead(uint64_t gen, size_t n) {
+  read_buf_.append(chunk_.data(), n);
+  size_t offset = 0;
+  while (true) {
+    uint32_t total = 0;
+    std::string why;
+    std::string_view rest(read_buf_.data() + offset, read_buf_.size() - offset);
+    auto status = moos::wire::framePacket(rest, opt_.max_packet_bytes, total, why);
+    if (status == moos::wire::FrameStatus::Bad) return fail(gen, "bad packet from DB: " + why);
+    if (status == moos::wire::FrameStatus::NeedMore) {
+      if (total > 0) read_buf_.reserve(offset + total);
+      break;
+    }
+    std::vector<CMOOSMsg> msgs;
+    if (!moos::wire::decodePacket(rest.substr(0, total), msgs, why))
+      return fail(gen, "bad packet from DB: " + why);
+    offset += total;
+    if (awaiting_welcome_) {
+      if (!handleWelcome(msgs)) return;
+      if (gen != gen_) return;
+    } else {
+      handlePacket(msgs);
+    }
+  }
+  read_buf_.erase(0, offset);
+  bool paused = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // A full inbox stops reading until the app fetches: TCP holds the rest, nothing is lost.
+    if (inbox_bytes_ > opt_.max_inbox_bytes) read_paused_ = paused = true;
+  }
+  if (!paused) readMore(gen);
+}
+
+bool MOOSAsyncCommClient::Impl::handleWelcome(const std::vector<CMOOSMsg>& msgs) {
+  awaiting_welcome_ = false;
+  handshake_timer_.cancel();
+  uint64_t gen = gen_;
+  if (msgs.empty()) {
+    fail(gen, "empty welcome from the DB");
+    return false;
+  }
+  const CMOOSMsg& w = msgs.front();
+  if (w.m_cMsgType == MOOS_POISON) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      poisoned_ = true;
+      poison_reason_ = w.m_sVal;
+    }
+    std::fprintf(stderr, "MOOS client %s: the DB refused the connection: %s\n",
+                 opt_.name.c_str(), w.m_sVal.c_str());
+    fail(gen, "");
+    return false;
+  }
+  db_async_ = MOOSStrCmp(w.m_sVal, "asynchronous");
+  std::string host = tokStringParse(w.m_sSrcAux, "hostname", ',', '=');
+  bool same_host = !host.empty() && host == localHostName();
+  skew_.reset(w.m_dfVal, opt_.skew_correction && !same_host);
+  SetMOOSSkew(skew_.skew());
+  write_pacing_s_ = 0;
+  last_timing_real_ = 0;  // so the first packet carries a TIMING
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    community_ = w.m_sOriginatingCommunity;
+    db_host_ = host;
+    connected_ = true;
+    // The record of subscriptions is authoritative: drop stale subscription messages and
+    // put the full set in front of the mail that waited for the connection.
+    for (auto it = outbox_.begin(); it != outbox_.end();) {
+      if (isSubscriptionMessage(*it)) {
+        outbox_bytes_ -= it->GetSizeInBytesWhenSerialised();
+        it = outbox_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    std::vector<CMOOSMsg> regs = subs_.registrationMessages(opt_.name);
+    for (auto it = regs.rbegin(); it != regs.rend(); ++it) {
+      stamp(*it);
+      outbox_bytes_ += it->GetSizeInBytesWhenSerialised();
+      outbox_.push_front(std::move(*it));
+    }
+  }
+  cv_.notify_all();
+  say("MOOS client " + opt_.name + ": connected to " + opt_.host + ":" +
+      std::to_string(opt_.port) + " (community " + community_ + ")");
+  owner_.FireConnect();
+  // Any mail after the welcome in the same packet is ordinary mail.
+  if (msgs.size() > 1) {
+    std::vector<CMOOSMsg> rest(msgs.begin() + 1, msgs.end());
+    handlePacket(rest);
+  }
+  heartbeat(gen);  // its first turn sends the TIMING and whatever waited
+  return true;
+}
+
+void MOOSAsyncCommClient::Impl::handlePacket(std::vector<CMOOSMsg>& msgs) {
+  if (msgs.empty()) return;
+  const CMOOSMsg& first = msgs.front();
+  double now = MOOSLocalTime();
+  size_t skip = 0;
+  if (first.m_cMsgType == MOOS_TIMING) {
+    SetMOOSSkew(skew_.addSample(first.m_dfTime, first.m_dfVal, now));
+    if (db_async_) write_pacing_s_ = first.m_dfVal2 > 0 ? first.m_dfVal2 : 0;
+    skip = 1;
+  } else if (first.m_cMsgType == MOOS_NULL_MSG) {
+    // An old DB: assume a symmetric delay, which makes the measurement exactly 0 (§8.2).
+    double tx = first.m_dfVal;
+    SetMOOSSkew(skew_.addSample(tx + (tx - now), tx, now));
+    skip = 1;
+  }
+  bool any = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (size_t i = skip; i < msgs.size(); ++i) {
+      CMOOSMsg& m = msgs[i];
+      if (m.m_cMsgType == MOOS_NULL_MSG || m.m_cMsgType == MOOS_TIMING) continue;
+      inbox_bytes_ += m.GetSizeInBytesWhenSerialised();
+      inbox_.push_back(std::move(m));
+      any = true;
+    }
+  }
+  if (any) {
+    cv_.notify_all();
+    owner_.FireMail();
+  }
+}
+
+void MOOSAsyncCommClient::Impl::kickWrite() {
+  double now_real = MOOSRealTime();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (writing_ || !connected_) return;
+    bool timing = now_real - last_timing_real_ >= kHeartbeatPeriod;
+    if (outbox_.empty() && !timing) return;
+    write_buf_.clear();
+    moos::wire::PacketWriter packet(write_buf_);
+    if (timing) {
+      // TIMING leads the packet and carries the local clock without skew (§3.6).
+      CMOOSMsg t(MOOS_TIMING, "_async_timing", 0.0, MOOSLocalTime());
+      packet.add(t);
+      last_timing_real_ = now_real;
+    }
+    // The whole outbox as one packet, up to the packet size the DB accepts.
+    size_t budget = std::max<size_t>(opt_.max_packet_bytes, 1024) - 512;
+    size_t used = 0;
+    while (!outbox_.empty()) {
+      size_t size = outbox_.front().GetSizeInBytesWhenSerialised();
+      if (!inflight_.empty() && used + size > budget) break;
+      used += size;
+      outbox_bytes_ -= size;
+      packet.add(outbox_.front());
+      inflight_.push_back(std::move(outbox_.front()));
+      outbox_.pop_front();
+    }
+    packet.finish();
+    writing_ = true;
+  }
+  cv_.notify_all();  // room in the outbox for waiting posters
+  uint64_t gen = gen_;
+  asio::async_write(socket_, asio::buffer(write_buf_),
+                    [this, gen](const boost::system::error_code& ec, size_t) {
+                      if (gen != gen_) return;
+                      if (ec) return fail(gen, "write: " + ec.message());
+                      {
+                        std::lock_guard<std::mutex> lock(mutex_);
+                        inflight_.clear();
+                        writing_ = false;
+                      }
+                      cv_.notify_all();
+                      // The DB may ask for consolidation (TIMING echo dval2); honour it.
+                      if (write_pacing_s_ > 0) {
+                        pacing_timer_.expires_after(seconds(write_pacing_s_));
+                        pacing_timer_.async_wait([this, gen](const boost::system::error_code& e) {
+                          if (!e && gen == gen_) kickWrite();
+                        });
+                      } else {
+                        kickWrite();
+                      }
+                    });
+}
+
+void MOOSAsyncCommClient::Impl::heartbeat(uint64_t gen) {
+  if (gen != gen_) return;
+  kickWrite();
+  heartbeat_timer_.expires_after(kHeartbeatCheck);
+  heartbeat_timer_.async_wait([this, gen](const boost::system::error_code& ec) {
+    if (!ec) heartbeat(gen);
+  });
+}
+
+// ---------------------------------------------------------------------------------------
+
+MOOSAsyncCommClient::MOOSAsyncCommClient() : impl_(std::make_unique<Impl>(*this)) {}
+
+MOOSAsyncCommClient::~MOOSAsyncCommClient() { impl_->close(true); }
+
+bool MOOSAsyncCommClient::Run(const MOOSClientOptions& options) { return impl_->start(options); }
+
+bool MOOSAsyncCommClient::Run(const std::string& host, int port, const std::string& name) {
+  MOOSClientOptions o;
+  o.host = host;
+  o.port = port;
+  o.name = name;
+  return Run(o);
+}
+
+bool MOOSAsyncCommClient::Flush(double timeout_s) { return impl_->flush(timeout_s); }
+void MOOSAsyncCommClient::Close(bool flush) { impl_->close(flush); }
+bool MOOSAsyncCommClient::WaitUntilConnected(double timeout_s) {
+  return impl_->waitConnected(timeout_s);
+}
+
+bool MOOSAsyncCommClient::IsPoisoned() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex_);
+  return impl_->poisoned_;
+}
+
+std::string MOOSAsyncCommClient::GetPoisonReason() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex_);
+  return impl_->poison_reason_;
+}
+
+std::string MOOSAsyncCommClient::GetDBHostName() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex_);
+  return impl_->db_host_;
+}
+
+size_t MOOSAsyncCommClient::GetDroppedOutboxCount() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex_);
+  return impl_->dropped_;
+}
+
+bool MOOSAsyncCommClient::Post(CMOOSMsg& msg) { return impl_->post(msg); }
+
+bool MOOSAsyncCommClient::Register(const std::string& var, double interval) {
+  std::lock_guard<std::mutex> lock(impl_->mutex_);
+  bool ok = impl_->subs_.add(var, interval);
+  return impl_->subscribe(SubscriptionSet::registerMessage(var, interval), ok);
+}
+
+bool MOOSAsyncCommClient::Register(const std::string& var_pattern,
+                                   const std::string& app_pattern, double interval) {
+  std::lock_guard<std::mutex> lock(impl_->mutex_);
+  bool ok = impl_->subs_.add(var_pattern, app_pattern, interval);
+  return impl_->subscribe(SubscriptionSet::wildcardMessage(var_pattern, app_pattern, interval,
+                                                           impl_->opt_.name, true),
+                          ok);
+}
+
+bool MOOSAsyncCommClient::UnRegister(const std::string& var) {
+  std::lock_guard<std::mutex> lock(impl_->mutex_);
+  bool had = impl_->subs_.remove(var);
+  return impl_->subscribe(SubscriptionSet::unregisterMessage(var), had);
+}
+
+bool MOOSAsyncCommClient::UnRegister(const std::string& var_pattern,
+                                     const std::string& app_pattern) {
+  std::lock_guard<std::mutex> lock(impl_->mutex_);
+  bool had = impl_->subs_.remove(var_pattern, app_pattern);
+  return impl_->subscribe(
+      SubscriptionSet::wildcardMessage(var_pattern, app_pattern, 0, impl_->opt_.name, false),
+      had);
+}
+
+bool MOOSAsyncCommClient::Fetch(MOOSMSG_LIST& mail) { return impl_->fetch(mail); }
+
+bool MOOSAsyncCommClient::HasMail() const {
+  return impl_->hasMail();
+}
+
+bool MOOSAsyncCommClient::ServerRequest(const std::string& what, MOOSMSG_LIST& answers,
+                                        double timeout_s) {
+  return impl_->serverRequest(what, answers, timeout_s);
+}
+
+bool MOOSAsyncCommClient::IsConnected() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex_);
+  return impl_->connected_;
+}
+
+std::string MOOSAsyncCommClient::GetCommunityName() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex_);
+  return impl_->community_;
+}
+
+std::string MOOSAsyncCommClient::GetMOOSName() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex_);
+  return impl_->opt_.name;
+}
