@@ -1,0 +1,45 @@
+#define BOOST_TEST_MODULE test_alog_entry
+#include <boost/test/unit_test.hpp>
+
+#include "AlogEntry.h"
+
+BOOST_AUTO_TEST_CASE(splits_a_double_entry) {
+  AlogEntry e;
+  const auto kind = parseAlogLine("3.16074         NAV_X                uSimMarineV22   0.00000      ", e);
+  BOOST_TEST(static_cast<int>(kind) == static_cast<int>(AlogLineKind::Entry));
+  BOOST_TEST(e.time == "3.16074");
+  BOOST_TEST(e.var == "NAV_X");
+  BOOST_TEST(e.src == "uSimMarineV22");
+  BOOST_TEST(e.value == "0.00000      ");
+  BOOST_TEST(trimmedValue(e) == "0.00000");
+  BOOST_TEST(e.timestamp == 3.16074);
+  BOOST_TEST(hasNumericValue(e));
+}
+
+BOOST_AUTO_TEST_CASE(string_values_keep_inner_blanks) {
+  AlogEntry e;
+  parseAlogLine("8.94 BHV_WARNING pHelmIvP:1:waypt_return waypt_return: No waypts given ", e);
+  BOOST_TEST(e.src == "pHelmIvP:1:waypt_return");
+  BOOST_TEST(trimmedValue(e) == "waypt_return: No waypts given");
+  BOOST_TEST(!hasNumericValue(e));
+  BOOST_TEST(sourceApp(e.src) == "pHelmIvP");
+}
+
+BOOST_AUTO_TEST_CASE(negative_times_and_empty_values) {
+  AlogEntry e;
+  BOOST_TEST(static_cast<int>(parseAlogLine("-1.11114 IVPHELM_BHV_RUNNING  pHelmIvP   ", e)) ==
+             static_cast<int>(AlogLineKind::Entry));
+  BOOST_TEST(e.timestamp == -1.11114);
+  BOOST_TEST(e.value.empty());
+}
+
+BOOST_AUTO_TEST_CASE(classifies_other_lines) {
+  AlogEntry e;
+  BOOST_TEST(static_cast<int>(parseAlogLine("%% LOGSTART  12.5", e)) ==
+             static_cast<int>(AlogLineKind::Comment));
+  BOOST_TEST(static_cast<int>(parseAlogLine("   ", e)) == static_cast<int>(AlogLineKind::Blank));
+  BOOST_TEST(static_cast<int>(parseAlogLine("abc NAV_X src 1", e)) ==
+             static_cast<int>(AlogLineKind::Malformed));
+  BOOST_TEST(static_cast<int>(parseAlogLine("12.0 NAV_X", e)) ==
+             static_cast<int>(AlogLineKind::Malformed));
+}
