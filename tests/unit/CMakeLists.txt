@@ -1,4 +1,5 @@
 add_subdirectory(util)
 add_subdirectory(moos)
 add_subdirectory(config)
+add_subdirectory(ivpcore)
 add_subdirectory(alog)
