@@ -1,1 +1,2 @@
 add_subdirectory(alog)
+add_subdirectory(moosdb)

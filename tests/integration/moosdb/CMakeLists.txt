@@ -1,0 +1,7 @@
+# Black-box tests of the MOOSDB program over the wire; each case starts its own DB on a
+# kernel-chosen port, so they run in parallel.
+foreach(t test_moosdb_delivery)
+  moos_unit_test(${t} SOURCES ${t}.cpp LIBS moos_test_support LABELS "integration;moosdb"
+                 TIMEOUT 120)
+  add_dependencies(${t} MOOSDB)
+endforeach()
