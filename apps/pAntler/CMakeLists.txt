@@ -1,0 +1,2 @@
+add_executable(pAntler main.cpp Community.cpp)
+target_link_libraries(pAntler PRIVATE antler boost_process_v2 project_warnings)
