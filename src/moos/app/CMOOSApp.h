@@ -17,6 +17,7 @@
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <string>
@@ -29,6 +30,7 @@
 #include "MOOSTime.h"
 #include "MissionReader.h"
 #include "ParamTable.h"
+#include "ProcessMonitor.h"
 
 class CMOOSApp {
  public:
@@ -140,15 +142,25 @@ class CMOOSApp {
   MissionReader m_MissionReader;
 
  private:
+  // Values of the framework's own parameters as found in the block; Configure() resolves
+  // them against the command line with the original's precedence (essentials.md §1.5).
+  struct BlockSettings {
+    std::optional<double> app_tick, moos_app_tick, max_app_tick, moos_max_app_tick, comms_tick,
+        moos_time_warp;
+    std::optional<int> iterate_mode, moos_iterate_mode;
+    std::optional<bool> quiet, sort_mail, no_sort_mail, catch_commands, filter_command;
+  };
   void DeclareBaseParams();
   bool Configure(const std::string& name, const MissionFile& mission);
   void Attach(MOOSComms& comms);
-  bool HandleConnectionEvents();
+  bool Begin();
+  void HandleConnectionEvents();
   bool DeliverMail();
-  bool DoIterate();
+  void DoIterate();
   void PostStatusIfDue();
   void Loop();
   void Wake();
+  void OnCommsEvent(bool connected);
   bool RecordPost(const std::string& var, bool ok);
 
   std::string app_name_;
@@ -160,7 +172,6 @@ class CMOOSApp {
   double max_app_tick_ = 5;
   double comms_tick_ = 5;
   int iterate_mode_ = 0;
-  double time_warp_ = 1;
   bool sort_mail_ = true;
   bool catch_commands_ = false;
   bool quit_on_iterate_fail_ = false;
@@ -171,12 +182,14 @@ class CMOOSApp {
   bool app_error_ = false;
   std::string app_error_reason_;
   double start_time_ = 0;
-  double last_status_time_ = -1;
+  double last_status_time_ = 0;
+  BlockSettings block_;
 
   ParamTable params_;
   ParamTable base_params_;
   InterfaceTable interface_;
   AppCommandLine command_line_;
+  ProcessMonitor process_monitor_;
 
   MOOSComms* comms_ = nullptr;
   std::unique_ptr<MOOSComms> owned_comms_;
@@ -184,12 +197,12 @@ class CMOOSApp {
   std::set<std::string> subscribed_;
   mutable std::mutex names_mutex_;
 
-  // Set by comms callbacks (comms thread), consumed on the app thread.
+  // Connection events arrive on the comms thread and are handled, in order, on the app
+  // thread; `woken_` lets comms events and mail end the loop's wait early.
   std::mutex wake_mutex_;
   std::condition_variable wake_cv_;
   bool woken_ = false;
-  std::atomic<int> connects_pending_{0};
-  std::atomic<int> disconnects_pending_{0};
+  std::vector<bool> comms_events_;  // true = connected, false = disconnected
   std::atomic<bool> quit_{false};
   bool was_connected_ = false;
 };
