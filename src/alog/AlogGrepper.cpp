@@ -6,7 +6,6 @@
 
 #include "AlogReader.h"
 #include "MBUtils.h"
-#include "NumberFormat.h"
 #include "OutputBuffer.h"
 
 namespace {
@@ -35,27 +34,6 @@ bool parseGrepColumns(const std::string& spec, std::vector<GrepColumn>& columns)
     }
   }
   return !columns.empty();
-}
-
-void printFilterReport(std::ostream& os, const FilterTally& t, bool show_resorts) {
-  const uint64_t lines = t.lines_kept + t.lines_dropped;
-  const uint64_t chars = t.chars_kept + t.chars_dropped;
-  if (show_resorts) os << "        Total re-sorts: " << t.resorts << "\n";
-  os << "  Total lines retained: " << t.lines_kept << " (" << percentOf(t.lines_kept, lines)
-     << "%)\n";
-  os << "  Total lines excluded: " << t.lines_dropped << " ("
-     << percentOf(t.lines_dropped, lines) << "%)\n";
-  os << "  Total chars retained: " << t.chars_kept << " (" << percentOf(t.chars_kept, chars)
-     << "%)\n";
-  os << "  Total chars excluded: " << t.chars_dropped << " ("
-     << percentOf(t.chars_dropped, chars) << "%)\n";
-  os << "    Variables retained: (" << t.kept_vars.size() << ")";
-  const char* sep = " ";
-  for (const auto& v : t.kept_vars) {
-    os << sep << v;
-    sep = ", ";
-  }
-  os << "\n";
 }
 
 bool AlogGrepper::render(const AlogEntry& entry, std::string& text) const {
@@ -102,8 +80,7 @@ void AlogGrepper::run(AlogReader& reader, OutputBuffer& out) {
     }
     if (kind != AlogLineKind::Entry) continue;
     if (!options_.patterns.matchesEntry(entry.var, entry.src)) {
-      ++tally_.lines_dropped;
-      tally_.chars_dropped += entry.line.size();
+      tally_.drop(entry);
       continue;
     }
     if (!render(entry, text)) continue;
@@ -114,9 +91,7 @@ void AlogGrepper::run(AlogReader& reader, OutputBuffer& out) {
     }
     any_kept = true;
     if (options_.remove_duplicates && !seen.insert(std::string(entry.line)).second) continue;
-    ++tally_.lines_kept;
-    tally_.chars_kept += entry.line.size();
-    if (tally_.kept_vars.size() < 100000) tally_.kept_vars.emplace(entry.var);
+    tally_.keep(entry);
 
     if (options_.pick == GrepPick::First) {
       out.writeLine(text);

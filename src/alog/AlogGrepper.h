@@ -3,12 +3,11 @@
 #pragma once
 
 #include <cstdint>
-#include <iosfwd>
-#include <set>
 #include <string>
 #include <vector>
 
 #include "AlogEntry.h"
+#include "FilterReport.h"
 #include "NamePattern.h"
 
 class AlogReader;
@@ -30,18 +29,6 @@ struct GrepOptions {
 
 // Parses a --format value ("time:val", "val", "time:var:src:val"); false if unknown.
 bool parseGrepColumns(const std::string& spec, std::vector<GrepColumn>& columns);
-
-struct FilterTally {
-  uint64_t lines_kept = 0;
-  uint64_t lines_dropped = 0;
-  uint64_t chars_kept = 0;
-  uint64_t chars_dropped = 0;
-  uint64_t resorts = 0;
-  std::set<std::string> kept_vars;
-};
-
-// The closing report aloggrep and alogrm print (resorts only when sorting).
-void printFilterReport(std::ostream& os, const FilterTally& tally, bool show_resorts);
 
 class AlogGrepper {
  public:

@@ -1,10 +1,14 @@
 add_library(alog STATIC
+  AlogCatenator.cpp
   AlogClipper.cpp
   AlogEntry.cpp
+  FilterReport.cpp
   AlogFormat.cpp
   AlogGrepper.cpp
   AlogReader.cpp
+  AlogRemover.cpp
   AlogScanner.cpp
+  AlogSorter.cpp
   NamePattern.cpp
   NumberFormat.cpp
   OutputBuffer.cpp

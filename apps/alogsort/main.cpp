@@ -1,0 +1,98 @@
+// alogsort: put an .alog file's entries in time order, or check whether they are.
+#include <iostream>
+#include <string>
+
+#include "AlogReader.h"
+#include "AlogSorter.h"
+#include "OutputBuffer.h"
+#include "ToolCommandLine.h"
+
+namespace {
+
+constexpr std::string_view kUsage = R"(Usage:
+  alogsort in.alog [out.alog] [OPTIONS]
+
+Synopsis:
+  Create a new MOOS .alog file by sorting the alog entries
+  based on their timestamps. Sorting streams through a cache
+  of recent entries, so memory does not grow with the file;
+  the rare entries further out of order are merged in at the end.
+
+Options:
+  -h,--help       Displays this help message
+  -v,--version    Displays the current release version
+  -f,--force      Overwrite an existing output file
+  --check         Only list the out-of-order entry pairs
+  --cache=N       Sorter cache size in entries (default 1000)
+
+Returns 0 on success, 1 on a bad command line, an unreadable
+input or a damaged/truncated input (first bad line on stderr).
+
+See also: aloggrep -s, alogscan, alogclip
+)";
+
+constexpr ToolInfo kTool{"alogsort", kUsage};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  SortOptions options;
+  std::string in_file, out_file, cache;
+  bool force = false, check = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (handleCommonOption(kTool, arg)) return 0;
+    if (arg == "-f" || arg == "--force") {
+      force = true;
+    } else if (arg == "--check" || arg == "-c") {
+      check = true;
+    } else if (optionValue(arg, "--cache", cache) && isNumberArg(cache) && std::stod(cache) >= 1) {
+      options.cache_size = static_cast<size_t>(std::stod(cache));
+    } else if (isAlogFileName(arg) && in_file.empty()) {
+      in_file = arg;
+    } else if (isAlogFileName(arg) && out_file.empty()) {
+      out_file = arg;
+    } else {
+      reportBadArgument(kTool, arg);
+      return 1;
+    }
+  }
+  if (in_file.empty()) {
+    std::cerr << "alogsort: no input .alog file given (see alogsort --help)\n";
+    return 1;
+  }
+  AlogReader reader;
+  if (!reader.open(in_file)) {
+    std::cerr << "alogsort: " << reader.error() << "\n";
+    return 1;
+  }
+  AlogSorter sorter(options);
+  if (check) {
+    std::cout << "Processing on file : " << in_file << "\n";
+    sorter.check(reader, std::cout);
+    // The original closes every check with these two lines, pairs or not; the pairs
+    // listed above are the answer.
+    std::cout << "All alog file entries are in order\n";
+    std::cout << "Sorter Cache size: " << options.cache_size << "\n";
+    return reportInputDamage(kTool, reader) ? 1 : 0;
+  }
+  OutputBuffer out;
+  if (!out_file.empty()) {
+    if (!force && !confirmOverwrite(out_file)) return 1;
+    if (!out.openFile(out_file)) {
+      std::cerr << "alogsort: " << out.error() << "\n";
+      return 1;
+    }
+  }
+  AlogReader second;
+  if (!second.open(in_file)) {
+    std::cerr << "alogsort: " << second.error() << "\n";
+    return 1;
+  }
+  sorter.sort(reader, second, out);
+  if (!out.close()) {
+    std::cerr << "alogsort: " << out.error() << "\n";
+    return 1;
+  }
+  return reportInputDamage(kTool, reader) ? 1 : 0;
+}
