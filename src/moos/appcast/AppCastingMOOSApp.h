@@ -9,6 +9,7 @@
 // Unknown or bad configuration lines become configuration warnings in the appcast.
 #pragma once
 
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -43,8 +44,9 @@ class AppCastingMOOSApp : public CMOOSApp {
   void retractRunWarning(const std::string& text);
 
   const AppCast& GetAppCast() const { return m_ac; }
-  // Builds the appcast as the next PostReport would (for tests and tools).
-  AppCast MakeAppCast();
+  // Builds the appcast as PostReport does (buildReport() included); nothing if
+  // buildReport() declined.
+  std::optional<AppCast> MakeAppCast();
   bool GetTermReporting() const { return term_reporting_; }
 
  protected:
@@ -59,6 +61,7 @@ class AppCastingMOOSApp : public CMOOSApp {
  private:
   bool HandleAppCastRequest(const CMOOSMsg& msg);
   std::string IterVarPrefix() const;
+  std::string NodeName() const;
 
   AppCast m_ac;
   AppCastRequests requests_;
