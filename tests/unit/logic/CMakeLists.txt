@@ -1,0 +1,2 @@
+moos_unit_test(test_logic_condition SOURCES test_logic_condition.cpp LIBS logic LABELS unit)
+moos_unit_test(test_mode_match SOURCES test_mode_match.cpp LIBS logic LABELS unit)
