@@ -25,5 +25,10 @@ void appendAlogEntry(std::string& out, double time, std::string_view var, std::s
 void appendAlogEntry(std::string& out, double time, std::string_view var, std::string_view src,
                      double value, int precision = 5);
 
+// Appends the time, variable and source columns of an entry line, each padded and followed
+// by one blank, for writers that render the value themselves (binary payloads, the .blog).
+void appendAlogEntryPrefix(std::string& out, double time, std::string_view var,
+                           std::string_view src);
+
 // A time column value: fixed point, 5 decimals ("12.34568", "-0.01230").
 std::string formatAlogTime(double time);

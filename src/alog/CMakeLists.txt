@@ -3,12 +3,14 @@ add_library(alog STATIC
   AlogClipper.cpp
   AlogEntry.cpp
   FilterReport.cpp
+  KlogFileCache.cpp
   AlogFormat.cpp
   AlogGrepper.cpp
   AlogReader.cpp
   AlogRemover.cpp
   AlogScanner.cpp
   AlogSorter.cpp
+  AlogSplitter.cpp
   NamePattern.cpp
   NumberFormat.cpp
   OutputBuffer.cpp
