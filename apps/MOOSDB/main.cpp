@@ -30,7 +30,8 @@ Options:
   --moos_port=<port>          listening port; 0 picks a free one (printed when listening)
   --moos_community=<name>     community name
   --moos_time_warp=<factor>   time warp factor (> 0)
-  --moos_timeout=<seconds>    silent-client time-out (real seconds)
+  --moos_timeout=<seconds>    silent-client time-out (real seconds); also the time a new
+                              connection has to send its banner and handshake
   --response=[pattern:]ms,... ask matching clients to pace their packets (TIMING dval2)
   --max_client_queue=<bytes>  bytes one client may have queued and unsent before it is cut
                               off (default 32M; suffixes K, M, G)
@@ -113,6 +114,9 @@ int main(int argc, char** argv) {
   if (warp <= 0) return fail("MOOSTimeWarp must be > 0");
   if (!timeout_arg.empty() && !setPosDoubleOnString(options.client_timeout, timeout_arg))
     return fail("bad --moos_timeout value \"" + timeout_arg + "\"");
+  // A connection that never completes its handshake is as silent as a client that stops
+  // talking, so one limit serves both (the original fixes the handshake's at 5 s).
+  options.handshake_timeout = options.client_timeout;
   if (!response_arg.empty() && !options.core.response.parse(response_arg, error))
     return fail(error);
   if (!queue_arg.empty()) {
