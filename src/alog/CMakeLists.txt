@@ -1,11 +1,14 @@
 add_library(alog STATIC
   AlogCatenator.cpp
   AlogClipper.cpp
+  CollisionTally.cpp
   AlogEntry.cpp
   FilterReport.cpp
+  IterGapAnalyzer.cpp
   KlogFileCache.cpp
   AlogFormat.cpp
   AlogGrepper.cpp
+  AlogParer.cpp
   AlogReader.cpp
   AlogRemover.cpp
   AlogScanner.cpp

@@ -1,3 +1,2 @@
 add_subdirectory(alog)
 add_subdirectory(moosdb)
-add_subdirectory(antler)

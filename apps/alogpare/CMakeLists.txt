@@ -1,0 +1,2 @@
+add_executable(alogpare main.cpp)
+target_link_libraries(alogpare PRIVATE alog project_warnings)

@@ -1,0 +1,108 @@
+// alogpare: drop bulky entries away from events of interest.
+#include <iostream>
+#include <string>
+
+#include "AlogParer.h"
+#include "AlogReader.h"
+#include "OutputBuffer.h"
+#include "ToolCommandLine.h"
+
+namespace {
+
+constexpr std::string_view kUsage = R"(Usage:
+  alogpare in.alog [out.alog] [OPTIONS]
+
+Synopsis:
+  Pare back the given alog file in a two-pass manner.
+  First pass detects events defined by given mark vars.
+  The second pass removes lines with vars on the pare
+  list if they are not within pare_window seconds of
+  an event line. It also removes lines with vars on the
+  hitlist unconditionally. Latter could also be done
+  with alogrm. The original alog file is not altered.
+  Without out.alog the result goes to stdout.
+
+Options:
+  -h,--help          Displays this help message
+  -v,--version       Display current release version
+  -f,--force         Overwrite an existing output file
+  --verbose          Enable verbose output
+  --markvars=<L>     Comma-separated list of mark vars
+  --hitvars=<L>      Comma-separated list of hit vars
+  --parevars=<L>     Comma-separated list of pare vars
+  --pare_window=<N>  Set window to N seconds (default 30)
+  Lists take '*' and '?' wildcards (VIEW_*,*ITER_GAP).
+
+Examples:
+  alogpare --markvars=ENCOUNTER --parevars=BHV_IPF original.alog smaller.alog
+  alogpare --markvars=ENCOUNTER --parevars=BHV_IPF,VIEW_*
+           --hitvars=*ITER_GAP,*ITER_LEN,DB_QOS --pare_window=10 in.alog out.alog
+
+Returns 0 on success, 1 on a bad command line, an unreadable
+input or a damaged/truncated input (first bad line on stderr).
+)";
+
+constexpr ToolInfo kTool{"alogpare", kUsage};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  PareOptions options;
+  std::string in_file, out_file, value;
+  bool verbose = false, force = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (handleCommonOption(kTool, arg)) return 0;
+    if (arg == "--verbose") {
+      verbose = true;
+    } else if (arg == "-f" || arg == "--force") {
+      force = true;
+    } else if (optionValue(arg, "--markvars", value)) {
+      options.mark_vars.addList(value);
+    } else if (optionValue(arg, "--hitvars", value)) {
+      options.hit_vars.addList(value);
+    } else if (optionValue(arg, "--parevars", value)) {
+      options.pare_vars.addList(value);
+    } else if (optionValue(arg, "--pare_window", value) && isNumberArg(value) && std::stod(value) >= 0) {
+      options.window = std::stod(value);
+    } else if (isAlogFileName(arg) && in_file.empty()) {
+      in_file = arg;
+    } else if (isAlogFileName(arg) && out_file.empty()) {
+      out_file = arg;
+    } else {
+      reportBadArgument(kTool, arg);
+      return 1;
+    }
+  }
+  if (in_file.empty()) {
+    std::cerr << "alogpare: no input .alog file given (see alogpare --help)\n";
+    return 1;
+  }
+  AlogReader first, second;
+  if (!first.open(in_file) || !second.open(in_file)) {
+    std::cerr << "alogpare: " << first.error() << "\n";
+    return 1;
+  }
+  OutputBuffer out;
+  if (!out_file.empty()) {
+    if (!force && !confirmOverwrite(out_file)) return 1;
+    if (!out.openFile(out_file)) {
+      std::cerr << "alogpare: " << out.error() << "\n";
+      return 1;
+    }
+  }
+  AlogParer parer(options);
+  parer.findMarks(first);
+  parer.pare(second, out);
+  if (!out.close()) {
+    std::cerr << "alogpare: " << out.error() << "\n";
+    return 1;
+  }
+  if (verbose) {
+    const PareTally& t = parer.tally();
+    std::ostream& os = out_file.empty() ? std::cerr : std::cout;
+    os << "Mark events found: " << t.marks << "\nTotal lines: " << t.lines
+       << "\nLines pared: " << t.pared << "\nLines hit: " << t.hit << "\n";
+  }
+  return reportInputDamage(kTool, second) ? 1 : 0;
+}

@@ -1,0 +1,88 @@
+#include "IterGapAnalyzer.h"
+
+#include <algorithm>
+#include <charconv>
+#include <ostream>
+
+#include "AlogEntry.h"
+#include "NumberFormat.h"
+
+namespace {
+
+const std::vector<double> kGapThresholds = {1.25, 1.5, 2.0};
+const std::vector<double> kLenThresholds = {0.25, 0.5, 0.75, 1.0};
+// Column labels as the original prints them.
+const std::vector<std::string> kGapLabels = {">1.25", ">1.50", ">2.0"};
+const std::vector<std::string> kLenLabels = {">0.25", ">0.50", ">0.75", ">1.0"};
+constexpr std::string_view kGapSuffix = "_ITER_GAP";
+constexpr std::string_view kLenSuffix = "_ITER_LEN";
+
+std::string pad(std::string s, size_t width, bool left) {
+  if (s.size() >= width) return s;
+  return left ? s + std::string(width - s.size(), ' ') : std::string(width - s.size(), ' ') + s;
+}
+
+}  // namespace
+
+void IterGapAnalyzer::addSample(Series& s, double value, const std::vector<double>& thresholds) {
+  if (s.over.empty()) s.over.assign(thresholds.size(), 0);
+  s.max = s.count == 0 ? value : std::max(s.max, value);
+  s.sum += value;
+  ++s.count;
+  for (size_t i = 0; i < thresholds.size(); ++i) {
+    if (value > thresholds[i]) ++s.over[i];
+  }
+}
+
+void IterGapAnalyzer::add(const AlogEntry& entry) {
+  const std::string_view var = entry.var;
+  if (var.size() <= kGapSuffix.size()) return;
+  const std::string_view suffix = var.substr(var.size() - kGapSuffix.size());
+  const bool gap = suffix == kGapSuffix;
+  if (!gap && suffix != kLenSuffix) return;
+  const std::string_view text = trimmedValue(entry);
+  double value = 0;
+  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || ptr != text.data() + text.size()) return;
+  const std::string app(var.substr(0, var.size() - kGapSuffix.size()));
+  if (gap) {
+    addSample(gaps_[app], value, kGapThresholds);
+  } else {
+    addSample(lens_[app], value, kLenThresholds);
+  }
+}
+
+void IterGapAnalyzer::printTable(std::ostream& os, const char* what,
+                                 const std::map<std::string, Series>& table,
+                                 const std::vector<std::string>& labels) {
+  size_t width = 10;
+  for (const auto& [app, s] : table) width = std::max(width, app.size() + 2);
+  os << pad("", width, true) << pad(what, 8, false) << pad(what, 8, false);
+  for (size_t i = 0; i < labels.size(); ++i) os << pad("PCT", 9, false);
+  os << "\n" << pad("AppName", width, true) << pad("MAX", 8, false) << pad("AVG", 8, false);
+  for (const auto& label : labels) os << pad(label, 9, false);
+  os << "\n" << std::string(width + 16 + 9 * labels.size(), '-') << "\n";
+  for (const auto& [app, s] : table) {
+    os << pad(app, width, true) << pad(fixedDecimals(s.max, 2), 8, false)
+       << pad(fixedDecimals(s.sum / static_cast<double>(s.count), 2), 8, false);
+    for (uint64_t n : s.over) {
+      os << pad(fixedDecimals(static_cast<double>(n) / static_cast<double>(s.count), 3), 9, false);
+    }
+    os << "\n";
+  }
+}
+
+void IterGapAnalyzer::print(std::ostream& os) const {
+  printTable(os, "GAP", gaps_, kGapLabels);
+  os << "\n";
+  printTable(os, "LEN", lens_, kLenLabels);
+  // The collective figures are the mean of the apps' means, so every app weighs the same.
+  auto collective = [](const std::map<std::string, Series>& table) {
+    double sum = 0;
+    for (const auto& [app, s] : table) sum += s.sum / static_cast<double>(s.count);
+    return table.empty() ? 0.0 : sum / static_cast<double>(table.size());
+  };
+  os << "\nMission Summary\n" << std::string(32, '-') << "\n";
+  os << "Collective APP_GAP: " << fixedDecimals(collective(gaps_), 2) << "\n";
+  os << "Collective APP_LEN: " << fixedDecimals(collective(lens_), 2) << "\n";
+}
