@@ -113,6 +113,8 @@ class CMOOSApp {
   // An app that can run with host/port from its command line only (uPokeDB, uXMS).
   void SetMissionFileRequired(bool required) { mission_required_ = required; }
   const AppCommandLine& CommandLine() const { return command_line_; }
+  // Main() and Run(name, file, argc, argv) set this; StartUp() users may set it themselves.
+  void SetCommandLine(AppCommandLine cl) { command_line_ = std::move(cl); }
 
   // --help / --example / --interface / --version texts.
   virtual void PrintHelp(std::ostream& out) const;

@@ -15,10 +15,12 @@ class AppCast {
   struct Event {
     double time = 0;  // seconds since the app started
     std::string text;
+    bool operator==(const Event&) const = default;
   };
   struct RunWarning {
     std::string text;
     unsigned count = 0;
+    bool operator==(const RunWarning&) const = default;
   };
 
   static constexpr size_t kMaxConfigWarnings = 100;
