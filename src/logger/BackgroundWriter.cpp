@@ -1,0 +1,163 @@
+#include "BackgroundWriter.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+
+namespace {
+using Clock = std::chrono::steady_clock;
+}  // namespace
+
+BackgroundWriter::BackgroundWriter(Options options) : options_(options) {
+  thread_ = std::thread([this] { run(); });
+}
+
+BackgroundWriter::~BackgroundWriter() { close(); }
+
+std::optional<BackgroundWriter::FileId> BackgroundWriter::open(const std::string& path,
+                                                               std::string& error) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    error = path + ": " + std::strerror(errno);
+    return std::nullopt;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  fds_.push_back(fd);
+  paths_.push_back(path);
+  return fds_.size() - 1;
+}
+
+void BackgroundWriter::write(FileId file, std::string& bytes) {
+  if (bytes.empty()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (closed_ || file >= fds_.size() || pending_ + bytes.size() > options_.max_pending_bytes) {
+      dropped_bytes_ += bytes.size();
+    } else {
+      pending_ += bytes.size();
+      queue_.push_back(Chunk{fds_[file], std::move(bytes), 0});
+    }
+  }
+  bytes.clear();
+  wake_.notify_one();
+}
+
+bool BackgroundWriter::writeChunk(Chunk& chunk, std::string& error) {
+  while (chunk.done < chunk.bytes.size()) {
+    const ssize_t n =
+        ::write(chunk.fd, chunk.bytes.data() + chunk.done, chunk.bytes.size() - chunk.done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      error = std::strerror(errno);
+      return false;
+    }
+    chunk.done += static_cast<size_t>(n);
+  }
+  return true;
+}
+
+void BackgroundWriter::run() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  Clock::time_point retry_at = Clock::now();
+  while (true) {
+    if (queue_.empty())
+      wake_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+    else  // only after a failure: wait out the retry interval
+      wake_.wait_until(lock, retry_at, [&] { return stopping_ || Clock::now() >= retry_at; });
+    if (queue_.empty()) {
+      if (stopping_) break;
+      continue;
+    }
+    if (!stopping_ && Clock::now() < retry_at) continue;
+    std::deque<Chunk> batch;
+    batch.swap(queue_);
+    writing_ = true;
+    lock.unlock();
+
+    std::string error;
+    int failed_fd = -1;
+    size_t batch_written = 0;
+    while (!batch.empty()) {
+      Chunk& c = batch.front();
+      const size_t before = c.done;
+      const bool ok = writeChunk(c, error);
+      batch_written += c.done - before;
+      if (!ok) {
+        failed_fd = c.fd;
+        break;
+      }
+      batch.pop_front();
+    }
+
+    lock.lock();
+    writing_ = false;
+    written_bytes_ += batch_written;
+    pending_ -= batch_written;
+    if (failed_fd < 0) {
+      problem_.clear();
+    } else {
+      for (size_t i = 0; i < fds_.size(); ++i)
+        if (fds_[i] == failed_fd) problem_ = paths_[i] + ": " + error;
+      if (stopping_) {
+        // Last attempt failed: what is left cannot be written, so it is counted as lost.
+        for (const Chunk& c : batch) dropped_bytes_ += c.bytes.size() - c.done;
+        for (const Chunk& c : queue_) dropped_bytes_ += c.bytes.size() - c.done;
+        queue_.clear();
+        pending_ = 0;
+      } else {
+        // Keep the order of the file: the failed remainder goes back in front.
+        while (!batch.empty()) {
+          queue_.push_front(std::move(batch.back()));
+          batch.pop_back();
+        }
+        retry_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(options_.retry_interval_s));
+      }
+    }
+    if (queue_.empty()) written_.notify_all();
+  }
+  written_.notify_all();
+}
+
+bool BackgroundWriter::waitWritten(double timeout_s) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return written_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                           [this] { return queue_.empty() && !writing_; });
+}
+
+void BackgroundWriter::close() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (closed_) return;
+    closed_ = true;
+    stopping_ = true;
+  }
+  wake_.notify_one();
+  if (thread_.joinable()) thread_.join();
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (int fd : fds_) ::close(fd);
+  fds_.clear();
+}
+
+std::string BackgroundWriter::problem() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return problem_;
+}
+
+uint64_t BackgroundWriter::bytesWritten() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return written_bytes_;
+}
+
+uint64_t BackgroundWriter::bytesDropped() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return dropped_bytes_;
+}
+
+uint64_t BackgroundWriter::bytesPending() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return pending_;
+}
