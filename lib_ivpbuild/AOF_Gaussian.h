@@ -8,6 +8,7 @@ class AOF_Gaussian : public AOF {
  public:
   AOF_Gaussian(IvPDomain domain) : AOF(domain) {}
 
+  using AOF::setParam;  // keep the string overload visible
   double evalPoint(std::vector<double> point) override;
   // "xcent", "ycent", "sigma", "range"; anything else returns false.
   bool setParam(std::string param, double value) override;

@@ -8,6 +8,7 @@ class AOF_Linear : public AOF {
  public:
   AOF_Linear(IvPDomain domain) : AOF(domain) {}
 
+  using AOF::setParam;  // keep the string overload visible
   double evalPoint(std::vector<double> point) override;
   // "mcoeff", "ncoeff", "bscalar"; anything else returns false.
   bool setParam(std::string param, double value) override;

@@ -221,11 +221,12 @@ int OF_Reflector::alivePieces() const {
 void OF_Reflector::refineRegion(const IvPBox& region, const IvPBox& shape) {
   const int dim = region.getDim();
   const size_t existing = m_pieces.size();
+  // Every piece meeting the region gives up the part inside it; the parts outside stay as
+  // pieces of their own, sliced off one dimension at a time.
   for (size_t i = 0; i < existing && m_state_ok; ++i) {
     if (!m_pieces[i].alive || !m_pieces[i].box.intersects(region)) continue;
     m_pieces[i].alive = false;
     IvPBox rest = m_pieces[i].box;  // a copy: addPiece may reallocate m_pieces
-    // Slice off the parts of the piece outside the region, one dimension at a time.
     for (int d = 0; d < dim; ++d) {
       if (rest.pt(d, 0) < region.pt(d, 0)) {
         IvPBox slab = rest;
@@ -240,21 +241,11 @@ void OF_Reflector::refineRegion(const IvPBox& region, const IvPBox& shape) {
         rest.setPTS(d, rest.pt(d, 0), region.pt(d, 1));
       }
     }
-    // What is left lies in the region: cut it along the region's tiling.
-    std::vector<int> edge(dim), tlo(dim), thi(dim);
-    for (int d = 0; d < dim; ++d) {
-      edge[d] = shape.pt(d, 1) - shape.pt(d, 0) + 1;
-      tlo[d] = (rest.pt(d, 0) - region.pt(d, 0)) / edge[d];
-      thi[d] = (rest.pt(d, 1) - region.pt(d, 0)) / edge[d];
-    }
-    forEachPoint(tlo, thi, [&](const std::vector<int>& t) {
-      IvPBox tile(dim);
-      for (int d = 0; d < dim; ++d) {
-        const int lo = region.pt(d, 0) + t[d] * edge[d];
-        tile.setPTS(d, std::max(lo, rest.pt(d, 0)), std::min(lo + edge[d] - 1, rest.pt(d, 1)));
-      }
-      addPiece(tile);
-    });
+  }
+  // The region itself is then tiled afresh with the refinement piece.
+  for (const IvPBox& tile : makeUniformTiles(region, shape)) {
+    if (!m_state_ok) return;
+    addPiece(tile);
   }
 }
 
