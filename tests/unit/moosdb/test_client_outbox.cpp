@@ -1,0 +1,91 @@
+// ClientOutbox: packets as the wire expects them, NULL-led synchronous replies, lead
+// messages, and held mail kept back for synchronous clients.
+#define BOOST_TEST_MODULE client_outbox
+#include <boost/test/unit_test.hpp>
+
+#include "ClientOutbox.h"
+#include "WireCodec.h"
+
+using moos::db::ClientOutbox;
+
+namespace {
+std::vector<std::vector<CMOOSMsg>> packets(const std::string& bytes) {
+  std::vector<std::vector<CMOOSMsg>> out;
+  std::string_view rest(bytes);
+  while (!rest.empty()) {
+    uint32_t total = 0;
+    std::string why;
+    BOOST_REQUIRE(moos::wire::framePacket(rest, 1u << 30, total, why) ==
+                  moos::wire::FrameStatus::Complete);
+    out.emplace_back();
+    BOOST_REQUIRE(moos::wire::decodePacket(rest.substr(0, total), out.back(), why));
+    rest.remove_prefix(total);
+  }
+  return out;
+}
+std::string encoded(double v) {
+  std::string s;
+  moos::wire::appendMessage(s, CMOOSMsg(MOOS_NOTIFY, "X", v));
+  return s;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(async_batches_into_one_packet) {
+  ClientOutbox box(false);
+  box.addEncoded(encoded(1));
+  box.addEncoded(encoded(2));
+  std::string out;
+  box.takeReady(out);
+  auto p = packets(out);
+  BOOST_REQUIRE_EQUAL(p.size(), 1u);
+  BOOST_TEST(p[0].size() == 2u);
+  BOOST_TEST(box.bytes() == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(lead_message_starts_a_packet) {
+  ClientOutbox box(false);
+  box.addEncoded(encoded(1));
+  box.startPacketWith(CMOOSMsg(MOOS_TIMING, "_async_timing", 0.0));
+  box.addEncoded(encoded(2));
+  std::string out;
+  box.takeReady(out);
+  auto p = packets(out);
+  BOOST_REQUIRE_EQUAL(p.size(), 2u);
+  BOOST_TEST(p[1][0].GetMsgType() == MOOS_TIMING);
+  BOOST_TEST(p[1][1].GetDouble() == 2.0);
+}
+
+BOOST_AUTO_TEST_CASE(sync_holds_mail_until_reply) {
+  ClientOutbox box(true);
+  box.addPacket(CMOOSMsg(MOOS_WELCOME, "", 0.0));
+  box.addEncoded(encoded(1));
+  std::string out;
+  box.takeReady(out);
+  BOOST_TEST(packets(out).size() == 1u);  // the welcome only; X=1 is held
+  out.clear();
+  box.replyTo(42.0);
+  box.replyTo(43.0);
+  box.takeReady(out);
+  auto p = packets(out);
+  BOOST_REQUIRE_EQUAL(p.size(), 2u);
+  BOOST_REQUIRE_EQUAL(p[0].size(), 2u);
+  BOOST_TEST(p[0][0].GetMsgType() == MOOS_NULL_MSG);
+  BOOST_TEST(p[0][0].GetDouble() == 42.0);
+  BOOST_TEST(p[0][1].GetDouble() == 1.0);
+  BOOST_TEST(p[1].size() == 1u);
+  BOOST_TEST(p[1][0].GetDouble() == 43.0);
+}
+
+BOOST_AUTO_TEST_CASE(long_backlog_split_into_moderate_packets) {
+  ClientOutbox box(false);
+  std::string big;
+  moos::wire::appendMessage(big, CMOOSMsg(MOOS_NOTIFY, "B", std::string(1 << 20, 'b')));
+  for (int i = 0; i < 10; ++i) box.addEncoded(big);
+  std::string out;
+  box.takeReady(out);
+  auto p = packets(out);
+  BOOST_TEST(p.size() >= 3u);
+  size_t n = 0;
+  for (auto& packet : p) n += packet.size();
+  BOOST_TEST(n == 10u);
+}
