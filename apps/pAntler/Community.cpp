@@ -1,6 +1,7 @@
 #include "Community.h"
 
 #include <signal.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -21,15 +22,20 @@ namespace {
 constexpr auto kPollPeriod = std::chrono::milliseconds(100);
 
 // Runs in the child between fork and exec: its own process group, so a Ctrl-C typed at
-// the terminal reaches only Antler (GentleKill), and no signal blocked.
+// the terminal reaches only Antler (GentleKill); no signal blocked; and SIGTERM when Antler
+// dies, so even a SIGKILLed Antler leaves no orphans behind.
 struct ChildSetup {
   bool own_group = true;
+  pid_t parent = getpid();
   template <typename Launcher, typename Path>
   bp::error_code on_exec_setup(Launcher&, const Path&, const char* const*&) {
     if (own_group) setpgid(0, 0);
     sigset_t none;
     sigemptyset(&none);
     sigprocmask(SIG_SETMASK, &none, nullptr);
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    // Antler may have died between the fork and the prctl.
+    if (getppid() != parent) return bp::error_code(ECHILD, bp::system_category());
     return {};
   }
 };
@@ -133,7 +139,7 @@ void Community::start(const AntlerLaunch& launch) {
   bp::error_code ec;
   bp::default_process_launcher launcher;
   bp::process process = launcher(io_.get_executor(), ec, bp::filesystem::path(executable),
-                                 command.args, ChildSetup{config_.gentle_kill});
+                                 command.args, ChildSetup{config_.gentle_kill, getpid()});
   if (ec) {
     // The failed child has exited already; reap it so it leaves no zombie.
     if (launcher.pid > 0) waitpid(launcher.pid, nullptr, 0);
