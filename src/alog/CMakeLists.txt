@@ -4,6 +4,7 @@ add_library(alog STATIC
   CollisionTally.cpp
   AlogEntry.cpp
   FilterReport.cpp
+  HelmReporter.cpp
   IterGapAnalyzer.cpp
   KlogFileCache.cpp
   AlogFormat.cpp
