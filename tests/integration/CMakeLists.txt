@@ -1,2 +1,3 @@
 add_subdirectory(alog)
 add_subdirectory(moosdb)
+add_subdirectory(tools)
