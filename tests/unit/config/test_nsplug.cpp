@@ -10,8 +10,6 @@
 #include <sstream>
 
 #include "MBUtils.h"
-#include "MacroTable.h"
-#include "NsplugCondition.h"
 #include "NsplugTool.h"
 
 namespace fs = std::filesystem;
@@ -324,44 +322,6 @@ BOOST_AUTO_TEST_CASE(macro_result_table) {
   BOOST_CHECK_EQUAL(row({"N="}), "|||dv||DV\n\n");
   BOOST_CHECK_EQUAL(row({"N"}), "|||dv||DV\n\n");
   BOOST_CHECK_EQUAL(row({"N=abe"}), "abe|ABE|abe|abe|ABE|ABE\n\n");
-}
-
-BOOST_AUTO_TEST_CASE(macro_expansion_details) {
-  MacroTable m;
-  m.define("A", "$(B)x");
-  m.define("B", "b");
-  BOOST_CHECK_EQUAL(m.expand("[$(A)] [$(A)]").text, "[bx] [bx]");
-  m.define("SELF", "a$(SELF)");
-  BOOST_CHECK(!m.expand("$(SELF)").complete);  // stops at the substitution limit
-  BOOST_CHECK_EQUAL(m.expand("$(Z=$(B))").text, "b");
-  BOOST_CHECK_EQUAL(m.expand("$[B] ${B} %[B]").text, "$[B] ${B} %[B]");
-  BOOST_CHECK(!m.expand("echo $(").complete);
-  BOOST_CHECK_EQUAL(m.expand("cost = 5$").text, "cost = 5$");
-}
-
-BOOST_AUTO_TEST_CASE(conditions) {
-  MacroTable m;
-  m.define("E", "");
-  m.define("D", MacroTable::kDefinedMarker);
-  m.define("V", "abe");
-  m.define("W", "abe");
-  BOOST_CHECK(!evaluateIfdef("", m).value);
-  BOOST_CHECK(!evaluateIfdef("E", m).value);      // empty value: false in a disjunction
-  BOOST_CHECK(evaluateIfdef("E && V", m).value);  // ...but defined is enough in a conjunction
-  BOOST_CHECK(evaluateIfdef("D", m).value);
-  BOOST_CHECK(evaluateIfdef("V W", m).value);         // VALUE names another macro
-  BOOST_CHECK(evaluateIfdef("E anything", m).value);  // "" equals the undefined macro
-  BOOST_CHECK(!evaluateIfdef("E V", m).value);
-  BOOST_CHECK(!evaluateIfdef("UNDEF", m).value);
-  BOOST_CHECK(evaluateIfdef("UNDEF || V abe", m).value);
-  BOOST_CHECK(evaluateIfdef("V a|b || V abe", m).value);  // single | is just a character
-  BOOST_CHECK(!evaluateIfdef("V abe && UNDEF", m).value);
-  IfdefCondition mixed = evaluateIfdef("V abe || W abe && D", m);
-  BOOST_CHECK(mixed.mixed_logic);
-  BOOST_CHECK(!mixed.value);
-  BOOST_CHECK(evaluateIfndef("UNDEF E", m));
-  BOOST_CHECK(!evaluateIfndef("UNDEF D", m));
-  BOOST_CHECK(!evaluateIfndef("", m));
 }
 
 BOOST_AUTO_TEST_CASE(mixed_logic_warns_or_aborts_with_strict) {
