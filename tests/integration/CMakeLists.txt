@@ -1,3 +1,5 @@
 add_subdirectory(alog)
 add_subdirectory(moosdb)
+add_subdirectory(antler)
 add_subdirectory(tools)
+add_subdirectory(client)
