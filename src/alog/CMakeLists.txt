@@ -7,6 +7,7 @@ add_library(alog STATIC
   HelmReporter.cpp
   IterGapAnalyzer.cpp
   KlogFileCache.cpp
+  MissionHashReport.cpp
   AlogFormat.cpp
   AlogGrepper.cpp
   AlogParer.cpp
@@ -19,6 +20,7 @@ add_library(alog STATIC
   NumberFormat.cpp
   OutputBuffer.cpp
   ScanReport.cpp
-  ToolCommandLine.cpp)
+  ToolCommandLine.cpp
+  XYAverager.cpp)
 target_include_directories(alog PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(alog PUBLIC moos_util PRIVATE project_warnings)

@@ -1,0 +1,2 @@
+add_executable(alogmhash main.cpp)
+target_link_libraries(alogmhash PRIVATE alog project_warnings)
