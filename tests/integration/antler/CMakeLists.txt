@@ -6,4 +6,4 @@ set_target_properties(antler_fake_app PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAK
 moos_unit_test(test_pantler SOURCES test_pantler.cpp LIBS moos_test_support
                LABELS "integration;antler" TIMEOUT 120)
 target_compile_definitions(test_pantler PRIVATE FAKE_MOOS_APP="$<TARGET_FILE:antler_fake_app>")
-add_dependencies(test_pantler pAntler MOOSDB antler_fake_app)
+add_dependencies(test_pantler pAntler MOOSDB nsplug antler_fake_app)

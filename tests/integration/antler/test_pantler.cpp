@@ -297,6 +297,32 @@ BOOST_AUTO_TEST_CASE(launches_and_stops_the_real_moosdb) {
   BOOST_CHECK(antler.output().find("Signalling MOOSDB [OK]") != std::string::npos);
 }
 
+BOOST_AUTO_TEST_CASE(an_nsplug_templated_mission_launches) {
+  Community c;
+  std::ofstream(c.root / "meta_vehicle.moos") << R"(MOOSTimeWarp = $(WARP=1)
+ProcessConfig = ANTLER
+{
+  MSBetweenLaunches = 10
+  Run = pFakeA @ NewConsole = false ~ pFakeA_$(VNAME)
+#ifdef GUI
+  Run = pFakeB @ NewConsole = false
+#endif
+}
+)";
+  TestProcess nsplug("/bin/sh", {"-c", "cd '" + c.root.string() + "' && exec '" +
+                                           moos::test::binaryPath("nsplug") +
+                                           "' meta_vehicle.moos targ_abe.moos -f VNAME=abe"});
+  BOOST_REQUIRE_EQUAL(nsplug.waitExit(10).value_or(-1), 0);
+  const std::string targ = (c.root / "targ_abe.moos").string();
+  TestProcess antler("pAntler", {targ, "--MOOSTimeWarp=5"}, c.env());
+  BOOST_REQUIRE(waitFor([&] { return c.started().size() == 1; }, 10));
+  BOOST_CHECK(c.argvOf("pFakeA_abe") ==
+              Argv({(c.bin / "pFakeA").string(), targ + "++", "pFakeA_abe"}));
+  BOOST_CHECK(readFile(targ + "++").find("\nMOOSTimeWarp = 5\n") != std::string::npos);
+  BOOST_CHECK_EQUAL(antler.stop(SIGTERM, 10), 0);
+  BOOST_CHECK(waitFor([&] { return processGone(c.started()[0].pid); }, 3));
+}
+
 BOOST_AUTO_TEST_CASE(command_line_and_mission_errors) {
   Community c;
   auto run = [&](const std::vector<std::string>& args) {
