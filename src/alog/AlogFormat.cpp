@@ -16,9 +16,10 @@ void appendFixed(std::string& out, double value, int precision, size_t width) {
   appendPadded(out, std::string_view(buf, n > 0 ? static_cast<size_t>(n) : 0), width);
 }
 
-// time, variable and source columns: left-aligned in 15/20/15, each followed by a blank
-// even when the text overflows its width.
-void appendPrefix(std::string& out, double time, std::string_view var, std::string_view src) {
+}  // namespace
+
+void appendAlogEntryPrefix(std::string& out, double time, std::string_view var,
+                           std::string_view src) {
   appendFixed(out, time, 5, 15);
   out.push_back(' ');
   appendPadded(out, var, 20);
@@ -26,8 +27,6 @@ void appendPrefix(std::string& out, double time, std::string_view var, std::stri
   appendPadded(out, src, 15);
   out.push_back(' ');
 }
-
-}  // namespace
 
 std::string_view alogBannerLine() {
   return "%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%";
@@ -54,21 +53,21 @@ void appendAlogHeader(std::string& out, const AlogHeaderInfo& info) {
 
 void appendAlogEntry(std::string& out, double time, std::string_view var, std::string_view src,
                      std::string_view value) {
-  appendPrefix(out, time, var, src);
+  appendAlogEntryPrefix(out, time, var, src);
   out.append(value);
   out.append(" \n");
 }
 
 void appendAlogEntry(std::string& out, double time, std::string_view var, std::string_view src,
                      double value, int precision) {
-  appendPrefix(out, time, var, src);
+  appendAlogEntryPrefix(out, time, var, src);
   appendFixed(out, value, precision, 12);
   out.append(" \n");
 }
 
 void appendAlogEntryPrefix(std::string& out, double time, std::string_view var,
                            std::string_view src) {
-  appendPrefix(out, time, var, src);
+  appendAlogEntryPrefix(out, time, var, src);
 }
 
 std::string formatAlogTime(double time) {
