@@ -4,18 +4,15 @@
 
 namespace {
 
-bool parseBool(const std::string& key, const std::string& value, bool& result,
+void parseBool(const std::string& key, const std::string& value, bool& result,
                std::vector<std::string>& problems) {
   std::string v = tolower(value);
-  if (v == "true" || v == "1") {
+  if (v == "true" || v == "1")
     result = true;
-  } else if (v == "false" || v == "0") {
+  else if (v == "false" || v == "0")
     result = false;
-  } else {
+  else
     problems.push_back(key + " expects true or false, not \"" + value + "\"");
-    return false;
-  }
-  return true;
 }
 
 }  // namespace
@@ -30,18 +27,21 @@ RunLineParse parseRunLine(const std::string& value, int line) {
   if (at == std::string::npos) {
     run.program = text;
     // The original launches `pX~alias` literally here; say why that will fail.
-    if (text.find('~') != std::string::npos)
+    if (size_t tilde = text.find('~'); tilde != std::string::npos)
       result.problems.push_back(
           "'~' without '@': the whole of \"" + text +
-          "\" is taken as the program name (write `Run = " + text.substr(0, text.find('~')) +
-          " @ NewConsole = false ~ " + text.substr(text.find('~') + 1) + "`)");
+          "\" is taken as the program name (write `Run = " + text.substr(0, tilde) +
+          " @ NewConsole = false ~ " + text.substr(tilde + 1) + "`)");
   } else {
     run.program = text.substr(0, at);
     std::string rest = text.substr(at + 1);
     size_t tilde = rest.find('~');
     options = rest.substr(0, tilde);
-    if (tilde != std::string::npos)
-      run.moos_name = rest.substr(tilde + 1, rest.find(',', tilde) - tilde - 1);
+    if (tilde != std::string::npos) {
+      size_t comma = rest.find(',', tilde);
+      run.moos_name =
+          rest.substr(tilde + 1, comma == std::string::npos ? comma : comma - tilde - 1);
+    }
   }
   if (run.program.empty()) {
     result.problems.push_back("no process specified - RUN=???");
