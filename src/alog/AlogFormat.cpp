@@ -65,11 +65,6 @@ void appendAlogEntry(std::string& out, double time, std::string_view var, std::s
   out.append(" \n");
 }
 
-void appendAlogEntryPrefix(std::string& out, double time, std::string_view var,
-                           std::string_view src) {
-  appendAlogEntryPrefix(out, time, var, src);
-}
-
 std::string formatAlogTime(double time) {
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%.5f", time);

@@ -17,12 +17,6 @@ void appendAlogHeader(std::string& out, const AlogHeaderInfo& info);
 // The 59-'%' first and last header line.
 std::string_view alogBannerLine();
 
-// The time, variable and source columns: left-aligned in 15/20/15, each followed by a
-// blank even when the text overflows its width. For values the two forms below don't
-// cover (data-type marking, binary references).
-void appendAlogEntryPrefix(std::string& out, double time, std::string_view var,
-                           std::string_view src);
-
 // Appends one entry line (with '\n') for a string value.
 void appendAlogEntry(std::string& out, double time, std::string_view var, std::string_view src,
                      std::string_view value);
