@@ -431,6 +431,14 @@ bool MOOSAsyncCommClient::Impl::handleWelcome(const std::vector<CMOOSMsg>& msgs)
     std::lock_guard<std::mutex> lock(mutex_);
     community_ = w.m_sOriginatingCommunity;
     db_host_ = host;
+  }
+  say("MOOS client " + opt_.name + ": connected to " + opt_.host + ":" +
+      std::to_string(opt_.port) + " (community " + community_ + ")");
+  // The callback runs before the client counts as connected, so whatever it registers is
+  // recorded and goes out with the rest below, and WaitUntilConnected() returns after it.
+  owner_.FireConnect();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
     connected_ = true;
     // The record of subscriptions is authoritative: drop stale subscription messages and
     // put the full set in front of the mail that waited for the connection.
@@ -450,9 +458,6 @@ bool MOOSAsyncCommClient::Impl::handleWelcome(const std::vector<CMOOSMsg>& msgs)
     }
   }
   cv_.notify_all();
-  say("MOOS client " + opt_.name + ": connected to " + opt_.host + ":" +
-      std::to_string(opt_.port) + " (community " + community_ + ")");
-  owner_.FireConnect();
   // Any mail after the welcome in the same packet is ordinary mail.
   if (msgs.size() > 1) {
     std::vector<CMOOSMsg> rest(msgs.begin() + 1, msgs.end());
