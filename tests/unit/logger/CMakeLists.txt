@@ -1,0 +1,4 @@
+foreach(unit log_request log_folder_name log_folder wildcard_selector log_record_formatter
+             ylog_format sync_log_table background_writer log_session)
+  moos_unit_test(test_${unit} SOURCES test_${unit}.cpp LIBS moos_logger LABELS "unit;logger")
+endforeach()
