@@ -7,6 +7,7 @@ add_library(alog STATIC
   HelmReporter.cpp
   IterGapAnalyzer.cpp
   KlogFileCache.cpp
+  LogicTestSequence.cpp
   MissionHashReport.cpp
   AlogFormat.cpp
   AlogGrepper.cpp
@@ -23,4 +24,4 @@ add_library(alog STATIC
   ToolCommandLine.cpp
   XYAverager.cpp)
 target_include_directories(alog PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(alog PUBLIC moos_util PRIVATE project_warnings)
+target_link_libraries(alog PUBLIC moos_util logic PRIVATE project_warnings)

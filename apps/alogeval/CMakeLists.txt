@@ -1,0 +1,2 @@
+add_executable(alogeval main.cpp)
+target_link_libraries(alogeval PRIVATE alog project_warnings)
