@@ -260,6 +260,26 @@ BOOST_AUTO_TEST_CASE(filtered_form_launches_only_the_named_apps) {
   for (const Started& s : c.started()) BOOST_CHECK(waitFor([&] { return processGone(s.pid); }, 3));
 }
 
+BOOST_AUTO_TEST_CASE(gentle_kill_off_and_new_console_without_a_display) {
+  Community c;
+  c.writeMission(
+      "ProcessConfig = ANTLER\n{\n  MSBetweenLaunches = 10\n  GentleKill = false\n"
+      "  Run = pFakeA @ NewConsole = true\n}\n");
+  std::vector<std::string> env = c.env();
+  env.push_back("DISPLAY=");
+  TestProcess antler("pAntler", {c.mission.string()}, env);
+  BOOST_REQUIRE(waitFor([&] { return c.started().size() == 1; }, 10));
+  // Headless: the app runs without an xterm, in pAntler's own process group.
+  BOOST_CHECK(c.argvOf("pFakeA") ==
+              Argv({(c.bin / "pFakeA").string(), c.mission.string(), "pFakeA"}));
+  BOOST_CHECK_EQUAL(c.started()[0].pgid, getpgid(antler.pid()));
+  BOOST_CHECK(antler.waitForOutput("NewConsole ignored for pFakeA", 2));
+  kill(antler.pid(), SIGTERM);
+  BOOST_REQUIRE(antler.waitExit(10));
+  BOOST_CHECK(waitFor([&] { return processGone(c.started()[0].pid); }, 3));
+  BOOST_CHECK(c.started()[0].got_sigterm);
+}
+
 BOOST_AUTO_TEST_CASE(children_do_not_outlive_a_killed_pantler) {
   Community c;
   c.writeMission(
