@@ -1,6 +1,7 @@
 #define BOOST_TEST_MODULE app_lifecycle
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "AppCast.h"
@@ -18,12 +19,13 @@ namespace {
 
 // The app's mission file, pointing at `port`; removed with the object.
 struct AppMission {
-  AppMission(int port, const std::string& extra_globals = "") {
+  explicit AppMission(int port, const std::string& block_extra = "") {
     path = moos::test::writeTempFile(
         "ServerHost = 127.0.0.1\nServerPort = " + std::to_string(port) +
-            "\nCommunity = lifecycle\nTERM_REPORTING = true\n" + extra_globals +
+            "\nCommunity = lifecycle\nTERM_REPORTING = true\n"
             "\nProcessConfig = uClientTestApp\n{\n  AppTick = 20\n  term_report_interval = 0\n"
-            "  bogus_param = 3\n}\n",
+            "  bogus_param = 3\n" +
+            block_extra + "}\n",
         ".moos");
   }
   ~AppMission() { std::remove(path.c_str()); }
@@ -171,6 +173,69 @@ BOOST_AUTO_TEST_CASE(time_warp_and_alias_from_the_command_line) {
   BOOST_CHECK_CLOSE(find(mail, "OUT_VAR")->GetTime() / MOOSRealTime(), 10.0, 0.01);
   BOOST_CHECK_EQUAL(find(mail, "OUT_VAR")->GetSource(), "uWarped");
   SetMOOSTimeWarp(1);
+}
+
+BOOST_AUTO_TEST_CASE(a_mail_flood_neither_loses_mail_nor_stops_iterate) {
+  moos::test::MOOSDBProcess db({}, "Community = lifecycle\n");
+  AppMission mission(db.port());
+  moos::test::TestProcess app("uClientTestApp", {mission.path});
+  auto probe = startClient("probe", db.port());
+  BOOST_REQUIRE(probe->WaitUntilConnected(5));
+  probe->Register("OUT_VAR", 0);
+  probe->Register("UCLIENTTESTAPP_ITER_GAP", 0);
+  BOOST_REQUIRE(app.waitForOutput("EVENT connect", 10, true));
+  MOOSMSG_LIST mail;
+  BOOST_REQUIRE(collectUntil(*probe, mail, [&](const MOOSMSG_LIST& m) {
+    probe->Notify("IN_VAR", -1.0);
+    return find(m, "OUT_VAR") != nullptr;
+  }));
+  mail.clear();
+  collectUntil(*probe, mail, [](const MOOSMSG_LIST&) { return false; }, 0.3);
+  mail.clear();
+  const int n = 30000;
+  for (int i = 0; i < n; ++i) probe->Notify("IN_VAR", double(i));
+  BOOST_REQUIRE(collectUntil(*probe, mail, [&](const MOOSMSG_LIST& m) {
+    return countKey(m, "OUT_VAR") >= size_t(n);
+  }, 30));
+  int expect = 0;
+  bool ordered = true;
+  for (const CMOOSMsg& m : mail)
+    if (m.GetKey() == "OUT_VAR") ordered = ordered && m.GetDouble() == 2 * expect++;
+  BOOST_CHECK(ordered);
+  BOOST_CHECK_EQUAL(countKey(mail, "OUT_VAR"), size_t(n));
+  // Iterate kept its pace (20 Hz) through the flood: no gap of many periods.
+  double worst = 0;
+  for (const CMOOSMsg& m : mail)
+    if (m.GetKey() == "UCLIENTTESTAPP_ITER_GAP") worst = std::max(worst, m.GetDouble());
+  BOOST_CHECK_GT(countKey(mail, "UCLIENTTESTAPP_ITER_GAP"), 0u);
+  BOOST_CHECK_LT(worst, 10.0);
+}
+
+BOOST_AUTO_TEST_CASE(iterate_mode_1_answers_mail_without_waiting_for_the_tick) {
+  moos::test::MOOSDBProcess db({}, "Community = lifecycle\n");
+  AppMission mission(db.port(), "  IterateMode = 1\n  MaxAppTick = 0\n  AppTick = 0.2\n");
+  moos::test::TestProcess app("uClientTestApp", {mission.path});
+  auto probe = startClient("probe", db.port());
+  BOOST_REQUIRE(probe->WaitUntilConnected(5));
+  probe->Register("OUT_VAR", 0);
+  BOOST_REQUIRE(app.waitForOutput("EVENT connect", 10, true));
+  MOOSMSG_LIST mail;
+  BOOST_REQUIRE(collectUntil(*probe, mail, [&](const MOOSMSG_LIST& m) {
+    probe->Notify("IN_VAR", -1.0);
+    return find(m, "OUT_VAR") != nullptr;
+  }, 10));
+  // AppTick 0.2 Hz would mean up to 5 s; mail-driven iteration answers at once.
+  for (int i = 0; i < 3; ++i) {
+    mail.clear();
+    double sent = MOOSRealTime();
+    probe->Notify("IN_VAR", double(i));
+    BOOST_REQUIRE(collectUntil(*probe, mail, [&](const MOOSMSG_LIST& m) {
+      for (const CMOOSMsg& out : m)
+        if (out.GetKey() == "OUT_VAR" && out.GetDouble() == 2 * i) return true;
+      return false;
+    }, 5));
+    BOOST_CHECK_LT(MOOSRealTime() - sent, 1.0);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(help_example_interface_version) {
