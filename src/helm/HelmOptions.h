@@ -1,0 +1,17 @@
+// The helm engine's configuration (the pHelmIvP parameters of guide §5.4 that reach it).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "IvPDomain.h"
+
+struct HelmOptions {
+  IvPDomain domain;
+  std::string ownship;  // the community name
+  bool start_in_drive = false;
+  bool allow_park = true;
+  bool park_on_allstop = false;
+  std::string helm_prefix;  // "FOO" gives FOO_DESIRED_SPEED
+  std::vector<std::string> other_override_vars;
+};

@@ -1,0 +1,15 @@
+# Plugins for the loader tests, built exactly as third-party behaviors are.
+set(TEST_BEHAVIOR_DIR ${CMAKE_BINARY_DIR}/tests/behaviors)
+foreach(bhv BHV_TestPlugin BHV_NoFactory)
+  add_library(${bhv} MODULE plugins/${bhv}.cpp)
+  target_link_libraries(${bhv} PRIVATE helm project_warnings)
+  set_target_properties(${bhv} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TEST_BEHAVIOR_DIR})
+endforeach()
+
+moos_unit_test(test_behavior_file SOURCES test_behavior_file.cpp LIBS helm LABELS unit)
+moos_unit_test(test_mode_set SOURCES test_mode_set.cpp LIBS helm LABELS unit)
+moos_unit_test(test_info_buffer SOURCES test_info_buffer.cpp LIBS helm LABELS unit)
+moos_unit_test(test_helm_engine SOURCES test_helm_engine.cpp LIBS helm LABELS unit)
+moos_unit_test(test_behavior_loader SOURCES test_behavior_loader.cpp LIBS helm LABELS unit
+               ENV "TEST_BEHAVIOR_DIR=${TEST_BEHAVIOR_DIR}")
+add_dependencies(test_behavior_loader BHV_TestPlugin BHV_NoFactory)

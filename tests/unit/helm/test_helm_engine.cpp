@@ -1,0 +1,442 @@
+#define BOOST_TEST_MODULE helm_engine
+#include <boost/test/unit_test.hpp>
+
+#include "HelmTestSupport.h"
+
+namespace {
+
+const char* kOne =
+    "initialize DEPLOY = false\n"
+    "Behavior = BHV_TestSpeed\n{\n"
+    "  name = go\n"
+    "  condition = DEPLOY = true\n"
+    "  speed = 2\n"
+    "  runflag = RUNNING = yes\n"
+    "  idleflag = RUNNING = no\n"
+    "  activeflag = ACTIVE = 1\n"
+    "  inactiveflag = ACTIVE = 0\n"
+    "}\n";
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(starts_parked_and_drives_on_manual_override_false) {
+  HelmFixture f(kOne);
+  BOOST_CHECK(f.helm->getConfigProblems().empty());
+  auto r = f.step();
+  BOOST_CHECK(r.state == HelmState::Park);
+  BOOST_CHECK(posted(r, "IVPHELM_STATE", "PARK"));
+  BOOST_CHECK(posted(r, "DEPLOY", "false"));  // initialize reaches the DB after iteration 1
+  BOOST_CHECK(posted(r, "IVPHELM_DOMAIN", "speed,0,3,16"));
+  BOOST_CHECK(postsOf(r, "DESIRED_SPEED").empty());
+  BOOST_CHECK_EQUAL(r.iteration, 0u);
+
+  f.mail("MOOS_MANUAL_OVERRIDE", "FALSE");
+  r = f.step();
+  BOOST_CHECK(posted(r, "IVPHELM_STATE", "DRIVE"));
+  BOOST_CHECK_EQUAL(r.iteration, 1u);
+  // Idle: nothing to do, all-stop values and the idle flag.
+  BOOST_CHECK(posted(r, "IVPHELM_ALLSTOP", "NothingToDo"));
+  BOOST_CHECK(posted(r, "DESIRED_SPEED", "0"));
+  BOOST_CHECK(posted(r, "RUNNING", "no"));
+  BOOST_CHECK(postsOf(r, "ACTIVE").empty());
+  BOOST_CHECK(posted(r, "IVPHELM_LIFE_EVENT",
+                     "time=2.00, iter=1, bname=go, btype=BHV_TestSpeed, event=spawn, "
+                     "seed=helm startup"));
+
+  f.mail("DEPLOY", "true");
+  r = f.step();
+  BOOST_CHECK(r.decided);
+  BOOST_CHECK(posted(r, "DESIRED_SPEED", "2"));
+  BOOST_CHECK(posted(r, "IVPHELM_ALLSTOP", "clear"));
+  BOOST_CHECK(posted(r, "RUNNING", "yes"));
+  BOOST_CHECK(posted(r, "ACTIVE", "1"));
+  BOOST_CHECK_EQUAL(postsOf(r, "BHV_IPF").size(), 1u);
+  BOOST_CHECK(posted(r, "HELM_IPF_COUNT", "1"));
+
+  // Steady state: DESIRED_* every iteration, flags and ALLSTOP only on change.
+  r = f.step();
+  BOOST_CHECK(posted(r, "DESIRED_SPEED", "2"));
+  BOOST_CHECK(postsOf(r, "RUNNING").empty());
+  BOOST_CHECK(postsOf(r, "ACTIVE").empty());
+  BOOST_CHECK(postsOf(r, "IVPHELM_ALLSTOP").empty());
+
+  f.mail("DEPLOY", "false");
+  r = f.step();
+  BOOST_CHECK(posted(r, "RUNNING", "no"));
+  BOOST_CHECK(posted(r, "ACTIVE", "0"));
+  BOOST_CHECK(posted(r, "IVPHELM_ALLSTOP", "NothingToDo"));
+
+  // DRIVE -> PARK: one final zero, then nothing but the state.
+  f.mail("MOOS_MANUAL_OVERRIDE", "true");
+  r = f.step();
+  BOOST_CHECK(posted(r, "IVPHELM_STATE", "PARK"));
+  BOOST_CHECK_EQUAL(postsOf(r, "DESIRED_SPEED").size(), 1u);
+  BOOST_CHECK(posted(r, "IVPHELM_ALLSTOP", "ManualOverride"));
+  const auto iter = r.iteration;
+  r = f.step();
+  BOOST_CHECK(postsOf(r, "DESIRED_SPEED").empty());
+  BOOST_CHECK_EQUAL(r.iteration, iter);  // counter suspended while parked
+}
+
+BOOST_AUTO_TEST_CASE(hook_sequence_over_iterations) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  HelmFixture f("Behavior = BHV_TestSpeed\n{\n name = b\n condition = GO = 1\n}\n", o);
+  BHV_TestSpeed* b = last_test_speed;
+  BOOST_REQUIRE(b);
+  f.step();  // idle
+  f.mail("GO", 1.0);
+  f.step();  // idle -> running
+  f.step();  // running
+  f.mail("GO", 0.0);
+  f.step();  // running -> idle
+  f.mail("GO", 1.0);
+  f.step();  // idle -> running
+  BOOST_CHECK_EQUAL(b->idle_calls, 2);
+  BOOST_CHECK_EQUAL(b->run_calls, 3);
+  BOOST_CHECK_EQUAL(b->idle_to_run, 2);
+  BOOST_CHECK_EQUAL(b->run_to_idle, 1);
+  f.mail("GO", 0.0);
+  auto r = f.step();
+  const auto summary = postsOf(r, "IVPHELM_SUMMARY");
+  BOOST_REQUIRE_EQUAL(summary.size(), 1u);
+  BOOST_CHECK(summary[0].find("idle_bhvs=b$0.0$n/a") != std::string::npos);
+  BOOST_CHECK(summary[0].find("active_bhvs=none") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(allow_park_false_ignores_override) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  o.allow_park = false;
+  HelmFixture f(kOne, o);
+  f.step();
+  f.mail("MOOS_MANUAL_OVERRIDE", "true");
+  auto r = f.step();
+  BOOST_CHECK(posted(r, "IVPHELM_STATE", "DRIVE"));
+}
+
+BOOST_AUTO_TEST_CASE(legacy_override_spelling_latest_wins) {
+  HelmFixture f(kOne);
+  f.step();
+  f.helm->handleMail("MOOS_MANUAL_OVERRIDE", "false", 10);
+  f.helm->handleMail("MOOS_MANUAL_OVERIDE", "true", 5);  // older: ignored
+  auto r = f.step();
+  BOOST_CHECK(posted(r, "IVPHELM_STATE", "DRIVE"));
+  f.helm->handleMail("MOOS_MANUAL_OVERIDE", "true", 20);
+  r = f.step();
+  BOOST_CHECK(posted(r, "IVPHELM_STATE", "PARK"));
+}
+
+BOOST_AUTO_TEST_CASE(malconfig_on_bad_configuration) {
+  {
+    HelmFixture f("Behavior = BHV_TestSpeed\n{\n name = a\n pwt = -1\n}\n");
+    BOOST_REQUIRE_EQUAL(f.helm->getConfigProblems().size(), 1u);
+    BOOST_CHECK_EQUAL(f.helm->getConfigProblems()[0], "test.bhv:4: pwt = -1");
+    f.mail("MOOS_MANUAL_OVERRIDE", "false");
+    auto r = f.step();
+    BOOST_CHECK(posted(r, "IVPHELM_STATE", "MALCONFIG"));
+    BOOST_CHECK(postsOf(r, "DESIRED_SPEED").empty());
+  }
+  {
+    HelmFixture f(
+        "Behavior = BHV_TestSpeed\n{\n name = waypt_return\n}\n"
+        "Behavior = BHV_TestSpeed\n{\n name = waypt_return\n}\n");
+    BOOST_REQUIRE_EQUAL(f.helm->getConfigProblems().size(), 1u);
+    BOOST_CHECK_EQUAL(f.helm->getConfigProblems()[0],
+                      "Duplicate behavior name found: waypt_return");
+  }
+  {
+    HelmFixture f(
+        "Behavior = BHV_TestSpeed\n{\n name = return\n}\n"
+        "Behavior = BHV_TestSpeed\n{\n name = return_home\n}\n"
+        "Behavior = BHV_TestSpeed\n{\n name = Return_Home\n}\n");
+    BOOST_CHECK_EQUAL(f.helm->getConfigProblems().size(), 1u);  // only the prefix pair
+  }
+  {
+    HelmFixture f("Behavior = BHV_Nope\n{\n name = a\n}\nBehavior = BHV_Null\n{\n name = b\n}\n");
+    BOOST_REQUIRE_EQUAL(f.helm->getConfigProblems().size(), 2u);
+    BOOST_CHECK(f.helm->getConfigProblems()[0].find("unknown behavior type: BHV_Nope") !=
+                std::string::npos);
+    BOOST_CHECK(f.helm->getConfigProblems()[0].find("test.bhv:1") == 0);
+  }
+  {
+    HelmFixture f("Behavior = BHV_TestSpeed\n{\n name = a\n condition = (X = 1\n}\n");
+    BOOST_REQUIRE_EQUAL(f.helm->getConfigProblems().size(), 1u);
+    BOOST_CHECK(f.helm->getConfigProblems()[0].find("column 1") != std::string::npos);
+  }
+  {
+    HelmFixture f("Behavior = BHV_TestSpeed\n{\n name = a\n bogus = 1\n}\n");
+    BOOST_CHECK_EQUAL(f.helm->getConfigProblems().size(), 1u);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(throwing_behavior_is_caught_and_all_stops) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  HelmFixture f(
+      "Behavior = BHV_Thrower\n{\n name = bad\n}\n"
+      "Behavior = BHV_TestSpeed\n{\n name = good\n}\n",
+      o);
+  // BHV_Thrower keeps the full helm domain, so it is runnable and throws.
+  auto r = f.step();
+  BOOST_CHECK(posted(r, "BHV_ERROR", "bad threw: boom"));
+  BOOST_CHECK(posted(r, "IVPHELM_ALLSTOP", "BehaviorError"));
+  BOOST_CHECK(posted(r, "DESIRED_SPEED", "0"));
+  BOOST_CHECK(!r.decided);
+  r = f.step();  // keeps running, stays in all-stop, does not call the thrower again
+  BOOST_CHECK(postsOf(r, "BHV_ERROR").empty());
+  BOOST_CHECK(posted(r, "IVPHELM_STATE", "DRIVE"));
+  BOOST_CHECK(posted(r, "DESIRED_SPEED", "0"));
+}
+
+BOOST_AUTO_TEST_CASE(park_on_allstop) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  o.park_on_allstop = true;
+  HelmFixture f(kOne, o);
+  auto r = f.step();
+  BOOST_CHECK(posted(r, "IVPHELM_ALLSTOP", "NothingToDo"));
+  BOOST_CHECK(posted(r, "IVPHELM_STATE", "PARK"));
+}
+
+BOOST_AUTO_TEST_CASE(missing_decision_variable) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  o.domain = speedCourseDomain();
+  HelmFixture f("Behavior = BHV_TestSpeed\n{\n name = s\n}\n", o);
+  auto r = f.step();
+  BOOST_CHECK(posted(r, "IVPHELM_ALLSTOP", "MissingDecVars:course"));
+  BOOST_CHECK(posted(r, "BHV_ERROR", "MissingDecVars:course"));
+  BOOST_CHECK(posted(r, "DESIRED_HEADING", "0"));
+
+  HelmOptions opt = o;
+  opt.domain = IvPDomain();
+  opt.domain.addDomain("course", 0, 359, 360, true);
+  opt.domain.addDomain("speed", 0, 3, 16);
+  opt.helm_prefix = "FOO";
+  HelmFixture g("Behavior = BHV_TestSpeed\n{\n name = s\n speed = 1.2\n}\n", opt);
+  r = g.step();
+  BOOST_CHECK(r.decided);
+  BOOST_CHECK(posted(r, "FOO_DESIRED_SPEED", "1.2"));
+  BOOST_CHECK(postsOf(r, "FOO_DESIRED_HEADING").empty());
+}
+
+BOOST_AUTO_TEST_CASE(completion_endflags_and_death) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  HelmFixture f(
+      "Behavior = BHV_TestSpeed\n{\n name = once\n runs = 2\n endflag = DONE = true\n"
+      " endflag = COUNT = 3\n}\n",
+      o);
+  auto r = f.step();
+  BOOST_CHECK(postsOf(r, "DONE").empty());
+  r = f.step();
+  BOOST_CHECK(posted(r, "DONE", "true"));
+  BOOST_CHECK(posted(r, "COUNT", "3"));
+  BOOST_CHECK(posted(r, "IVPHELM_LIFE_EVENT",
+                     "time=2.00, iter=2, bname=once, btype=BHV_TestSpeed, event=death, seed="));
+  BOOST_CHECK(f.helm->getBehaviorNames().empty());
+  BOOST_CHECK(postsOf(r, "IVPHELM_SUMMARY")[0].find("completed_bhvs=once") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(perpetual_posts_endflags_each_completion) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  HelmFixture f(
+      "Behavior = BHV_TestSpeed\n{\n name = p\n perpetual = true\n duration = 2\n"
+      " endflag = TIMEOUT = yes\n duration_status = LEFT\n}\n",
+      o);
+  auto r = f.step();  // t=1: clock starts
+  BOOST_CHECK(posted(r, "LEFT", "2"));
+  r = f.step();  // t=2
+  BOOST_CHECK(posted(r, "LEFT", "1"));
+  r = f.step();  // t=3: times out
+  BOOST_CHECK(posted(r, "TIMEOUT", "yes"));
+  BOOST_CHECK_EQUAL(f.helm->getBehaviorNames().size(), 1u);
+  r = f.step();  // runs again, clock restarted
+  BOOST_CHECK(r.decided);
+  f.step();
+  r = f.step();
+  BOOST_CHECK(posted(r, "TIMEOUT", "yes"));  // repeatable: not filtered
+}
+
+BOOST_AUTO_TEST_CASE(duration_reset_and_idle_decay) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  HelmFixture f(
+      "Behavior = BHV_TestSpeed\n{\n name = d\n duration = 3\n duration_reset = RST=true\n"
+      " endflag = GONE = 1\n}\n",
+      o);
+  f.step();  // t=1 start
+  f.step();  // t=2
+  f.mail("RST", "true");
+  auto r = f.step();  // t=3 reset
+  BOOST_CHECK(postsOf(r, "GONE").empty());
+  f.step();
+  f.step();
+  r = f.step();  // t=6: 3 s since reset
+  BOOST_CHECK(posted(r, "GONE", "1"));
+
+  HelmFixture g(
+      "Behavior = BHV_TestSpeed\n{\n name = d\n duration = 2\n duration_idle_decay = false\n"
+      " condition = GO = 1\n endflag = GONE = 1\n}\n",
+      o);
+  g.mail("GO", 1.0);
+  g.step();  // t=1 start
+  g.mail("GO", 0.0);
+  for (int i = 0; i < 5; ++i) BOOST_CHECK(postsOf(g.step(), "GONE").empty());
+  g.mail("GO", 1.0);
+  g.step();
+  r = g.step();
+  BOOST_CHECK(posted(r, "GONE", "1"));
+}
+
+BOOST_AUTO_TEST_CASE(updates_apply_in_the_same_iteration) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  HelmFixture f("Behavior = BHV_TestSpeed\n{\n name = waypt_return\n updates = UPD\n}\n", o);
+  auto r = f.step();
+  BOOST_CHECK(posted(r, "DESIRED_SPEED", "1"));
+  f.mail("UPD", "speed = 2.4 # say=hi");
+  r = f.step();
+  BOOST_CHECK(posted(r, "DESIRED_SPEED", "2.4"));
+  BOOST_CHECK(posted(r, "SAID", "hi"));
+  f.mail("UPD", "speed=fast");
+  r = f.step();
+  BOOST_CHECK(posted(r, "BHV_WARNING",
+                     "Faulty update for behavior: WAYPT_RETURN. Bad parameter(s): speed."));
+  BOOST_CHECK(posted(r, "DESIRED_SPEED", "2.4"));
+  f.mail("UPD", "name=other # speed=0.2");  // addressed elsewhere
+  r = f.step();
+  BOOST_CHECK(posted(r, "DESIRED_SPEED", "2.4"));
+}
+
+BOOST_AUTO_TEST_CASE(post_mapping_and_duplication_filter) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  HelmFixture f(
+      "Behavior = BHV_TestSpeed\n{\n name = a\n say = x\n post_mapping = SAID, HEARD\n}\n"
+      "Behavior = BHV_TestSpeed\n{\n name = b\n say = x\n post_mapping = SAID,SILENT\n}\n"
+      "Behavior = BHV_TestSpeed\n{\n name = c\n say = x\n}\n",
+      o);
+  auto r = f.step();
+  BOOST_CHECK(posted(r, "HEARD", "x"));
+  BOOST_CHECK_EQUAL(postsOf(r, "SAID").size(), 1u);  // c only; b is silenced
+  r = f.step();
+  BOOST_CHECK(postsOf(r, "HEARD").empty());  // same value again: filtered
+  BOOST_CHECK(postsOf(r, "SAID").empty());
+  f.mail("HELM_MAP_CLEAR", "1");
+  r = f.step();
+  BOOST_CHECK(posted(r, "HEARD", "x"));
+}
+
+BOOST_AUTO_TEST_CASE(spawning_from_templates) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  HelmFixture f(
+      "Behavior = BHV_TestSpeed\n{\n name = tmp\n templating = spawn\n updates = SPAWN\n"
+      " spawnflag = SPAWNED = $[BHVNAME]\n runs = 2\n}\n",
+      o);
+  BOOST_CHECK(f.helm->getConfigProblems().empty());
+  BOOST_CHECK(f.helm->getBehaviorNames().empty());
+  auto r = f.step();
+  BOOST_CHECK(posted(r, "IVPHELM_ALLSTOP", "NothingToDo"));
+  f.mail("SPAWN", "name=tmp_a # speed=2");
+  r = f.step();
+  BOOST_CHECK(posted(r, "IVPHELM_LIFE_EVENT",
+                     "time=2.00, iter=2, bname=tmp_a, btype=BHV_TestSpeed, event=spawn, "
+                     "seed=name=tmp_a # speed=2"));
+  BOOST_CHECK(posted(r, "DESIRED_SPEED", "2"));
+  BOOST_CHECK_EQUAL(postsOf(r, "SPAWNED").size(), 1u);
+  f.mail("SPAWN", "name=tmp_b # foo=bar");
+  r = f.step();
+  BOOST_CHECK(posted(r, "IVPHELM_LIFE_EVENT",
+                     "time=3.00, iter=3, bname=, btype=BHV_TestSpeed, event=abort, "
+                     "seed=name=tmp_b # foo=bar"));
+  // tmp_a completed after its second run and died; its name may be spawned again.
+  BOOST_CHECK(f.helm->getBehaviorNames().empty());
+  f.mail("SPAWN", "name=tmp_a");
+  r = f.step();
+  BOOST_CHECK_EQUAL(f.helm->getBehaviorNames().size(), 1u);
+
+  // Without templating an update with a new name spawns nothing.
+  HelmFixture g("Behavior = BHV_TestSpeed\n{\n name = plain\n updates = SPAWN\n}\n", o);
+  g.mail("SPAWN", "name=other");
+  g.step();
+  BOOST_CHECK_EQUAL(g.helm->getBehaviorNames().size(), 1u);
+}
+
+BOOST_AUTO_TEST_CASE(modes_posted_and_used_by_conditions) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  HelmFixture f(
+      "initialize DEPLOY = false, RETURN = false\n"
+      "set MODE = ACTIVE {\n DEPLOY = true\n} INACTIVE\n"
+      "set MODE = SURVEYING {\n MODE = ACTIVE\n RETURN != true\n} RETURNING\n"
+      "Behavior = BHV_TestSpeed\n{\n name = survey\n condition = MODE == SURVEYING\n"
+      " speed = 2\n}\n"
+      "Behavior = BHV_TestSpeed\n{\n name = ret\n condition = MODE == RETURNING\n speed = 1\n}\n",
+      o);
+  auto r = f.step();
+  BOOST_CHECK(posted(r, "MODE", "INACTIVE"));
+  BOOST_CHECK(posted(r, "IVPHELM_MODESET",
+                     "---,ACTIVE#---,INACTIVE#ACTIVE,SURVEYING#ACTIVE,RETURNING"));
+  BOOST_CHECK(posted(r, "IVPHELM_STATEVARS", "DEPLOY,RETURN"));
+  f.mail("DEPLOY", "true");
+  r = f.step();
+  BOOST_CHECK(posted(r, "MODE", "ACTIVE:SURVEYING"));
+  BOOST_CHECK(posted(r, "DESIRED_SPEED", "2"));
+  const auto summary = postsOf(r, "IVPHELM_SUMMARY");
+  BOOST_CHECK(summary[0].find("modes=MODE@ACTIVE:SURVEYING") != std::string::npos);
+  f.mail("RETURN", "true");
+  r = f.step();
+  BOOST_CHECK(posted(r, "MODE", "ACTIVE:RETURNING"));
+  BOOST_CHECK(posted(r, "DESIRED_SPEED", "1"));
+  r = f.step();
+  BOOST_CHECK(postsOf(r, "MODE").empty());  // unchanged
+  // The helm never registers for its mode variables.
+  const auto regs = f.helm->getRegistrations();
+  BOOST_CHECK(std::find(regs.begin(), regs.end(), "MODE") == regs.end());
+  BOOST_CHECK(std::find(regs.begin(), regs.end(), "DEPLOY") != regs.end());
+}
+
+BOOST_AUTO_TEST_CASE(summary_is_journaled) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  HelmFixture f("Behavior = BHV_TestSpeed\n{\n name = s\n speed = 2\n}\n", o);
+  auto first = postsOf(f.step(), "IVPHELM_SUMMARY")[0];
+  BOOST_CHECK(first.find("iter=1,ofnum=1,warnings=0") == 0);
+  BOOST_CHECK(first.find("var=speed:2") != std::string::npos);
+  BOOST_CHECK(first.find("active_bhvs=s$0.0$100.00$16$") != std::string::npos);
+  auto second = postsOf(f.step(), "IVPHELM_SUMMARY")[0];
+  BOOST_CHECK(second.find("var=speed") == std::string::npos);
+  BOOST_CHECK(second.find("ofnum") == std::string::npos);
+  f.mail("IVPHELM_REJOURNAL", "true");
+  auto full = postsOf(f.step(), "IVPHELM_SUMMARY")[0];
+  BOOST_CHECK(full.find("var=speed:2") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(deferred_initialize) {
+  HelmFixture f("initialize_ A = 1\ninitialize_ B = x\nBehavior = BHV_TestSpeed\n{\n name = s\n}\n");
+  f.step();
+  f.mail("A", 7.0);
+  auto r = f.step();
+  BOOST_CHECK(postsOf(r, "A").empty());
+  BOOST_CHECK(posted(r, "B", "x"));
+  bool ok = false;
+  BOOST_CHECK_EQUAL(f.helm->getInfoBuffer().dQuery("A", ok), 7.0);
+}
+
+BOOST_AUTO_TEST_CASE(nostarve_fails_the_behavior) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  HelmFixture f("Behavior = BHV_TestSpeed\n{\n name = s\n nostarve = NAV_X, 2\n}\n", o);
+  f.mail("NAV_X", 1.0);
+  auto r = f.step();
+  BOOST_CHECK(r.decided);
+  r = f.step();
+  BOOST_CHECK(r.decided);  // 2 s old: still fresh enough
+  r = f.step();            // 3 s old
+  BOOST_CHECK(posted(r, "IVPHELM_ALLSTOP", "BehaviorError"));
+  BOOST_CHECK_EQUAL(postsOf(r, "BHV_ERROR").size(), 1u);
+}
