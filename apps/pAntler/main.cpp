@@ -56,6 +56,12 @@ int main(int argc, char** argv) {
     case AntlerCommandLine::Mode::Usage:
       std::cout << kUsage;
       return kFailure;
+    case AntlerCommandLine::Mode::Help:
+      std::cout << kUsage;
+      return 0;
+    case AntlerCommandLine::Mode::Version:
+      std::cout << "pAntler " << MOOSIVP_VERSION << " (moosivp, C++ reimplementation)\n";
+      return 0;
     case AntlerCommandLine::Mode::Drone:
       std::cerr << "pAntler: the headless drone form (DBHOST DBPORT ANTLERNAME) of a "
                    "distributed Antler is not supported yet"

@@ -8,6 +8,12 @@ AntlerCommandLine AntlerCommandLine::parse(const std::vector<std::string>& args)
   AntlerCommandLine cl;
   std::vector<std::string> positional;
   for (const std::string& a : args) {
+    // The original has no help or version switch (it reads them as a mission file or a
+    // bad overload); answering them costs nothing.
+    if (a == "-h" || a == "--help" || a == "-v" || a == "--version") {
+      cl.mode = (a == "-h" || a == "--help") ? Mode::Help : Mode::Version;
+      return cl;
+    }
     if (!strBegins(a, "--")) {
       positional.push_back(a);
     } else if (MOOSStrCmp(a, "--quiet")) {

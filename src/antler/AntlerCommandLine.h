@@ -7,7 +7,7 @@
 #include <vector>
 
 struct AntlerCommandLine {
-  enum class Mode { Primary, Filtered, Drone, Usage, Error };
+  enum class Mode { Primary, Filtered, Drone, Usage, Help, Version, Error };
 
   Mode mode = Mode::Usage;
   std::string mission_file;

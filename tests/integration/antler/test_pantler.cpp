@@ -356,6 +356,10 @@ BOOST_AUTO_TEST_CASE(command_line_and_mission_errors) {
   BOOST_CHECK_EQUAL(status, 255);
   BOOST_CHECK(out.find("Usage") != std::string::npos);
 
+  std::tie(status, out) = run({"--help"});
+  BOOST_CHECK_EQUAL(status, 0);
+  BOOST_CHECK(out.find("Usage") != std::string::npos);
+
   std::tie(status, out) = run({"a.moos", "--nogui"});
   BOOST_CHECK_EQUAL(status, 255);
   BOOST_CHECK(out.find("error incomplete overloading of parameter  --nogui=value") !=

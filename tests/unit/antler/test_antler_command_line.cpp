@@ -40,3 +40,10 @@ BOOST_AUTO_TEST_CASE(quiet_terse_and_bad_switches) {
                     "error incomplete overloading of parameter  --nogui=value (are there "
                     "extraneous whitespaces?)");
 }
+
+BOOST_AUTO_TEST_CASE(help_and_version) {
+  BOOST_CHECK(AntlerCommandLine::parse({"--help"}).mode == Mode::Help);
+  BOOST_CHECK(AntlerCommandLine::parse({"a.moos", "-h"}).mode == Mode::Help);
+  BOOST_CHECK(AntlerCommandLine::parse({"-v"}).mode == Mode::Version);
+  BOOST_CHECK(AntlerCommandLine::parse({"--version", "--nogui"}).mode == Mode::Version);
+}
