@@ -112,6 +112,7 @@ class MOOSAsyncCommClient::Impl {
   bool writing_ = false;
   bool kick_pending_ = false;
   bool read_paused_ = false;
+  uint64_t paused_gen_ = 0;  // the connection whose reading is paused
   MOOSMSG_LIST inbox_;
   size_t inbox_bytes_ = 0;
   int32_t next_id_ = 0;
@@ -204,7 +205,7 @@ bool MOOSAsyncCommClient::Impl::post(CMOOSMsg& msg, bool keep_id) {
   std::unique_lock<std::mutex> lock(mutex_);
   if (!running_ || stopping_) return false;
   if (!keep_id) msg.m_nID = 0;  // any non-request id: stamp() numbers it
-  stamp(msg);
+  msg.m_sSrc = opt_.name;
   size_t size = msg.GetSizeInBytesWhenSerialised();
   // Connected: wait for room (the comms thread drains the outbox). Disconnected: the
   // oldest mail gives way, counted, since nobody can drain it.
@@ -218,6 +219,7 @@ bool MOOSAsyncCommClient::Impl::post(CMOOSMsg& msg, bool keep_id) {
     outbox_.pop_front();
     ++dropped_;
   }
+  stamp(msg);  // numbered only now, so ids follow outbox order among concurrent posters
   outbox_.push_back(msg);
   outbox_bytes_ += size;
   requestKick();
@@ -242,8 +244,9 @@ bool MOOSAsyncCommClient::Impl::fetch(MOOSMSG_LIST& mail) {
   mail.splice(mail.end(), inbox_);
   inbox_bytes_ = 0;
   if (read_paused_) {
+    // Resume the connection that paused; if it has died meanwhile, readMore ignores it.
     read_paused_ = false;
-    uint64_t gen = gen_;
+    uint64_t gen = paused_gen_;
     asio::post(io_, [this, gen] { readMore(gen); });
   }
   return any;
@@ -395,7 +398,10 @@ void MOOSAsyncCommClient::Impl::onRead(uint64_t gen, size_t n) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     // A full inbox stops reading until the app fetches: TCP holds the rest, nothing is lost.
-    if (inbox_bytes_ > opt_.max_inbox_bytes) read_paused_ = paused = true;
+    if (inbox_bytes_ > opt_.max_inbox_bytes) {
+      read_paused_ = paused = true;
+      paused_gen_ = gen;
+    }
   }
   if (!paused) readMore(gen);
 }

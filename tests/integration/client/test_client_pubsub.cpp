@@ -1,6 +1,8 @@
 #define BOOST_TEST_MODULE client_pubsub
 #include <boost/test/unit_test.hpp>
 
+#include <thread>
+
 #include "ClientFixture.h"
 #include "MOOSDBProcess.h"
 #include "MOOSTime.h"
@@ -175,4 +177,47 @@ BOOST_AUTO_TEST_CASE(posts_before_the_db_exists_are_delivered) {
   MOOSMSG_LIST mail;
   BOOST_REQUIRE(collectUntil(*sub, mail, [](const MOOSMSG_LIST& m) { return !m.empty(); }));
   BOOST_CHECK_EQUAL(mail.front().GetDouble(), 7.0);
+}
+
+BOOST_AUTO_TEST_CASE(tiny_bounds_slow_down_but_never_drop) {
+  moos::test::MOOSDBProcess db;
+  auto make = [&](const std::string& name) {
+    auto c = std::make_unique<MOOSAsyncCommClient>();
+    MOOSClientOptions o;
+    o.host = "127.0.0.1";
+    o.port = db.port();
+    o.name = name;
+    o.quiet = true;
+    o.max_inbox_bytes = 2000;   // a few dozen messages
+    o.max_outbox_bytes = 2000;
+    c->Run(o);
+    return c;
+  };
+  auto sub = make("sub");
+  auto pub = make("pub");
+  BOOST_REQUIRE(sub->WaitUntilConnected(5) && pub->WaitUntilConnected(5));
+  sub->Register("Q", 0);
+  MOOSMSG_LIST mail;
+  BOOST_REQUIRE(collectUntil(*sub, mail, [&](const MOOSMSG_LIST& m) {
+    pub->Notify("Q", -1.0);
+    return !m.empty();
+  }));
+  pub->Flush(5);
+  collectUntil(*sub, mail, [](const MOOSMSG_LIST&) { return false; }, 0.3);
+  mail.clear();
+  const int n = 5000;
+  std::thread poster([&] {
+    for (int i = 0; i < n; ++i) pub->Notify("Q", double(i));  // blocks while the outbox is full
+  });
+  // Fetch slowly, so the subscriber's inbox fills and its reading pauses.
+  BOOST_CHECK(collectUntil(*sub, mail, [&](const MOOSMSG_LIST& m) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return m.size() >= size_t(n);
+  }, 60));
+  poster.join();
+  BOOST_CHECK_EQUAL(mail.size(), size_t(n));
+  int expect = 0;
+  bool ordered = true;
+  for (const CMOOSMsg& m : mail) ordered = ordered && m.GetDouble() == expect++;
+  BOOST_CHECK(ordered);
 }
