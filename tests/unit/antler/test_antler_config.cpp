@@ -1,5 +1,6 @@
 #define BOOST_TEST_MODULE antler_config
 #include <boost/test/unit_test.hpp>
+#include <random>
 
 #include "AntlerConfig.h"
 
@@ -99,4 +100,31 @@ BOOST_AUTO_TEST_CASE(real_fixture_mission) {
   BOOST_CHECK_EQUAL(c->launches.front().run.program, "MOOSDB");
   BOOST_CHECK_EQUAL(c->launches[5].run.program, "pMarineViewer");  // tab-separated in the file
   BOOST_CHECK_EQUAL(c->launches.back().run.program, "pRealm");
+}
+
+// ANTLER blocks assembled at random from Run-line fragments parse without crashing.
+BOOST_AUTO_TEST_CASE(random_blocks_never_crash) {
+  const std::vector<std::string> pieces = {"Run = ",      "pA",     "@",
+                                           "~",           ",",      "=",
+                                           "NewConsole=", "true",   "ExtraProcessParams=",
+                                           "XConfig=",    "P",      "/",
+                                           "PATH=",       "SYSTEM", "InhibitMOOSParams=",
+                                           "x",           " ",      "\t"};
+  std::mt19937 random(777);
+  for (int round = 0; round < 500; ++round) {
+    std::string block = "ProcessConfig = ANTLER\n{\n  P = a, b,,c\n";
+    for (int line = 0; line < 5; ++line) {
+      block += "  Run = ";
+      for (int i = static_cast<int>(random() % 10); i > 0; --i)
+        block += pieces[random() % pieces.size()];
+      block += "\n";
+    }
+    block += "}\n";
+    std::optional<AntlerConfig> c = AntlerConfig::fromMission(MissionFile::fromString(block));
+    BOOST_REQUIRE(c);
+    for (const AntlerLaunch& l : c->launches) {
+      BOOST_CHECK(!l.run.program.empty());
+      BOOST_CHECK(!l.run.moos_name.empty());
+    }
+  }
 }

@@ -7,6 +7,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "MBUtils.h"
@@ -596,4 +597,42 @@ BOOST_AUTO_TEST_CASE(crlf_and_files_without_final_newline) {
   write("empty.moos", "");
   BOOST_CHECK_EQUAL(nsplug({"empty.moos", "o.moos", "-f"}).status, 0);
   BOOST_CHECK_EQUAL(read("o.moos"), "\n");
+}
+
+// Templates assembled at random from directive and macro fragments: whatever the mix,
+// nsplug returns 0 or 1 and never crashes or hangs.
+BOOST_AUTO_TEST_CASE(random_templates_never_crash) {
+  TempDir t;
+  const std::vector<std::string> pieces = {"#ifdef A",
+                                           "#ifdef A || B && C",
+                                           "#elseifdef B",
+                                           "#else",
+                                           "#endif",
+                                           "#ifndef A B",
+                                           "#define A",
+                                           "#define B $(A)$(A)",
+                                           "#define",
+                                           "#include r.moos",
+                                           "#include r.moos <t>",
+                                           "#include nope.moos",
+                                           "<tag><t>",
+                                           "$(A",
+                                           "$(A=$(B))",
+                                           "%(B:=x)",
+                                           "x = $(A) %(B)",
+                                           "// $(Z)",
+                                           "\t#ifdef\tA",
+                                           "$(",
+                                           ")",
+                                           "#",
+                                           ""};
+  std::mt19937 random(12345);
+  for (int round = 0; round < 300; ++round) {
+    std::string text;
+    int lines = static_cast<int>(random() % 12);
+    for (int i = 0; i < lines; ++i) text += pieces[random() % pieces.size()] + "\n";
+    write("r.moos", text);
+    Run r = nsplug({"r.moos", "o.moos", "-f", round % 2 ? "A=1" : "B", round % 3 ? "-l" : "-s"});
+    BOOST_CHECK_MESSAGE(r.status == 0 || r.status == 1, "status " << r.status << " for\n" << text);
+  }
 }
