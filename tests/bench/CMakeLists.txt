@@ -1,1 +1,3 @@
 add_subdirectory(ivp)
+add_subdirectory(moosdb)
+add_subdirectory(alog)

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "MOOSTime.h"
 #include "WireCodec.h"
@@ -25,6 +26,7 @@ constexpr size_t kReadChunk = 64u << 10;          // minimum free space offered 
 constexpr double kSweepSeconds = 0.1;             // time-out checks
 constexpr double kClosingGraceSeconds = 2.0;      // how long a POISONed peer may linger
 constexpr size_t kIdleBufferKeep = 256u << 10;    // read buffers shrink back after big packets
+constexpr double kStallSeconds = 0.25;            // no write progress this long = not reading
 
 double secondsSince(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -51,6 +53,14 @@ class DBServer::Impl {
   // Called at the end of every handler that may have produced mail or cut-offs.
   void flushAll();
   void admitted(ClientId id, const std::shared_ptr<Connection>& c) { serving_[id] = c; }
+  // Back-pressure (docs/moosdb.md): while a client that is still reading has more than half
+  // its queue bound pending, no further input is read from anyone, so a slow reader costs
+  // publishers speed instead of losing mail. A client that has made no write progress for
+  // kStallSeconds no longer holds others back; its queue then runs into the bound.
+  void reviewCongestion(Connection* c);
+  bool readsPaused() const { return !congested_.empty(); }
+  void pauseReading(const std::shared_ptr<Connection>& c) { paused_.push_back(c); }
+  void resumeAll();
   void closed(Connection* c, ClientId id);
   void log(const std::string& line) { log_(line); }
 
@@ -79,6 +89,8 @@ class DBServer::Impl {
   asio::signal_set signals_;
   std::unordered_map<Connection*, std::shared_ptr<Connection>> connections_;
   std::unordered_map<ClientId, std::weak_ptr<Connection>> serving_;
+  std::unordered_set<Connection*> congested_;
+  std::vector<std::weak_ptr<Connection>> paused_;
   std::vector<ClientId> dirty_scratch_;
   std::vector<std::pair<ClientId, std::string>> cut_scratch_;
   bool flushing_ = false;
@@ -95,30 +107,54 @@ class Connection : public std::enable_shared_from_this<Connection> {
     socket_.set_option(tcp::no_delay(true), ec);
     auto ep = socket_.remote_endpoint(ec);
     peer_ = ec ? "unknown peer" : ep.address().to_string() + ":" + std::to_string(ep.port());
-    last_heard_ = accepted_;
+    last_heard_ = last_progress_ = accepted_;
   }
 
   void start() { read(); }
 
-  // Starts a write of everything the core has ready, unless one is in flight: completion
-  // picks up whatever accumulated meanwhile, so a busy client gets its backlog in one write.
+  // Writes everything the core has ready, unless a write is in flight: its completion picks
+  // up whatever accumulated meanwhile, so a busy client gets its backlog in one write.
+  // write_some rather than write so that partial progress is seen (back-pressure, stalls).
   void flush() {
     if (writing_ || closed_ || stage_ != Stage::Serving) return;
-    server_.core().takeReady(id_, out_);
-    if (out_.empty()) return;
+    if (out_off_ == out_.size()) {
+      out_.clear();
+      out_off_ = 0;
+      server_.core().takeReady(id_, out_);
+    }
+    server_.reviewCongestion(this);
+    if (out_off_ == out_.size()) return;
     writing_ = true;
     auto self = shared_from_this();
-    asio::async_write(socket_, asio::buffer(out_),
-                      [self](const boost::system::error_code& ec, size_t) {
-                        self->writing_ = false;
-                        self->out_.clear();
-                        if (ec) {
-                          self->close("write failed: " + ec.message());
-                        } else {
-                          self->flush();
-                        }
-                        self->server_.flushAll();
-                      });
+    socket_.async_write_some(
+        asio::buffer(out_.data() + out_off_, out_.size() - out_off_),
+        [self](const boost::system::error_code& ec, size_t n) {
+          self->writing_ = false;
+          if (ec) {
+            self->close("write failed: " + ec.message());
+          } else {
+            self->out_off_ += n;
+            self->last_progress_ = Clock::now();
+            self->flush();
+          }
+          self->server_.flushAll();
+        });
+  }
+
+  // Bytes owed to the client: the part of the current write not yet taken by the socket
+  // plus what the core still holds.
+  size_t pending() const {
+    const DBClient* c = server_.core().client(id_);
+    return (out_.size() - out_off_) + (c ? c->outbox.bytes() : 0);
+  }
+  bool progressing() const { return secondsSince(last_progress_) < kStallSeconds; }
+  bool serving() const { return stage_ == Stage::Serving && !closed_; }
+
+  void resumeReading() {
+    if (!paused_) return;
+    paused_ = false;
+    last_heard_ = Clock::now();  // a paused client was not silent; we were not listening
+    read();
   }
 
   // Closes the connection and forgets the client; `why` goes to the log.
@@ -141,7 +177,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
         close(stage_ == Stage::Banner ? "no banner within the handshake time-out"
                                       : "no handshake within the handshake time-out");
     } else if (stage_ == Stage::Serving) {
-      if (secondsSince(last_heard_) > o.client_timeout)
+      if (!paused_ && secondsSince(last_heard_) > o.client_timeout)
         close("silent for more than " + std::to_string(o.client_timeout) + " s");
     } else if (secondsSince(last_heard_) > kClosingGraceSeconds) {
       close("refused peer did not disconnect");
@@ -157,6 +193,11 @@ class Connection : public std::enable_shared_from_this<Connection> {
 
   void read() {
     if (closed_) return;
+    if (stage_ == Stage::Serving && server_.readsPaused()) {
+      paused_ = true;
+      server_.pauseReading(shared_from_this());
+      return;
+    }
     if (buf_.size() - tail_ < kReadChunk) {
       // Move unread bytes to the front before growing, so a buffer only grows for big packets.
       if (head_ > 0) {
@@ -276,13 +317,16 @@ class Connection : public std::enable_shared_from_this<Connection> {
   Stage stage_ = Stage::Banner;
   bool closed_ = false;
   bool writing_ = false;
+  bool paused_ = false;
   Clock::time_point accepted_;
+  Clock::time_point last_progress_;
   Clock::time_point last_heard_;
   std::vector<char> buf_;
   size_t head_ = 0, tail_ = 0;
   size_t want_ = 0;
   std::vector<CMOOSMsg> messages_;
   std::string out_;
+  size_t out_off_ = 0;
 };
 
 int DBServer::Impl::listen(std::string& error) {
@@ -331,6 +375,9 @@ void DBServer::Impl::scheduleSweep() {
     all.reserve(connections_.size());
     for (auto& [p, c] : connections_) all.push_back(c);
     for (auto& c : all) c->sweep();
+    // A congested client that stopped making progress releases the others here.
+    std::vector<Connection*> congested(congested_.begin(), congested_.end());
+    for (Connection* c : congested) reviewCongestion(c);
     flushAll();
     scheduleSweep();
   });
@@ -372,7 +419,30 @@ void DBServer::Impl::flushAll() {
   flushing_ = false;
 }
 
+void DBServer::Impl::reviewCongestion(Connection* c) {
+  const size_t high = options_.core.max_client_queue / 2;
+  const size_t low = options_.core.max_client_queue / 4;
+  const size_t pending = c->pending();
+  const bool was = congested_.count(c) > 0;
+  const bool now = c->serving() && c->progressing() && (pending > high || (was && pending > low));
+  if (now == was) return;
+  if (now) {
+    congested_.insert(c);
+    return;
+  }
+  congested_.erase(c);
+  if (congested_.empty()) resumeAll();
+}
+
+void DBServer::Impl::resumeAll() {
+  auto resume = std::move(paused_);
+  paused_.clear();
+  for (auto& w : resume)
+    if (auto p = w.lock()) p->resumeReading();
+}
+
 void DBServer::Impl::closed(Connection* c, ClientId id) {
+  if (congested_.erase(c) && congested_.empty()) resumeAll();
   if (id) {
     serving_.erase(id);
     core_.disconnect(id);
