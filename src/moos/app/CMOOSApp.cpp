@@ -134,8 +134,8 @@ bool CMOOSApp::Configure(const std::string& name, const MissionFile& mission) {
   };
   if (auto v = firstOf(block_.app_tick, cl_double("moos_app_tick"), block_.moos_app_tick))
     app_tick_ = *v;
-  if (auto v = firstOf(block_.max_app_tick, cl_double("moos_max_app_tick"),
-                       block_.moos_max_app_tick))
+  if (auto v =
+          firstOf(block_.max_app_tick, cl_double("moos_max_app_tick"), block_.moos_max_app_tick))
     max_app_tick_ = *v;
   if (auto it = cl.options.find("moos_comms_tick"); it != cl.options.end() && isNumber(it->second))
     comms_tick_ = std::atof(it->second.c_str());
@@ -143,10 +143,9 @@ bool CMOOSApp::Configure(const std::string& name, const MissionFile& mission) {
     comms_tick_ = *block_.comms_tick;
   if (comms_tick_ < 0) comms_tick_ = 1;
   std::optional<double> cl_mode = cl_double("moos_iterate_mode");
-  std::optional<int> mode =
-      firstOf(block_.iterate_mode,
-              cl_mode ? std::optional<int>(static_cast<int>(*cl_mode)) : std::nullopt,
-              block_.moos_iterate_mode);
+  std::optional<int> mode = firstOf(
+      block_.iterate_mode, cl_mode ? std::optional<int>(static_cast<int>(*cl_mode)) : std::nullopt,
+      block_.moos_iterate_mode);
   if (mode) SetIterateMode(*mode);
 
   sort_mail_ = !(cl.flag("moos_no_sort_mail") || block_.no_sort_mail.value_or(false)) &&
@@ -352,7 +351,9 @@ void CMOOSApp::PostStatusIfDue() {
 // Iterate runs on its own clock).
 void CMOOSApp::Loop() {
   double warp = GetMOOSTimeWarp();
-  auto period = [&](double hz) { return hz > 0 ? realSeconds(1.0 / (hz * warp)) : Clock::duration(0); };
+  auto period = [&](double hz) {
+    return hz > 0 ? realSeconds(1.0 / (hz * warp)) : Clock::duration(0);
+  };
   Clock::time_point next_iterate = Clock::now();
   Clock::time_point last_mail = Clock::time_point::min();
   while (!quit_) {
@@ -423,8 +424,7 @@ bool CMOOSApp::Notify(const std::string& var, const void* data, size_t size,
                       const std::string& source_aux, double time) {
   return RecordPost(var, comms_ && comms_->Notify(var, data, size, source_aux, time));
 }
-bool CMOOSApp::Notify(const std::string& var, const std::vector<unsigned char>& data,
-                      double time) {
+bool CMOOSApp::Notify(const std::string& var, const std::vector<unsigned char>& data, double time) {
   return RecordPost(var, comms_ && comms_->Notify(var, data, time));
 }
 bool CMOOSApp::Notify(const std::string& var, const std::vector<unsigned char>& data,
@@ -510,14 +510,16 @@ void CMOOSApp::PrintHelp(std::ostream& out) const {
       << "  --moos_quit_on_iterate_fail\n\n"
       << "Note: If argv[2] does not otherwise match a known option, then it will be\n"
       << "      interpreted as a run alias. This is to support pAntler launching conventions.\n";
-  if (!params_.empty()) out << "\nConfiguration parameters (ProcessConfig = " << n << "):\n"
-                            << params_.helpText();
+  if (!params_.empty())
+    out << "\nConfiguration parameters (ProcessConfig = " << n << "):\n" << params_.helpText();
   out << "\nParameters every app reads from its block:\n" << base_params_.helpText();
 }
 
 void CMOOSApp::PrintExample(std::ostream& out) const {
   std::string bar(70, '=');
-  out << bar << "\n" << app_name_ << " Example MOOS Configuration\n" << bar << "\n\n"
+  out << bar << "\n"
+      << app_name_ << " Example MOOS Configuration\n"
+      << bar << "\n\n"
       << "ProcessConfig = " << app_name_ << "\n{\n"
       << "  AppTick   = " << doubleToStringX(app_tick_, 6) << "\n"
       << "  CommsTick = " << doubleToStringX(comms_tick_, 6) << "\n";

@@ -69,8 +69,8 @@ class CMOOSApp {
   bool Notify(const std::string& var, const char* value, const std::string& source_aux,
               double time = -1);
   bool Notify(const std::string& var, const void* data, size_t size, double time = -1);
-  bool Notify(const std::string& var, const void* data, size_t size,
-              const std::string& source_aux, double time = -1);
+  bool Notify(const std::string& var, const void* data, size_t size, const std::string& source_aux,
+              double time = -1);
   bool Notify(const std::string& var, const std::vector<unsigned char>& data, double time = -1);
   bool Notify(const std::string& var, const std::vector<unsigned char>& data,
               const std::string& source_aux, double time = -1);

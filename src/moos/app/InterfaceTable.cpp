@@ -31,7 +31,8 @@ void section(std::ostringstream& out, const char* title,
 std::string InterfaceTable::text(const std::string& app_name) const {
   std::ostringstream out;
   std::string title = app_name + " INTERFACE";
-  out << std::string(title.size() + 10, '=') << "\n" << title << "\n"
+  out << std::string(title.size() + 10, '=') << "\n"
+      << title << "\n"
       << std::string(title.size() + 10, '=') << "\n\n";
   section(out, "SUBSCRIPTIONS:", subs_);
   section(out, "PUBLICATIONS:", pubs_);

@@ -36,8 +36,7 @@ bool MissionReader::GetConfigurationParam(const std::string& name, std::string& 
 bool MissionReader::GetConfigurationParam(const std::string& name, double& value) const {
   std::string s;
   // As the original: the value must start with a digit or '-' (essentials §1.3).
-  if (!GetConfigurationParam(name, s) || s.empty() || !(isdigit(s[0]) || s[0] == '-'))
-    return false;
+  if (!GetConfigurationParam(name, s) || s.empty() || !(isdigit(s[0]) || s[0] == '-')) return false;
   value = std::atof(s.c_str());
   return true;
 }

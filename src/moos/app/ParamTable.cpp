@@ -55,8 +55,8 @@ ParamTable& ParamTable::add(const std::string& name, double& target, const std::
 
 ParamTable& ParamTable::add(const std::string& name, double& target, double min, double max,
                             const std::string& doc) {
-  return push({name, ParamType::Double, rangeText(min, max), doubleToStringX(target, 6), doc,
-               false, [&target, min, max](const std::string& v, std::string& why) {
+  return push({name, ParamType::Double, rangeText(min, max), doubleToStringX(target, 6), doc, false,
+               [&target, min, max](const std::string& v, std::string& why) {
                  double d = 0;
                  if (!setDoubleOnString(d, v)) {
                    why = "expected a number";
@@ -72,8 +72,7 @@ ParamTable& ParamTable::add(const std::string& name, double& target, double min,
                }});
 }
 
-ParamTable& ParamTable::add(const std::string& name, std::string& target,
-                            const std::string& doc) {
+ParamTable& ParamTable::add(const std::string& name, std::string& target, const std::string& doc) {
   return push({name, ParamType::String, "string", target, doc, false,
                [&target](const std::string& v, std::string&) {
                  target = v;
@@ -96,8 +95,8 @@ ParamTable& ParamTable::add(const std::string& name, std::vector<std::string>& t
 ParamTable& ParamTable::add(const std::string& name, const std::string& type_text,
                             const std::string& default_text, const std::string& doc,
                             Handler handler, bool repeatable) {
-  return push({name, ParamType::Custom, type_text, default_text, doc, repeatable,
-               std::move(handler)});
+  return push(
+      {name, ParamType::Custom, type_text, default_text, doc, repeatable, std::move(handler)});
 }
 
 const ParamSpec* ParamTable::find(const std::string& name) const {
@@ -137,12 +136,12 @@ std::vector<std::string> ParamTable::apply(const std::vector<ConfigParam>& block
 
 std::string ParamTable::exampleLines() const {
   size_t width = 0;
-  for (const ParamSpec& s : specs_) width = std::max(width, s.name.size() + 3 + s.default_text.size());
+  for (const ParamSpec& s : specs_)
+    width = std::max(width, s.name.size() + 3 + s.default_text.size());
   std::ostringstream out;
   for (const ParamSpec& s : specs_) {
     std::string assign = s.name + " = " + s.default_text;
-    out << "  " << assign << std::string(width - assign.size() + 2, ' ') << "// " << s.doc
-        << "\n";
+    out << "  " << assign << std::string(width - assign.size() + 2, ' ') << "// " << s.doc << "\n";
   }
   return out.str();
 }

@@ -32,7 +32,9 @@ void AppCast::setMaxEvents(size_t n) {
   if (events_.size() > max_events_) events_.resize(max_events_);
 }
 
-void AppCast::setMaxRunWarnings(size_t n) { max_run_warnings_ = std::clamp<size_t>(n, 1, kMaxListSize); }
+void AppCast::setMaxRunWarnings(size_t n) {
+  max_run_warnings_ = std::clamp<size_t>(n, 1, kMaxListSize);
+}
 
 void AppCast::addConfigWarning(const std::string& text) {
   if (config_warnings_.size() < kMaxConfigWarnings) config_warnings_.push_back(text);

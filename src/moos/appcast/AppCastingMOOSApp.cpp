@@ -165,6 +165,4 @@ void AppCastingMOOSApp::reportUnhandledConfigWarning(const std::string& original
 
 void AppCastingMOOSApp::reportRunWarning(const std::string& text) { m_ac.addRunWarning(text); }
 
-void AppCastingMOOSApp::retractRunWarning(const std::string& text) {
-  m_ac.retractRunWarning(text);
-}
+void AppCastingMOOSApp::retractRunWarning(const std::string& text) { m_ac.retractRunWarning(text); }

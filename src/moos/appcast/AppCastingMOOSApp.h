@@ -54,8 +54,8 @@ class AppCastingMOOSApp : public CMOOSApp {
 
   std::stringstream m_msgs;
   unsigned int m_iteration = 0;
-  double m_curr_time = 0;         // MOOS time at the start of this iteration
-  double m_start_time = 0;        // MOOS time at start-up (event times are relative to it)
+  double m_curr_time = 0;        // MOOS time at the start of this iteration
+  double m_start_time = 0;       // MOOS time at start-up (event times are relative to it)
   std::string m_host_community;  // the global Community, else the DB's
 
  private:

@@ -94,8 +94,7 @@ bool InProcessComms::UnRegister(const std::string& var) {
   return subs_.remove(var);
 }
 
-bool InProcessComms::UnRegister(const std::string& var_pattern,
-                                const std::string& app_pattern) {
+bool InProcessComms::UnRegister(const std::string& var_pattern, const std::string& app_pattern) {
   std::lock_guard<std::mutex> lock(mutex_);
   return subs_.remove(var_pattern, app_pattern);
 }

@@ -22,7 +22,7 @@ using tcp = asio::ip::tcp;
 
 namespace {
 
-constexpr double kHeartbeatPeriod = 1.0;     // real seconds between TIMING messages (§6.1)
+constexpr double kHeartbeatPeriod = 1.0;  // real seconds between TIMING messages (§6.1)
 constexpr auto kHeartbeatCheck = std::chrono::milliseconds(333);
 constexpr size_t kReadChunk = 256 * 1024;
 
@@ -171,9 +171,10 @@ void MOOSAsyncCommClient::Impl::close(bool flush_first) {
 
 bool MOOSAsyncCommClient::Impl::flush(double timeout_s) {
   std::unique_lock<std::mutex> lock(mutex_);
-  return cv_.wait_for(lock, seconds(timeout_s), [this] {
-    return (outbox_.empty() && !writing_) || !connected_ || stopping_;
-  }) && outbox_.empty() && !writing_;
+  return cv_.wait_for(
+             lock, seconds(timeout_s),
+             [this] { return (outbox_.empty() && !writing_) || !connected_ || stopping_; }) &&
+         outbox_.empty() && !writing_;
 }
 
 bool MOOSAsyncCommClient::Impl::waitConnected(double timeout_s) {
@@ -289,7 +290,8 @@ void MOOSAsyncCommClient::Impl::connect() {
         if (gen != gen_) return;
         if (ec) return fail(gen, "cannot resolve " + opt_.host + ": " + ec.message());
         asio::async_connect(
-            socket_, results, [this, gen](const boost::system::error_code& ec2, const tcp::endpoint&) {
+            socket_, results,
+            [this, gen](const boost::system::error_code& ec2, const tcp::endpoint&) {
               if (gen != gen_) return;
               if (ec2) return fail(gen, "");  // DB not up (yet): retry quietly
               boost::system::error_code ignored;
@@ -421,8 +423,8 @@ bool MOOSAsyncCommClient::Impl::handleWelcome(const std::vector<CMOOSMsg>& msgs)
       poisoned_ = true;
       poison_reason_ = w.m_sVal;
     }
-    std::fprintf(stderr, "MOOS client %s: the DB refused the connection: %s\n",
-                 opt_.name.c_str(), w.m_sVal.c_str());
+    std::fprintf(stderr, "MOOS client %s: the DB refused the connection: %s\n", opt_.name.c_str(),
+                 w.m_sVal.c_str());
     fail(gen, "");
     return false;
   }
@@ -438,8 +440,8 @@ bool MOOSAsyncCommClient::Impl::handleWelcome(const std::vector<CMOOSMsg>& msgs)
     community_ = w.m_sOriginatingCommunity;
     db_host_ = host;
   }
-  say("MOOS client " + opt_.name + ": connected to " + opt_.host + ":" +
-      std::to_string(opt_.port) + " (community " + community_ + ")");
+  say("MOOS client " + opt_.name + ": connected to " + opt_.host + ":" + std::to_string(opt_.port) +
+      " (community " + community_ + ")");
   // The callback runs before the client counts as connected, so whatever it registers is
   // recorded and goes out with the rest below, and WaitUntilConnected() returns after it.
   owner_.FireConnect();
@@ -618,13 +620,13 @@ bool MOOSAsyncCommClient::Register(const std::string& var, double interval) {
   return impl_->subscribe(SubscriptionSet::registerMessage(var, interval), ok);
 }
 
-bool MOOSAsyncCommClient::Register(const std::string& var_pattern,
-                                   const std::string& app_pattern, double interval) {
+bool MOOSAsyncCommClient::Register(const std::string& var_pattern, const std::string& app_pattern,
+                                   double interval) {
   std::lock_guard<std::mutex> lock(impl_->mutex_);
   bool ok = impl_->subs_.add(var_pattern, app_pattern, interval);
-  return impl_->subscribe(SubscriptionSet::wildcardMessage(var_pattern, app_pattern, interval,
-                                                           impl_->opt_.name, true),
-                          ok);
+  return impl_->subscribe(
+      SubscriptionSet::wildcardMessage(var_pattern, app_pattern, interval, impl_->opt_.name, true),
+      ok);
 }
 
 bool MOOSAsyncCommClient::UnRegister(const std::string& var) {
@@ -638,15 +640,12 @@ bool MOOSAsyncCommClient::UnRegister(const std::string& var_pattern,
   std::lock_guard<std::mutex> lock(impl_->mutex_);
   bool had = impl_->subs_.remove(var_pattern, app_pattern);
   return impl_->subscribe(
-      SubscriptionSet::wildcardMessage(var_pattern, app_pattern, 0, impl_->opt_.name, false),
-      had);
+      SubscriptionSet::wildcardMessage(var_pattern, app_pattern, 0, impl_->opt_.name, false), had);
 }
 
 bool MOOSAsyncCommClient::Fetch(MOOSMSG_LIST& mail) { return impl_->fetch(mail); }
 
-bool MOOSAsyncCommClient::HasMail() const {
-  return impl_->hasMail();
-}
+bool MOOSAsyncCommClient::HasMail() const { return impl_->hasMail(); }
 
 bool MOOSAsyncCommClient::ServerRequest(const std::string& what, MOOSMSG_LIST& answers,
                                         double timeout_s) {

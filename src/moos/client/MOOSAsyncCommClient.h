@@ -16,7 +16,7 @@
 struct MOOSClientOptions {
   std::string host = "localhost";
   int port = 9000;
-  std::string name;                  // the client name sent in the handshake
+  std::string name;                   // the client name sent in the handshake
   double reconnect_interval_s = 1.0;  // real seconds between connection attempts
   double handshake_timeout_s = 5.0;   // real seconds to wait for the welcome
   // Skew correction against the DB clock; switched off by itself when the DB runs on this

@@ -63,8 +63,8 @@ class MOOSComms {
               double time = -1);
   // Binary payloads; an empty payload is refused (nothing is sent).
   bool Notify(const std::string& var, const void* data, size_t size, double time = -1);
-  bool Notify(const std::string& var, const void* data, size_t size,
-              const std::string& source_aux, double time = -1);
+  bool Notify(const std::string& var, const void* data, size_t size, const std::string& source_aux,
+              double time = -1);
   bool Notify(const std::string& var, const std::vector<unsigned char>& data, double time = -1);
   bool Notify(const std::string& var, const std::vector<unsigned char>& data,
               const std::string& source_aux, double time = -1);

@@ -30,13 +30,11 @@ bool SubscriptionSet::covers(const std::string& var, const std::string& source) 
   return false;
 }
 
-std::vector<CMOOSMsg> SubscriptionSet::registrationMessages(
-    const std::string& client_name) const {
+std::vector<CMOOSMsg> SubscriptionSet::registrationMessages(const std::string& client_name) const {
   std::vector<CMOOSMsg> out;
   for (const auto& [var, interval] : vars_) out.push_back(registerMessage(var, interval));
   for (const auto& [patterns, interval] : wildcards_)
-    out.push_back(
-        wildcardMessage(patterns.first, patterns.second, interval, client_name, true));
+    out.push_back(wildcardMessage(patterns.first, patterns.second, interval, client_name, true));
   return out;
 }
 
@@ -55,7 +53,6 @@ CMOOSMsg SubscriptionSet::wildcardMessage(const std::string& var_pattern,
   std::ostringstream spec;
   spec << "AppPattern=" << app_pattern << ",VarPattern=" << var_pattern
        << ",Interval=" << (add ? (interval < 0 ? 0 : interval) : 0.0);
-  CMOOSMsg msg(add ? MOOS_WILDCARD_REGISTER : MOOS_WILDCARD_UNREGISTER, client_name,
-               spec.str());
+  CMOOSMsg msg(add ? MOOS_WILDCARD_REGISTER : MOOS_WILDCARD_UNREGISTER, client_name, spec.str());
   return msg;
 }

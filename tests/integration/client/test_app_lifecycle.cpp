@@ -1,7 +1,6 @@
 #define BOOST_TEST_MODULE app_lifecycle
-#include <boost/test/unit_test.hpp>
-
 #include <algorithm>
+#include <boost/test/unit_test.hpp>
 #include <cstdio>
 
 #include "AppCast.h"
@@ -79,9 +78,9 @@ BOOST_AUTO_TEST_CASE(lifecycle_order_mail_before_iterate_and_status) {
   BOOST_CHECK_LT(got, iterate);
   BOOST_CHECK(log.find("config warning") == std::string::npos);  // appcasting app: in the cast
 
-  BOOST_REQUIRE(collectUntil(*probe, mail, [](const MOOSMSG_LIST& m) {
-    return countKey(m, "UCLIENTTESTAPP_STATUS") > 0;
-  }, 6));
+  BOOST_REQUIRE(collectUntil(
+      *probe, mail, [](const MOOSMSG_LIST& m) { return countKey(m, "UCLIENTTESTAPP_STATUS") > 0; },
+      6));
   std::string status = find(mail, "UCLIENTTESTAPP_STATUS")->GetString();
   BOOST_TEST_MESSAGE(status);
   BOOST_CHECK(status.rfind("AppErrorFlag=false,Uptime=", 0) == 0);
@@ -104,16 +103,17 @@ BOOST_AUTO_TEST_CASE(appcast_after_appcast_req_matches_the_terminal) {
   BOOST_REQUIRE(app.waitForOutput("EVENT connect", 10, true));
   // The first few appcasts go out unasked (discovery); after them, silence.
   MOOSMSG_LIST mail;
-  collectUntil(*probe, mail, [](const MOOSMSG_LIST&) { return false; }, 1.0);
+  collectUntil(
+      *probe, mail, [](const MOOSMSG_LIST&) { return false; }, 1.0);
   mail.clear();
-  collectUntil(*probe, mail, [](const MOOSMSG_LIST&) { return false; }, 0.5);
+  collectUntil(
+      *probe, mail, [](const MOOSMSG_LIST&) { return false; }, 0.5);
   BOOST_CHECK_EQUAL(countKey(mail, "APPCAST"), 0u);
 
   probe->Notify("APPCAST_REQ",
                 "node=lifecycle,app=uClientTestApp,duration=3.0,key=probe:app,thresh=any");
-  BOOST_REQUIRE(collectUntil(*probe, mail, [](const MOOSMSG_LIST& m) {
-    return countKey(m, "APPCAST") >= 2;
-  }));
+  BOOST_REQUIRE(collectUntil(*probe, mail,
+                             [](const MOOSMSG_LIST& m) { return countKey(m, "APPCAST") >= 2; }));
   auto cast = AppCast::fromString(find(mail, "APPCAST")->GetString());
   BOOST_REQUIRE(cast);
   BOOST_CHECK_EQUAL(cast->getProcName(), "uClientTestApp");
@@ -124,9 +124,8 @@ BOOST_AUTO_TEST_CASE(appcast_after_appcast_req_matches_the_terminal) {
   BOOST_CHECK_EQUAL(cast->getConfigWarnings()[0],
                     mission.path + ":10: unknown parameter 'bogus_param'");
   // The terminal shows exactly the published report.
-  BOOST_REQUIRE(waitFor([&] {
-    return app.output().find(cast->getFormattedString()) != std::string::npos;
-  }));
+  BOOST_REQUIRE(
+      waitFor([&] { return app.output().find(cast->getFormattedString()) != std::string::npos; }));
 }
 
 BOOST_AUTO_TEST_CASE(app_reconnects_after_db_restart) {
@@ -140,10 +139,12 @@ BOOST_AUTO_TEST_CASE(app_reconnects_after_db_restart) {
   BOOST_REQUIRE(app.waitForOutput("EVENT disconnect", 10, true));
   db = std::make_unique<moos::test::MOOSDBProcess>(
       std::vector<std::string>{"--moos_port=" + std::to_string(port)}, "Community = lifecycle\n");
-  BOOST_REQUIRE(waitFor([&] {
-    std::string log = app.errorOutput();
-    return log.find("EVENT connect") != log.rfind("EVENT connect");
-  }, 10));
+  BOOST_REQUIRE(waitFor(
+      [&] {
+        std::string log = app.errorOutput();
+        return log.find("EVENT connect") != log.rfind("EVENT connect");
+      },
+      10));
   auto probe = startClient("probe", port);
   BOOST_REQUIRE(probe->WaitUntilConnected(5));
   probe->Register("OUT_VAR", 0);
@@ -166,10 +167,13 @@ BOOST_AUTO_TEST_CASE(time_warp_and_alias_from_the_command_line) {
   probe->Register("OUT_VAR", 0);
   probe->Register("UWARPED_STATUS", 0);
   MOOSMSG_LIST mail;
-  BOOST_REQUIRE(collectUntil(*probe, mail, [&](const MOOSMSG_LIST& m) {
-    probe->Notify("IN_VAR", 1.0);
-    return find(m, "OUT_VAR") && find(m, "UWARPED_STATUS");
-  }, 10));
+  BOOST_REQUIRE(collectUntil(
+      *probe, mail,
+      [&](const MOOSMSG_LIST& m) {
+        probe->Notify("IN_VAR", 1.0);
+        return find(m, "OUT_VAR") && find(m, "UWARPED_STATUS");
+      },
+      10));
   BOOST_CHECK_CLOSE(find(mail, "OUT_VAR")->GetTime() / MOOSRealTime(), 10.0, 0.01);
   BOOST_CHECK_EQUAL(find(mail, "OUT_VAR")->GetSource(), "uWarped");
   SetMOOSTimeWarp(1);
@@ -190,13 +194,14 @@ BOOST_AUTO_TEST_CASE(a_mail_flood_neither_loses_mail_nor_stops_iterate) {
     return find(m, "OUT_VAR") != nullptr;
   }));
   mail.clear();
-  collectUntil(*probe, mail, [](const MOOSMSG_LIST&) { return false; }, 0.3);
+  collectUntil(
+      *probe, mail, [](const MOOSMSG_LIST&) { return false; }, 0.3);
   mail.clear();
   const int n = 30000;
   for (int i = 0; i < n; ++i) probe->Notify("IN_VAR", double(i));
-  BOOST_REQUIRE(collectUntil(*probe, mail, [&](const MOOSMSG_LIST& m) {
-    return countKey(m, "OUT_VAR") >= size_t(n);
-  }, 30));
+  BOOST_REQUIRE(collectUntil(
+      *probe, mail, [&](const MOOSMSG_LIST& m) { return countKey(m, "OUT_VAR") >= size_t(n); },
+      30));
   int expect = 0;
   bool ordered = true;
   for (const CMOOSMsg& m : mail)
@@ -220,20 +225,26 @@ BOOST_AUTO_TEST_CASE(iterate_mode_1_answers_mail_without_waiting_for_the_tick) {
   probe->Register("OUT_VAR", 0);
   BOOST_REQUIRE(app.waitForOutput("EVENT connect", 10, true));
   MOOSMSG_LIST mail;
-  BOOST_REQUIRE(collectUntil(*probe, mail, [&](const MOOSMSG_LIST& m) {
-    probe->Notify("IN_VAR", -1.0);
-    return find(m, "OUT_VAR") != nullptr;
-  }, 10));
+  BOOST_REQUIRE(collectUntil(
+      *probe, mail,
+      [&](const MOOSMSG_LIST& m) {
+        probe->Notify("IN_VAR", -1.0);
+        return find(m, "OUT_VAR") != nullptr;
+      },
+      10));
   // AppTick 0.2 Hz would mean up to 5 s; mail-driven iteration answers at once.
   for (int i = 0; i < 3; ++i) {
     mail.clear();
     double sent = MOOSRealTime();
     probe->Notify("IN_VAR", double(i));
-    BOOST_REQUIRE(collectUntil(*probe, mail, [&](const MOOSMSG_LIST& m) {
-      for (const CMOOSMsg& out : m)
-        if (out.GetKey() == "OUT_VAR" && out.GetDouble() == 2 * i) return true;
-      return false;
-    }, 5));
+    BOOST_REQUIRE(collectUntil(
+        *probe, mail,
+        [&](const MOOSMSG_LIST& m) {
+          for (const CMOOSMsg& out : m)
+            if (out.GetKey() == "OUT_VAR" && out.GetDouble() == 2 * i) return true;
+          return false;
+        },
+        5));
     BOOST_CHECK_LT(MOOSRealTime() - sent, 1.0);
   }
 }

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE client_pubsub
 #include <boost/test/unit_test.hpp>
-
 #include <thread>
 
 #include "ClientFixture.h"
@@ -66,11 +65,13 @@ BOOST_AUTO_TEST_CASE(many_messages_arrive_complete_and_in_order) {
   }));
   // Drain the probes, then send a numbered run.
   pub->Flush(5);
-  collectUntil(*sub, probe, [](const MOOSMSG_LIST&) { return false; }, 0.3);
+  collectUntil(
+      *sub, probe, [](const MOOSMSG_LIST&) { return false; }, 0.3);
   const int n = 20000;
   for (int i = 0; i < n; ++i) pub->Notify("N", double(i));
   MOOSMSG_LIST mail;
-  BOOST_REQUIRE(collectUntil(*sub, mail, [&](const MOOSMSG_LIST& m) { return m.size() >= size_t(n); }, 20));
+  BOOST_REQUIRE(collectUntil(
+      *sub, mail, [&](const MOOSMSG_LIST& m) { return m.size() >= size_t(n); }, 20));
   int expect = 0;
   bool ordered = true;
   for (const CMOOSMsg& m : mail) ordered = ordered && m.GetDouble() == expect++;
@@ -98,7 +99,8 @@ BOOST_AUTO_TEST_CASE(wildcards_unregister_and_own_echo) {
   pubw->Notify("W_C", 4.0);
   mail.clear();
   BOOST_REQUIRE(collectUntil(*sub, mail, [](const MOOSMSG_LIST& m) { return countKey(m, "W_C"); }));
-  collectUntil(*sub, mail, [](const MOOSMSG_LIST&) { return false; }, 0.3);
+  collectUntil(
+      *sub, mail, [](const MOOSMSG_LIST&) { return false; }, 0.3);
   BOOST_CHECK_EQUAL(countKey(mail, "W_A"), 1u);
   BOOST_CHECK_EQUAL(countKey(mail, "W_B"), 0u);
   BOOST_CHECK_EQUAL(countKey(mail, "X_A"), 0u);
@@ -113,7 +115,8 @@ BOOST_AUTO_TEST_CASE(wildcards_unregister_and_own_echo) {
   sub->Notify("OWN", 2.0);
   pubw->Notify("W_A", 5.0);
   pubw->Flush(5);
-  collectUntil(*sub, mail, [](const MOOSMSG_LIST&) { return false; }, 0.5);
+  collectUntil(
+      *sub, mail, [](const MOOSMSG_LIST&) { return false; }, 0.5);
   BOOST_CHECK_EQUAL(countKey(mail, "OWN"), 0u);
   BOOST_CHECK_EQUAL(countKey(mail, "W_A"), 0u);
 }
@@ -188,7 +191,7 @@ BOOST_AUTO_TEST_CASE(tiny_bounds_slow_down_but_never_drop) {
     o.port = db.port();
     o.name = name;
     o.quiet = true;
-    o.max_inbox_bytes = 2000;   // a few dozen messages
+    o.max_inbox_bytes = 2000;  // a few dozen messages
     o.max_outbox_bytes = 2000;
     c->Run(o);
     return c;
@@ -203,17 +206,21 @@ BOOST_AUTO_TEST_CASE(tiny_bounds_slow_down_but_never_drop) {
     return !m.empty();
   }));
   pub->Flush(5);
-  collectUntil(*sub, mail, [](const MOOSMSG_LIST&) { return false; }, 0.3);
+  collectUntil(
+      *sub, mail, [](const MOOSMSG_LIST&) { return false; }, 0.3);
   mail.clear();
   const int n = 5000;
   std::thread poster([&] {
     for (int i = 0; i < n; ++i) pub->Notify("Q", double(i));  // blocks while the outbox is full
   });
   // Fetch slowly, so the subscriber's inbox fills and its reading pauses.
-  BOOST_CHECK(collectUntil(*sub, mail, [&](const MOOSMSG_LIST& m) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    return m.size() >= size_t(n);
-  }, 60));
+  BOOST_CHECK(collectUntil(
+      *sub, mail,
+      [&](const MOOSMSG_LIST& m) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        return m.size() >= size_t(n);
+      },
+      60));
   poster.join();
   BOOST_CHECK_EQUAL(mail.size(), size_t(n));
   int expect = 0;

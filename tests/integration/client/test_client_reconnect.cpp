@@ -1,7 +1,6 @@
 #define BOOST_TEST_MODULE client_reconnect
-#include <boost/test/unit_test.hpp>
-
 #include <atomic>
+#include <boost/test/unit_test.hpp>
 
 #include "ClientFixture.h"
 #include "MOOSDBProcess.h"
@@ -58,6 +57,7 @@ BOOST_AUTO_TEST_CASE(subscriptions_survive_a_db_restart) {
     return countKey(m, "R") > 0 && countKey(m, "WILD_1") > 0;
   }));
   MOOSMSG_LIST pubmail;
-  BOOST_CHECK(collectUntil(*pub, pubmail, [](const MOOSMSG_LIST& m) { return countKey(m, "DURING"); }));
+  BOOST_CHECK(
+      collectUntil(*pub, pubmail, [](const MOOSMSG_LIST& m) { return countKey(m, "DURING"); }));
   BOOST_CHECK_EQUAL(sub->GetDroppedOutboxCount(), 0u);
 }

@@ -43,9 +43,9 @@ BOOST_AUTO_TEST_CASE(help_example_interface_version) {
 }
 
 BOOST_AUTO_TEST_CASE(core_variables_options_flags) {
-  AppCommandLine cl = parse({"m.moos", "x", "--moos_port=9001", "--moos_host=10.0.0.1",
-                             "--moos_app_name", "NAME", "--moos_comms_tick", "20",
-                             "--moos_no_comms", "free", "--moos_file=other.moos"});
+  AppCommandLine cl =
+      parse({"m.moos", "x", "--moos_port=9001", "--moos_host=10.0.0.1", "--moos_app_name", "NAME",
+             "--moos_comms_tick", "20", "--moos_no_comms", "free", "--moos_file=other.moos"});
   BOOST_CHECK_EQUAL(cl.value("moos_port").value(), "9001");
   BOOST_CHECK_EQUAL(cl.value("moos_host").value(), "10.0.0.1");
   BOOST_CHECK_EQUAL(cl.options.at("moos_app_name"), "NAME");

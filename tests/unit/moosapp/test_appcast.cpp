@@ -114,7 +114,7 @@ BOOST_AUTO_TEST_CASE(serialisation_round_trip) {
 BOOST_AUTO_TEST_CASE(malformed_input_is_refused_without_crashing) {
   BOOST_CHECK(!AppCast::fromString(""));
   BOOST_CHECK(!AppCast::fromString("garbage"));
-  BOOST_CHECK(!AppCast::fromString("proc=x"));                       // no iteration
+  BOOST_CHECK(!AppCast::fromString("proc=x"));  // no iteration
   BOOST_CHECK(!AppCast::fromString("proc=x!@#iter=abc"));
   BOOST_CHECK(!AppCast::fromString("proc=x!@#iter=1!@#rwarn=nocolon"));
   BOOST_CHECK(!AppCast::fromString("proc=x!@#iter=99999999999999999999"));

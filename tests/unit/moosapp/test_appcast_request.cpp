@@ -19,12 +19,13 @@ BOOST_AUTO_TEST_CASE(parses_the_documented_example) {
 }
 
 BOOST_AUTO_TEST_CASE(all_any_threshold_and_limits) {
-  auto r = AppCastRequest::parse("node=all,app=any,duration=100,key=uMAC_220:app,thresh=run_warning");
+  auto r =
+      AppCastRequest::parse("node=all,app=any,duration=100,key=uMAC_220:app,thresh=run_warning");
   BOOST_REQUIRE(r);
   BOOST_CHECK(r->matches("x", "y"));
   BOOST_CHECK(r->run_warning_only);
   BOOST_CHECK_EQUAL(r->duration, 30.0);
-  BOOST_CHECK(!AppCastRequest::parse("app=x,duration=3"));           // no node
+  BOOST_CHECK(!AppCastRequest::parse("app=x,duration=3"));  // no node
   BOOST_CHECK(!AppCastRequest::parse("node=a,app=x,duration=abc"));
   BOOST_CHECK(!AppCastRequest::parse("node=a,app=x,thresh=sometimes"));
   BOOST_CHECK(!AppCastRequest::parse(""));

@@ -109,8 +109,7 @@ BOOST_AUTO_TEST_CASE(run_warning_threshold) {
   BOOST_REQUIRE(app.StartUp("pCast", MissionFile::fromString(kMission, "c.moos"), comms));
   comms.Connect();
   runStartupCasts(app, comms);
-  comms.Deliver("APPCAST_REQ",
-                std::string("node=all,app=all,duration=3,key=k,thresh=run_warning"));
+  comms.Deliver("APPCAST_REQ", std::string("node=all,app=all,duration=3,key=k,thresh=run_warning"));
   app.Step();
   BOOST_CHECK(casts(comms).empty());
   comms.Deliver("X", 50.0);

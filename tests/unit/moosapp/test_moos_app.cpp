@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE moos_app
 #include <boost/test/unit_test.hpp>
-
 #include <chrono>
 #include <sstream>
 #include <thread>
@@ -133,9 +132,9 @@ BOOST_AUTO_TEST_CASE(configuration_from_the_mission_file) {
 BOOST_AUTO_TEST_CASE(command_line_overrides) {
   TestApp app;
   InProcessComms comms("uTest");
-  app.SetCommandLine(AppCommandLine::parse(std::vector<std::string>{
-      "uTest", "--moos_time_warp=7", "--moos_port=9555", "--moos_name=other",
-      "--moos_app_tick=50"}));
+  app.SetCommandLine(AppCommandLine::parse(
+      std::vector<std::string>{"uTest", "--moos_time_warp=7", "--moos_port=9555",
+                               "--moos_name=other", "--moos_app_tick=50"}));
   BOOST_REQUIRE(app.StartUp("uTest", MissionFile::fromString(kMission, "t.moos"), comms));
   BOOST_CHECK_EQUAL(GetMOOSTimeWarp(), 7);
   BOOST_CHECK_EQUAL(app.GetServerPort(), 9555);

@@ -23,15 +23,14 @@ ParamTable makeTable(Settings& s) {
       .add("ratio", s.ratio, 0, 1, "a fraction")
       .add("label", s.label, "a name")
       .add("var", s.vars, "variables to watch")
-      .add("mode", "fast|slow", "fast", "how to run",
-           [&s](const std::string& v, std::string& why) {
-             if (v != "fast" && v != "slow") {
-               why = "expected fast or slow";
-               return false;
-             }
-             s.mode = v;
-             return true;
-           });
+      .add("mode", "fast|slow", "fast", "how to run", [&s](const std::string& v, std::string& why) {
+        if (v != "fast" && v != "slow") {
+          why = "expected fast or slow";
+          return false;
+        }
+        s.mode = v;
+        return true;
+      });
   return t;
 }
 
