@@ -31,7 +31,9 @@ std::string TextTable::render(const std::string& indent, bool rule) const {
   std::string out = line(headers_, widths, indent) + "\n";
   if (rule) {
     std::vector<std::string> dashes;
-    for (size_t w : widths) dashes.emplace_back(w, '-');
+    // The last column's rule is as wide as its header: values there may be very long.
+    for (size_t i = 0; i < widths.size(); ++i)
+      dashes.emplace_back(i + 1 < widths.size() ? widths[i] : headers_[i].size(), '-');
     out += line(dashes, widths, indent) + "\n";
   }
   for (const Row& r : rows_) {

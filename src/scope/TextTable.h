@@ -1,5 +1,6 @@
 // Left-aligned text columns, as the scoping tools print their reports: every column as wide
-// as its widest cell, two spaces between columns, no trailing blanks. A row may carry a
+// as its widest cell, two spaces between columns, no trailing blanks, a dashed rule under
+// the header (under the last column only as wide as its header). A row may carry a
 // terminal color that wraps the whole line.
 #pragma once
 

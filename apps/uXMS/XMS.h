@@ -1,0 +1,53 @@
+// uXMS (users guide ch. 53): a terminal scope on the MOOSDB. The Scope model holds what is
+// known and ScopeReport renders it; this class subscribes to what the model wants, feeds it
+// mail and keys, and writes a report when the refresh mode says so, at most once per
+// term_report_interval.
+#pragma once
+
+#include <memory>
+#include <ostream>
+#include <set>
+#include <string>
+
+#include "CMOOSApp.h"
+#include "ConsoleInput.h"
+#include "ConsoleKeys.h"
+#include "Scope.h"
+#include "XMSCommandLine.h"
+
+class XMS : public CMOOSApp {
+ public:
+  explicit XMS(XMSCommandLine command_line);
+
+  void PrintHelp(std::ostream& out) const override;
+
+ protected:
+  bool OnStartUp() override;
+  bool OnConnectToServer() override;
+  bool OnNewMail(MOOSMSG_LIST& mail) override;
+  bool Iterate() override;
+  void OnConfigWarning(const std::string& warning) override;
+
+ private:
+  void DeclareParams();
+  void SyncSubscriptions();
+  bool ReportDue(bool forced) const;
+  void WriteReport();
+
+  XMSCommandLine cl_;
+  ScopeSettings config_;  // as the mission file sets it; the command line is applied on top
+  std::unique_ptr<Scope> scope_;
+  std::unique_ptr<ConsoleKeys> keys_;
+  std::unique_ptr<ConsoleInput> input_;
+
+  std::set<std::string> reg_vars_;
+  std::set<std::string> reg_sources_;
+  bool reg_all_ = false;
+
+  bool mail_changed_ = true;  // the first report comes without waiting for mail
+  double last_report_real_ = -1;
+  unsigned iteration_ = 0;
+  unsigned reports_ = 0;
+  unsigned config_warnings_ = 0;
+  bool to_terminal_ = false;
+};
