@@ -1,25 +1,94 @@
 #include "AlogEntry.h"
 
 #include <charconv>
+#include <cstdint>
+#include <cstring>
 
 namespace {
 
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
+// Columns are found eight bytes at a time: pLogger pads them with runs of blanks, and
+// splitting lines is most of what every tool does.
+constexpr uint64_t kOnes = 0x0101010101010101ULL;
+constexpr uint64_t kHighs = 0x8080808080808080ULL;
+constexpr uint64_t kSpaces = 0x2020202020202020ULL;
+constexpr uint64_t kTabs = 0x0909090909090909ULL;
+
+uint64_t load8(const char* p) {
+  uint64_t v;
+  std::memcpy(&v, p, sizeof(v));
+  return v;
+}
+
+// High bit set in each byte of `v` that is zero (exact for the lowest such byte).
+uint64_t zeroBytes(uint64_t v) { return (v - kOnes) & ~v & kHighs; }
+
 // Index of the first non-blank at or after `i`.
-size_t skipBlanks(std::string_view s, size_t i) {
+[[gnu::always_inline]] inline size_t skipBlanks(std::string_view s, size_t i) {
+  while (i + 8 <= s.size()) {
+    const uint64_t other = load8(s.data() + i) ^ kSpaces;
+    if (other == 0) {
+      i += 8;
+      continue;
+    }
+    i += static_cast<size_t>(__builtin_ctzll(other)) / 8;
+    if (s[i] != '\t' && s[i] != '\r') return i;
+    ++i;
+  }
   while (i < s.size() && isBlank(s[i])) ++i;
   return i;
 }
 
 // Index of the first blank at or after `i`.
-size_t skipToken(std::string_view s, size_t i) {
+[[gnu::always_inline]] inline size_t skipToken(std::string_view s, size_t i) {
+  while (i + 8 <= s.size()) {
+    const uint64_t v = load8(s.data() + i);
+    const uint64_t blanks = zeroBytes(v ^ kSpaces) | zeroBytes(v ^ kTabs);
+    if (blanks != 0) {
+      i += static_cast<size_t>(__builtin_ctzll(blanks)) / 8;
+      // '\r' is rare; the byte loop below settles it.
+      break;
+    }
+    i += 8;
+  }
   while (i < s.size() && !isBlank(s[i])) ++i;
   return i;
 }
 
+// Time columns look like "-12.34567". For such text (at most 15 digits), integer digits
+// over a power of ten is one correctly rounded IEEE division, so the result equals what
+// from_chars gives, several times faster: this is the hottest path of every tool.
+[[gnu::always_inline]] inline bool parsePlainDecimal(std::string_view s, double& out) {
+  static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  size_t i = 0;
+  const bool negative = !s.empty() && s[0] == '-';
+  if (negative) ++i;
+  uint64_t digits = 0;
+  int count = 0, decimals = -1;
+  for (; i < s.size(); ++i) {
+    const char c = s[i];
+    if (c >= '0' && c <= '9') {
+      digits = digits * 10 + static_cast<uint64_t>(c - '0');
+      if (++count > 15) return false;
+      if (decimals >= 0) ++decimals;
+    } else if (c == '.' && decimals < 0) {
+      decimals = 0;
+    } else {
+      return false;
+    }
+  }
+  if (count == 0) return false;
+  double v = static_cast<double>(digits);
+  if (decimals > 0) v /= kPow10[decimals];
+  out = negative ? -v : v;
+  return true;
+}
+
 bool parseDouble(std::string_view s, double& out) {
   if (s.empty()) return false;
+  if (parsePlainDecimal(s, out)) return true;
   const char* first = s.data();
   // from_chars rejects a leading '+', which strtod-based readers accept.
   if (*first == '+') ++first;

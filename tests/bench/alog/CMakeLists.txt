@@ -1,0 +1,9 @@
+# Not a CTest test (it writes a 1 GB file and takes a minute): build and run with
+#   ninja -C build bench_alog_run
+add_executable(bench_alog bench_alog.cpp)
+target_link_libraries(bench_alog PRIVATE alog project_warnings)
+add_custom_target(bench_alog_run
+  COMMAND ${CMAKE_COMMAND} -E env MOOSIVP_BIN=${CMAKE_BINARY_DIR}/bin
+          MOOSIVP_SHARED=${CMAKE_SOURCE_DIR}/../shared $<TARGET_FILE:bench_alog>
+  DEPENDS bench_alog aloggrep alogscan alogclip
+  USES_TERMINAL)
