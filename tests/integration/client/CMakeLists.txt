@@ -3,7 +3,7 @@
 add_executable(uClientTestApp ClientTestApp.cpp)
 target_link_libraries(uClientTestApp PRIVATE moos_appcast project_warnings)
 
-foreach(t test_client_pubsub test_client_reconnect test_app_lifecycle)
+foreach(t test_client_pubsub test_client_reconnect test_client_wire test_app_lifecycle)
   moos_unit_test(${t} SOURCES ${t}.cpp LIBS moos_client moos_appcast moos_test_support
                  LABELS "integration;client" TIMEOUT 120)
   add_dependencies(${t} MOOSDB uClientTestApp)
