@@ -53,10 +53,15 @@ void ClientOutbox::addEncoded(std::string_view message) {
   ++open_count_;
 }
 
-void ClientOutbox::add(const CMOOSMsg& message) {
+std::string_view ClientOutbox::add(const CMOOSMsg& message) {
+  if (open_start_ != kNoOpen && !led_by_null_ &&
+      buf_.size() - open_start_ + message.GetSizeInBytesWhenSerialised() > kPacketSoftLimit)
+    close();
   if (open_start_ == kNoOpen) open();
+  const size_t at = buf_.size();
   wire::appendMessage(buf_, message);
   ++open_count_;
+  return std::string_view(buf_).substr(at);
 }
 
 void ClientOutbox::addPacket(const CMOOSMsg& message) {

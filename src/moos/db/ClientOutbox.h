@@ -24,7 +24,8 @@ class ClientOutbox {
 
   // Appends one encoded message (from moos::wire::appendMessage) to the open packet.
   void addEncoded(std::string_view message);
-  void add(const CMOOSMsg& message);
+  // Encodes into the open packet; returns the message's bytes, valid until the next change.
+  std::string_view add(const CMOOSMsg& message);
   // Queues `message` as a packet of its own, closing any open packet first (used for the
   // WELCOME, which must arrive before anything else and is not a reply).
   void addPacket(const CMOOSMsg& message);

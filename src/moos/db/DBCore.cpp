@@ -133,7 +133,7 @@ void DBCore::disconnect(ClientId id) {
   post("DB_EVENT", "disconnected=" + name);
 }
 
-void DBCore::handlePacket(ClientId id, std::vector<CMOOSMsg>& messages) {
+void DBCore::handlePacket(ClientId id, std::span<CMOOSMsg> messages) {
   auto it = clients_.find(id);
   if (it == clients_.end()) return;
   DBClient& c = *it->second;
@@ -182,17 +182,27 @@ void DBCore::handlePacket(ClientId id, std::vector<CMOOSMsg>& messages) {
   }
 }
 
-void DBCore::deliver(DBClient& c, std::string_view encoded) {
-  if (c.cut_off) return;
+bool DBCore::admitToQueue(DBClient& c, size_t bytes) {
+  if (c.cut_off) return false;
   const size_t queued = c.outbox.bytes();
-  if (queued > 0 && queued + encoded.size() > options_.max_client_queue) {
+  if (queued > 0 && queued + bytes > options_.max_client_queue) {
     c.cut_off = true;
     cut_off_.emplace_back(c.id, "outbound queue over its bound of " +
                                     std::to_string(options_.max_client_queue) + " bytes (" +
                                     std::to_string(queued) + " bytes not yet sent)");
-    return;
+    return false;
   }
-  c.outbox.addEncoded(encoded);
+  return true;
+}
+
+void DBCore::deliver(DBClient& c, const CMOOSMsg& msg, std::string_view& encoded) {
+  if (!admitToQueue(c, msg.GetSizeInBytesWhenSerialised())) return;
+  // The first subscriber gets the message encoded straight into its outbox; the others copy
+  // those bytes (they stay valid: no other outbox shares that buffer).
+  if (encoded.empty())
+    encoded = c.outbox.add(msg);
+  else
+    c.outbox.addEncoded(encoded);
   if (c.async) markDirty(c);
 }
 
@@ -234,23 +244,20 @@ void DBCore::notify(DBClient* from, CMOOSMsg& msg) {
   // (docs/moosdb.md), so a pattern by source catches every variable that source writes.
   refreshFilterMatches(v, msg.m_sSrc);
 
-  bool encoded = false;
+  std::string_view encoded;
   for (Subscription& s : v.subs) {
     if (!s.active()) continue;
     const double interval = s.effectiveInterval();
     if (interval > 0 && t - s.last_sent < interval) continue;  // skipped, not delayed
-    if (!encoded) {
-      scratch_.clear();
-      wire::appendMessage(scratch_, msg);
-      encoded = true;
-    }
     s.last_sent = t;
-    deliver(*s.client, scratch_);
+    deliver(*s.client, msg, encoded);
   }
 
   const ClientId writer = from ? from->id : 0;
   if (from && v.last_writer_id != writer) from->published.insert(v.name);
   v.last_writer_id = writer;
+  // Move assignment hands the old value's buffers back to `msg`, which the server reuses
+  // for decoding, so a steady stream of writes allocates nothing.
   v.last = std::move(msg);
   v.written_at = t;
   ++v.writes;
@@ -266,9 +273,8 @@ void DBCore::queueCurrentValue(DBClient& c, DBVariable& v, double t) {
     m.m_sVal.clear();
   else
     m.m_dfVal = -1;
-  scratch_.clear();
-  wire::appendMessage(scratch_, m);
-  deliver(c, scratch_);
+  std::string_view encoded;
+  deliver(c, m, encoded);
   if (Subscription* s = v.find(&c)) s->last_sent = t;
 }
 

@@ -9,6 +9,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -50,7 +51,8 @@ class DBCore {
   void disconnect(ClientId id);
 
   // Processes one packet from a client (spec §5, §6.2, §7).
-  void handlePacket(ClientId id, std::vector<CMOOSMsg>& messages);
+  // The messages may be modified and their contents swapped out (values move into the store).
+  void handlePacket(ClientId id, std::span<CMOOSMsg> messages);
   // The periodic DB_TIME/DB_UPTIME/DB_CLIENTS/DB_VARSUMMARY/DB_QOS/DB_RWSUMMARY refresh.
   void publishStatus();
 
@@ -80,7 +82,9 @@ class DBCore {
   void serverRequest(DBClient& c, const CMOOSMsg& msg);
   void clearAll();
   void refreshFilterMatches(DBVariable& v, const std::string& writer);
-  void deliver(DBClient& c, std::string_view encoded);
+  // Queues one copy of `msg` for `c`; `encoded` caches its encoding across subscribers.
+  void deliver(DBClient& c, const CMOOSMsg& msg, std::string_view& encoded);
+  bool admitToQueue(DBClient& c, size_t bytes);
   void queueCurrentValue(DBClient& c, DBVariable& v, double now);
   void post(const std::string& key, const std::string& value);
   void post(const std::string& key, double value);
@@ -103,7 +107,6 @@ class DBCore {
   std::map<ClientId, std::unique_ptr<DBClient>> clients_;  // ascending id = connect order
   std::vector<ClientId> dirty_;
   std::vector<std::pair<ClientId, std::string>> cut_off_;
-  std::string scratch_;  // one encoding of a NOTIFY shared by all its deliveries
 };
 
 }  // namespace moos::db

@@ -12,7 +12,9 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "InputBuffer.h"
 #include "MOOSTime.h"
+#include "PacketDecoder.h"
 #include "WireCodec.h"
 
 namespace moos::db {
@@ -25,7 +27,7 @@ namespace {
 constexpr size_t kReadChunk = 64u << 10;          // minimum free space offered to each read
 constexpr double kSweepSeconds = 0.1;             // time-out checks
 constexpr double kClosingGraceSeconds = 2.0;      // how long a POISONed peer may linger
-constexpr size_t kIdleBufferKeep = 256u << 10;    // read buffers shrink back after big packets
+constexpr size_t kIdleBufferKeep = 256u << 10;    // read buffer kept between big packets
 constexpr double kStallSeconds = 0.25;            // no write progress this long = not reading
 
 double secondsSince(Clock::time_point t) {
@@ -179,6 +181,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
     } else if (stage_ == Stage::Serving) {
       if (!paused_ && secondsSince(last_heard_) > o.client_timeout)
         close("silent for more than " + std::to_string(o.client_timeout) + " s");
+
     } else if (secondsSince(last_heard_) > kClosingGraceSeconds) {
       close("refused peer did not disconnect");
     }
@@ -198,17 +201,12 @@ class Connection : public std::enable_shared_from_this<Connection> {
       server_.pauseReading(shared_from_this());
       return;
     }
-    if (buf_.size() - tail_ < kReadChunk) {
-      // Move unread bytes to the front before growing, so a buffer only grows for big packets.
-      if (head_ > 0) {
-        std::memmove(buf_.data(), buf_.data() + head_, tail_ - head_);
-        tail_ -= head_;
-        head_ = 0;
-      }
-      if (buf_.size() - tail_ < kReadChunk) buf_.resize(std::max(tail_ + kReadChunk, want_));
-    }
+    // Storage grown for a big packet goes back once it is consumed (no read is pending now),
+    // so idle clients do not each hold their largest packet's worth of memory.
+    in_.shrinkIfIdle(kIdleBufferKeep);
+    in_.reserve(kReadChunk, want_);
     auto self = shared_from_this();
-    socket_.async_read_some(asio::buffer(buf_.data() + tail_, buf_.size() - tail_),
+    socket_.async_read_some(asio::buffer(in_.tail(), in_.freeSpace()),
                             [self](const boost::system::error_code& ec, size_t n) {
                               self->onRead(ec, n);
                               self->server_.flushAll();
@@ -221,28 +219,19 @@ class Connection : public std::enable_shared_from_this<Connection> {
       close(ec == asio::error::eof ? "peer closed the connection" : "read failed: " + ec.message());
       return;
     }
-    tail_ += n;
+    in_.filled(n);
     last_heard_ = Clock::now();
-    if (stage_ == Stage::Refused) {
-      head_ = tail_ = 0;  // a refused peer's bytes are read only to notice its EOF
-    } else {
+    if (stage_ == Stage::Refused)
+      in_.clear();  // a refused peer's bytes are read only to notice its EOF
+    else
       consume();
-    }
-    if (closed_) return;
-    if (head_ == tail_) {
-      head_ = tail_ = 0;
-      if (buf_.size() > kIdleBufferKeep) {
-        buf_.resize(kIdleBufferKeep);
-        buf_.shrink_to_fit();
-      }
-    }
-    read();
+    if (!closed_) read();
   }
 
   // Handles every complete unit (banner, packet) in the buffer.
   void consume() {
     while (!closed_ && stage_ != Stage::Refused) {
-      std::string_view pending(buf_.data() + head_, tail_ - head_);
+      std::string_view pending = in_.pending();
       if (stage_ == Stage::Banner) {
         // Exactly 32 bytes, however many segments they arrive in.
         if (pending.size() < wire::kBannerSize) return;
@@ -250,7 +239,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
           close("wrong protocol banner");
           return;
         }
-        head_ += wire::kBannerSize;
+        in_.consume(wire::kBannerSize);
         stage_ = Stage::Handshake;
         continue;
       }
@@ -261,27 +250,28 @@ class Connection : public std::enable_shared_from_this<Connection> {
           close(why);
           return;
         case wire::FrameStatus::NeedMore:
-          want_ = total;  // grows the buffer to the packet size on the next read
+          want_ = total;  // room for the whole packet on the next read
           return;
         case wire::FrameStatus::Complete:
           break;
       }
       want_ = 0;
-      messages_.clear();
-      if (!wire::decodePacket(pending.substr(0, total), messages_, why)) {
+      if (!decoder_.decode(pending.substr(0, total), why)) {
         close("undecodable packet: " + why);
         return;
       }
-      head_ += total;
+      in_.consume(total);
       if (stage_ == Stage::Handshake)
         handshake();
       else
-        server_.core().handlePacket(id_, messages_);
+        server_.core().handlePacket(id_, decoder_.messages());
     }
   }
 
   void handshake() {
-    DBCore::Admission a = server_.core().admit(messages_);
+    auto decoded = decoder_.messages();
+    const std::vector<CMOOSMsg> hello(decoded.begin(), decoded.end());
+    DBCore::Admission a = server_.core().admit(hello);
     if (!a.id) {
       server_.log("refusing " + peer_ + ": " + a.refusal);
       stage_ = Stage::Refused;
@@ -302,7 +292,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
       return;
     }
     id_ = a.id;
-    name_ = messages_.front().m_sVal;
+    name_ = hello.front().m_sVal;
     stage_ = Stage::Serving;
     const DBClient* c = server_.core().client(id_);
     server_.log("connected " + describe() + (c && c->async ? " (asynchronous)" : " (synchronous)"));
@@ -321,10 +311,9 @@ class Connection : public std::enable_shared_from_this<Connection> {
   Clock::time_point accepted_;
   Clock::time_point last_progress_;
   Clock::time_point last_heard_;
-  std::vector<char> buf_;
-  size_t head_ = 0, tail_ = 0;
-  size_t want_ = 0;
-  std::vector<CMOOSMsg> messages_;
+  InputBuffer in_;
+  size_t want_ = 0;  // size of the packet being received, once its prefix is in
+  PacketDecoder decoder_;
   std::string out_;
   size_t out_off_ = 0;
 };
