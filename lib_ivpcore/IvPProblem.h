@@ -1,7 +1,9 @@
 // The IvP solver: the helm's multi-objective optimisation.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "IvPDomain.h"
@@ -9,8 +11,10 @@
 
 // Finds x* = argmax over the domain of sum_i pwt_i * f_i(x), exactly, by branch and bound
 // over the functions' pieces (one search-tree layer per function). Functions may be defined
-// over any subset of the domain's variables. Each piece's upper bound over a region comes
-// from the functions' PieceIndex cell bounds, and the previous decision seeds the incumbent.
+// over any subset of the domain's variables. The domain is first cut into blocks, each
+// bounded by the sum of the functions' maxima over it, and searched best block first; inside
+// a block, bounds over smaller boxes come from the functions' PieceIndex cells, and boxes of
+// a few points are evaluated point by point. The previous decision seeds the incumbent.
 //
 // Ties: when the seed is optimal it is returned, so a steady problem gives a steady
 // decision; otherwise the first maximiser in a fixed search order is returned. The same
@@ -61,8 +65,10 @@ class IvPProblem {
   double weightedPieceMax(const Layer& ly, int piece) const;
   double cellBound(const Layer& ly, const int* box) const;
   double maxOver(const int* box, const double* coef) const;
+  void searchBlocks();
   void dive(int layer);
   void visit(int layer, uint32_t piece, double max_parent);
+  void enumerate(int layer);
   bool seedIncumbent();
 
   IvPDomain m_domain;
@@ -71,10 +77,15 @@ class IvPProblem {
 
   // Search state, sized per solve.
   std::vector<Layer> m_layers;
-  std::vector<double> m_rest;  // m_rest[L] = sum of gmax over layers L..K-1
+  // Per search level (the box after choosing pieces of layers 0..L-1): an upper bound of
+  // each layer's function over that box, and suffix sums of those bounds. Children start
+  // from their parent's bounds and tighten them only when those fail to prune.
+  std::vector<double> m_ub;      // (K+1) rows of K
+  std::vector<double> m_ubrest;  // (K+1) rows of K+1: m_ubrest[L][j] = sum of m_ub[L][j..K-1]
   std::vector<int> m_box;      // per layer: lo/hi per domain variable
   std::vector<double> m_coef;  // per layer: accumulated coefficients then constant
   std::vector<int> m_query;    // per layer: the box projected onto that layer's variables
+  std::vector<std::pair<double, uint32_t>> m_root_order;
   std::vector<int> m_best_point;
   double m_best = 0;
   double m_tol = 0;

@@ -9,6 +9,7 @@ void PieceGrid::build(const std::vector<int>& points, const std::vector<int>& lo
   m_lohi = lohi;
   const size_t nbox = m_dim ? lohi.size() / (2 * m_dim) : 0;
   m_width.assign(m_dim, 1);
+  m_shift.assign(m_dim, 0);
   m_ncells.assign(m_dim, 1);
   m_stride.assign(m_dim, 1);
   m_box_cells.assign(nbox * m_dim, 0);
@@ -22,7 +23,9 @@ void PieceGrid::build(const std::vector<int>& points, const std::vector<int>& lo
     double sum = 0;
     for (size_t b = 0; b < nbox; ++b) sum += lohi[2 * m_dim * b + 2 * d + 1] - lohi[2 * m_dim * b + 2 * d] + 1;
     double avg = nbox ? sum / nbox : points[d];
-    m_width[d] = std::clamp(static_cast<int>(std::lround(avg)), 1, std::max(points[d], 1));
+    avg = std::clamp(avg, 1.0, static_cast<double>(std::max(points[d], 1)));
+    m_shift[d] = static_cast<int>(std::lround(std::log2(avg)));
+    m_width[d] = 1 << m_shift[d];
   }
   // Keep the number of cells within a small multiple of the number of boxes, widening the
   // finest dimension until it fits.
@@ -37,7 +40,8 @@ void PieceGrid::build(const std::vector<int>& points, const std::vector<int>& lo
     int widest = 0;
     for (int d = 1; d < m_dim; ++d)
       if (m_ncells[d] > m_ncells[widest]) widest = d;
-    m_width[widest] *= 2;
+    m_shift[widest] += 1;
+    m_width[widest] = 1 << m_shift[widest];
   }
   size_t total = 1;
   for (int d = 0; d < m_dim; ++d) {
@@ -51,8 +55,8 @@ void PieceGrid::build(const std::vector<int>& points, const std::vector<int>& lo
     for (int d = 0; d < m_dim; ++d) {
       int l = std::max(0, lohi[2 * m_dim * b + 2 * d]);
       int h = std::min(points[d] - 1, lohi[2 * m_dim * b + 2 * d + 1]);
-      clo[d] = l / m_width[d];
-      chi[d] = std::max(clo[d], h / m_width[d]);
+      clo[d] = l >> m_shift[d];
+      chi[d] = std::max(clo[d], h >> m_shift[d]);
       m_box_cells[b * m_dim + d] = clo[d];
     }
   };
@@ -85,7 +89,7 @@ int PieceGrid::findPoint(const int* point) const {
   size_t cell = 0;
   for (int d = 0; d < m_dim; ++d) {
     if (point[d] < 0 || point[d] >= m_points[d]) return -1;
-    cell += (point[d] / m_width[d]) * m_stride[d];
+    cell += (point[d] >> m_shift[d]) * m_stride[d];
   }
   for (const uint32_t* it = cellBegin(cell); it != cellEnd(cell); ++it) {
     const int* blh = &m_lohi[static_cast<size_t>(*it) * 2 * m_dim];
@@ -102,7 +106,7 @@ double PieceGrid::cellsOverlapping(const int* lo, const int* hi) const {
     int l = std::max(lo[d], 0);
     int h = std::min(hi[d], m_points[d] - 1);
     if (l > h) return 0;
-    n *= h / m_width[d] - l / m_width[d] + 1;
+    n *= (h >> m_shift[d]) - (l >> m_shift[d]) + 1;
   }
   return n;
 }

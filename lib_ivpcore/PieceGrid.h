@@ -7,7 +7,8 @@
 
 // Buckets boxes (given as flat lo/hi index arrays) into a coarse uniform grid of cells, so
 // that the boxes meeting a query box or point are found without scanning them all. Cell
-// sizes follow the boxes' average extents, giving about one to a few boxes per cell.
+// sizes follow the boxes' average extents (rounded to powers of two, so that locating a
+// cell is a shift), giving about one to a few boxes per cell.
 // Read-only after build(), so one grid may be queried from several threads.
 class PieceGrid {
  public:
@@ -24,6 +25,10 @@ class PieceGrid {
   // Calls fn(cell) for every cell overlapping [lo, hi].
   template <class Fn>
   void forEachCell(const int* lo, const int* hi, Fn&& fn) const;
+  // Cells along dimension d, and log2 of their width in points. Cell indices run with
+  // dimension 0 fastest.
+  int cellsOnDim(int d) const { return m_ncells[d]; }
+  int cellShift(int d) const { return m_shift[d]; }
   // Number of cells overlapping [lo, hi] (as a double: it can be large).
   double cellsOverlapping(const int* lo, const int* hi) const;
   // The boxes registered in a cell: [first, last).
@@ -41,7 +46,8 @@ class PieceGrid {
 
   int m_dim = 0;
   std::vector<int> m_points;
-  std::vector<int> m_width;   // cell width per dimension, in points
+  std::vector<int> m_width;   // cell width per dimension, in points: a power of two
+  std::vector<int> m_shift;   // log2 of the width, so cell coordinates are shifts
   std::vector<int> m_ncells;  // cells per dimension
   std::vector<size_t> m_stride;
   std::vector<int> m_lohi;
@@ -94,8 +100,8 @@ void PieceGrid::forEachCell(const int* lo, const int* hi, Fn&& fn) const {
     int l = lo[d] < 0 ? 0 : lo[d];
     int h = hi[d] >= m_points[d] ? m_points[d] - 1 : hi[d];
     if (l > h) return;
-    pl[d] = l / m_width[d];
-    ph[d] = h / m_width[d];
+    pl[d] = l >> m_shift[d];
+    ph[d] = h >> m_shift[d];
   }
   forEachCellCoord(pl, ph, [&](size_t cell, const int*) { fn(cell); });
 }
@@ -116,8 +122,8 @@ void PieceGrid::forEachIntersecting(const int* lo, const int* hi, Fn&& fn) const
     int l = lo[d] < 0 ? 0 : lo[d];
     int h = hi[d] >= m_points[d] ? m_points[d] - 1 : hi[d];
     if (l > h) return;
-    pl[d] = l / m_width[d];
-    ph[d] = h / m_width[d];
+    pl[d] = l >> m_shift[d];
+    ph[d] = h >> m_shift[d];
   }
   forEachCellCoord(pl, ph, [&](size_t cell, const int* cc) {
     for (const uint32_t* it = cellBegin(cell); it != cellEnd(cell); ++it) {

@@ -25,6 +25,8 @@ class PieceIndex {
   double cellMax(size_t c) const { return m_cell_max[c]; }
   double cellMin(size_t c) const { return m_cell_min[c]; }
   double maxVal() const { return m_max; }
+  // True when every piece has the index's dimension and lies inside the domain.
+  bool boundsOK() const { return m_bounds_ok; }
   double minVal() const { return m_min; }
 
  private:
@@ -35,4 +37,5 @@ class PieceIndex {
   std::vector<double> m_piece_max, m_piece_min;
   std::vector<double> m_cell_max, m_cell_min;
   double m_max = 0, m_min = 0;
+  bool m_bounds_ok = true;
 };

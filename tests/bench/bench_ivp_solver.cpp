@@ -1,7 +1,8 @@
 // IvP solver and build-tool benchmark. Prints one key=value line per measurement; solve
-// times are per solve, averaged, and compared with brute force in the same run.
-#include <chrono>
+// times are CPU time per solve (construct the problem, add the functions, solve), averaged,
+// and compared with brute force in the same run.
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <functional>
 #include <memory>
@@ -17,17 +18,22 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// Process CPU seconds: on a shared machine this measures our work, not the wait for a core.
+double cpuNow() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
 
-// Mean seconds per call of fn, repeating until at least min_seconds have passed.
+// Mean CPU seconds per call of fn, repeating until at least min_seconds have been used.
 double timeIt(const std::function<void()>& fn, double min_seconds = 0.3, int max_calls = 100000) {
   int calls = 0;
-  const auto start = Clock::now();
+  const double start = cpuNow();
   double elapsed = 0;
   do {
     fn();
     ++calls;
-    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    elapsed = cpuNow() - start;
   } while (elapsed < min_seconds && calls < max_calls);
   return elapsed / calls;
 }
@@ -237,8 +243,15 @@ void buildTimes() {
 
 }  // namespace
 
-int main() {
-  {
+// With arguments, only the named problems (and "build" for the build timings) run.
+int main(int argc, char** argv) {
+  auto wanted = [&](const std::string& name) {
+    if (argc < 2) return true;
+    for (int i = 1; i < argc; ++i)
+      if (name == argv[i]) return true;
+    return false;
+  };
+  if (wanted("alpha_like")) {
     Problem p{"alpha_like", courseSpeed(), {}};
     AOF_Transit a(p.domain, 40, 2.5), b(p.domain, 95, 3.0);
     p.fs.emplace_back(reflect(a, 1000));
@@ -247,7 +260,7 @@ int main() {
     p.fs[1]->setPWT(60);
     runProblem(p);
   }
-  {
+  if (wanted("busy_helm")) {
     Problem p{"busy_helm", courseSpeed(), {}};
     const double zaic_course[] = {30, 80, 200, 310}, zaic_speed[] = {1.5, 2.0, 2.5, 3.5};
     for (int i = 0; i < 4; ++i) {
@@ -263,7 +276,7 @@ int main() {
     }
     runProblem(p);
   }
-  {
+  if (wanted("three_d_depth")) {
     Problem p{"three_d_depth", courseSpeed(), {}};
     p.domain.addDomain("depth", 0, 500, 101);
     AOF_DepthTransit d1(p.domain, 45, 120), d2(p.domain, 100, 300);
@@ -277,7 +290,7 @@ int main() {
     for (int i = 0; i < 5; ++i) p.fs[i]->setPWT(w[i]);
     runProblem(p);
   }
-  {
+  if (wanted("twenty_by_5000")) {
     Problem p{"twenty_by_5000", courseSpeed(), {}};
     for (int i = 0; i < 20; ++i) {
       std::unique_ptr<AOF> aof;
@@ -290,6 +303,6 @@ int main() {
     }
     runProblem(p);
   }
-  buildTimes();
+  if (wanted("build")) buildTimes();
   return 0;
 }
