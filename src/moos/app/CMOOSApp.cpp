@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -18,6 +19,16 @@
 namespace {
 
 constexpr double kStatusPeriod = 2.0;  // MOOS seconds between <APPNAME>_STATUS posts
+// Longest the loop sleeps before looking at the quit-signal flag again.
+constexpr auto kSignalPoll = std::chrono::milliseconds(100);
+
+// SIGINT/SIGTERM (pAntler stopping a mission, Ctrl-C) end Run() through this flag so the
+// outbox is flushed; a second signal kills as usual.
+std::atomic<bool> g_quit_signal{false};
+extern "C" void onQuitSignal(int sig) {
+  g_quit_signal = true;
+  std::signal(sig, SIG_DFL);
+}
 
 template <class T>
 ParamTable::Handler store(std::optional<T>& slot, bool (*parse)(T&, const std::string&),
@@ -187,6 +198,8 @@ int CMOOSApp::Main(int argc, char* argv[], const std::string& default_name) {
   if (cl.example) return PrintExample(std::cout), 0;
   if (cl.interface) return PrintInterface(std::cout), 0;
   if (cl.version) return PrintVersion(std::cout), 0;
+  std::signal(SIGINT, onQuitSignal);
+  std::signal(SIGTERM, onQuitSignal);
   if (cl.mission_file.empty() && mission_required_) {
     std::cerr << name << ": no mission file (*.moos) given\n\n";
     PrintHelp(std::cerr);
@@ -357,6 +370,7 @@ void CMOOSApp::Loop() {
   Clock::time_point next_iterate = Clock::now();
   Clock::time_point last_mail = Clock::time_point::min();
   while (!quit_) {
+    if (g_quit_signal) break;
     HandleConnectionEvents();
     Clock::duration tick = period(app_tick_);
     Clock::duration min_gap = period(max_app_tick_);
@@ -380,6 +394,7 @@ void CMOOSApp::Loop() {
       std::this_thread::yield();
       continue;
     }
+    until = std::min(until, Clock::now() + kSignalPoll);
     std::unique_lock<std::mutex> lock(wake_mutex_);
     wake_cv_.wait_until(lock, until, [this] { return woken_ || quit_; });
     woken_ = false;

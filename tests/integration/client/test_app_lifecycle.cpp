@@ -1,6 +1,9 @@
 #define BOOST_TEST_MODULE app_lifecycle
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
+#include <csignal>
 #include <cstdio>
 
 #include "AppCast.h"
@@ -247,6 +250,19 @@ BOOST_AUTO_TEST_CASE(iterate_mode_1_answers_mail_without_waiting_for_the_tick) {
         5));
     BOOST_CHECK_LT(MOOSRealTime() - sent, 1.0);
   }
+}
+
+BOOST_AUTO_TEST_CASE(sigterm_ends_the_app_cleanly) {
+  moos::test::MOOSDBProcess db({}, "Community = lifecycle\n");
+  AppMission mission(db.port());
+  moos::test::TestProcess app("uClientTestApp", {mission.path});
+  BOOST_REQUIRE(app.waitForOutput("EVENT connect", 10, true));
+  auto start = std::chrono::steady_clock::now();
+  int status = app.stop(SIGTERM, 3.0);
+  BOOST_CHECK(WIFEXITED(status));
+  BOOST_CHECK_EQUAL(WEXITSTATUS(status), 0);
+  BOOST_CHECK_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                 2.0);
 }
 
 BOOST_AUTO_TEST_CASE(help_example_interface_version) {
