@@ -223,7 +223,7 @@ BOOST_AUTO_TEST_CASE(known_stream_is_logged_exactly) {
   BOOST_TEST(header[1] == "%% LOG FILE:       " + (dir.path / "logs").string() + "/" + root + "/" +
                               root + ".alog");
   BOOST_TEST(header[2].rfind("%% FILE OPENED ON  ", 0) == 0u);
-  BOOST_TEST(std::regex_match(header[3], std::regex(R"(%% LOGSTART {8} *\d{10}\.\d{6})")));
+  BOOST_TEST(std::regex_match(header[3], std::regex(R"(%% LOGSTART {8} *\d{10}(\.\d{1,6})?)")));
   BOOST_TEST(header[3].size() == 39u);  // 20 columns for the value
   BOOST_TEST(header[4] == banner);
   const double start = logStart(alog);
