@@ -59,7 +59,30 @@ std::string_view ClientOutbox::add(const CMOOSMsg& message) {
     close();
   if (open_start_ == kNoOpen) open();
   const size_t at = buf_.size();
-  wire::appendMessage(buf_, message);
+  if (message.m_sVal.size() < kLargePayload) {
+    wire::appendMessage(buf_, message);
+  } else {
+    // The codec sizes its output with resize(), which zero-fills: for a large payload that
+    // is a second pass over it. Encode the message with an empty value instead, then patch
+    // the two lengths that change (msg_len first, the value's length prefix last, spec §3.3)
+    // and append the payload with a plain copy.
+    CMOOSMsg head;
+    head.m_nID = message.m_nID;
+    head.m_cMsgType = message.m_cMsgType;
+    head.m_cDataType = message.m_cDataType;
+    head.m_sSrc = message.m_sSrc;
+    head.m_sSrcAux = message.m_sSrcAux;
+    head.m_sOriginatingCommunity = message.m_sOriginatingCommunity;
+    head.m_sKey = message.m_sKey;
+    head.m_dfTime = message.m_dfTime;
+    head.m_dfVal = message.m_dfVal;
+    head.m_dfVal2 = message.m_dfVal2;
+    wire::appendMessage(buf_, head);
+    const size_t n = message.m_sVal.size();
+    putInt32(buf_.data() + at, static_cast<int32_t>(buf_.size() - at + n));
+    putInt32(buf_.data() + buf_.size() - 4, static_cast<int32_t>(n));
+    buf_.append(message.m_sVal);
+  }
   ++open_count_;
   return std::string_view(buf_).substr(at);
 }

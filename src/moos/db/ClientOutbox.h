@@ -17,6 +17,8 @@ class ClientOutbox {
   // An open packet grows to at most this many bytes before the next message starts another,
   // so a long backlog reaches the client as several moderate packets.
   static constexpr size_t kPacketSoftLimit = 4u << 20;
+  // Values at least this long are copied into the outbox without the codec's zero-fill.
+  static constexpr size_t kLargePayload = 4096;
 
   // `led_by_null`: packets open with a placeholder NULL message that replyTo() stamps, as
   // every reply to a synchronous client must start with one (spec §5).

@@ -21,8 +21,9 @@ class InputBuffer {
   // Makes at least `min_free` bytes free at the tail, and room for a whole unit of
   // `unit_size` bytes (0 = unknown) counted from the head.
   void reserve(size_t min_free, size_t unit_size) {
-    if (capacity_ - tail_ >= min_free && (unit_size == 0 || capacity_ - head_ >= unit_size))
-      return;
+    // A unit that fits from the head needs no move: reading stops at its end at the latest.
+    if (unit_size > tail_ - head_ && capacity_ - head_ >= unit_size) return;
+    if (unit_size == 0 && capacity_ - tail_ >= min_free) return;
     const size_t used = tail_ - head_;
     const size_t need = std::max(used + min_free, unit_size);
     if (need <= capacity_) {

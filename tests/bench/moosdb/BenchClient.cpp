@@ -130,6 +130,7 @@ bool BenchClient::receive(const std::function<bool(const MsgView&)>& on, double 
   double deadline = monotonicSeconds() + timeout_s;
   for (;;) {
     // Whole packets first.
+    bool partial_fits = false;  // an incomplete packet that fits from head_: no move needed
     while (tail_ - head_ >= 4) {
       const int32_t total = readInt(buf_.data() + head_);
       if (total < 9) return false;
@@ -140,6 +141,7 @@ bool BenchClient::receive(const std::function<bool(const MsgView&)>& on, double 
           head_ = 0;
           if (static_cast<size_t>(total) > buf_.size()) buf_.resize(total);
         }
+        partial_fits = true;
         break;
       }
       const char* p = buf_.data() + head_ + 9;
@@ -160,7 +162,7 @@ bool BenchClient::receive(const std::function<bool(const MsgView&)>& on, double 
       if (!go_on) return true;
     }
     if (head_ == tail_) head_ = tail_ = 0;
-    if (buf_.size() - tail_ < (64u << 10)) {
+    if (!partial_fits && buf_.size() - tail_ < (64u << 10)) {
       std::memmove(buf_.data(), buf_.data() + head_, tail_ - head_);
       tail_ -= head_;
       head_ = 0;
