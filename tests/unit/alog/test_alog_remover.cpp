@@ -1,0 +1,62 @@
+#define BOOST_TEST_MODULE test_alog_remover
+#include <boost/test/unit_test.hpp>
+
+#include "AlogReader.h"
+#include "AlogRemover.h"
+#include "AlogTestFiles.h"
+#include "OutputBuffer.h"
+
+namespace {
+
+std::string removeFrom(const std::string& log, RemoveOptions options, FilterTally* tally = nullptr,
+                       uint64_t* bad_line = nullptr) {
+  TempFile in(log), out;
+  AlogReader reader;
+  BOOST_REQUIRE(reader.open(in.str()));
+  OutputBuffer buffer;
+  BOOST_REQUIRE(buffer.openFile(out.str()));
+  AlogRemover remover(std::move(options));
+  remover.run(reader, buffer);
+  buffer.close();
+  if (tally) *tally = remover.tally();
+  if (bad_line) *bad_line = reader.firstBadLine();
+  return out.read();
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(removes_named_variables_and_prefixes) {
+  RemoveOptions o;
+  o.patterns.add("NAV_*");
+  FilterTally t;
+  const std::string out = removeFrom(kSmallLog, o, &t);
+  BOOST_TEST(out.find("NAV_") == std::string::npos);
+  BOOST_TEST(out.find("%% LOGSTART") != std::string::npos);
+  BOOST_TEST(t.lines_dropped == 4u);
+  BOOST_TEST(t.lines_kept == 3u);
+}
+
+BOOST_AUTO_TEST_CASE(removes_by_value_type) {
+  RemoveOptions strings;
+  strings.strings = true;
+  const std::string a = removeFrom(kSmallLog, strings);
+  BOOST_TEST(a.find("DEPLOY") == std::string::npos);
+  BOOST_TEST(a.find("NAV_X") != std::string::npos);
+  RemoveOptions numbers;
+  numbers.numbers = true;
+  const std::string b = removeFrom(kSmallLog, numbers);
+  BOOST_TEST(b.find("NAV_X") == std::string::npos);
+  BOOST_TEST(b.find("WFLAG") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(clean_drops_malformed_and_valueless_lines) {
+  const std::string log = std::string(kSmallLog) + "garbage here\n5.0 EMPTY src   \n6.0 OK src 1 \n";
+  RemoveOptions o;
+  o.clean = true;
+  uint64_t bad = 0;
+  const std::string out = removeFrom(log, o, nullptr, &bad);
+  BOOST_TEST(out.find("garbage") == std::string::npos);
+  BOOST_TEST(out.find("EMPTY") == std::string::npos);
+  BOOST_TEST(out.find("6.0 OK") != std::string::npos);
+  BOOST_TEST(bad == 13u);  // still known to the reader, the tool decides
+}

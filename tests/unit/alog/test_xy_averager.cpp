@@ -1,0 +1,31 @@
+#define BOOST_TEST_MODULE test_xy_averager
+#include <boost/test/unit_test.hpp>
+
+#include <sstream>
+
+#include "XYAverager.h"
+
+// The users guide's example (population standard deviation).
+BOOST_AUTO_TEST_CASE(guide_example) {
+  XYAverager a;
+  for (const char* l : {"2 289.09", "1 357.331", "2 287.762", " 1   358.505 ", "2 289.645", "1 358.952", ""}) {
+    BOOST_TEST(a.addLine(l));
+  }
+  BOOST_TEST(!a.addLine("1 x"));
+  std::ostringstream os;
+  a.print(os, true);
+  BOOST_TEST(os.str() ==
+             "1 358.262667 357.331 358.952 0.683596\n"
+             "2 288.832333 287.762 289.645 0.790028\n");
+}
+
+BOOST_AUTO_TEST_CASE(padding) {
+  XYAverager a;
+  a.addLine("10 1");
+  a.addLine("2 100.5");
+  std::ostringstream padded, plain;
+  a.print(padded, true);
+  a.print(plain, false);
+  BOOST_TEST(padded.str() == "2  100.500000 100.5 100.5 0.000000\n10 1.000000   1     1     0.000000\n");
+  BOOST_TEST(plain.str() == "2 100.500000 100.5 100.5 0.000000\n10 1.000000 1 1 0.000000\n");
+}
