@@ -6,6 +6,7 @@ add_library(helm STATIC
   BehaviorLibraryLoader.cpp
   BehaviorRegistry.cpp
   DuplicationFilter.cpp
+  HelmDomainLine.cpp
   HelmEngine.cpp
   HelmSummary.cpp
   InfoBuffer.cpp

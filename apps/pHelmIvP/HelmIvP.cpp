@@ -1,0 +1,260 @@
+#include "HelmIvP.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include "BehaviorFileReader.h"
+#include "BehaviorLibraryLoader.h"
+#include "HelmDomainLine.h"
+#include "MBUtils.h"
+
+HelmIvP::HelmIvP() {
+  SetAppSynopsis(
+      "The IvP Helm: runs the behaviors of one or more .bhv files each iteration and "
+      "publishes the reconciled decision (DESIRED_HEADING, DESIRED_SPEED, ...).");
+  declareParams();
+  declareInterface();
+}
+
+void HelmIvP::addBehaviorFile(const std::string& path) {
+  if (std::find(m_bhv_files.begin(), m_bhv_files.end(), path) == m_bhv_files.end())
+    m_bhv_files.push_back(path);
+}
+
+void HelmIvP::declareParams() {
+  ParamTable& t = Params();
+  t.add(
+      "behaviors", "file.bhv", "", "a behavior file (may be repeated; duplicates are ignored)",
+      [this](const std::string& v, std::string&) {
+        addBehaviorFile(stripBlankEnds(v));
+        return true;
+      },
+      true);
+  auto add_dir = [this](const std::string& v, std::string&) {
+    m_behavior_dirs.push_back(stripBlankEnds(v));
+    return true;
+  };
+  t.add("behavior_dir", "directory", "", "a directory of behavior libraries (repeatable)",
+        add_dir, true);
+  t.add("ivp_behavior_dir", "directory", "", "same as behavior_dir", add_dir, true);
+  t.add(
+      "domain", "name:low:high:points[:optional]", "",
+      "one decision variable of the helm's domain (repeatable, at least one)",
+      [this](const std::string& v, std::string& why) {
+        return addHelmDomainLine(m_options.domain, v, why);
+      },
+      true);
+  t.add(
+      "ok_skew", "seconds or any", "60", "mail more skewed than this is ignored",
+      [this](const std::string& v, std::string& why) {
+        if (tolower(stripBlankEnds(v)) == "any") {
+          m_ok_skew = -1;
+          return true;
+        }
+        if (setNonNegDoubleOnString(m_ok_skew, v)) return true;
+        why = "expected a non-negative number of seconds or 'any'";
+        return false;
+      });
+  t.add("start_in_drive", m_options.start_in_drive, "start in DRIVE rather than PARK");
+  t.add("allow_park", m_options.allow_park, "false: once in DRIVE the helm cannot be parked");
+  t.add("park_on_allstop", m_options.park_on_allstop, "park on an all-stop event");
+  t.add("other_override_var", m_options.other_override_vars,
+        "another variable treated like MOOS_MANUAL_OVERRIDE");
+  t.add("helm_prefix", m_options.helm_prefix, "prefix of the decision outputs (FOO_DESIRED_*)");
+  t.add(
+      "hold_on_app", "app[,app...]", "",
+      "apps to see in DB_CLIENTS before behaviors' start-up mail is released (repeatable)",
+      [this](const std::string& v, std::string&) {
+        for (const auto& app : parseString(v, ','))
+          if (!stripBlankEnds(app).empty()) m_hold_on_apps.push_back(stripBlankEnds(app));
+        return true;
+      },
+      true);
+  t.add(
+      "verbose", "verbose|terse|quiet", "terse", "terminal output per iteration",
+      [this](const std::string& v, std::string& why) {
+        const std::string mode = tolower(stripBlankEnds(v));
+        if (mode == "true") {
+          m_verbose = "verbose";
+          return true;
+        }
+        if (mode == "false") {
+          m_verbose = "terse";
+          return true;
+        }
+        if (mode != "verbose" && mode != "terse" && mode != "quiet") {
+          why = "expected verbose, terse or quiet";
+          return false;
+        }
+        m_verbose = mode;
+        return true;
+      });
+}
+
+void HelmIvP::declareInterface() {
+  Interface()
+      .subscribes("MOOS_MANUAL_OVERRIDE", "true parks the helm, false puts it in DRIVE")
+      .subscribes("MOOS_MANUAL_OVERIDE", "legacy spelling of MOOS_MANUAL_OVERRIDE")
+      .subscribes("HELM_VERBOSE", "verbose, terse or quiet, at run time")
+      .subscribes("HELM_MAP_CLEAR", "any value clears the duplication filter")
+      .subscribes("IVPHELM_REJOURNAL", "the next IVPHELM_SUMMARY is complete")
+      .subscribes("<behavior variables>", "conditions, updates, nostarve and info variables")
+      .publishes("IVPHELM_STATE", "DRIVE, PARK or MALCONFIG, every iteration")
+      .publishes("IVPHELM_ALLSTOP", "clear, or why the helm posts all-stop values")
+      .publishes("IVPHELM_SUMMARY", "iteration summary for uHelmScope (journaled)")
+      .publishes("IVPHELM_DOMAIN", "the decision domain, once")
+      .publishes("IVPHELM_MODESET", "the mode declarations, once")
+      .publishes("IVPHELM_STATEVARS", "the variables behavior conditions use")
+      .publishes("IVPHELM_LIFE_EVENT", "behavior spawn, death and abort events")
+      .publishes("DESIRED_<VAR>", "the decision per domain variable (course: DESIRED_HEADING)")
+      .publishes("HELM_IPF_COUNT", "IvP functions in this iteration's solve")
+      .publishes("CREATE_CPU", "seconds behaviors spent building functions")
+      .publishes("LOOP_CPU", "seconds for building and solving")
+      .publishes("BHV_IPF", "each active behavior's IvP function")
+      .publishes("BHV_WARNING", "behavior warnings")
+      .publishes("BHV_ERROR", "behavior errors (all-stop)")
+      .publishes("PLOGGER_CMD", "COPY_FILE_REQUEST for each behavior file");
+}
+
+bool HelmIvP::OnStartUp() {
+  AppCastingMOOSApp::OnStartUp();
+  std::cout << "The IvP Helm (pHelmIvP) is starting....\n";
+  m_options.ownship = m_host_community.empty() ? GetCommunityName() : m_host_community;
+
+  std::cout << "Loading behavior dynamic libraries....\n";
+  LibraryLoadReport loads;
+  for (const auto& dir : behaviorSearchPath(m_behavior_dirs))
+    loadBehaviorDirectory(dir, m_registry, loads);
+  for (const auto& line : loads.lines) std::cout << line << "\n";
+  for (const auto& error : loads.errors) {
+    std::cout << "  Problem: " << error << "\n";
+    reportEvent("Behavior library problem: " + error);
+  }
+  std::cout << "Loading behavior dynamic libraries - FINISHED.\n";
+
+  BehaviorFile file;
+  BehaviorFileReader reader(file);
+  std::cout << "Number of behavior files: " << m_bhv_files.size() << "\n";
+  for (const auto& path : m_bhv_files) {
+    std::cout << "Processing Behavior File: " << path << " START\n";
+    if (reader.readFile(path)) std::cout << "  Successfully found file: " << path << "\n";
+    std::cout << "Processing Behavior File: " << path << " END\n";
+  }
+  if (m_bhv_files.empty()) reportConfigWarning("no behavior files given (behaviors = file.bhv)");
+  if (!m_hold_on_apps.empty())
+    reportConfigWarning("hold_on_app is not honoured yet: start-up mail is released at once");
+
+  m_engine = std::make_unique<HelmEngine>(m_options, m_registry);
+  m_engine->configure(file);
+  for (const auto& line : m_engine->getConfigReport()) std::cout << line << "\n";
+  for (const auto& problem : m_engine->getConfigProblems()) {
+    std::cout << "  MALCONFIG: " << problem << "\n";
+    reportConfigWarning(problem);
+  }
+  std::cout << "pHelmIvP is Running:\n";
+  registerHelmVariables();
+  return true;
+}
+
+bool HelmIvP::OnConnectToServer() {
+  AppCastingMOOSApp::OnConnectToServer();
+  m_registered.clear();
+  registerHelmVariables();
+  return true;
+}
+
+void HelmIvP::registerHelmVariables() {
+  if (!m_engine) return;
+  for (const auto& var : m_engine->getRegistrations()) {
+    if (std::find(m_registered.begin(), m_registered.end(), var) != m_registered.end()) continue;
+    Register(var, 0);
+    m_registered.push_back(var);
+  }
+}
+
+bool HelmIvP::OnNewMail(MOOSMSG_LIST& mail) {
+  AppCastingMOOSApp::OnNewMail(mail);
+  if (!m_engine) return true;
+  const double now = MOOSTime();
+  m_engine->setCurrTime(now - m_start_time);
+  for (const auto& msg : mail) {
+    if (m_ok_skew >= 0 && std::fabs(now - msg.GetTime()) > m_ok_skew) continue;
+    const std::string& key = msg.GetKey();
+    if (key == "HELM_VERBOSE") {
+      const std::string mode = tolower(stripBlankEnds(msg.GetString()));
+      if (mode == "verbose" || mode == "terse" || mode == "quiet") m_verbose = mode;
+    }
+    const double t = msg.GetTime() - m_start_time;
+    if (msg.IsDouble()) {
+      m_engine->handleMail(key, msg.GetDouble(), t);
+    } else if (msg.IsString()) {
+      m_engine->handleMail(key, msg.GetString(), t);
+    }
+  }
+  return true;
+}
+
+bool HelmIvP::Iterate() {
+  AppCastingMOOSApp::Iterate();
+  if (m_engine) {
+    m_last = m_engine->iterate(m_curr_time - m_start_time, m_curr_time);
+    for (const auto& post : m_last.posts) publish(post);
+    // Behaviors may ask for new variables at any time (spawns, addInfoVars).
+    registerHelmVariables();
+    printIteration(m_last);
+  }
+  AppCastingMOOSApp::PostReport();
+  return true;
+}
+
+void HelmIvP::publish(const VarDataPair& post) {
+  if (post.is_string) {
+    Notify(post.var, post.sval);
+  } else {
+    Notify(post.var, post.dval);
+  }
+}
+
+void HelmIvP::printIteration(const HelmIterationResult& r) {
+  if (m_verbose == "quiet") return;
+  if (m_verbose == "terse") {
+    // The appcast takes the terminal when it reports there; the heartbeat is for the rest.
+    if (!GetTermReporting()) std::cout << (r.decided ? '$' : '*') << std::flush;
+    return;
+  }
+  std::cout << "Iteration: " << r.iteration << " ****\nHelm Summary -----\n";
+  for (const auto& b : r.behaviors) {
+    if (b.produced) {
+      std::cout << b.name << " produces obj-function - time:" << doubleToString(b.create_time, 2)
+                << " pcs: " << doubleToString(b.pieces) << " pwt: " << doubleToString(b.pwt)
+                << "\n";
+    } else {
+      std::cout << b.name << " did NOT produce an obj-function\n";
+    }
+  }
+  int count = 0;
+  for (const auto& b : r.behaviors) count += b.produced ? 1 : 0;
+  std::cout << "Number of Objective Functions: " << count << "\n";
+  for (const auto& [var, value] : r.decision)
+    std::cout << "DESIRED_" << toupper(var) << ": " << doubleToString(value, 2) << "\n";
+  std::cout << "(End) Iteration: " << r.iteration << " ****\n";
+}
+
+bool HelmIvP::buildReport() {
+  if (!m_engine) return true;
+  m_msgs << "Helm State:   " << helmStateName(m_engine->getState()) << "\n";
+  m_msgs << "AllStop:      " << (m_last.allstop.empty() ? "n/a" : m_last.allstop) << "\n";
+  m_msgs << "Iteration:    " << m_engine->getIteration() << "\n";
+  m_msgs << "Domain:       " << m_engine->getDomainSpec() << "\n";
+  m_msgs << "Decision:    ";
+  if (m_last.decision.empty()) m_msgs << " none";
+  for (const auto& [var, value] : m_last.decision)
+    m_msgs << " " << var << "=" << doubleToStringX(value, 2);
+  m_msgs << "\n\nBehaviors:\n";
+  for (const auto& b : m_last.behaviors) {
+    m_msgs << "  " << b.name << (b.produced ? "  active  pcs=" + intToString(b.pieces) : "  -")
+           << "\n";
+  }
+  return true;
+}
