@@ -263,7 +263,9 @@ void CMOOSApp::Attach(MOOSComms& comms) {
   comms.SetOnConnectCallBack([this] { OnCommsEvent(true); });
   comms.SetOnDisconnectCallBack([this] { OnCommsEvent(false); });
   // In mode 0 mail waits for the next tick anyway, so it need not wake the loop.
-  if (iterate_mode_ != 0) comms.SetOnMailCallBack([this] { Wake(); });
+  comms.SetOnMailCallBack([this] {
+    if (iterate_mode_ != 0) Wake();
+  });
 }
 
 bool CMOOSApp::Begin() {

@@ -82,6 +82,8 @@ class CMOOSApp {
   bool UnRegister(const std::string& var);
   bool UnRegister(const std::string& var_pattern, const std::string& app_pattern);
   bool ServerRequest(const std::string& what, MOOSMSG_LIST& answers, double timeout_s = 2.0);
+  // Posts `text` on MOOS_DEBUG, as the original does.
+  bool MOOSDebugWrite(const std::string& text) { return Notify("MOOS_DEBUG", text); }
 
   // Run name (alias), used for the ProcessConfig block and <APPNAME>_STATUS.
   const std::string& GetAppName() const { return app_name_; }
@@ -173,7 +175,7 @@ class CMOOSApp {
   double app_tick_ = 5;
   double max_app_tick_ = 5;
   double comms_tick_ = 5;
-  int iterate_mode_ = 0;
+  std::atomic<int> iterate_mode_{0};  // read by the comms thread's mail callback
   bool sort_mail_ = true;
   bool catch_commands_ = false;
   bool quit_on_iterate_fail_ = false;

@@ -66,11 +66,11 @@ void InProcessComms::ClearPosted() {
 bool InProcessComms::Post(CMOOSMsg& msg) {
   if (msg.GetKey().empty()) return false;
   msg.SetSource(name_);
-  msg.m_nID = next_id_++;
   if (msg.GetTime() < 0) msg.SetTime(MOOSTime());
   bool echo = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    msg.m_nID = next_id_++;
     posted_.push_back(msg);
     echo = echo_ && subs_.covers(msg.GetKey(), name_);
   }
