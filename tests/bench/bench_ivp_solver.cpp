@@ -254,8 +254,9 @@ int main(int argc, char** argv) {
   if (wanted("alpha_like")) {
     Problem p{"alpha_like", courseSpeed(), {}};
     AOF_Transit a(p.domain, 40, 2.5), b(p.domain, 95, 3.0);
-    p.fs.emplace_back(reflect(a, 1000));
-    p.fs.emplace_back(reflect(b, 1000));
+    // A 1,250-piece request gives about 1,000 pieces on this domain.
+    p.fs.emplace_back(reflect(a, 1250));
+    p.fs.emplace_back(reflect(b, 1250));
     p.fs[0]->setPWT(100);
     p.fs[1]->setPWT(60);
     runProblem(p);

@@ -213,3 +213,24 @@ BOOST_AUTO_TEST_CASE(matches_brute_force_on_random_problems) {
   BOOST_CHECK_EQUAL(failures, 0);
   BOOST_CHECK_EQUAL(checked, 3000);
 }
+
+// Wide domains take the search's generic paths (no fixed-size scratch arrays).
+BOOST_AUTO_TEST_CASE(many_variables) {
+  std::mt19937 rng(11);
+  IvPDomain dom;
+  for (int d = 0; d < 17; ++d) dom.addDomain("v" + std::to_string(d), 0, 1, 2);
+  std::vector<std::unique_ptr<IvPFunction>> fs;
+  std::vector<const IvPFunction*> view;
+  IvPProblem prob(dom);
+  for (int i = 0; i < 3; ++i) {
+    fs.emplace_back(new IvPFunction(ivptest::randomPDMap(rng, dom, 200, i == 0, false)));
+    fs.back()->setPWT(10 + i);
+    BOOST_REQUIRE(prob.addOF(fs.back().get()));
+    view.push_back(fs.back().get());
+  }
+  BOOST_REQUIRE(prob.solve());
+  BruteForceResult brute;
+  std::string err;
+  BOOST_REQUIRE(bruteForceSolve(dom, view, brute, err));
+  BOOST_CHECK(closeRel(prob.getResultVal(), brute.value));
+}
