@@ -8,8 +8,9 @@
 #include "IvPBox.h"
 #include "IvPFunction.h"
 
-// create() runs the reflector-script: (1) uniform pieces, always; (2) directed refinement
-// for each queued refine_region/refine_piece pair and refine_point; (3) smart refinement
+// create() runs the reflector-script: (1) uniform pieces, always; (2) directed refinement:
+// each queued refine_region is re-tiled with its refine_piece, and each refine_point (which
+// the guide lists but never explains) is made a one-point piece of its own; (3) smart refinement
 // (split the worst-fitting pieces) if smart_amount or smart_percent is set; (4) auto-peak
 // (split the piece holding the maximum until it is a single point) if auto_peak is true.
 // Each piece's linear function is a least-squares fit to the AOF at its corners and middle.
