@@ -135,8 +135,8 @@ bool XMS::OnStartUp() {
 }
 
 bool XMS::OnConnectToServer() {
-  // The comms layer restores its subscriptions itself; this only notes they exist.
   SyncSubscriptions();
+  awaiting_current_values_ = true;
   return true;
 }
 
@@ -195,6 +195,15 @@ bool XMS::Iterate() {
   for (char c : input_->readAvailable())
     if (keys_->onKey(c)) forced = true;
   SyncSubscriptions();
+  if (awaiting_current_values_ && IsConnected()) {
+    // The DB answers in order, so once this request is answered the current values of
+    // everything just subscribed are in the inbox; they reach OnNewMail before the next
+    // Iterate, and the first report shows them instead of a screen of n/a.
+    MOOSMSG_LIST answer;
+    ServerRequest("VAR_SUMMARY", answer, 2.0);
+    awaiting_current_values_ = false;
+    return true;
+  }
   if (ReportDue(forced)) WriteReport();
   return true;
 }

@@ -45,6 +45,7 @@ class XMS : public CMOOSApp {
   bool reg_all_ = false;
 
   bool mail_changed_ = true;  // the first report comes without waiting for mail
+  bool awaiting_current_values_ = false;
   double last_report_real_ = -1;
   unsigned iteration_ = 0;
   unsigned reports_ = 0;

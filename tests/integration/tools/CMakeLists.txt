@@ -1,7 +1,8 @@
 # The scoping tools driven as a user drives them: a MOOSDB on a free port, uPokeDB and uXMS
 # as child processes (uXMS also through a pseudo-terminal).
-foreach(t test_upokedb)
-  moos_unit_test(${t} SOURCES ${t}.cpp LIBS moos_test_support LABELS "integration;tools"
-                 TIMEOUT 120)
-  add_dependencies(${t} MOOSDB uPokeDB)
-endforeach()
+moos_unit_test(test_upokedb SOURCES test_upokedb.cpp LIBS moos_test_support
+               LABELS "integration;tools" TIMEOUT 120)
+add_dependencies(test_upokedb MOOSDB uPokeDB)
+moos_unit_test(test_uxms SOURCES test_uxms.cpp PtyProcess.cpp LIBS moos_test_support util
+               LABELS "integration;tools" TIMEOUT 180)
+add_dependencies(test_uxms MOOSDB uPokeDB uXMS)
