@@ -247,7 +247,10 @@ bool CMOOSApp::Run(const std::string& name, const std::string& mission_file) {
     if (!client->Run(options)) return false;
   }
   bool ok = Begin();
-  if (ok) Loop();
+  if (ok) {
+    Loop();
+    OnQuit();
+  }
   if (client) client->Close(true);
   return ok;
 }

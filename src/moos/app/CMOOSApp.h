@@ -130,6 +130,9 @@ class CMOOSApp {
   virtual bool OnDisconnectFromServer() { return true; }
   virtual bool OnNewMail(MOOSMSG_LIST& /*mail*/) { return true; }
   virtual bool Iterate() { return true; }
+  // After the loop ends (RequestQuit, SIGINT/SIGTERM), on the app thread, while the comms
+  // are still open: last posts are flushed after it returns.
+  virtual void OnQuit() {}
   // With --moos_filter_command / CatchCommandMessages: mail on <APPNAME>_CMD goes here.
   virtual bool OnCommandMsg(CMOOSMsg /*msg*/) { return true; }
   // The value of <APPNAME>_STATUS (spec §9.4). Overriders should extend the base string.

@@ -22,7 +22,8 @@ class ClientTestApp : public AppCastingMOOSApp {
         .subscribes("IN_VAR", "doubles to double")
         .subscribes("IN_STR", "strings to echo")
         .publishes("OUT_VAR", "twice the last IN_VAR")
-        .publishes("OUT_STR", "echo of the last IN_STR");
+        .publishes("OUT_STR", "echo of the last IN_STR")
+        .publishes("BYE", "the app's name, posted when it quits");
     SetAppSynopsis("Test app of the CMOOSApp framework integration tests.");
   }
 
@@ -62,6 +63,10 @@ class ClientTestApp : public AppCastingMOOSApp {
     pending_string_.clear();
     AppCastingMOOSApp::PostReport();
     return true;
+  }
+  void OnQuit() override {
+    log("quit");
+    Notify("BYE", GetAppName());  // must still reach the DB: the outbox is flushed after
   }
   bool buildReport() override {
     m_msgs << "Mail received: " << mail_count_ << "\n";

@@ -256,13 +256,21 @@ BOOST_AUTO_TEST_CASE(sigterm_ends_the_app_cleanly) {
   moos::test::MOOSDBProcess db({}, "Community = lifecycle\n");
   AppMission mission(db.port());
   moos::test::TestProcess app("uClientTestApp", {mission.path});
+  auto probe = startClient("probe", db.port());
+  BOOST_REQUIRE(probe->WaitUntilConnected(5));
+  probe->Register("BYE", 0);
   BOOST_REQUIRE(app.waitForOutput("EVENT connect", 10, true));
+  MOOSMSG_LIST answers;
+  probe->ServerRequest("VAR_SUMMARY", answers, 2);  // the registration is in
   auto start = std::chrono::steady_clock::now();
   int status = app.stop(SIGTERM, 3.0);
   BOOST_CHECK(WIFEXITED(status));
   BOOST_CHECK_EQUAL(WEXITSTATUS(status), 0);
   BOOST_CHECK_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                  2.0);
+  BOOST_CHECK(app.errorOutput().find("EVENT quit") != std::string::npos);
+  MOOSMSG_LIST mail;
+  BOOST_CHECK(collectUntil(*probe, mail, [](const MOOSMSG_LIST& m) { return find(m, "BYE"); }));
 }
 
 BOOST_AUTO_TEST_CASE(help_example_interface_version) {
