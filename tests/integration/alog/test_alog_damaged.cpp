@@ -3,6 +3,7 @@
 #define BOOST_TEST_MODULE test_alog_damaged
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -32,19 +33,41 @@ struct DamagedLog {
 BOOST_AUTO_TEST_CASE(tools_report_first_bad_line) {
   DamagedLog log;
   const std::string f = log.file.string();
+  const std::string dir = log.dir.path.string();
   const std::pair<const char*, std::string> runs[] = {
       {"aloggrep", f + " NAV_X"},
       {"alogscan", f + " -n"},
       {"alogclip", f + " 10 100 -q"},
+      {"alogrm", f + " NAV_X"},
+      {"alogsort", f},
+      {"alogsort", f + " --check"},
+      {"alogsplit", f + " --dir=" + dir + "/split"},
+      {"alogpare", f + " --markvars=WPT_INDEX --parevars=BHV_IPF"},
+      {"alogiter", f},
+      {"aloghelm", f + " -b"},
+      {"alogcd", f},
+      {"alogmhash", f + " --all"},
   };
   for (const auto& [tool, args] : runs) {
     BOOST_TEST_CONTEXT(tool) {
       const ToolResult r = runTool(tool, args, log.dir.path);
-      BOOST_TEST(r.code != 0);
+      BOOST_TEST(r.code == 1);
       BOOST_TEST(r.err.find(log.badLine()) != std::string::npos, r.err);
-      BOOST_TEST(!r.out.empty());
+      if (std::string(tool) != "alogsplit") BOOST_TEST(!r.out.empty());
     }
   }
+}
+
+BOOST_AUTO_TEST_CASE(alogeval_and_alogcat_refuse_damage) {
+  DamagedLog log;
+  std::ofstream(log.dir.path / "c.txt") << "lead_condition = NEVER = 1\npass_condition = X = 1\n";
+  const ToolResult eval = runTool("alogeval", log.file.string() + " c.txt", log.dir.path);
+  BOOST_TEST(eval.code == 5);
+  BOOST_TEST(eval.err.find(log.badLine()) != std::string::npos);
+  const ToolResult cat =
+      runTool("alogcat", log.file.string() + " --new=" + (log.dir.path / "j.alog").string(), log.dir.path);
+  BOOST_TEST(cat.code == 1);
+  BOOST_TEST(cat.err.find(log.badLine()) != std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(readable_part_is_processed) {
