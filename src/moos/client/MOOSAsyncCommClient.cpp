@@ -126,6 +126,7 @@ class MOOSAsyncCommClient::Impl {
   double last_timing_real_ = 0;
   double write_pacing_s_ = 0;
   bool db_async_ = true;
+  std::string last_failure_;  // the last connection failure reported
   SkewEstimator skew_;
 };
 
@@ -255,6 +256,11 @@ bool MOOSAsyncCommClient::Impl::fetch(MOOSMSG_LIST& mail) {
 
 bool MOOSAsyncCommClient::Impl::serverRequest(const std::string& what, MOOSMSG_LIST& answers,
                                               double timeout_s) {
+  {
+    // Queued for a later connection, the answer would turn up as stray mail.
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!connected_) return false;
+  }
   CMOOSMsg q(MOOS_SERVER_REQUEST, what, std::string());
   q.m_nID = MOOS_ID_SERVER_REQUEST;
   if (!post(q, true)) return false;
@@ -355,9 +361,10 @@ void MOOSAsyncCommClient::Impl::fail(uint64_t gen, const std::string& why) {
     say("MOOS client " + opt_.name + ": connection to " + opt_.host + ":" +
         std::to_string(opt_.port) + " lost" + (why.empty() ? "" : " (" + why + ")"));
     owner_.FireDisconnect();
-  } else if (!why.empty()) {
-    say("MOOS client " + opt_.name + ": " + why);
+  } else if (!why.empty() && why != last_failure_) {
+    say("MOOS client " + opt_.name + ": " + why);  // once, not at every retry
   }
+  last_failure_ = why;
   if (retry) scheduleRetry();
 }
 
