@@ -1,6 +1,11 @@
 #define BOOST_TEST_MODULE moos_app
+#include <unistd.h>
+
+#include <atomic>
 #include <boost/test/unit_test.hpp>
 #include <chrono>
+#include <cstdio>
+#include <fstream>
 #include <sstream>
 #include <thread>
 
@@ -226,4 +231,40 @@ BOOST_AUTO_TEST_CASE(main_answers_help_example_interface_version) {
   run({"uTest"}, code);
   std::cerr.rdbuf(old_err);
   BOOST_CHECK_NE(code, 0);  // no mission file
+}
+
+namespace {
+
+class PacedApp : public CMOOSApp {
+ public:
+  std::atomic<int> iterations{0};
+  std::atomic<bool> quit_seen{false};
+
+ protected:
+  bool Iterate() override {
+    ++iterations;
+    return true;
+  }
+  void OnQuit() override { quit_seen = true; }
+};
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(run_paces_iterate_at_apptick_and_quits_on_request) {
+  std::string path = "/tmp/moosivp-paced-" + std::to_string(::getpid()) + ".moos";
+  {
+    std::ofstream f(path);
+    f << "MOOSTimeWarp = 1\nProcessConfig = uPaced\n{\n  AppTick = 50\n}\n";
+  }
+  PacedApp app;
+  app.SetCommandLine(AppCommandLine::parse(std::vector<std::string>{"uPaced", "--moos_no_comms"}));
+  std::thread runner([&] { BOOST_CHECK(app.Run("uPaced", path)); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  app.RequestQuit();
+  runner.join();
+  std::remove(path.c_str());
+  BOOST_TEST_MESSAGE("iterations in 0.5 s at 50 Hz: " << app.iterations);
+  BOOST_CHECK_GE(app.iterations.load(), 15);
+  BOOST_CHECK_LE(app.iterations.load(), 30);
+  BOOST_CHECK(app.quit_seen);
 }
