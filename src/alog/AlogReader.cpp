@@ -8,11 +8,18 @@
 #include <cstring>
 
 namespace {
-// Large enough that read(2) overhead vanishes, small enough to stay in L2/L3 reach.
-constexpr size_t kInitialBuffer = 1 << 20;
+// Blocks large enough that read(2) overhead vanishes; three of them bound the memory.
+constexpr size_t kBlockBytes = 4 << 20;
+constexpr size_t kMaxBlocks = 3;
 }  // namespace
 
 AlogReader::~AlogReader() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  changed_.notify_all();
+  if (thread_.joinable()) thread_.join();
   if (fd_ >= 0) ::close(fd_);
 }
 
@@ -24,58 +31,118 @@ bool AlogReader::open(const std::string& path) {
     return false;
   }
   ::posix_fadvise(fd_, 0, 0, POSIX_FADV_SEQUENTIAL);
-  buffer_.resize(kInitialBuffer);
+  thread_ = std::thread([this] { readAhead(); });
   return true;
 }
 
-bool AlogReader::refill() {
-  if (eof_ || fd_ < 0) return false;
-  // Keep the unfinished line, moved to the front; grow only when one line fills it all.
-  const size_t pending = end_ - begin_;
-  if (begin_ > 0) {
-    std::memmove(buffer_.data(), buffer_.data() + begin_, pending);
-    begin_ = 0;
-    end_ = pending;
-  }
-  if (end_ == buffer_.size()) buffer_.resize(buffer_.size() * 2);
+bool AlogReader::readFailed() const {
+  std::lock_guard lock(mutex_);
+  return read_failed_;
+}
+
+std::string AlogReader::error() const {
+  std::lock_guard lock(mutex_);
+  return error_;
+}
+
+void AlogReader::readAhead() {
   for (;;) {
-    const ssize_t n = ::read(fd_, buffer_.data() + end_, buffer_.size() - end_);
-    if (n > 0) {
-      end_ += static_cast<size_t>(n);
-      return true;
+    Block block;
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [&] { return stop_ || !free_.empty() || blocks_made_ < kMaxBlocks; });
+      if (stop_) return;
+      if (!free_.empty()) {
+        block = std::move(free_.back());
+        free_.pop_back();
+      } else {
+        ++blocks_made_;
+      }
     }
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      read_failed_ = true;
-      error_ = std::string("read error on ") + path_ + ": " + std::strerror(errno);
+    block.bytes.resize(kBlockBytes);
+    block.size = 0;
+    bool end = false;
+    std::string failure;
+    while (block.size < block.bytes.size()) {
+      const ssize_t n = ::read(fd_, block.bytes.data() + block.size, block.bytes.size() - block.size);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) failure = std::string("read error on ") + path_ + ": " + std::strerror(errno);
+      if (n <= 0) {
+        end = true;
+        break;
+      }
+      block.size += static_cast<size_t>(n);
     }
-    eof_ = true;
-    return false;
+    {
+      std::lock_guard lock(mutex_);
+      if (block.size > 0) full_.push_back(std::move(block));
+      if (!failure.empty()) {
+        read_failed_ = true;
+        error_ = failure;
+      }
+      if (end) finished_ = true;
+    }
+    changed_.notify_all();
+    if (end) return;
   }
 }
 
-bool AlogReader::nextLine(std::string_view& line) {
-  size_t scanned = begin_;
-  for (;;) {
-    const void* nl = std::memchr(buffer_.data() + scanned, '\n', end_ - scanned);
-    if (nl) {
-      const size_t stop = static_cast<size_t>(static_cast<const char*>(nl) - buffer_.data());
-      line = std::string_view(buffer_.data() + begin_, stop - begin_);
-      begin_ = stop + 1;
-      ++line_number_;
-      return true;
-    }
-    scanned = end_ - begin_;  // offset after the refill moves the pending bytes to the front
-    if (!refill()) {
-      if (begin_ == end_) return false;
-      line = std::string_view(buffer_.data() + begin_, end_ - begin_);
-      begin_ = end_;
-      ++line_number_;
-      last_line_truncated_ = true;
-      return true;
-    }
-    scanned += begin_;
+bool AlogReader::takeBlock(Block& out) {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return !full_.empty() || finished_; });
+  if (full_.empty()) return false;
+  out = std::move(full_.front());
+  full_.pop_front();
+  return true;
+}
+
+void AlogReader::giveBack(Block& block) {
+  {
+    std::lock_guard lock(mutex_);
+    free_.push_back(std::move(block));
   }
+  changed_.notify_all();
+}
+
+bool AlogReader::nextLine(std::string_view& line) {
+  if (carry_returned_) {
+    carry_.clear();
+    carry_returned_ = false;
+  }
+  if (fd_ < 0) return false;
+  for (;;) {
+    if (have_current_) {
+      const char* begin = current_.bytes.data() + pos_;
+      const size_t left = current_.size - pos_;
+      const void* nl = std::memchr(begin, '\n', left);
+      if (nl) {
+        const size_t length = static_cast<size_t>(static_cast<const char*>(nl) - begin);
+        pos_ += length + 1;
+        ++line_number_;
+        if (carry_.empty()) {
+          line = std::string_view(begin, length);
+        } else {
+          carry_.append(begin, length);
+          line = carry_;
+          carry_returned_ = true;
+        }
+        return true;
+      }
+      // The rest of this block starts a line that ends in a later one.
+      carry_.append(begin, left);
+      have_current_ = false;
+      giveBack(current_);
+    }
+    if (!takeBlock(current_)) break;
+    have_current_ = true;
+    pos_ = 0;
+  }
+  if (carry_.empty()) return false;
+  ++line_number_;
+  line = carry_;
+  carry_returned_ = true;
+  last_line_truncated_ = true;
+  return true;
 }
 
 void AlogReader::markBadLine() {

@@ -1,12 +1,17 @@
-// Streams an .alog file line by line through one large buffer, so memory stays flat in
-// the file size and lines come out as views (no per-line allocation). It also keeps the
-// damage report every tool gives: the first line that is not a valid entry.
+// Streams an .alog file line by line, so memory stays flat in the file size and lines come
+// out as views (no per-line allocation). A background thread reads the next blocks while
+// the tool works on the current one, so reading and parsing use both cores. It also keeps
+// the damage report every tool gives: the first line that is not a valid entry.
 #pragma once
 
+#include <condition_variable>
 #include <cstdint>
+#include <deque>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "AlogEntry.h"
@@ -38,28 +43,47 @@ class AlogReader {
   uint64_t badLineCount() const { return bad_lines_; }
   void markBadLine();
   // True once a read(2) failed (I/O error): the rest of the file is unknown.
-  bool readFailed() const { return read_failed_; }
+  bool readFailed() const;
   // The LOGSTART value from the header, once it has been read.
   std::optional<double> logStart() const { return log_start_; }
-  const std::string& error() const { return error_; }
+  std::string error() const;
   const std::string& path() const { return path_; }
 
  private:
-  bool refill();
+  struct Block {
+    std::vector<char> bytes;
+    size_t size = 0;
+  };
+  void readAhead();           // the background thread
+  bool takeBlock(Block& out);  // false at the end of the input
+  void giveBack(Block& block);
 
   int fd_ = -1;
   std::string path_;
-  std::string error_;
-  std::vector<char> buffer_;
-  size_t begin_ = 0;  // first unread byte in buffer_
-  size_t end_ = 0;    // one past the last valid byte in buffer_
-  bool eof_ = false;
-  bool read_failed_ = false;
-  bool last_line_truncated_ = false;
   uint64_t line_number_ = 0;
   uint64_t first_bad_line_ = 0;
   uint64_t bad_lines_ = 0;
   std::optional<double> log_start_;
+
+  // Consumer side: the block being split, and a line that spans blocks.
+  Block current_;
+  bool have_current_ = false;
+  size_t pos_ = 0;
+  std::string carry_;
+  bool carry_returned_ = false;
+  bool last_line_truncated_ = false;
+
+  // Shared with the reading thread, under mutex_.
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Block> full_;
+  std::vector<Block> free_;
+  size_t blocks_made_ = 0;
+  bool finished_ = false;  // reading thread is done (end of file or error)
+  bool stop_ = false;      // destructor asks the thread to quit
+  bool read_failed_ = false;
+  std::string error_;
+  std::thread thread_;
 };
 
 // Reads LOGSTART from a header line such as "%% LOGSTART           17972247333.25286".

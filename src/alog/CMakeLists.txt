@@ -24,4 +24,4 @@ add_library(alog STATIC
   ToolCommandLine.cpp
   XYAverager.cpp)
 target_include_directories(alog PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(alog PUBLIC moos_util logic PRIVATE project_warnings)
+target_link_libraries(alog PUBLIC moos_util logic Threads::Threads PRIVATE project_warnings)
