@@ -1,5 +1,12 @@
 #include "OF_Coupler.h"
 
+namespace {
+
+// One piece per pair of input pieces; beyond this the result is too big to be useful.
+constexpr double kMaxPieces = 5e6;
+
+}  // namespace
+
 bool OF_Coupler::setNormalRange(double min, double max) {
   if (!(min < max)) {
     m_warnings += "normal range needs min < max # ";
@@ -31,6 +38,10 @@ IvPFunction* OF_Coupler::couple(IvPFunction* ipf_a, IvPFunction* ipf_b, double w
   const PDMap& mb = *ipf_b->getPDMap();
   if (ma.size() == 0 || mb.size() == 0) {
     m_warnings += "couple: input function has no pieces # ";
+    return nullptr;
+  }
+  if (static_cast<double>(ma.size()) * mb.size() > kMaxPieces) {
+    m_warnings += "couple: the product would have more than 5,000,000 pieces # ";
     return nullptr;
   }
   const int na = static_cast<int>(da.size()), nb = static_cast<int>(db.size());

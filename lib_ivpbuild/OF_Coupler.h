@@ -13,7 +13,8 @@
 // when it is destroyed; the caller owns the result.
 class OF_Coupler {
  public:
-  // Null (with a warning) if an input is null or the two share a variable.
+  // Null (with a warning) if an input is null or empty, the two share a variable, or the
+  // result would exceed 5,000,000 pieces.
   IvPFunction* couple(IvPFunction* ipf_a, IvPFunction* ipf_b, double wt_a = 50,
                       double wt_b = 50);
 

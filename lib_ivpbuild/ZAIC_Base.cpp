@@ -6,6 +6,11 @@ ZAIC_Base::ZAIC_Base(IvPDomain domain, std::string varname) : m_varname(varname)
     fatal("variable '" + varname + "' is not in the domain");
     return;
   }
+  // The tools evaluate every point of the variable; a variable this large is a mistake.
+  if (domain.getVarPoints(i) > 10000000) {
+    fatal("variable '" + varname + "' has more than 10,000,000 points");
+    return;
+  }
   m_domain.addDomain(varname, domain.getVarLow(i), domain.getVarHigh(i), domain.getVarPoints(i));
 }
 

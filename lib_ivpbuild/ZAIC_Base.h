@@ -5,7 +5,8 @@
 
 #include "IvPDomain.h"
 
-// Construction with a variable missing from the domain is fatal. A fatal error can never be
+// Construction with a variable missing from the domain (or with over 10 million points) is
+// fatal. A fatal error can never be
 // undone: stateOK() stays false and extraction yields null. Warnings (fatal or not)
 // accumulate in getWarnings(); a non-empty string alone does not mean the state is bad.
 class ZAIC_Base {

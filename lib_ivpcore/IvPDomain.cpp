@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace {
 
@@ -16,6 +17,8 @@ bool IvPDomain::addDomain(const std::string& name, double low, double high, unsi
   if (name.empty() || hasDomain(name) || !std::isfinite(low) || !std::isfinite(high))
     return false;
   if (low > high || points == 0 || (points == 1 && low != high)) return false;
+  // Pieces hold point indices as int.
+  if (points > static_cast<unsigned int>(std::numeric_limits<int>::max())) return false;
   Var v;
   v.name = name;
   v.low = low;

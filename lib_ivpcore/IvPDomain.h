@@ -9,8 +9,8 @@
 class IvPDomain {
  public:
   // Appends a variable. Returns false and leaves the domain unchanged for an empty or
-  // duplicate name, non-finite bounds, low > high, zero points, or a single point with
-  // low != high. An optional variable may be left undecided by the solver.
+  // duplicate name, non-finite bounds, low > high, zero or more than 2^31-1 points, or a
+  // single point with low != high. An optional variable may be left undecided by the solver.
   bool addDomain(const std::string& name, double low, double high, unsigned int points,
                  bool optional = false);
   // The guide's listings use both names for the same operation.

@@ -267,11 +267,11 @@ void IvPProblem::searchBlocks() {
     double blocks = 1;
     int most = 0;
     for (int d = 0; d < dim; ++d) {
-      count[d] = (points[d] + edge[d] - 1) / edge[d];
+      count[d] = static_cast<int>((static_cast<long long>(points[d]) + edge[d] - 1) / edge[d]);
       blocks *= count[d];
       if (count[d] > count[most]) most = d;
     }
-    if (blocks <= target || count[most] == 1) break;
+    if (blocks <= target || count[most] == 1 || shift[most] >= 30) break;
     edge[most] *= 2;
     shift[most] += 1;
   }
@@ -336,7 +336,7 @@ void IvPProblem::searchBlocks() {
         for (int v = 0; v < fdim; ++v) {
           const int e = fedge[v];
           const int a = std::max(lh[2 * v], bc[v] * e);
-          const int b = std::min(lh[2 * v + 1], bc[v] * e + e - 1);
+          const int b = static_cast<int>(std::min<long long>(lh[2 * v + 1], 1LL * bc[v] * e + e - 1));
           const double slope = ly.w * wt[v];
           val += slope * (slope > 0 ? b : a);
           at += bc[v] * pstride[j][v];
@@ -381,7 +381,7 @@ void IvPProblem::searchBlocks() {
       const int cd = static_cast<int>(rem % count[d]);  // once per searched block only
       rem /= count[d];
       m_box[2 * d] = cd * edge[d];
-      m_box[2 * d + 1] = std::min(cd * edge[d] + edge[d], points[d]) - 1;
+      m_box[2 * d + 1] = static_cast<int>(std::min<long long>(1LL * cd * edge[d] + edge[d], points[d]) - 1);
     }
     m_ubrest[K] = 0;
     for (int j = K - 1; j >= 0; --j) {

@@ -24,7 +24,7 @@ void PieceGrid::build(const std::vector<int>& points, const std::vector<int>& lo
     for (size_t b = 0; b < nbox; ++b) sum += lohi[2 * m_dim * b + 2 * d + 1] - lohi[2 * m_dim * b + 2 * d] + 1;
     double avg = nbox ? sum / nbox : points[d];
     avg = std::clamp(avg, 1.0, static_cast<double>(std::max(points[d], 1)));
-    m_shift[d] = static_cast<int>(std::lround(std::log2(avg)));
+    m_shift[d] = std::min(30, static_cast<int>(std::lround(std::log2(avg))));
     m_width[d] = 1 << m_shift[d];
   }
   // Keep the number of cells within a small multiple of the number of boxes, widening the
@@ -33,13 +33,14 @@ void PieceGrid::build(const std::vector<int>& points, const std::vector<int>& lo
   while (true) {
     double total = 1;
     for (int d = 0; d < m_dim; ++d) {
-      m_ncells[d] = (std::max(points[d], 1) + m_width[d] - 1) / m_width[d];
+      m_ncells[d] = static_cast<int>((std::max<long long>(points[d], 1) + m_width[d] - 1) / m_width[d]);
       total *= m_ncells[d];
     }
     if (total <= max_cells) break;
     int widest = 0;
     for (int d = 1; d < m_dim; ++d)
       if (m_ncells[d] > m_ncells[widest]) widest = d;
+    if (m_ncells[widest] == 1 || m_shift[widest] >= 30) break;
     m_shift[widest] += 1;
     m_width[widest] = 1 << m_shift[widest];
   }
@@ -80,7 +81,7 @@ void PieceGrid::cellBox(size_t cell, int* lo, int* hi) const {
     int c = static_cast<int>(cell / m_stride[d]);
     cell -= c * m_stride[d];
     lo[d] = c * m_width[d];
-    hi[d] = std::min(m_points[d] - 1, lo[d] + m_width[d] - 1);
+    hi[d] = static_cast<int>(std::min<long long>(m_points[d] - 1, 1LL * lo[d] + m_width[d] - 1));
   }
 }
 

@@ -1,6 +1,8 @@
 #define BOOST_TEST_MODULE domain_strings
 #include <boost/test/unit_test.hpp>
 
+#include <random>
+
 #include "DomainStrings.h"
 
 namespace {
@@ -82,4 +84,22 @@ BOOST_AUTO_TEST_CASE(bad_strings) {
   BOOST_CHECK(!stringToRegion("native @ x:100:200", xy(), b, err));  // empty after clipping
   BOOST_CHECK(!stringToRegion("native @ x:5", xy(), b, err));
   BOOST_CHECK(!stringToRegion("native @ x:5.2:5.8", xy(), b, err));  // no point inside
+}
+
+BOOST_AUTO_TEST_CASE(random_text_never_crashes) {
+  std::mt19937 rng(5);
+  const std::string alphabet = "discretenative@xy:,.-0123456789 ";
+  for (int i = 0; i < 5000; ++i) {
+    std::string text;
+    int n = std::uniform_int_distribution<int>(0, 30)(rng);
+    for (int k = 0; k < n; ++k) text += alphabet[std::uniform_int_distribution<size_t>(0, alphabet.size() - 1)(rng)];
+    IvPBox b;
+    std::string err;
+    if (stringToRegion(text, xy(), b, err)) {
+      BOOST_CHECK_LE(b.pt(0, 0), b.pt(0, 1));
+      BOOST_CHECK_LT(b.pt(0, 1), 31);
+    }
+    if (stringToPieceShape(text, xy(), b, err)) BOOST_CHECK_GE(b.pt(1, 1), 0);
+    stringToPoint(text, xy(), b, err);
+  }
 }

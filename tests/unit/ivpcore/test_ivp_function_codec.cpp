@@ -92,3 +92,38 @@ BOOST_AUTO_TEST_CASE(domain_text) {
   BOOST_CHECK(!StringToIvPDomain("a,0,1,2:a,0,1,2", back, err));
   BOOST_CHECK(!StringToIvPDomain("a,0,1,2,maybe", back, err));
 }
+
+// Random corruptions of valid text must give a function or an error, never a crash.
+BOOST_AUTO_TEST_CASE(mutated_text_never_crashes) {
+  std::mt19937 rng(99);
+  IvPDomain dom = ivptest::randomDomain(rng, 2, 200);
+  std::unique_ptr<IvPFunction> f(ivptest::randomFunction(rng, dom, 20, false, false));
+  const std::string good = IvPFunctionToString(*f);
+  const std::string alphabet = "0123456789,;|:.-+e%=abcxyzipf \n";
+  int decoded = 0;
+  for (int i = 0; i < 5000; ++i) {
+    std::string text = good;
+    int edits = std::uniform_int_distribution<int>(1, 4)(rng);
+    for (int e = 0; e < edits && !text.empty(); ++e) {
+      size_t at = std::uniform_int_distribution<size_t>(0, text.size() - 1)(rng);
+      char c = alphabet[std::uniform_int_distribution<size_t>(0, alphabet.size() - 1)(rng)];
+      switch (std::uniform_int_distribution<int>(0, 2)(rng)) {
+        case 0: text[at] = c; break;
+        case 1: text.insert(text.begin() + at, c); break;
+        default: text.erase(at, std::uniform_int_distribution<size_t>(1, 8)(rng)); break;
+      }
+    }
+    std::string err;
+    std::unique_ptr<IvPFunction> g(StringToIvPFunction(text, err));
+    if (g) {
+      ++decoded;
+      std::string why;
+      BOOST_CHECK(g->getPDMap()->checkBounds(why));
+    } else {
+      BOOST_CHECK(!err.empty());
+    }
+  }
+  BOOST_TEST_MESSAGE(decoded << " of 5000 mutations still decoded");
+  std::string err;
+  BOOST_CHECK(!StringToIvPFunction("ivpf1|pwt=1|ctx=|dom=x,0,1,4000000000|pcs=0", err));
+}

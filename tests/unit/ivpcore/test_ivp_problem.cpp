@@ -234,3 +234,25 @@ BOOST_AUTO_TEST_CASE(many_variables) {
   BOOST_REQUIRE(bruteForceSolve(dom, view, brute, err));
   BOOST_CHECK(closeRel(prob.getResultVal(), brute.value));
 }
+
+// Huge variables must not overflow the index arithmetic.
+BOOST_AUTO_TEST_CASE(huge_variable) {
+  IvPDomain dom;
+  BOOST_REQUIRE(dom.addDomain("t", 0, 1, 2147483647u));
+  BOOST_CHECK(!IvPDomain().addDomain("t", 0, 1, 2147483648u));
+  auto* map = new PDMap(dom);
+  IvPBox a(1), b(1);
+  a.setPTS(0, 0, 1000000000);
+  a.setWT(0, 1e-6);
+  b.setPTS(0, 1000000001, 2147483646);
+  b.setWT(0, -1e-6);
+  b.setWT(1, 2000.000002);
+  map->addBox(a);
+  map->addBox(b);
+  map->updateGrid();
+  std::unique_ptr<IvPFunction> f(new IvPFunction(map));
+  IvPProblem p(dom);
+  BOOST_REQUIRE(p.addOF(f.get()));
+  BOOST_REQUIRE(p.solve());
+  BOOST_CHECK_EQUAL(p.getResultIndices()[0], 1000000001);
+}
