@@ -7,7 +7,6 @@
 
 #include <boost/asio.hpp>
 #include <chrono>
-#include <cmath>
 #include <cstring>
 #include <unordered_map>
 #include <unordered_set>
@@ -123,6 +122,8 @@ class Connection : public std::enable_shared_from_this<Connection> {
       out_.clear();
       out_off_ = 0;
       server_.core().takeReady(id_, out_);
+      // Everything before was written, so a stall can only be measured from here on.
+      if (!out_.empty()) last_progress_ = Clock::now();
     }
     server_.reviewCongestion(this);
     if (out_off_ == out_.size()) return;
