@@ -86,7 +86,8 @@ std::vector<IvPBox> makeUniformTiles(const IvPBox& region, const IvPBox& shape) 
   }
   while (true) {
     IvPBox tile(dim);
-    for (int d = 0; d < dim; ++d) tile.setPTS(d, lo[d], std::min(lo[d] + edge[d] - 1, region.pt(d, 1)));
+    for (int d = 0; d < dim; ++d)
+      tile.setPTS(d, lo[d], std::min(lo[d] + edge[d] - 1, region.pt(d, 1)));
     tiles.push_back(tile);
     int d = 0;
     while (d < dim && lo[d] + edge[d] > region.pt(d, 1)) {

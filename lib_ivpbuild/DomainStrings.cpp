@@ -20,7 +20,8 @@ std::vector<std::string> split(const std::string& s, char sep) {
   size_t start = 0;
   while (true) {
     size_t end = s.find(sep, start);
-    out.push_back(trim(s.substr(start, end == std::string::npos ? std::string::npos : end - start)));
+    out.push_back(
+        trim(s.substr(start, end == std::string::npos ? std::string::npos : end - start)));
     if (end == std::string::npos) return out;
     start = end + 1;
   }
@@ -49,7 +50,8 @@ bool parseSpec(const std::string& str, const IvPDomain& domain, size_t nvals, Sp
     return false;
   }
   std::string kind = trim(str.substr(0, at));
-  std::transform(kind.begin(), kind.end(), kind.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(kind.begin(), kind.end(), kind.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (kind != "discrete" && kind != "native") {
     error = "unknown kind '" + kind + "' (expected discrete or native)";
     return false;

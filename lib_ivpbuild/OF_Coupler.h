@@ -15,8 +15,7 @@ class OF_Coupler {
  public:
   // Null (with a warning) if an input is null or empty, the two share a variable, or the
   // result would exceed 5,000,000 pieces.
-  IvPFunction* couple(IvPFunction* ipf_a, IvPFunction* ipf_b, double wt_a = 50,
-                      double wt_b = 50);
+  IvPFunction* couple(IvPFunction* ipf_a, IvPFunction* ipf_b, double wt_a = 50, double wt_b = 50);
 
   // Normalisation of the result: off, or onto another range (min < max).
   void disableNormalize() { m_normalize = false; }

@@ -215,7 +215,8 @@ int OF_Reflector::addPiece(const IvPBox& box) {
 }
 
 int OF_Reflector::alivePieces() const {
-  return static_cast<int>(std::count_if(m_pieces.begin(), m_pieces.end(), [](const Piece& p) { return p.alive; }));
+  return static_cast<int>(
+      std::count_if(m_pieces.begin(), m_pieces.end(), [](const Piece& p) { return p.alive; }));
 }
 
 void OF_Reflector::refineRegion(const IvPBox& region, const IvPBox& shape) {

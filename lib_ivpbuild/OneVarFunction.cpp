@@ -16,7 +16,8 @@ IvPFunction* buildOneVarFunction(const IvPDomain& domain, const std::vector<doub
   while (start < n) {
     double slope = start + 1 < n ? values[start + 1] - values[start] : 0.0;
     int end = std::min(start + 1, n - 1);
-    while (end + 1 < n && std::fabs(values[start] + slope * (end + 1 - start) - values[end + 1]) <= tol)
+    while (end + 1 < n &&
+           std::fabs(values[start] + slope * (end + 1 - start) - values[end + 1]) <= tol)
       ++end;
     IvPBox box(1);
     box.setPTS(0, start, end);

@@ -112,7 +112,8 @@ double ZAIC_PEAK::utility(const Component& c, double x) const {
   // A point within rounding distance of the summit is the summit.
   if (dist <= 1e-9 * std::max(1.0, std::fabs(c.requested_summit))) return c.maxutil;
   if (dist <= p) return c.maxutil - c.summitdelta * (dist / p);
-  if (dist <= p + b) return c.minutil + (c.maxutil - c.minutil - c.summitdelta) * ((p + b - dist) / b);
+  if (dist <= p + b)
+    return c.minutil + (c.maxutil - c.minutil - c.summitdelta) * ((p + b - dist) / b);
   return c.minutil;
 }
 
@@ -140,7 +141,8 @@ IvPFunction* ZAIC_PEAK::extractIvPFunction(bool maxval) {
       }
       u[nearest] = c.maxutil;
     }
-    for (int i = 0; i < n; ++i) total[i] = (k == 0) ? u[i] : (maxval ? std::max(total[i], u[i]) : total[i] + u[i]);
+    for (int i = 0; i < n; ++i)
+      total[i] = (k == 0) ? u[i] : (maxval ? std::max(total[i], u[i]) : total[i] + u[i]);
   }
   return buildOneVarFunction(m_domain, total);
 }

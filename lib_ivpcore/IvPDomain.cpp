@@ -14,8 +14,7 @@ bool nearlyEqual(double a, double b) {
 
 bool IvPDomain::addDomain(const std::string& name, double low, double high, unsigned int points,
                           bool optional) {
-  if (name.empty() || hasDomain(name) || !std::isfinite(low) || !std::isfinite(high))
-    return false;
+  if (name.empty() || hasDomain(name) || !std::isfinite(low) || !std::isfinite(high)) return false;
   if (low > high || points == 0 || (points == 1 && low != high)) return false;
   // Pieces hold point indices as int.
   if (points > static_cast<unsigned int>(std::numeric_limits<int>::max())) return false;

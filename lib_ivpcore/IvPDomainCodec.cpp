@@ -29,7 +29,8 @@ bool StringToIvPDomain(const std::string& str, IvPDomain& domain, std::string& e
     bool ok = (f.size() == 4 || (f.size() == 5 && f[4] == "opt")) && textToNumber(f[1], low) &&
               textToNumber(f[2], high) && textToNumber(f[3], points) && points >= 1 &&
               points <= 4e9 && points == static_cast<double>(static_cast<unsigned int>(points));
-    if (!ok || !domain.addDomain(f[0], low, high, static_cast<unsigned int>(points), f.size() == 5)) {
+    if (!ok ||
+        !domain.addDomain(f[0], low, high, static_cast<unsigned int>(points), f.size() == 5)) {
       error = "bad domain variable '" + group + "' (expected name,low,high,points[,opt])";
       domain.clear();
       return false;

@@ -17,6 +17,7 @@ bool IvPFunction::evalPoint(const std::vector<double>& native, double& value) co
   const IvPDomain& dom = getDomain();
   if (native.size() != dom.size()) return false;
   std::vector<int> idx(native.size());
-  for (unsigned int d = 0; d < dom.size(); ++d) idx[d] = static_cast<int>(dom.getDiscreteVal(d, native[d]));
+  for (unsigned int d = 0; d < dom.size(); ++d)
+    idx[d] = static_cast<int>(dom.getDiscreteVal(d, native[d]));
   return m_pdmap->evalPoint(idx, value);
 }

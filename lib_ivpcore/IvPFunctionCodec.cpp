@@ -105,8 +105,7 @@ IvPFunction* StringToIvPFunction(const std::string& str, std::string& error) {
   IvPDomain domain;
   if (!StringToIvPDomain(dom_s, domain, error)) return nullptr;
   int pieces = 0;
-  if (!textToInt(pcs_s, pieces) || pieces < 0 ||
-      static_cast<size_t>(pieces) != fields.size() - 5) {
+  if (!textToInt(pcs_s, pieces) || pieces < 0 || static_cast<size_t>(pieces) != fields.size() - 5) {
     error = "piece count '" + pcs_s + "' does not match the " + std::to_string(fields.size() - 5) +
             " pieces present";
     return nullptr;
@@ -132,8 +131,8 @@ IvPFunction* StringToIvPFunction(const std::string& str, std::string& error) {
     IvPBox box(dim);
     for (int d = 0; d < dim; ++d) {
       int lo = 0, hi = 0;
-      if (!textToInt(bounds[2 * d], lo) || !textToInt(bounds[2 * d + 1], hi) || lo < 0 ||
-          lo > hi || hi >= static_cast<int>(domain.getVarPoints(d))) {
+      if (!textToInt(bounds[2 * d], lo) || !textToInt(bounds[2 * d + 1], hi) || lo < 0 || lo > hi ||
+          hi >= static_cast<int>(domain.getVarPoints(d))) {
         error = where + "bad bounds on " + domain.getVarName(d);
         return nullptr;
       }

@@ -261,7 +261,8 @@ void IvPProblem::searchBlocks() {
   for (const Layer& ly : m_layers)
     if (ly.pieces >= 64)
       for (size_t v = 0; v < ly.var.size(); ++v)
-        shift[ly.var[v]] = std::max(shift[ly.var[v]], ly.index->grid().cellShift(static_cast<int>(v)));
+        shift[ly.var[v]] =
+            std::max(shift[ly.var[v]], ly.index->grid().cellShift(static_cast<int>(v)));
   for (int d = 0; d < dim; ++d) edge[d] = 1 << shift[d];
   while (true) {
     double blocks = 1;
@@ -336,7 +337,8 @@ void IvPProblem::searchBlocks() {
         for (int v = 0; v < fdim; ++v) {
           const int e = fedge[v];
           const int a = std::max(lh[2 * v], bc[v] * e);
-          const int b = static_cast<int>(std::min<long long>(lh[2 * v + 1], 1LL * bc[v] * e + e - 1));
+          const int b =
+              static_cast<int>(std::min<long long>(lh[2 * v + 1], 1LL * bc[v] * e + e - 1));
           const double slope = ly.w * wt[v];
           val += slope * (slope > 0 ? b : a);
           at += bc[v] * pstride[j][v];
@@ -364,7 +366,8 @@ void IvPProblem::searchBlocks() {
     double total = 0;
     for (int j = 0; j < K; ++j) {
       size_t at = 0;
-      for (size_t v = 0; v < m_layers[j].var.size(); ++v) at += c[m_layers[j].var[v]] * pstride[j][v];
+      for (size_t v = 0; v < m_layers[j].var.size(); ++v)
+        at += c[m_layers[j].var[v]] * pstride[j][v];
       block_ub[b * K + j] = proj[j][at];
       total += proj[j][at];
     }
@@ -381,7 +384,8 @@ void IvPProblem::searchBlocks() {
       const int cd = static_cast<int>(rem % count[d]);  // once per searched block only
       rem /= count[d];
       m_box[2 * d] = cd * edge[d];
-      m_box[2 * d + 1] = static_cast<int>(std::min<long long>(1LL * cd * edge[d] + edge[d], points[d]) - 1);
+      m_box[2 * d + 1] =
+          static_cast<int>(std::min<long long>(1LL * cd * edge[d] + edge[d], points[d]) - 1);
     }
     m_ubrest[K] = 0;
     for (int j = K - 1; j >= 0; --j) {
@@ -456,13 +460,15 @@ bool IvPProblem::solve() {
   double scale = 0;
   for (IvPFunction* f : m_ofs) {
     const IvPDomain& fdom = f->getDomain();
-    for (unsigned int v = 0; v < fdom.size(); ++v) m_decided[m_domain.getIndex(fdom.getVarName(v))] = true;
+    for (unsigned int v = 0; v < fdom.size(); ++v)
+      m_decided[m_domain.getIndex(fdom.getVarName(v))] = true;
     if (f->getPWT() == 0) continue;
     Layer ly;
     ly.index = f->getPDMap()->getIndex();
     ly.w = f->getPWT();
     ly.pieces = f->size();
-    for (unsigned int v = 0; v < fdom.size(); ++v) ly.var.push_back(m_domain.getIndex(fdom.getVarName(v)));
+    for (unsigned int v = 0; v < fdom.size(); ++v)
+      ly.var.push_back(m_domain.getIndex(fdom.getVarName(v)));
     ly.gmax = ly.w > 0 ? ly.w * ly.index->maxVal() : ly.w * ly.index->minVal();
     ly.gmin = ly.w > 0 ? ly.w * ly.index->minVal() : ly.w * ly.index->maxVal();
     scale += std::max(std::fabs(ly.gmax), std::fabs(ly.gmin));
@@ -503,7 +509,8 @@ bool IvPProblem::solve() {
     if (f->getPWT() == 0) continue;
     const IvPDomain& fdom = f->getDomain();
     std::vector<int> fp(fdom.size());
-    for (unsigned int v = 0; v < fdom.size(); ++v) fp[v] = m_result[m_domain.getIndex(fdom.getVarName(v))];
+    for (unsigned int v = 0; v < fdom.size(); ++v)
+      fp[v] = m_result[m_domain.getIndex(fdom.getVarName(v))];
     double fv = 0;
     if (!f->evalIndexPoint(fp, fv)) {
       m_error = "no point lies in a piece of every function";

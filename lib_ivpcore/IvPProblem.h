@@ -82,9 +82,9 @@ class IvPProblem {
   // from their parent's bounds and tighten them only when those fail to prune.
   std::vector<double> m_ub;      // (K+1) rows of K
   std::vector<double> m_ubrest;  // (K+1) rows of K+1: m_ubrest[L][j] = sum of m_ub[L][j..K-1]
-  std::vector<int> m_box;      // per layer: lo/hi per domain variable
-  std::vector<double> m_coef;  // per layer: accumulated coefficients then constant
-  std::vector<int> m_query;    // per layer: the box projected onto that layer's variables
+  std::vector<int> m_box;        // per layer: lo/hi per domain variable
+  std::vector<double> m_coef;    // per layer: accumulated coefficients then constant
+  std::vector<int> m_query;      // per layer: the box projected onto that layer's variables
   std::vector<std::pair<double, uint32_t>> m_root_order;
   std::vector<int> m_best_point;
   double m_best = 0;

@@ -103,7 +103,8 @@ bool PDMap::checkCoverage(std::string& why, double max_points) const {
   }
   for (size_t at = 0; at < count.size(); ++at)
     if (count[at] != 1) {
-      why = (count[at] == 0 ? "a point is not covered (flat index " : "a point is covered twice (flat index ") +
+      why = (count[at] == 0 ? "a point is not covered (flat index "
+                            : "a point is covered twice (flat index ") +
             std::to_string(at) + ")";
       return false;
     }

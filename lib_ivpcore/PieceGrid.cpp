@@ -21,7 +21,8 @@ void PieceGrid::build(const std::vector<int>& points, const std::vector<int>& lo
   // holds a few boxes.
   for (int d = 0; d < m_dim; ++d) {
     double sum = 0;
-    for (size_t b = 0; b < nbox; ++b) sum += lohi[2 * m_dim * b + 2 * d + 1] - lohi[2 * m_dim * b + 2 * d] + 1;
+    for (size_t b = 0; b < nbox; ++b)
+      sum += lohi[2 * m_dim * b + 2 * d + 1] - lohi[2 * m_dim * b + 2 * d] + 1;
     double avg = nbox ? sum / nbox : points[d];
     avg = std::clamp(avg, 1.0, static_cast<double>(std::max(points[d], 1)));
     m_shift[d] = std::min(30, static_cast<int>(std::lround(std::log2(avg))));
@@ -33,7 +34,8 @@ void PieceGrid::build(const std::vector<int>& points, const std::vector<int>& lo
   while (true) {
     double total = 1;
     for (int d = 0; d < m_dim; ++d) {
-      m_ncells[d] = static_cast<int>((std::max<long long>(points[d], 1) + m_width[d] - 1) / m_width[d]);
+      m_ncells[d] =
+          static_cast<int>((std::max<long long>(points[d], 1) + m_width[d] - 1) / m_width[d]);
       total *= m_ncells[d];
     }
     if (total <= max_cells) break;

@@ -11,7 +11,8 @@ PieceIndex::PieceIndex(const std::vector<int>& points, const std::vector<IvPBox>
   for (const IvPBox& b : boxes) {
     m_bounds_ok = m_bounds_ok && b.getDim() == dim;
     for (int d = 0; d < dim && b.getDim() == dim; ++d)
-      m_bounds_ok = m_bounds_ok && b.pt(d, 0) >= 0 && b.pt(d, 0) <= b.pt(d, 1) && b.pt(d, 1) < points[d];
+      m_bounds_ok =
+          m_bounds_ok && b.pt(d, 0) >= 0 && b.pt(d, 0) <= b.pt(d, 1) && b.pt(d, 1) < points[d];
     for (int d = 0; d < dim; ++d) {
       // A box of the wrong dimension is given an empty range so it never matches.
       m_lohi.push_back(b.getDim() == dim ? b.pt(d, 0) : 0);

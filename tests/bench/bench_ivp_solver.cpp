@@ -2,8 +2,8 @@
 // times are CPU time per solve (construct the problem, add the functions, solve), averaged,
 // and compared with brute force in the same run.
 #include <cmath>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <functional>
 #include <memory>
 #include <string>
@@ -47,7 +47,8 @@ double angleDiff(double a, double b) {
 // `speed`, the value of a course falling off with the cosine of its error.
 class AOF_Transit : public AOF {
  public:
-  AOF_Transit(IvPDomain d, double bearing, double speed) : AOF(d), m_bearing(bearing), m_speed(speed) {}
+  AOF_Transit(IvPDomain d, double bearing, double speed)
+      : AOF(d), m_bearing(bearing), m_speed(speed) {}
   double evalPoint(std::vector<double> p) override {
     const double c = extract("course", p), s = extract("speed", p);
     const double closing = std::cos(angleDiff(c, m_bearing) * M_PI / 180) * s;
@@ -75,7 +76,8 @@ class AOF_Avoid : public AOF {
 // A depth-aware transit for the 3-D problem.
 class AOF_DepthTransit : public AOF {
  public:
-  AOF_DepthTransit(IvPDomain d, double bearing, double depth) : AOF(d), m_bearing(bearing), m_depth(depth) {}
+  AOF_DepthTransit(IvPDomain d, double bearing, double depth)
+      : AOF(d), m_bearing(bearing), m_depth(depth) {}
   double evalPoint(std::vector<double> p) override {
     const double c = extract("course", p), s = extract("speed", p), z = extract("depth", p);
     const double closing = std::cos(angleDiff(c, m_bearing) * M_PI / 180) * s;
@@ -140,7 +142,8 @@ void runProblem(Problem& p) {
   IvPProblem* first = nullptr;
   solveOnce(nullptr, first);
   std::vector<double> decision;
-  for (unsigned int d = 0; d < p.domain.size(); ++d) decision.push_back(first->getResult(p.domain.getVarName(d)));
+  for (unsigned int d = 0; d < p.domain.size(); ++d)
+    decision.push_back(first->getResult(p.domain.getVarName(d)));
   const double value = first->getResultVal();
   const unsigned long long nodes_unseeded = first->getNodeCount();
   delete first;
@@ -162,12 +165,14 @@ void runProblem(Problem& p) {
   std::string err;
   bool ok = true;
   const double brute_s = timeIt([&] { ok = bruteForceSolve(p.domain, view, brute, err); }, 0.5, 5);
-  const bool exact = ok && std::fabs(value - brute.value) <= 1e-9 * std::max(1.0, std::fabs(brute.value));
+  const bool exact =
+      ok && std::fabs(value - brute.value) <= 1e-9 * std::max(1.0, std::fabs(brute.value));
   std::printf(
       "problem=%s points=%.0f functions=%zu pieces=%d solve_us=%.2f solve_unseeded_us=%.2f "
       "brute_us=%.1f speedup=%.0f speedup_unseeded=%.0f nodes=%llu nodes_unseeded=%llu exact=%d\n",
       p.name.c_str(), p.domain.getTotalPts(), p.fs.size(), pieces, seeded * 1e6, unseeded * 1e6,
-      brute_s * 1e6, brute_s / seeded, brute_s / unseeded, nodes_seeded, nodes_unseeded, exact ? 1 : 0);
+      brute_s * 1e6, brute_s / seeded, brute_s / unseeded, nodes_seeded, nodes_unseeded,
+      exact ? 1 : 0);
   std::fflush(stdout);
 }
 
@@ -197,8 +202,10 @@ void buildTimes() {
     });
     std::printf("build=%s pieces=%d build_ms=%.3f\n", name.c_str(), pieces, t * 1e3);
   };
-  reflectTime("reflector_gaussian_501x501_1000", [](OF_Reflector& r) { r.setParam("uniform_amount", 1000); });
-  reflectTime("reflector_gaussian_501x501_5000", [](OF_Reflector& r) { r.setParam("uniform_amount", 5000); });
+  reflectTime("reflector_gaussian_501x501_1000",
+              [](OF_Reflector& r) { r.setParam("uniform_amount", 1000); });
+  reflectTime("reflector_gaussian_501x501_5000",
+              [](OF_Reflector& r) { r.setParam("uniform_amount", 5000); });
   reflectTime("reflector_smart_1000_plus_400", [](OF_Reflector& r) {
     r.setParam("uniform_amount", 1000);
     r.setParam("smart_amount", 400);

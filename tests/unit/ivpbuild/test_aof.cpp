@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE aof
 #include <boost/test/unit_test.hpp>
-
 #include <cmath>
 
 #include "AOF_Gaussian.h"
@@ -28,7 +27,7 @@ BOOST_AUTO_TEST_CASE(gaussian) {
   BOOST_CHECK(!aof.setParam("xcent", std::string("1")));
   BOOST_CHECK(aof.initialize());
   BOOST_CHECK_CLOSE(aof.evalPoint({50, -150}), 150, 1e-9);
-  BOOST_CHECK_CLOSE(aof.evalPoint({82.4, -150}), 150 * std::exp(-0.5), 1e-9);  // 90.98
+  BOOST_CHECK_CLOSE(aof.evalPoint({82.4, -150}), 150 * std::exp(-0.5), 1e-9);   // 90.98
   BOOST_CHECK_CLOSE(aof.evalPoint({114.8, -150}), 150 * std::exp(-2.0), 1e-9);  // 20.30
 }
 

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE domain_strings
 #include <boost/test/unit_test.hpp>
-
 #include <random>
 
 #include "DomainStrings.h"
@@ -73,9 +72,10 @@ BOOST_AUTO_TEST_CASE(regions) {
 BOOST_AUTO_TEST_CASE(bad_strings) {
   IvPBox b;
   std::string err;
-  const char* shapes[] = {"x:5,y:5", "continuous @ x:5", "discrete @ z:5", "discrete @ x:5,x:4",
-                          "discrete @ x:five", "discrete @ x:2.5", "discrete @ x:0", "discrete @",
-                          "discrete @ x:1:2"};
+  const char* shapes[] = {
+      "x:5,y:5",           "continuous @ x:5", "discrete @ z:5", "discrete @ x:5,x:4",
+      "discrete @ x:five", "discrete @ x:2.5", "discrete @ x:0", "discrete @",
+      "discrete @ x:1:2"};
   for (const char* s : shapes) {
     err.clear();
     BOOST_CHECK_MESSAGE(!stringToPieceShape(s, xy(), b, err), s);
@@ -92,7 +92,8 @@ BOOST_AUTO_TEST_CASE(random_text_never_crashes) {
   for (int i = 0; i < 5000; ++i) {
     std::string text;
     int n = std::uniform_int_distribution<int>(0, 30)(rng);
-    for (int k = 0; k < n; ++k) text += alphabet[std::uniform_int_distribution<size_t>(0, alphabet.size() - 1)(rng)];
+    for (int k = 0; k < n; ++k)
+      text += alphabet[std::uniform_int_distribution<size_t>(0, alphabet.size() - 1)(rng)];
     IvPBox b;
     std::string err;
     if (stringToRegion(text, xy(), b, err)) {

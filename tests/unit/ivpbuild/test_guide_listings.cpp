@@ -3,7 +3,6 @@
 // compiles, code written from the guide builds against our headers.
 #define BOOST_TEST_MODULE guide_listings
 #include <boost/test/unit_test.hpp>
-
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -73,9 +72,12 @@ IvPFunction* buildVector() {
   ZAIC_Vector zaic_vector(domain, "depth");
   vector<double> domain_vals;
   vector<double> range_vals;
-  domain_vals.push_back(100); range_vals.push_back(80);
-  domain_vals.push_back(150); range_vals.push_back(15);
-  domain_vals.push_back(999); range_vals.push_back(34);
+  domain_vals.push_back(100);
+  range_vals.push_back(80);
+  domain_vals.push_back(150);
+  range_vals.push_back(15);
+  domain_vals.push_back(999);
+  range_vals.push_back(34);
   zaic_vector.setDomainVals(domain_vals);
   zaic_vector.setRangeVals(range_vals);
   IvPFunction* ivp_function = 0;
@@ -94,7 +96,7 @@ class AOF_LinearCopy : public AOF {
     n_coeff = 0;
     b_scalar = 0;
   };
-  ~AOF_LinearCopy() {};
+  ~AOF_LinearCopy(){};
 
   double evalPoint(vector<double>);
   bool setParam(string param, double val);
@@ -204,7 +206,8 @@ BOOST_AUTO_TEST_CASE(listing_12_1_matches_our_heuristic) {
   d.addDomain("x", 200, 299, 1000);
   d.addDomain("y", 0, 999, 1000);
   d.addDomain("z", 0, 99, 100);
-  for (int n : {100, 200, 1000, 7500}) BOOST_CHECK(buildUniformPieceCopy(d, n) == buildUniformPiece(d, n));
+  for (int n : {100, 200, 1000, 7500})
+    BOOST_CHECK(buildUniformPieceCopy(d, n) == buildUniformPiece(d, n));
 }
 
 // Listings 13.2 and 13.6: the SimpleWaypoint's domain and ZAIC + Coupler function.

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE of_coupler
 #include <boost/test/unit_test.hpp>
-
 #include <memory>
 
 #include "OF_Coupler.h"

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE of_reflector
 #include <boost/test/unit_test.hpp>
-
 #include <cmath>
 #include <memory>
 
@@ -241,12 +240,17 @@ BOOST_AUTO_TEST_CASE(strict_range_keeps_values_in_the_sampled_range) {
 BOOST_AUTO_TEST_CASE(bad_configuration_is_fatal) {
   AOF_Linear aof(smallDomain());
   const std::pair<const char*, const char*> bad[] = {
-      {"uniform_piece", "discrete @ z:5"}, {"refine_region", "native @ x:100:200"},
+      {"uniform_piece", "discrete @ z:5"},
+      {"refine_region", "native @ x:100:200"},
       {"refine_piece", "discrete @ x:2,y:2"},  // no region before it
-      {"refine_point", "discrete @ x:2"},      {"strict_range", "maybe"},
-      {"auto_peak", "yes"},                    {"smart_amount", "-3"},
-      {"smart_percent", "1.5"},                {"smart_thresh", "-1"},
-      {"uniform_amount", "0"},                 {"uniform_amount", "lots"},
+      {"refine_point", "discrete @ x:2"},
+      {"strict_range", "maybe"},
+      {"auto_peak", "yes"},
+      {"smart_amount", "-3"},
+      {"smart_percent", "1.5"},
+      {"smart_thresh", "-1"},
+      {"uniform_amount", "0"},
+      {"uniform_amount", "lots"},
       {"no_such_param", "1"}};
   for (const auto& [param, value] : bad) {
     OF_Reflector r(&aof);
@@ -287,7 +291,8 @@ BOOST_AUTO_TEST_CASE(three_dimensions) {
   struct Bowl : AOF {
     explicit Bowl(IvPDomain dom) : AOF(dom) {}
     double evalPoint(std::vector<double> p) override {
-      return 100 - (p[0] - 7) * (p[0] - 7) - (p[1] - 12) * (p[1] - 12) - 3 * (p[2] - 4) * (p[2] - 4);
+      return 100 - (p[0] - 7) * (p[0] - 7) - (p[1] - 12) * (p[1] - 12) -
+             3 * (p[2] - 4) * (p[2] - 4);
     }
   } aof(d);
   OF_Reflector r(&aof);

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE zaic_heq
 #include <boost/test/unit_test.hpp>
-
 #include <memory>
 
 #include "IvPTestUtils.h"

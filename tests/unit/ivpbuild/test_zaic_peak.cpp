@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE zaic_peak
 #include <boost/test/unit_test.hpp>
-
 #include <memory>
 
 #include "IvPTestUtils.h"
@@ -32,7 +31,8 @@ BOOST_AUTO_TEST_CASE(figure_24_values) {
   BOOST_CHECK_CLOSE(at(f.get(), 138), 150 - 40 * 42.0 / 85, 1e-9);  // 130.235
   BOOST_CHECK_CLOSE(at(f.get(), 60), 67.5, 1e-9);
   BOOST_CHECK_CLOSE(at(f.get(), 300), 67.5, 1e-9);
-  for (double x : {0.0, 24.0, 25.0, 335.0, 336.0, 359.0}) BOOST_CHECK_CLOSE(at(f.get(), x), 25, 1e-9);
+  for (double x : {0.0, 24.0, 25.0, 335.0, 336.0, 359.0})
+    BOOST_CHECK_CLOSE(at(f.get(), x), 25, 1e-9);
   BOOST_CHECK(z.stateOK());
   BOOST_CHECK_EQUAL(z.getWarnings(), "");
 }
@@ -70,7 +70,7 @@ BOOST_AUTO_TEST_CASE(multi_modal_max_and_sum) {
   std::unique_ptr<IvPFunction> sum(zaic.extractIvPFunction(false));
   std::unique_ptr<IvPFunction> dflt(zaic.extractIvPFunction());
   BOOST_REQUIRE(mx && sum && dflt);
-  BOOST_CHECK_CLOSE(at(mx.get(), 450), 117.0 * 15 / 35, 1e-9);  // 50.1429
+  BOOST_CHECK_CLOSE(at(mx.get(), 450), 117.0 * 15 / 35, 1e-9);          // 50.1429
   BOOST_CHECK_CLOSE(at(sum.get(), 450), 25.5 + 117.0 * 15 / 35, 1e-9);  // 75.6429
   BOOST_CHECK_CLOSE(at(mx.get(), 300), 100, 1e-9);
   BOOST_CHECK_CLOSE(at(sum.get(), 300), 100, 1e-9);

@@ -16,7 +16,7 @@ BOOST_AUTO_TEST_CASE(variables_in_order_with_extents) {
   BOOST_CHECK_EQUAL(d.getVarName(0), "course");
   BOOST_CHECK_EQUAL(d.getVarName(7), "");
   BOOST_CHECK_CLOSE(d.getVarDelta(1), 0.2, 1e-9);  // speed:0:3:16 steps by 0.2
-  BOOST_CHECK_EQUAL(d.getTotalPts(), 581760.0);     // 360 * 16 * 101, as the guide says
+  BOOST_CHECK_EQUAL(d.getTotalPts(), 581760.0);    // 360 * 16 * 101, as the guide says
   BOOST_CHECK_CLOSE(d.getVal(1, 5), 1.0, 1e-9);
   BOOST_CHECK_EQUAL(d.getVal(1, 15), 3.0);
   BOOST_CHECK_EQUAL(d.getVal(1, 99), 3.0);  // clipped

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE ivp_function
 #include <boost/test/unit_test.hpp>
-
 #include <memory>
 
 #include "IvPFunction.h"

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE ivp_function_codec
 #include <boost/test/unit_test.hpp>
-
 #include <memory>
 #include <random>
 
@@ -74,7 +73,8 @@ BOOST_AUTO_TEST_CASE(bad_text_gives_errors) {
     BOOST_CHECK_MESSAGE(!err.empty(), text);
   }
   std::string err;
-  std::unique_ptr<IvPFunction> ok(StringToIvPFunction("ivpf1|pwt=1|ctx=|dom=x,0,1,2|pcs=1|0,1;0,5", err));
+  std::unique_ptr<IvPFunction> ok(
+      StringToIvPFunction("ivpf1|pwt=1|ctx=|dom=x,0,1,2|pcs=1|0,1;0,5", err));
   BOOST_CHECK(ok);
 }
 
@@ -108,9 +108,15 @@ BOOST_AUTO_TEST_CASE(mutated_text_never_crashes) {
       size_t at = std::uniform_int_distribution<size_t>(0, text.size() - 1)(rng);
       char c = alphabet[std::uniform_int_distribution<size_t>(0, alphabet.size() - 1)(rng)];
       switch (std::uniform_int_distribution<int>(0, 2)(rng)) {
-        case 0: text[at] = c; break;
-        case 1: text.insert(text.begin() + at, c); break;
-        default: text.erase(at, std::uniform_int_distribution<size_t>(1, 8)(rng)); break;
+        case 0:
+          text[at] = c;
+          break;
+        case 1:
+          text.insert(text.begin() + at, c);
+          break;
+        default:
+          text.erase(at, std::uniform_int_distribution<size_t>(1, 8)(rng));
+          break;
       }
     }
     std::string err;

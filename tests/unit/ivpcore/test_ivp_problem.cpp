@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE ivp_problem
 #include <boost/test/unit_test.hpp>
-
 #include <cmath>
 #include <memory>
 #include <random>
@@ -176,14 +175,17 @@ BOOST_AUTO_TEST_CASE(matches_brute_force_on_random_problems) {
       bool uniform = std::uniform_int_distribution<int>(0, 1)(rng) == 0;
       fs.emplace_back(ivptest::randomFunction(rng, dom, pieces, uniform, ties));
       int wsel = std::uniform_int_distribution<int>(0, 9)(rng);
-      fs.back()->setPWT(wsel == 0 ? 0.0 : wsel == 1 ? -25.0 : std::uniform_real_distribution<double>(1, 200)(rng));
+      fs.back()->setPWT(wsel == 0   ? 0.0
+                        : wsel == 1 ? -25.0
+                                    : std::uniform_real_distribution<double>(1, 200)(rng));
       BOOST_REQUIRE(prob.addOF(fs.back().get()));
       view.push_back(fs.back().get());
     }
     if (trial % 2 == 0) {
       std::vector<double> seed;
       for (unsigned int d = 0; d < dom.size(); ++d)
-        seed.push_back(dom.getVal(d, std::uniform_int_distribution<int>(0, dom.getVarPoints(d) - 1)(rng)));
+        seed.push_back(
+            dom.getVal(d, std::uniform_int_distribution<int>(0, dom.getVarPoints(d) - 1)(rng)));
       prob.setSeed(seed);
     }
     prob.solve();  // may report missing variables; the value is still the optimum
@@ -192,7 +194,8 @@ BOOST_AUTO_TEST_CASE(matches_brute_force_on_random_problems) {
     BOOST_REQUIRE_MESSAGE(bruteForceSolve(dom, view, brute, err), err);
     // The decision itself must attain the reported value...
     std::vector<double> native;
-    for (unsigned int d = 0; d < dom.size(); ++d) native.push_back(prob.getResult(dom.getVarName(d)));
+    for (unsigned int d = 0; d < dom.size(); ++d)
+      native.push_back(prob.getResult(dom.getVarName(d)));
     double at = 0;
     for (const IvPFunction* f : view) {
       if (f->getPWT() == 0) continue;
@@ -207,7 +210,7 @@ BOOST_AUTO_TEST_CASE(matches_brute_force_on_random_problems) {
     bool ok = closeRel(prob.getResultVal(), brute.value) && closeRel(at, brute.value);
     if (!ok && ++failures < 5)
       BOOST_ERROR("trial " << trial << ": solver " << prob.getResultVal() << " at-point " << at
-                            << " brute " << brute.value);
+                           << " brute " << brute.value);
     ++checked;
   }
   BOOST_CHECK_EQUAL(failures, 0);

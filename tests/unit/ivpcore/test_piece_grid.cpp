@@ -1,7 +1,6 @@
 #define BOOST_TEST_MODULE piece_grid
-#include <boost/test/unit_test.hpp>
-
 #include <algorithm>
+#include <boost/test/unit_test.hpp>
 #include <random>
 
 #include "PieceGrid.h"
