@@ -11,8 +11,6 @@
 
 namespace {
 
-constexpr size_t kBarWidth = 70;
-
 ParamTable::Handler boolInto(bool& target) {
   return [&target](const std::string& v, std::string& why) {
     if (setBooleanOnString(target, v)) return true;
@@ -118,12 +116,10 @@ void XMS::DeclareParams() {
         });
 }
 
-void XMS::OnConfigWarning(const std::string& warning) {
-  ++config_warnings_;
-  CMOOSApp::OnConfigWarning(warning);
-}
-
 bool XMS::OnStartUp() {
+  AppCastingMOOSApp::OnStartUp();
+  std::string term;
+  print_reports_ = !(m_MissionReader.GetValue("TERM_REPORTING", term) && MOOSStrCmp(term, "false"));
   ScopeSettings settings = config_;
   cl_.apply(settings);
   scope_ = std::make_unique<Scope>(settings);
@@ -135,6 +131,7 @@ bool XMS::OnStartUp() {
 }
 
 bool XMS::OnConnectToServer() {
+  AppCastingMOOSApp::OnConnectToServer();
   SyncSubscriptions();
   awaiting_current_values_ = true;
   return true;
@@ -171,6 +168,7 @@ void XMS::SyncSubscriptions() {
 }
 
 bool XMS::OnNewMail(MOOSMSG_LIST& mail) {
+  AppCastingMOOSApp::OnNewMail(mail);
   const double now = MOOSTime();
   for (const CMOOSMsg& msg : mail)
     if (scope_->onMail(msg, now)) mail_changed_ = true;
@@ -188,7 +186,7 @@ bool XMS::ReportDue(bool forced) const {
 }
 
 bool XMS::Iterate() {
-  ++iteration_;
+  AppCastingMOOSApp::Iterate();
   bool forced = false;
   // A key that changes anything shows its effect at once, in any refresh mode; so space and
   // 'u' write one report and stay paused.
@@ -204,7 +202,15 @@ bool XMS::Iterate() {
     awaiting_current_values_ = false;
     return true;
   }
-  if (ReportDue(forced)) WriteReport();
+  if (print_reports_ && ReportDue(forced)) WriteReport();
+  PostReport("noterm");  // answers appcast requests
+  return true;
+}
+
+bool XMS::buildReport() {
+  m_msgs << scopeReport(*scope_, MOOSTime(), colors_in_report_);
+  const std::string prompt = keys_->promptLine();
+  if (!prompt.empty()) m_msgs << "\n" << prompt << "\n";
   return true;
 }
 
@@ -212,24 +218,13 @@ void XMS::WriteReport() {
   mail_changed_ = false;
   last_report_real_ = MOOSRealTime();
   ++reports_;
-
-  std::string left = GetMOOSName() + " " + GetCommunityName();
-  std::string right = uintToString(config_warnings_) + "/0(" + uintToString(iteration_) + ")";
-  std::string header = left;
-  if (left.size() + right.size() + 1 < kBarWidth)
-    header += std::string(kBarWidth - left.size() - right.size(), ' ');
-  else
-    header += " ";
-  header += right;
-  const std::string bar(kBarWidth, '=');
-
-  std::string text = bar + "\n" + header + "\n" + bar + "\n" +
-                     scopeReport(*scope_, MOOSTime());
-  const std::string prompt = keys_->promptLine();
-  if (!prompt.empty()) text += "\n" + prompt + "\n";
+  colors_in_report_ = true;
+  std::optional<AppCast> cast = MakeAppCast();
+  colors_in_report_ = false;
+  if (!cast) return;
   // On a terminal each report replaces the last; elsewhere reports follow one another.
   std::fputs(to_terminal_ ? "\033[2J\033[H" : "\n", stdout);
-  std::fputs(text.c_str(), stdout);
+  std::fputs(cast->getFormattedString().c_str(), stdout);
   std::fflush(stdout);
   if (cl_.reports && reports_ >= *cl_.reports) RequestQuit();
 }

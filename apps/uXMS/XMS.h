@@ -1,7 +1,8 @@
 // uXMS (users guide ch. 53): a terminal scope on the MOOSDB. The Scope model holds what is
 // known and ScopeReport renders it; this class subscribes to what the model wants, feeds it
-// mail and keys, and writes a report when the refresh mode says so, at most once per
-// term_report_interval.
+// mail and keys, and writes a report to stdout when the refresh mode says so, at most once
+// per term_report_interval. The report is an appcast, so appcast viewers that ask for it get
+// the same text (without colors) as APPCAST, whatever the refresh mode.
 #pragma once
 
 #include <memory>
@@ -9,13 +10,13 @@
 #include <set>
 #include <string>
 
-#include "CMOOSApp.h"
+#include "AppCastingMOOSApp.h"
 #include "ConsoleInput.h"
 #include "ConsoleKeys.h"
 #include "Scope.h"
 #include "XMSCommandLine.h"
 
-class XMS : public CMOOSApp {
+class XMS : public AppCastingMOOSApp {
  public:
   explicit XMS(XMSCommandLine command_line);
 
@@ -26,7 +27,7 @@ class XMS : public CMOOSApp {
   bool OnConnectToServer() override;
   bool OnNewMail(MOOSMSG_LIST& mail) override;
   bool Iterate() override;
-  void OnConfigWarning(const std::string& warning) override;
+  bool buildReport() override;
 
  private:
   void DeclareParams();
@@ -47,8 +48,8 @@ class XMS : public CMOOSApp {
   bool mail_changed_ = true;  // the first report comes without waiting for mail
   bool awaiting_current_values_ = false;
   double last_report_real_ = -1;
-  unsigned iteration_ = 0;
   unsigned reports_ = 0;
-  unsigned config_warnings_ = 0;
   bool to_terminal_ = false;
+  bool print_reports_ = true;    // false with TERM_REPORTING = false (appcasts only)
+  bool colors_in_report_ = false;  // the terminal gets colors, the published appcast not
 };

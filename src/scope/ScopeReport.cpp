@@ -32,14 +32,14 @@ void addValueRows(TextTable& table, std::vector<std::string> cells, const std::s
   }
 }
 
-std::string scopingReport(const Scope& scope) {
+std::string scopingReport(const Scope& scope, const ColorMap& colors) {
   const ScopeSettings& s = scope.settings();
   TextTable table({"VarName", showSource(s) ? "(S)ource" : "(S)", s.display_time ? "(T)ime" : "(T)",
                    s.display_community ? "(C)ommunity" : "(C)", "VarValue " + modeTag(s)});
   for (const std::string& var : scope.scopingRows()) {
     const CMOOSMsg* msg = scope.latest(var);
     if (!msg) {
-      addValueRows(table, {var, "", "", ""}, kVirginText, s, s.colors.codeFor(var, "", ""));
+      addValueRows(table, {var, "", "", ""}, kVirginText, s, colors.codeFor(var, "", ""));
       continue;
     }
     std::vector<std::string> cells = {
@@ -47,12 +47,12 @@ std::string scopingReport(const Scope& scope) {
         s.display_time ? timeText(msg->GetTime() - scope.dbStartTime()) : "",
         s.display_community ? msg->GetCommunity() : ""};
     addValueRows(table, cells, shownValue(*msg, s), s,
-                 s.colors.codeFor(var, msg->GetSource(), msg->GetCommunity()));
+                 colors.codeFor(var, msg->GetSource(), msg->GetCommunity()));
   }
   return table.render();
 }
 
-std::string historyReport(const Scope& scope) {
+std::string historyReport(const Scope& scope, const ColorMap& colors) {
   const ScopeSettings& s = scope.settings();
   if (s.history_var.empty())
     return "No history variable: set one with --history=<MOOSVar> or history_var = <MOOSVar>\n";
@@ -74,7 +74,7 @@ std::string historyReport(const Scope& scope) {
     cells.push_back(s.display_community ? msg.GetCommunity() : "");
     addValueRows(table, cells,
                  "(" + std::to_string(entries[i].count) + ") " + shownValue(msg, s), s,
-                 s.colors.codeFor(s.history_var, msg.GetSource(), msg.GetCommunity()));
+                 colors.codeFor(s.history_var, msg.GetSource(), msg.GetCommunity()));
   }
   return table.render();
 }
@@ -142,12 +142,14 @@ std::string shownValue(const CMOOSMsg& msg, const ScopeSettings& s) {
   return "\"" + text + "\"";
 }
 
-std::string scopeReport(const Scope& scope, double now) {
+std::string scopeReport(const Scope& scope, double now, bool with_colors) {
+  static const ColorMap kNoColors;
+  const ColorMap& colors = with_colors ? scope.settings().colors : kNoColors;
   switch (scope.settings().content_mode) {
-    case ContentMode::History: return historyReport(scope);
+    case ContentMode::History: return historyReport(scope, colors);
     case ContentMode::Procs: return processReport(scope, now);
     case ContentMode::Help: return helpReport();
     case ContentMode::Scoping: break;
   }
-  return scopingReport(scope);
+  return scopingReport(scope, colors);
 }

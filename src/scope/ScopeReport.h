@@ -14,8 +14,9 @@
 
 #include "Scope.h"
 
-// `now` is MOOS time (for the ages in the processes table).
-std::string scopeReport(const Scope& scope, double now);
+// `now` is MOOS time (for the ages in the processes table). Without colors the text has no
+// escape codes (for the published appcast, which other programs render).
+std::string scopeReport(const Scope& scope, double now, bool with_colors = true);
 
 // The one-line text of a value as the report shows it (before wrapping).
 std::string shownValue(const CMOOSMsg& msg, const ScopeSettings& settings);

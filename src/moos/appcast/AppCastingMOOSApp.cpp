@@ -60,7 +60,8 @@ bool AppCastingMOOSApp::OnStartUp() {
     else
       reportConfigWarning("--termint must be a number in [0,30], not '" + *v + "'");
   }
-  m_ac.setProcName(GetAppName());
+  // The name the DB knows the app by (they differ under --moos_name=, e.g. uXMS_871).
+  m_ac.setProcName(GetMOOSName());
   m_ac.setNodeName(NodeName());
   m_ac.setMaxEvents(static_cast<size_t>(max_events_));
   m_ac.setMaxRunWarnings(static_cast<size_t>(max_run_warnings_));

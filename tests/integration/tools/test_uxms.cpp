@@ -38,13 +38,18 @@ bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-// The last complete report in a stream of reports.
+// The last report in a stream of reports: each opens with a bar of '=', its header line
+// and another bar.
 std::string lastReport(const std::string& out) {
-  const std::string bar(70, '=');
-  size_t header = out.rfind(bar);
-  if (header == std::string::npos) return out;
-  header = out.rfind(bar, header == 0 ? 0 : header - 1);
-  return header == std::string::npos ? out : out.substr(header);
+  std::vector<size_t> bars;
+  size_t line = 0;
+  while (line < out.size()) {
+    size_t end = out.find('\n', line);
+    if (end == std::string::npos) end = out.size();
+    if (end - line >= 20 && out.find_first_not_of('=', line) >= end) bars.push_back(line);
+    line = end + 1;
+  }
+  return bars.size() < 2 ? out : out.substr(bars[bars.size() - 2]);
 }
 
 // Runs uXMS to write `reports` reports and exit; returns stdout.
@@ -268,4 +273,27 @@ BOOST_AUTO_TEST_CASE(prompts_for_server_on_a_terminal) {
   xms.type(std::to_string(db.port()) + "\n");
   BOOST_REQUIRE(xms.waitForOutput("The port is set to \"" + std::to_string(db.port()) + "\"", 5));
   BOOST_CHECK(xms.waitForOutput("(SCOPING:EVENTS)", 10));
+}
+
+BOOST_AUTO_TEST_CASE(publishes_its_report_as_an_appcast_without_colors) {
+  MOOSDBProcess db;
+  WireTestClient viewer(db.port());
+  viewer.handshake("uMAC");
+  viewer.registerVar("APPCAST");
+  viewer.notify("DEPLOY", std::string("true"));
+  settle(viewer);
+  TestProcess xms("uXMS", server(db) + std::vector<std::string>{"DEPLOY", "--colormap=DEPLOY,red"});
+  BOOST_REQUIRE(xms.waitForOutput("\033[31mDEPLOY", 10));  // the terminal gets colors
+  viewer.notify("APPCAST_REQ", std::string("node=any,app=any,duration=5,key=test,thresh=any"));
+  auto mail = viewer.collect(
+      [](const CMOOSMsg& m) {
+        return m.GetKey() == "APPCAST" && m.GetString().find("\"true\"") != std::string::npos;
+      },
+      10);
+  BOOST_REQUIRE(!mail.empty());
+  const std::string cast = mail.back().GetString();
+  BOOST_TEST_MESSAGE(cast);
+  BOOST_CHECK(contains(cast, "proc=uXMS_"));
+  BOOST_CHECK(contains(cast, "(SCOPING:EVENTS)"));
+  BOOST_CHECK(!contains(cast, "\033"));
 }
