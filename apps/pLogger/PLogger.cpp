@@ -172,7 +172,7 @@ LogSessionOptions PLogger::sessionOptions() const {
   o.record.double_precision = double_precision_;
   o.record.log_aux_src = log_aux_src_;
   o.record.mark_externals = mark_externals_;
-  o.record.community = GetCommunityName();
+  o.record.community = community_;
   o.record.mark_data_type = mark_data_type_;
   return o;
 }
@@ -212,6 +212,7 @@ bool PLogger::OnStartUp() {
   if (global_path.empty() && !path_given_)
     std::cout << "neither \"::GlobalLogPath\" or \"Path\" are specified\n";
 
+  if (!m_MissionReader.GetValue("Community", community_)) community_ = GetCommunityName();
   for (const char* var : kSystemVars) addLogRequest(LogRequest{var, 0.0, false, false});
   cmd_var_ = toupper(GetAppName()) + "_CMD";
 
@@ -231,6 +232,12 @@ bool PLogger::OnStartUp() {
   if (wildcard_logging_) Register("*", "*", 0);
   const double now = MOOSTime();
   for (auto& [var, logged] : logged_) logged.last_heard = now;
+  return true;
+}
+
+bool PLogger::OnConnectToServer() {
+  if (!GetCommunityName().empty()) community_ = GetCommunityName();
+  session_.setCommunity(community_);
   return true;
 }
 

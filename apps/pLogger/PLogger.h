@@ -25,6 +25,7 @@ class PLogger : public CMOOSApp {
 
  protected:
   bool OnStartUp() override;
+  bool OnConnectToServer() override;
   bool OnNewMail(MOOSMSG_LIST& mail) override;
   bool Iterate() override;
 
@@ -76,6 +77,7 @@ class PLogger : public CMOOSApp {
   LogSession session_;
   std::string parent_;   // PATH or GlobalLogPath, resolved at start-up
   std::string cmd_var_;  // <APPNAME>_CMD
+  std::string community_;  // the global Community until the DB names its own
   double log_start_ = 0;
   double last_directory_post_ = 0;
   bool restart_requested_ = false;

@@ -8,7 +8,7 @@ const std::string& LogRecordFormatter::sourceColumn(const CMOOSMsg& msg) const {
   source_.assign(msg.GetSource());
   if (options_.log_aux_src && !msg.GetSourceAux().empty())
     source_.append(":").append(msg.GetSourceAux());
-  if (options_.mark_externals && !msg.GetCommunity().empty() &&
+  if (options_.mark_externals && !options_.community.empty() && !msg.GetCommunity().empty() &&
       msg.GetCommunity() != options_.community)
     source_.append("@").append(msg.GetCommunity());
   return source_;

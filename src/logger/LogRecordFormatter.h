@@ -22,6 +22,8 @@ class LogRecordFormatter {
  public:
   explicit LogRecordFormatter(LogRecordOptions options) : options_(std::move(options)) {}
   const LogRecordOptions& options() const { return options_; }
+  // The DB names the community only once connected.
+  void setCommunity(const std::string& community) { options_.community = community; }
 
   // The source column of `msg`.
   const std::string& sourceColumn(const CMOOSMsg& msg) const;

@@ -101,6 +101,11 @@ void LogSession::copyMissionFile() {
   }
 }
 
+void LogSession::setCommunity(const std::string& community) {
+  options_.record.community = community;
+  if (formatter_) formatter_->setCommunity(community);
+}
+
 void LogSession::logAsync(const CMOOSMsg& msg) {
   if (!writer_ || !alog_.id) return;
   ++lines_;

@@ -52,6 +52,8 @@ class LogSession {
   const std::string& root() const { return root_; }
   std::string filePath(const std::string& extension) const;  // "<folder>/<root>.<ext>"
   const std::vector<std::string>& notes() const { return notes_; }
+  // This community, against which MarkExternalCommunityMessages compares.
+  void setCommunity(const std::string& community);
 
   void logAsync(const CMOOSMsg& msg);     // .alog (binary payloads into the .blog)
   void logExcluded(const CMOOSMsg& msg);  // .xlog
