@@ -69,14 +69,13 @@ int main(int argc, char** argv) {
     return 1;
   }
   OutputBuffer out;
-  if (!out.openFile(out_file)) {
-    std::cerr << "alogcat: " << out.error() << "\n";
+  // The overwrite question was asked before the (possibly long) pre-check.
+  if (!openOutput(kTool, out_file, true, out)) return 1;
+  if (!cat.write(out, verbose ? &std::cout : nullptr, error)) {
+    std::cerr << "alogcat: " << error << "\n";
     return 1;
   }
-  if (!cat.write(out, verbose ? &std::cout : nullptr, error) || !out.close()) {
-    std::cerr << "alogcat: " << (error.empty() ? out.error() : error) << "\n";
-    return 1;
-  }
+  if (!closeOutput(kTool, out)) return 1;
   if (verbose) std::cout << "Created new alog file: " << out_file << "\n";
   return 0;
 }

@@ -64,10 +64,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   AlogReader reader;
-  if (!reader.open(in_file)) {
-    std::cerr << "alogcd: " << reader.error() << "\n";
-    return 1;
-  }
+  if (!openInput(kTool, in_file, reader)) return 1;
   std::ofstream events;
   if (!tfile.empty()) {
     events.open(tfile);

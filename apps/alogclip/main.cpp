@@ -75,24 +75,12 @@ int main(int argc, char** argv) {
     return 1;
   }
   AlogReader reader;
-  if (!reader.open(in_file)) {
-    std::cerr << "alogclip: " << reader.error() << "\n";
-    return 1;
-  }
+  if (!openInput(kTool, in_file, reader)) return 1;
   OutputBuffer out;
-  if (!out_file.empty()) {
-    if (!force && !confirmOverwrite(out_file)) return 1;
-    if (!out.openFile(out_file)) {
-      std::cerr << "alogclip: " << out.error() << "\n";
-      return 1;
-    }
-  }
+  if (!openOutput(kTool, out_file, force, out)) return 1;
   AlogClipper clipper(TimeWindow{times[0], times[1]});
   clipper.run(reader, out);
-  if (!out.close()) {
-    std::cerr << "alogclip: " << out.error() << "\n";
-    return 1;
-  }
+  if (!closeOutput(kTool, out)) return 1;
   // With the log on stdout the report would corrupt it; it is given only for a file.
   if (!quiet && !out_file.empty()) printClipReport(std::cout, in_file, clipper.tally());
   return reportInputDamage(kTool, reader) ? 1 : 0;

@@ -110,18 +110,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   AlogReader reader;
-  if (!reader.open(in_file)) {
-    std::cerr << "aloggrep: " << reader.error() << "\n";
-    return 1;
-  }
+  if (!openInput(kTool, in_file, reader)) return 1;
   OutputBuffer out;
-  if (!out_file.empty()) {
-    if (!force && !confirmOverwrite(out_file)) return 1;
-    if (!out.openFile(out_file)) {
-      std::cerr << "aloggrep: " << out.error() << "\n";
-      return 1;
-    }
-  }
+  if (!openOutput(kTool, out_file, force, out)) return 1;
   AlogGrepper grepper(options);
   grepper.run(reader, out);
   const bool single_values = !options.columns.empty() || options.pick != GrepPick::All;
@@ -129,9 +120,6 @@ int main(int argc, char** argv) {
     out.flush();  // the report follows the lines when both go to stdout
     printFilterReport(std::cout, grepper.tally(), options.sort);
   }
-  if (!out.close()) {
-    std::cerr << "aloggrep: " << out.error() << "\n";
-    return 1;
-  }
+  if (!closeOutput(kTool, out)) return 1;
   return reportInputDamage(kTool, reader) ? 1 : 0;
 }

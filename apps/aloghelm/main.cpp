@@ -69,10 +69,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   AlogReader reader;
-  if (!reader.open(in_file)) {
-    std::cerr << "aloghelm: " << reader.error() << "\n";
-    return 1;
-  }
+  if (!openInput(kTool, in_file, reader)) return 1;
   std::cout << "Processing on file : " << in_file << "\n";
   const bool life = options.report == HelmReport::Life;
   HelmReporter reporter(options, std::cout);

@@ -49,10 +49,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   AlogReader reader;
-  if (!reader.open(in_file)) {
-    std::cerr << "alogiter: " << reader.error() << "\n";
-    return 1;
-  }
+  if (!openInput(kTool, in_file, reader)) return 1;
   std::cout << "Processing on file : " << in_file << "\n";
   IterGapAnalyzer analyzer;
   AlogEntry entry;

@@ -84,10 +84,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   AlogReader reader;
-  if (!reader.open(in_file)) {
-    std::cerr << "alogmhash: " << reader.error() << "\n";
-    return 1;
-  }
+  if (!openInput(kTool, in_file, reader)) return 1;
   MissionHashReport report;
   AlogEntry entry;
   while (reader.nextEntry(entry)) report.add(entry);

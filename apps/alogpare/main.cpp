@@ -79,25 +79,13 @@ int main(int argc, char** argv) {
     return 1;
   }
   AlogReader first, second;
-  if (!first.open(in_file) || !second.open(in_file)) {
-    std::cerr << "alogpare: " << first.error() << "\n";
-    return 1;
-  }
+  if (!openInput(kTool, in_file, first) || !openInput(kTool, in_file, second)) return 1;
   OutputBuffer out;
-  if (!out_file.empty()) {
-    if (!force && !confirmOverwrite(out_file)) return 1;
-    if (!out.openFile(out_file)) {
-      std::cerr << "alogpare: " << out.error() << "\n";
-      return 1;
-    }
-  }
+  if (!openOutput(kTool, out_file, force, out)) return 1;
   AlogParer parer(options);
   parer.findMarks(first);
   parer.pare(second, out);
-  if (!out.close()) {
-    std::cerr << "alogpare: " << out.error() << "\n";
-    return 1;
-  }
+  if (!closeOutput(kTool, out)) return 1;
   if (verbose) {
     const PareTally& t = parer.tally();
     std::ostream& os = out_file.empty() ? std::cerr : std::cout;

@@ -81,25 +81,13 @@ int main(int argc, char** argv) {
     return 1;
   }
   AlogReader reader;
-  if (!reader.open(in_file)) {
-    std::cerr << "alogrm: " << reader.error() << "\n";
-    return 1;
-  }
+  if (!openInput(kTool, in_file, reader)) return 1;
   OutputBuffer out;
-  if (!out_file.empty()) {
-    if (!force && !confirmOverwrite(out_file)) return 1;
-    if (!out.openFile(out_file)) {
-      std::cerr << "alogrm: " << out.error() << "\n";
-      return 1;
-    }
-  }
+  if (!openOutput(kTool, out_file, force, out)) return 1;
   const bool clean = options.clean;
   AlogRemover remover(std::move(options));
   remover.run(reader, out);
-  if (!out.close()) {
-    std::cerr << "alogrm: " << out.error() << "\n";
-    return 1;
-  }
+  if (!closeOutput(kTool, out)) return 1;
   // The report goes with a new file only: on stdout it would corrupt the log.
   if (!quiet && !out_file.empty()) {
     std::cout << "Processing on file : " << in_file << "\n";

@@ -77,10 +77,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   AlogReader reader;
-  if (!reader.open(in_file)) {
-    std::cerr << "alogscan: " << reader.error() << "\n";
-    return 1;
-  }
+  if (!openInput(kTool, in_file, reader)) return 1;
   AlogScanner scanner(scan);
   const bool progress = !report.rate_only;
   if (progress) std::cout << "Scanning " << in_file << "... \n";

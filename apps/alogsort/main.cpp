@@ -62,10 +62,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   AlogReader reader;
-  if (!reader.open(in_file)) {
-    std::cerr << "alogsort: " << reader.error() << "\n";
-    return 1;
-  }
+  if (!openInput(kTool, in_file, reader)) return 1;
   AlogSorter sorter(options);
   if (check) {
     std::cout << "Processing on file : " << in_file << "\n";
@@ -77,22 +74,10 @@ int main(int argc, char** argv) {
     return reportInputDamage(kTool, reader) ? 1 : 0;
   }
   OutputBuffer out;
-  if (!out_file.empty()) {
-    if (!force && !confirmOverwrite(out_file)) return 1;
-    if (!out.openFile(out_file)) {
-      std::cerr << "alogsort: " << out.error() << "\n";
-      return 1;
-    }
-  }
+  if (!openOutput(kTool, out_file, force, out)) return 1;
   AlogReader second;
-  if (!second.open(in_file)) {
-    std::cerr << "alogsort: " << second.error() << "\n";
-    return 1;
-  }
+  if (!openInput(kTool, in_file, second)) return 1;
   sorter.sort(reader, second, out);
-  if (!out.close()) {
-    std::cerr << "alogsort: " << out.error() << "\n";
-    return 1;
-  }
+  if (!closeOutput(kTool, out)) return 1;
   return reportInputDamage(kTool, reader) ? 1 : 0;
 }

@@ -74,10 +74,7 @@ int main(int argc, char** argv) {
   }
   if (options.dir.empty()) options.dir = defaultSplitDir(in_file);
   AlogReader reader;
-  if (!reader.open(in_file)) {
-    std::cerr << "alogsplit: " << reader.error() << "\n";
-    return 1;
-  }
+  if (!openInput(kTool, in_file, reader)) return 1;
   struct stat st;
   if (::stat(options.dir.c_str(), &st) == 0) {
     std::cerr << "alogsplit: " << options.dir << " already exists; not overwritten\n";

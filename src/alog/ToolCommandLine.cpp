@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "AlogReader.h"
+#include "OutputBuffer.h"
 
 namespace {
 constexpr std::string_view kRelease = "24.8";
@@ -80,4 +81,24 @@ bool confirmOverwrite(const std::string& path) {
   std::string answer;
   if (!std::getline(std::cin, answer)) return false;
   return !answer.empty() && (answer[0] == 'y' || answer[0] == 'Y');
+}
+
+bool openInput(const ToolInfo& tool, const std::string& path, AlogReader& reader) {
+  if (reader.open(path)) return true;
+  std::cerr << tool.name << ": " << reader.error() << "\n";
+  return false;
+}
+
+bool openOutput(const ToolInfo& tool, const std::string& path, bool force, OutputBuffer& out) {
+  if (path.empty()) return true;
+  if (!force && !confirmOverwrite(path)) return false;
+  if (out.openFile(path)) return true;
+  std::cerr << tool.name << ": " << out.error() << "\n";
+  return false;
+}
+
+bool closeOutput(const ToolInfo& tool, OutputBuffer& out) {
+  if (out.close()) return true;
+  std::cerr << tool.name << ": " << out.error() << "\n";
+  return false;
 }

@@ -6,6 +6,7 @@
 #include <string_view>
 
 class AlogReader;
+class OutputBuffer;
 
 struct ToolInfo {
   std::string_view name;   // e.g. "aloggrep"
@@ -34,3 +35,13 @@ bool reportInputDamage(const ToolInfo& tool, const AlogReader& reader);
 
 // Asks on the terminal before overwriting an existing file; true to go ahead.
 bool confirmOverwrite(const std::string& path);
+
+// Opens the input log; on failure says why on stderr and returns false.
+bool openInput(const ToolInfo& tool, const std::string& path, AlogReader& reader);
+
+// Points `out` at `path` (stdout when empty), asking before replacing a file unless
+// `force`; on failure says why on stderr and returns false.
+bool openOutput(const ToolInfo& tool, const std::string& path, bool force, OutputBuffer& out);
+
+// Flushes and closes `out`; false (reported on stderr) if any write failed.
+bool closeOutput(const ToolInfo& tool, OutputBuffer& out);
