@@ -209,6 +209,8 @@ bool MOOSAsyncCommClient::Impl::post(CMOOSMsg& msg, bool keep_id) {
   if (!keep_id) msg.m_nID = 0;  // any non-request id: stamp() numbers it
   msg.m_sSrc = opt_.name;
   size_t size = msg.GetSizeInBytesWhenSerialised();
+  // A message no packet can carry would be refused by the DB again after every reconnect.
+  if (size + moos::wire::kPacketHeaderSize + 128 > opt_.max_packet_bytes) return false;
   // Connected: wait for room (the comms thread drains the outbox). Disconnected: the
   // oldest mail gives way, counted, since nobody can drain it.
   cv_.wait(lock, [&] {

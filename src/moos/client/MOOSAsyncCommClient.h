@@ -24,8 +24,10 @@ struct MOOSClientOptions {
   bool skew_correction = true;
   size_t max_outbox_bytes = 64u << 20;
   size_t max_inbox_bytes = 64u << 20;
-  size_t max_packet_bytes = 64u << 20;  // largest packet accepted from the DB
-  bool quiet = false;                   // no connection messages on stderr
+  // Largest packet accepted from the DB, and the limit for one posted message (larger
+  // posts are refused: Notify returns false).
+  size_t max_packet_bytes = 64u << 20;
+  bool quiet = false;  // no connection messages on stderr
 };
 
 class MOOSAsyncCommClient : public MOOSComms {

@@ -171,6 +171,21 @@ BOOST_AUTO_TEST_CASE(handshake_timing_posts_and_skew) {
   SetMOOSSkew(0);
 }
 
+BOOST_AUTO_TEST_CASE(oversized_posts_are_refused) {
+  Server server;
+  auto client = std::make_unique<MOOSAsyncCommClient>();
+  MOOSClientOptions o;
+  o.port = server.port();
+  o.host = "127.0.0.1";
+  o.name = "probe";
+  o.quiet = true;
+  o.max_packet_bytes = 1 << 20;
+  client->Run(o);
+  std::string big(2 << 20, 'x');
+  BOOST_CHECK(!client->Notify("BIG", big));
+  BOOST_CHECK(client->Notify("SMALL", std::string(1000, 'y')));
+}
+
 BOOST_AUTO_TEST_CASE(null_led_packets_drop_only_the_null) {
   Server server;
   auto client = moos::test::startClient("probe", server.port());
