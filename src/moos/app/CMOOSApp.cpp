@@ -103,7 +103,7 @@ void CMOOSApp::DeclareBaseParams() {
 
 // ---- configuration --------------------------------------------------------------------
 
-bool CMOOSApp::Configure(const std::string& name, const MissionFile& mission) {
+void CMOOSApp::Configure(const std::string& name, const MissionFile& mission) {
   app_name_ = name;
   const AppCommandLine& cl = command_line_;
   moos_name_ = cl.value("moos_name").value_or(name);
@@ -124,7 +124,7 @@ bool CMOOSApp::Configure(const std::string& name, const MissionFile& mission) {
   if (!params_.empty() && !mission.path().empty() && !mission.hasBlock(name))
     OnConfigWarning(mission.path() + ": no ProcessConfig block for " + name);
 
-  // Time warp: command line > block moos_time_warp > global MOOSTimeWarp (range (0,1e6]).
+  // Time warp: command line > block moos_time_warp > global MOOSTimeWarp; any factor > 0.
   double warp = 1;
   if (auto g = mission.globalDouble("MOOSTimeWarp"); g && *g > 0) warp = *g;
   if (block_.moos_time_warp && *block_.moos_time_warp > 0) warp = *block_.moos_time_warp;
@@ -166,7 +166,6 @@ bool CMOOSApp::Configure(const std::string& name, const MissionFile& mission) {
   quiet_ = cl.flag("moos_quiet") || block_.quiet.value_or(false);
   no_comms_ = cl.flag("moos_no_comms");
   quit_on_iterate_fail_ = cl.flag("moos_quit_on_iterate_fail");
-  return true;
 }
 
 void CMOOSApp::OnConfigWarning(const std::string& warning) {
@@ -223,7 +222,7 @@ bool CMOOSApp::Run(const std::string& name, const std::string& mission_file) {
     else if (!command_line_.flag("moos_quiet"))
       std::fprintf(stderr, "note mission file %s was not found\n", mission_file.c_str());
   }
-  if (!Configure(name, mission)) return false;
+  Configure(name, mission);
   MOOSAsyncCommClient* client = nullptr;
   if (no_comms_) {
     owned_comms_ = std::make_unique<InProcessComms>(moos_name_);
@@ -256,7 +255,7 @@ bool CMOOSApp::Run(const std::string& name, const std::string& mission_file) {
 }
 
 bool CMOOSApp::StartUp(const std::string& name, const MissionFile& mission, MOOSComms& comms) {
-  if (!Configure(name, mission)) return false;
+  Configure(name, mission);
   Attach(comms);
   return Begin();
 }

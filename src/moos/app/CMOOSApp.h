@@ -158,7 +158,7 @@ class CMOOSApp {
     std::optional<bool> quiet, sort_mail, no_sort_mail, catch_commands, filter_command;
   };
   void DeclareBaseParams();
-  bool Configure(const std::string& name, const MissionFile& mission);
+  void Configure(const std::string& name, const MissionFile& mission);
   void Attach(MOOSComms& comms);
   bool Begin();
   void HandleConnectionEvents();
