@@ -236,7 +236,16 @@ bool IvPBehavior::domainUsable() const {
 void IvPBehavior::postFlags(const std::string& flag_type) {
   auto it = m_flags.find(flag_type);
   if (it == m_flags.end()) return;
-  for (const auto& flag : it->second) addMessage(flag);
+  for (VarDataPair flag : it->second) {
+    // The macros every behavior knows; behaviors with more (waypoint indices...) post
+    // those flags themselves.
+    if (flag.is_string) {
+      flag.sval = findReplace(flag.sval, "$[OWNSHIP]", m_us_name);
+      flag.sval = findReplace(flag.sval, "$[BHVNAME]", m_descriptor);
+      flag.sval = findReplace(flag.sval, "$[BHVTYPE]", m_behavior_type);
+    }
+    addMessage(flag);
+  }
 }
 
 void IvPBehavior::setComplete() {

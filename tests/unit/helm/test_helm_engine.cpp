@@ -347,7 +347,7 @@ BOOST_AUTO_TEST_CASE(spawning_from_templates) {
                      "time=2.00, iter=2, bname=tmp_a, btype=BHV_TestSpeed, event=spawn, "
                      "seed=name=tmp_a # speed=2"));
   BOOST_CHECK(posted(r, "DESIRED_SPEED", "2"));
-  BOOST_CHECK_EQUAL(postsOf(r, "SPAWNED").size(), 1u);
+  BOOST_CHECK((postsOf(r, "SPAWNED") == std::vector<std::string>{"tmp_a"}));
   f.mail("SPAWN", "name=tmp_b # foo=bar");
   r = f.step();
   BOOST_CHECK(posted(r, "IVPHELM_LIFE_EVENT",
