@@ -41,7 +41,8 @@ Returns:
 constexpr ToolInfo kTool{"alogeval", kUsage};
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 }  // namespace
@@ -110,7 +111,8 @@ int main(int argc, char** argv) {
     std::cout << "END  ALogEvaluator: Handling ALog File\n";
   }
   if (show_seq) sequence.print(std::cout);
-  if (verbose || show_seq) std::cout << "Result: pass=" << (sequence.satisfied() ? "true" : "false") << "\n";
+  if (verbose || show_seq)
+    std::cout << "Result: pass=" << (sequence.satisfied() ? "true" : "false") << "\n";
   if (reportInputDamage(kTool, reader)) return 5;
   return sequence.satisfied() ? 0 : 1;
 }

@@ -3,8 +3,8 @@
 #include <string>
 
 #include "AlogReader.h"
-#include "MissionHashReport.h"
 #include "MBUtils.h"
+#include "MissionHashReport.h"
 #include "ToolCommandLine.h"
 
 namespace {
@@ -92,12 +92,24 @@ int main(int argc, char** argv) {
   std::string utc = s.utc;
   std::string line;
   switch (pick) {
-    case Pick::Verbose: report.print(std::cout, in_file, reader.lineNumber()); break;
-    case Pick::MHash: line = "mhash=" + s.mhash; break;
-    case Pick::Odo: line = "odo=" + doubleToString(s.odometry, 1); break;
-    case Pick::Duration: line = "duration=" + doubleToString(s.duration, 1); break;
-    case Pick::Name: line = "name=" + s.name; break;
-    case Pick::Utc: line = "utc=" + utc; break;
+    case Pick::Verbose:
+      report.print(std::cout, in_file, reader.lineNumber());
+      break;
+    case Pick::MHash:
+      line = "mhash=" + s.mhash;
+      break;
+    case Pick::Odo:
+      line = "odo=" + doubleToString(s.odometry, 1);
+      break;
+    case Pick::Duration:
+      line = "duration=" + doubleToString(s.duration, 1);
+      break;
+    case Pick::Name:
+      line = "name=" + s.name;
+      break;
+    case Pick::Utc:
+      line = "utc=" + utc;
+      break;
     case Pick::All:
       // The summary line carries whole seconds of the UTC start.
       line = "mhash=" + s.mhash + ",odo=" + doubleToString(s.odometry, 1) +

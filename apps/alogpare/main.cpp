@@ -63,7 +63,8 @@ int main(int argc, char** argv) {
       options.hit_vars.addList(value);
     } else if (optionValue(arg, "--parevars", value)) {
       options.pare_vars.addList(value);
-    } else if (optionValue(arg, "--pare_window", value) && isNumberArg(value) && std::stod(value) >= 0) {
+    } else if (optionValue(arg, "--pare_window", value) && isNumberArg(value) &&
+               std::stod(value) >= 0) {
       options.window = std::stod(value);
     } else if (isAlogFileName(arg) && in_file.empty()) {
       in_file = arg;

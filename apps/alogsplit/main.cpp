@@ -58,7 +58,8 @@ int main(int argc, char** argv) {
     if (arg == "--verbose") {
       verbose = true;
     } else if (optionValue(arg, "--dir", options.dir)) {
-    } else if (optionValue(arg, "--max_fptrs", value) && isNumberArg(value) && std::stod(value) >= 1) {
+    } else if (optionValue(arg, "--max_fptrs", value) && isNumberArg(value) &&
+               std::stod(value) >= 1) {
       options.max_open_files = static_cast<size_t>(std::stod(value));
     } else if (optionValue(arg, "--detached", value) && addDetachedSpec(value, options)) {
     } else if (isAlogFileName(arg) && in_file.empty()) {

@@ -12,13 +12,13 @@ enum class AlogLineKind {
 };
 
 struct AlogEntry {
-  std::string_view line;    // the whole line without its '\n'
-  std::string_view time;    // time column as written
-  std::string_view var;     // MOOS variable name
-  std::string_view src;     // source column, including any ":aux" parts
-  std::string_view value;   // rest of the line after the source column's blanks; keeps the
-                            // trailing blank pLogger writes
-  double timestamp = 0;     // the time column as a number
+  std::string_view line;   // the whole line without its '\n'
+  std::string_view time;   // time column as written
+  std::string_view var;    // MOOS variable name
+  std::string_view src;    // source column, including any ":aux" parts
+  std::string_view value;  // rest of the line after the source column's blanks; keeps the
+                           // trailing blank pLogger writes
+  double timestamp = 0;    // the time column as a number
 };
 
 // Splits `line` into `entry` and says what kind of line it is. Columns are separated by

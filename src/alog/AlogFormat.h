@@ -6,8 +6,8 @@
 #include <string_view>
 
 struct AlogHeaderInfo {
-  std::string file_path;         // as opened, e.g. "./LOG_ABE_.../LOG_ABE_....alog"
-  double log_start = 0;          // MOOS time pLogger started at
+  std::string file_path;           // as opened, e.g. "./LOG_ABE_.../LOG_ABE_....alog"
+  double log_start = 0;            // MOOS time pLogger started at
   bool data_type_marking = false;  // adds "%% DATATYPE MARKING ON"
 };
 

@@ -51,10 +51,18 @@ bool AlogGrepper::render(const AlogEntry& entry, std::string& text) const {
   for (size_t i = 0; i < options_.columns.size(); ++i) {
     if (i > 0) text.push_back(options_.separator);
     switch (options_.columns[i]) {
-      case GrepColumn::Time: text.append(entry.time); break;
-      case GrepColumn::Var: text.append(entry.var); break;
-      case GrepColumn::Src: text.append(entry.src); break;
-      case GrepColumn::Val: text.append(value); break;
+      case GrepColumn::Time:
+        text.append(entry.time);
+        break;
+      case GrepColumn::Var:
+        text.append(entry.var);
+        break;
+      case GrepColumn::Src:
+        text.append(entry.src);
+        break;
+      case GrepColumn::Val:
+        text.append(value);
+        break;
     }
   }
   return true;

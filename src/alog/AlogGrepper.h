@@ -18,13 +18,13 @@ enum class GrepPick { All, First, Final };
 
 struct GrepOptions {
   NamePatternList patterns;
-  bool sort = false;               // --sort, -s
-  bool remove_duplicates = false;  // --duplicates, -d
-  bool report = true;              // off with --no_report, -q
+  bool sort = false;                // --sort, -s
+  bool remove_duplicates = false;   // --duplicates, -d
+  bool report = true;               // off with --no_report, -q
   std::vector<GrepColumn> columns;  // empty: whole lines; else --format=...
-  char separator = ' ';            // --cso ':' , --csc ','
-  std::string subpattern;          // --subpat=FIELD
-  GrepPick pick = GrepPick::All;   // --first, --final
+  char separator = ' ';             // --cso ':' , --csc ','
+  std::string subpattern;           // --subpat=FIELD
+  GrepPick pick = GrepPick::All;    // --first, --final
 };
 
 // Parses a --format value ("time:val", "val", "time:var:src:val"); false if unknown.

@@ -64,7 +64,8 @@ void AlogReader::readAhead() {
     bool end = false;
     std::string failure;
     while (block.size < block.bytes.size()) {
-      const ssize_t n = ::read(fd_, block.bytes.data() + block.size, block.bytes.size() - block.size);
+      const ssize_t n =
+          ::read(fd_, block.bytes.data() + block.size, block.bytes.size() - block.size);
       if (n < 0 && errno == EINTR) continue;
       if (n < 0) failure = std::string("read error on ") + path_ + ": " + std::strerror(errno);
       if (n <= 0) {

@@ -54,7 +54,7 @@ class AlogReader {
     std::vector<char> bytes;
     size_t size = 0;
   };
-  void readAhead();           // the background thread
+  void readAhead();            // the background thread
   bool takeBlock(Block& out);  // false at the end of the input
   void giveBack(Block& block);
 

@@ -64,25 +64,27 @@ void replayCache(AlogReader& reader, size_t capacity, Header header, Leave leave
 void AlogSorter::sort(AlogReader& first, AlogReader& second, OutputBuffer& out) {
   // Pass 1 finds the late entries and keeps them, in time order.
   std::vector<Pending> late;
-  replayCache(first, options_.cache_size, [](std::string_view) {},
-              [&](Pending&& p, bool is_late) {
-                ++tally_.entries;
-                if (is_late) late.push_back(std::move(p));
-              });
+  replayCache(
+      first, options_.cache_size, [](std::string_view) {},
+      [&](Pending&& p, bool is_late) {
+        ++tally_.entries;
+        if (is_late) late.push_back(std::move(p));
+      });
   std::stable_sort(late.begin(), late.end(),
                    [](const Pending& a, const Pending& b) { return a.time < b.time; });
   tally_.held_aside = late.size();
 
   // Pass 2 writes the in-time entries, merging the late ones in at their places.
   size_t next_late = 0;
-  replayCache(second, options_.cache_size, [&](std::string_view line) { out.writeLine(line); },
-              [&](Pending&& p, bool is_late) {
-                if (is_late) return;
-                while (next_late < late.size() && late[next_late].time < p.time) {
-                  out.writeLine(late[next_late++].line);
-                }
-                out.writeLine(p.line);
-              });
+  replayCache(
+      second, options_.cache_size, [&](std::string_view line) { out.writeLine(line); },
+      [&](Pending&& p, bool is_late) {
+        if (is_late) return;
+        while (next_late < late.size() && late[next_late].time < p.time) {
+          out.writeLine(late[next_late++].line);
+        }
+        out.writeLine(p.line);
+      });
   while (next_late < late.size()) out.writeLine(late[next_late++].line);
 }
 

@@ -78,7 +78,8 @@ bool AlogSplitter::run(AlogReader& reader, std::string& error) {
       continue;
     }
     if (kind != AlogLineKind::Entry) continue;
-    if (!files) files = std::make_unique<KlogFileCache>(options_.dir, options_.max_open_files, header);
+    if (!files)
+      files = std::make_unique<KlogFileCache>(options_.dir, options_.max_open_files, header);
 
     start = any ? std::min(start, entry.timestamp) : entry.timestamp;
     stop = any ? std::max(stop, entry.timestamp) : entry.timestamp;
@@ -96,7 +97,8 @@ bool AlogSplitter::run(AlogReader& reader, std::string& error) {
     s.stop = std::max(s.stop, entry.timestamp);
     s.numeric = s.numeric && hasNumericValue(entry);
     const std::string src(sourceApp(entry.src));
-    if (std::find(s.sources.begin(), s.sources.end(), src) == s.sources.end()) s.sources.push_back(src);
+    if (std::find(s.sources.begin(), s.sources.end(), src) == s.sources.end())
+      s.sources.push_back(src);
     if (!files->append(klogName(stem), entry.line)) {
       error = files->error();
       return false;
@@ -125,7 +127,8 @@ bool AlogSplitter::run(AlogReader& reader, std::string& error) {
   std::ofstream out(options_.dir + "/summary.klog");
   out << "logfile=" << reader.path() << "\n";
   if (reader.logStart()) out << "logstart=" << doubleToString(*reader.logStart(), 5) << "\n";
-  out << "min_time=" << doubleToString(start, 5) << "\nmax_time=" << doubleToString(stop, 5) << "\n";
+  out << "min_time=" << doubleToString(start, 5) << "\nmax_time=" << doubleToString(stop, 5)
+      << "\n";
   for (const auto& [stem, s] : summary) {
     out << "var=" << stem << ",lines=" << s.lines << ",start=" << doubleToString(s.start, 5)
         << ",stop=" << doubleToString(s.stop, 5) << ",type=" << (s.numeric ? "double" : "string")

@@ -11,7 +11,7 @@
 class AlogReader;
 
 struct SplitOptions {
-  std::string dir;          // created; must not exist yet
+  std::string dir;  // created; must not exist yet
   size_t max_open_files = 125;
   // --detached=VAR[:key...]: VAR -> keys (empty: every key found)
   std::map<std::string, std::set<std::string>> detached;

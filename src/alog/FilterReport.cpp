@@ -22,12 +22,12 @@ void printFilterReport(std::ostream& os, const FilterTally& t, bool show_resorts
   if (show_resorts) os << "        Total re-sorts: " << t.resorts << "\n";
   os << "  Total lines retained: " << t.lines_kept << " (" << percentOf(t.lines_kept, lines)
      << "%)\n";
-  os << "  Total lines excluded: " << t.lines_dropped << " ("
-     << percentOf(t.lines_dropped, lines) << "%)\n";
+  os << "  Total lines excluded: " << t.lines_dropped << " (" << percentOf(t.lines_dropped, lines)
+     << "%)\n";
   os << "  Total chars retained: " << t.chars_kept << " (" << percentOf(t.chars_kept, chars)
      << "%)\n";
-  os << "  Total chars excluded: " << t.chars_dropped << " ("
-     << percentOf(t.chars_dropped, chars) << "%)\n";
+  os << "  Total chars excluded: " << t.chars_dropped << " (" << percentOf(t.chars_dropped, chars)
+     << "%)\n";
   os << "    Variables retained: (" << t.kept_vars.size() << ")";
   const char* sep = " ";
   for (const auto& v : t.kept_vars) {

@@ -54,8 +54,8 @@ HelmReporter::HelmReporter(HelmReportOptions options, std::ostream& os)
 
 void HelmReporter::printInterleaved(const AlogEntry& entry) {
   flushBehaviors();
-  os_ << fixedDecimals(entry.timestamp, 3) << "      " << entry.var << "      " << entry.src
-      << " " << trimmedValue(entry) << "\n";
+  os_ << fixedDecimals(entry.timestamp, 3) << "      " << entry.var << "      " << entry.src << " "
+      << trimmedValue(entry) << "\n";
 }
 
 void HelmReporter::noteMode(double time, const std::string& mode) {
@@ -109,7 +109,8 @@ void HelmReporter::add(const AlogEntry& entry) {
     // A new helm iteration closes the previous one's behavior changes.
     const std::string iter(trimmedValue(entry));
     double n = 0;
-    const std::string text = setDoubleOnString(n, iter) ? std::to_string(static_cast<long long>(n)) : iter;
+    const std::string text =
+        setDoubleOnString(n, iter) ? std::to_string(static_cast<long long>(n)) : iter;
     if (text != iteration_) flushBehaviors();
     iteration_ = text;
   } else if (var == "IVPHELM_MODE") {

@@ -24,7 +24,8 @@ class IterGapAnalyzer {
     std::vector<uint64_t> over;  // per threshold
   };
   static void addSample(Series& s, double value, const std::vector<double>& thresholds);
-  static void printTable(std::ostream& os, const char* what, const std::map<std::string, Series>& table,
+  static void printTable(std::ostream& os, const char* what,
+                         const std::map<std::string, Series>& table,
                          const std::vector<std::string>& labels);
 
   std::map<std::string, Series> gaps_;

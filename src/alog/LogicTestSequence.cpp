@@ -10,9 +10,12 @@ namespace {
 
 const char* statusText(TestStatus s) {
   switch (s) {
-    case TestStatus::Pass: return "pass";
-    case TestStatus::Fail: return "fail";
-    case TestStatus::Pending: break;
+    case TestStatus::Pass:
+      return "pass";
+    case TestStatus::Fail:
+      return "fail";
+    case TestStatus::Pending:
+      break;
   }
   return "pending";
 }
@@ -30,7 +33,8 @@ bool anyHolds(const std::vector<LogicCondition>& conditions, const LogicVariable
 void printConditions(std::ostream& os, const char* label, const std::vector<LogicCondition>& cs) {
   os << label << " Conditions: ";
   if (cs.empty()) os << "(none)";
-  for (size_t i = 0; i < cs.size(); ++i) os << (i ? ", " : "") << "(" << i + 1 << ") " << cs[i].text();
+  for (size_t i = 0; i < cs.size(); ++i)
+    os << (i ? ", " : "") << "(" << i + 1 << ") " << cs[i].text();
   os << "\n";
 }
 
@@ -47,7 +51,8 @@ bool LogicTestSequence::parse(std::istream& in, std::string& error) {
     line = stripBlankEnds(line);
     if (line.empty()) continue;
     const size_t eq = line.find('=');
-    const std::string key = eq == std::string::npos ? line : tolower(stripBlankEnds(line.substr(0, eq)));
+    const std::string key =
+        eq == std::string::npos ? line : tolower(stripBlankEnds(line.substr(0, eq)));
     const std::string text = eq == std::string::npos ? "" : stripBlankEnds(line.substr(eq + 1));
     if (key != "lead_condition" && key != "pass_condition" && key != "fail_condition") {
       error = "line " + std::to_string(line_number) + ": expected lead_condition, " +

@@ -68,7 +68,8 @@ MissionHashSummary MissionHashReport::summary() const {
 
 std::string MissionHashReport::xhash(const MissionHashSummary& s) {
   char buf[64];
-  std::snprintf(buf, sizeof(buf), "-%03ldS-%03ldM", std::lround(s.duration), std::lround(s.odometry));
+  std::snprintf(buf, sizeof(buf), "-%03ldS-%03ldM", std::lround(s.duration),
+                std::lround(s.odometry));
   return toupper(s.name) + buf;
 }
 
@@ -84,5 +85,6 @@ void MissionHashReport::print(std::ostream& os, const std::string& file, uint64_
   os << "UTC:        " << s.utc << "\n";
   os << "Full List of MHashes noted:\n";
   // The original labels each hash's odometry "secs"; kept for scripts that parse it.
-  for (const auto& h : hashes_) os << "[" << h.mhash << "]: " << fixedDecimals(h.odometry, 2) << " secs\n";
+  for (const auto& h : hashes_)
+    os << "[" << h.mhash << "]: " << fixedDecimals(h.odometry, 2) << " secs\n";
 }

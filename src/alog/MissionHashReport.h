@@ -12,7 +12,7 @@ struct AlogEntry;
 
 struct MissionHashSummary {
   std::string mhash;
-  std::string utc;     // the utc field of the chosen hash's posting
+  std::string utc;      // the utc field of the chosen hash's posting
   double odometry = 0;  // metres over the whole log
   double duration = 0;  // seconds, the latest entry time
   std::string name;     // node name from the MOOSDB's source "MOOSDB_<node>"

@@ -36,7 +36,8 @@ std::string joinSources(const VarScanStats& v) {
   return out;
 }
 
-std::vector<const VarScanStats*> sortedVars(const AlogScanner& scanner, const ScanReportOptions& o) {
+std::vector<const VarScanStats*> sortedVars(const AlogScanner& scanner,
+                                            const ScanReportOptions& o) {
   std::vector<const VarScanStats*> rows;
   for (const auto& v : scanner.vars()) rows.push_back(&v);
   // Grouping by process orders by first source then name, compared as one string.
@@ -48,12 +49,23 @@ std::vector<const VarScanStats*> sortedVars(const AlogScanner& scanner, const Sc
   std::sort(rows.begin(), rows.end(),
             [](const VarScanStats* a, const VarScanStats* b) { return a->var < b->var; });
   switch (o.sort) {
-    case ScanSort::Proc: by(proc_key); break;
-    case ScanSort::Vars: break;
-    case ScanSort::Start: by([](const VarScanStats* v) { return v->start; }); break;
-    case ScanSort::Stop: by([](const VarScanStats* v) { return v->stop; }); break;
-    case ScanSort::Chars: by([](const VarScanStats* v) { return v->chars; }); break;
-    case ScanSort::Lines: by([](const VarScanStats* v) { return v->lines; }); break;
+    case ScanSort::Proc:
+      by(proc_key);
+      break;
+    case ScanSort::Vars:
+      break;
+    case ScanSort::Start:
+      by([](const VarScanStats* v) { return v->start; });
+      break;
+    case ScanSort::Stop:
+      by([](const VarScanStats* v) { return v->stop; });
+      break;
+    case ScanSort::Chars:
+      by([](const VarScanStats* v) { return v->chars; });
+      break;
+    case ScanSort::Lines:
+      by([](const VarScanStats* v) { return v->lines; });
+      break;
   }
   if (o.reverse) std::reverse(rows.begin(), rows.end());
   return rows;
@@ -74,8 +86,7 @@ void printAppStats(std::ostream& os, const AlogScanner& scanner, uint64_t total_
   os << "---------------               -----------  -----------  -----------  -----------\n";
   for (const auto& [app, tally] : apps) {
     os << padRight(app, 30) << padLeft(std::to_string(tally.first), 11)
-       << padLeft(withCommas(tally.second), 13)
-       << padLeft(percentOf(tally.first, total_lines), 13)
+       << padLeft(withCommas(tally.second), 13) << padLeft(percentOf(tally.first, total_lines), 13)
        << padLeft(percentOf(tally.second, total_chars), 13) << "\n";
   }
 }
@@ -84,16 +95,15 @@ void printAppStats(std::ostream& os, const AlogScanner& scanner, uint64_t total_
 
 bool parseScanSort(const std::string& word, ScanSort& sort) {
   static const std::map<std::string, ScanSort> kSorts = {
-      {"proc", ScanSort::Proc},   {"vars", ScanSort::Vars},   {"start", ScanSort::Start},
-      {"stop", ScanSort::Stop},   {"chars", ScanSort::Chars}, {"lines", ScanSort::Lines}};
+      {"proc", ScanSort::Proc}, {"vars", ScanSort::Vars},   {"start", ScanSort::Start},
+      {"stop", ScanSort::Stop}, {"chars", ScanSort::Chars}, {"lines", ScanSort::Lines}};
   auto it = kSorts.find(word);
   if (it == kSorts.end()) return false;
   sort = it->second;
   return true;
 }
 
-void printScanReport(std::ostream& os, const AlogScanner& scanner,
-                     const ScanReportOptions& o) {
+void printScanReport(std::ostream& os, const AlogScanner& scanner, const ScanReportOptions& o) {
   uint64_t total_lines = 0, total_chars = 0;
   double start = 0, stop = 0;
   size_t name_width = 13;  // "Variable Name"
@@ -121,7 +131,8 @@ void printScanReport(std::ostream& os, const AlogScanner& scanner,
     if (o.colors) {
       std::string app = v->sources.front().substr(0, v->sources.front().find(':'));
       auto [it, fresh] = app_colors.try_emplace(app, kReset);
-      if (fresh && app_colors.size() <= std::size(kPalette)) it->second = kPalette[app_colors.size() - 1];
+      if (fresh && app_colors.size() <= std::size(kPalette))
+        it->second = kPalette[app_colors.size() - 1];
       os << it->second;
     }
     os << padRight(v->var, name_width) << padLeft(std::to_string(v->lines), 6)
@@ -131,8 +142,7 @@ void printScanReport(std::ostream& os, const AlogScanner& scanner,
   }
   os << "--------------------------------------------------\n";
   os << "Total variables: " << scanner.vars().size() << "\n";
-  os << "Start/Stop Time: " << fixedDecimals(start, 2) << " / " << fixedDecimals(stop, 2)
-     << "\n";
+  os << "Start/Stop Time: " << fixedDecimals(start, 2) << " / " << fixedDecimals(stop, 2) << "\n";
   if (o.app_stats) printAppStats(os, scanner, total_lines, total_chars);
   os << rate_line;
 }

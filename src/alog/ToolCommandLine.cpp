@@ -22,9 +22,8 @@ bool handleCommonOption(const ToolInfo& tool, std::string_view arg) {
     return true;
   }
   if (arg == "--web" || arg == "-w") {
-    std::cout << "The " << tool.name
-              << " documentation is the MOOS-IvP users guide, chapter \"The " << tool.name
-              << " Tool\".\n";
+    std::cout << "The " << tool.name << " documentation is the MOOS-IvP users guide, chapter \"The "
+              << tool.name << " Tool\".\n";
     return true;
   }
   return false;
@@ -47,8 +46,7 @@ bool isNumberArg(std::string_view arg) {
 }
 
 bool optionValue(std::string_view arg, std::string_view name, std::string& value) {
-  if (arg.size() <= name.size() || arg.substr(0, name.size()) != name ||
-      arg[name.size()] != '=') {
+  if (arg.size() <= name.size() || arg.substr(0, name.size()) != name || arg[name.size()] != '=') {
     return false;
   }
   value = std::string(arg.substr(name.size() + 1));
@@ -67,8 +65,9 @@ bool reportInputDamage(const ToolInfo& tool, const AlogReader& reader) {
     damaged = true;
   }
   if (reader.firstBadLine() != 0) {
-    std::cerr << tool.name << ": " << reader.path() << ": damaged or truncated input, first bad line "
-              << reader.firstBadLine() << " (" << reader.badLineCount() << " bad lines skipped)\n";
+    std::cerr << tool.name << ": " << reader.path()
+              << ": damaged or truncated input, first bad line " << reader.firstBadLine() << " ("
+              << reader.badLineCount() << " bad lines skipped)\n";
     damaged = true;
   }
   return damaged;

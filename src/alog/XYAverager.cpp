@@ -62,8 +62,8 @@ void XYAverager::print(std::ostream& os, bool padded) const {
   std::vector<std::array<std::string, 5>> rows;
   for (const auto& [x, s] : by_x_) {
     const double stdev = std::sqrt(s.m2 / static_cast<double>(s.n));
-    rows.push_back({s.x_text, fixedDecimals(s.mean, 6), s.min_text, s.max_text,
-                    fixedDecimals(stdev, 6)});
+    rows.push_back(
+        {s.x_text, fixedDecimals(s.mean, 6), s.min_text, s.max_text, fixedDecimals(stdev, 6)});
   }
   std::array<size_t, 5> width{};
   for (const auto& r : rows) {

@@ -124,7 +124,8 @@ int main(int argc, char** argv) {
   runShell("cat " + f + " > /dev/null");  // warm the page cache
 
   const Run grep = best("grep -F -e NAV_X -e NAV_Y " + f + " | wc -l > /dev/null");
-  const Run agrep = best("'" + bin + "/aloggrep' " + f + " NAV_X NAV_Y --no_report | wc -l > /dev/null");
+  const Run agrep =
+      best("'" + bin + "/aloggrep' " + f + " NAV_X NAV_Y --no_report | wc -l > /dev/null");
   const Run scan = best("'" + bin + "/alogscan' " + f + " -n > /dev/null");
   const std::string lo = std::to_string(span * 0.45), hi = std::to_string(span * 0.55);
   const Run clip = best("'" + bin + "/alogclip' " + f + " " + lo + " " + hi + " -q > /dev/null");

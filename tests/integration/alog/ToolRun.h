@@ -51,7 +51,8 @@ inline ToolResult runTool(const std::string& tool, const std::string& args,
   const auto out = io.path / "out", err = io.path / "err", in = io.path / "in";
   std::ofstream(in) << stdin_text;
   const std::string cmd = "cd '" + dir.string() + "' && '" + binDir() + "/" + tool + "' " + args +
-                          " <'" + in.string() + "' >'" + out.string() + "' 2>'" + err.string() + "'";
+                          " <'" + in.string() + "' >'" + out.string() + "' 2>'" + err.string() +
+                          "'";
   const int status = std::system(cmd.c_str());
   ToolResult r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -1,9 +1,8 @@
 // A log cut in the middle of a line (as a crash or a full disk leaves it): every tool
 // processes what is readable, names the first bad line on stderr and exits non-zero.
 #define BOOST_TEST_MODULE test_alog_damaged
-#include <boost/test/unit_test.hpp>
-
 #include <algorithm>
+#include <boost/test/unit_test.hpp>
 #include <filesystem>
 #include <fstream>
 
@@ -64,8 +63,8 @@ BOOST_AUTO_TEST_CASE(alogeval_and_alogcat_refuse_damage) {
   const ToolResult eval = runTool("alogeval", log.file.string() + " c.txt", log.dir.path);
   BOOST_TEST(eval.code == 5);
   BOOST_TEST(eval.err.find(log.badLine()) != std::string::npos);
-  const ToolResult cat =
-      runTool("alogcat", log.file.string() + " --new=" + (log.dir.path / "j.alog").string(), log.dir.path);
+  const ToolResult cat = runTool(
+      "alogcat", log.file.string() + " --new=" + (log.dir.path / "j.alog").string(), log.dir.path);
   BOOST_TEST(cat.code == 1);
   BOOST_TEST(cat.err.find(log.badLine()) != std::string::npos);
 }
@@ -79,8 +78,9 @@ BOOST_AUTO_TEST_CASE(readable_part_is_processed) {
 
 BOOST_AUTO_TEST_CASE(missing_input_is_an_error) {
   ScratchDir d;
-  const std::pair<const char*, const char*> runs[] = {
-      {"aloggrep", "nothere.alog NAV_X"}, {"alogscan", "nothere.alog"}, {"alogclip", "nothere.alog 1 2"}};
+  const std::pair<const char*, const char*> runs[] = {{"aloggrep", "nothere.alog NAV_X"},
+                                                      {"alogscan", "nothere.alog"},
+                                                      {"alogclip", "nothere.alog 1 2"}};
   for (const auto& [tool, args] : runs) {
     const ToolResult r = runTool(tool, args, d.path);
     BOOST_TEST(r.code != 0);

@@ -2,9 +2,8 @@
 // original MOOS-IvP (no original outputs exist for these tools, so the checks are the
 // documented behaviour).
 #define BOOST_TEST_MODULE test_alog_toolbox
-#include <boost/test/unit_test.hpp>
-
 #include <algorithm>
+#include <boost/test/unit_test.hpp>
 #include <sstream>
 #include <vector>
 
@@ -16,7 +15,8 @@ namespace {
 
 const fs::path kAlphaDir = fixtures() / "alpha_warp10";
 const std::string kAlpha = (kAlphaDir / "alpha_warp10.alog").string();
-const std::string kEarly = (fixtures() / "alpha_early_return" / "alpha_warp40_early_return.alog").string();
+const std::string kEarly =
+    (fixtures() / "alpha_early_return" / "alpha_warp40_early_return.alog").string();
 
 std::vector<std::string> dataLines(const std::string& text) {
   std::vector<std::string> out;
@@ -37,7 +37,8 @@ size_t count(const std::string& text, const std::string& what) {
 
 BOOST_AUTO_TEST_CASE(alogrm_is_the_complement_of_aloggrep) {
   ScratchDir d;
-  const ToolResult rm = runTool("alogrm", kAlpha + " NAV_* " + (d.path / "rm.alog").string(), d.path);
+  const ToolResult rm =
+      runTool("alogrm", kAlpha + " NAV_* " + (d.path / "rm.alog").string(), d.path);
   BOOST_TEST(rm.code == 0);
   BOOST_TEST(rm.out.find("Processing on file : " + kAlpha) == 0u);
   const ToolResult grep = runTool("aloggrep", kAlpha + " NAV_* --no_report", d.path);
@@ -69,7 +70,8 @@ BOOST_AUTO_TEST_CASE(alogsort_orders_everything) {
 BOOST_AUTO_TEST_CASE(alogcat_joins_in_logstart_order) {
   ScratchDir d;
   const std::string out = (d.path / "joined.alog").string();
-  const ToolResult r = runTool("alogcat", kEarly + " " + kAlpha + " --new=" + out + " --verbose", d.path);
+  const ToolResult r =
+      runTool("alogcat", kEarly + " " + kAlpha + " --new=" + out + " --verbose", d.path);
   BOOST_TEST(r.code == 0);
   BOOST_TEST(r.out.find("Processing file: " + kAlpha) < r.out.find("Processing file: " + kEarly));
   const std::string joined = readFile(out);
@@ -78,14 +80,17 @@ BOOST_AUTO_TEST_CASE(alogcat_joins_in_logstart_order) {
   // Again without --force: the existing output stays untouched.
   BOOST_TEST(runTool("alogcat", kAlpha + " --new=" + out, d.path, "n\n").code != 0);
   // A log overlapping itself cannot be joined.
-  BOOST_TEST(runTool("alogcat", kAlpha + " " + kAlpha + " --new=" + (d.path / "x.alog").string(), d.path).code != 0);
+  BOOST_TEST(
+      runTool("alogcat", kAlpha + " " + kAlpha + " --new=" + (d.path / "x.alog").string(), d.path)
+          .code != 0);
   BOOST_TEST(!fs::exists(d.path / "x.alog"));
 }
 
 BOOST_AUTO_TEST_CASE(alogsplit_writes_klogs) {
   ScratchDir d;
   const fs::path dir = d.path / "split";
-  const ToolResult r = runTool("alogsplit", kAlpha + " --dir=" + dir.string() + " --max_fptrs=7", d.path);
+  const ToolResult r =
+      runTool("alogsplit", kAlpha + " --dir=" + dir.string() + " --max_fptrs=7", d.path);
   BOOST_TEST(r.code == 0);
   BOOST_TEST(dataLines(readFile(dir / "NAV_X.klog")).size() == 958u);
   BOOST_TEST(fs::exists(dir / "BHV_IPF_waypt_survey.klog"));
@@ -99,22 +104,28 @@ BOOST_AUTO_TEST_CASE(alogsplit_writes_klogs) {
 BOOST_AUTO_TEST_CASE(alogpare_keeps_windows_around_marks) {
   ScratchDir d;
   const std::string out = (d.path / "pared.alog").string();
-  const ToolResult r = runTool(
-      "alogpare", kAlpha + " " + out + " --markvars=WPT_INDEX --parevars=BHV_IPF --hitvars=DB_* --pare_window=10", d.path);
+  const ToolResult r =
+      runTool("alogpare",
+              kAlpha + " " + out +
+                  " --markvars=WPT_INDEX --parevars=BHV_IPF --hitvars=DB_* --pare_window=10",
+              d.path);
   BOOST_TEST(r.code == 0);
   const auto kept = dataLines(readFile(out));
   BOOST_TEST(kept.size() < 64522u);
-  BOOST_TEST(std::none_of(kept.begin(), kept.end(),
-                          [](const std::string& l) { return l.find(" DB_QOS ") != std::string::npos; }));
+  BOOST_TEST(std::none_of(kept.begin(), kept.end(), [](const std::string& l) {
+    return l.find(" DB_QOS ") != std::string::npos;
+  }));
 }
 
 BOOST_AUTO_TEST_CASE(aloghelm_reports) {
   const ToolResult life = runTool("aloghelm", kAlpha + " --life --nocolor", kAlphaDir);
   BOOST_TEST(life.code == 0);
   BOOST_TEST(life.out.find("3 life events.") != std::string::npos);
-  const ToolResult bhvs = runTool("aloghelm", kAlpha + " -b --watch=waypt_return MISSION", kAlphaDir);
+  const ToolResult bhvs =
+      runTool("aloghelm", kAlpha + " -b --watch=waypt_return MISSION", kAlphaDir);
   BOOST_TEST(bhvs.out.find("378.234 (1470) Active: waypt_return CHANGE") != std::string::npos);
-  BOOST_TEST(bhvs.out.find("MISSION      pHelmIvP:1779:waypt_return complete") != std::string::npos);
+  BOOST_TEST(bhvs.out.find("MISSION      pHelmIvP:1779:waypt_return complete") !=
+             std::string::npos);
   BOOST_TEST(runTool("aloghelm", kAlpha + " -m", kAlphaDir).code == 0);
 }
 
@@ -131,7 +142,8 @@ BOOST_AUTO_TEST_CASE(alogiter_alogmhash_alogcd) {
   // No encounters in the Alpha mission: return value 3.
   BOOST_TEST(runTool("alogcd", kAlpha, kAlphaDir).code == 3);
   ScratchDir d;
-  std::ofstream(d.path / "cd.alog") << "%% LOGSTART 1\n10.0 ENCOUNTER d 16.9 \n69.149 COLLISION d 5.17 \n";
+  std::ofstream(d.path / "cd.alog")
+      << "%% LOGSTART 1\n10.0 ENCOUNTER d 16.9 \n69.149 COLLISION d 5.17 \n";
   const ToolResult cd = runTool("alogcd", "cd.alog --tfile=events.txt", d.path);
   BOOST_TEST(cd.code == 2);
   BOOST_TEST(readFile(d.path / "events.txt") == "69.149,COLLISION,5.17\n");
@@ -140,16 +152,20 @@ BOOST_AUTO_TEST_CASE(alogiter_alogmhash_alogcd) {
 
 BOOST_AUTO_TEST_CASE(alogavg_guide_example) {
   ScratchDir d;
-  std::ofstream(d.path / "file.log") << "2 289.09\n1 357.331\n2 287.762\n1 358.505\n2 289.645\n1 358.952\n";
+  std::ofstream(d.path / "file.log")
+      << "2 289.09\n1 357.331\n2 287.762\n1 358.505\n2 289.645\n1 358.952\n";
   const ToolResult r = runTool("alogavg", "--file=file.log", d.path);
   BOOST_TEST(r.code == 0);
-  BOOST_TEST(r.out == "1 358.262667 357.331 358.952 0.683596\n2 288.832333 287.762 289.645 0.790028\n");
+  BOOST_TEST(r.out ==
+             "1 358.262667 357.331 358.952 0.683596\n2 288.832333 287.762 289.645 0.790028\n");
 }
 
 BOOST_AUTO_TEST_CASE(alogeval_return_codes) {
   ScratchDir d;
-  std::ofstream(d.path / "pass.txt") << "lead_condition = DEPLOY = true\npass_condition = IVPHELM_STATE = PARK\n";
-  std::ofstream(d.path / "fail.txt") << "lead_condition = DEPLOY = true\npass_condition = IVPHELM_STATE = DRIVE\n";
+  std::ofstream(d.path / "pass.txt")
+      << "lead_condition = DEPLOY = true\npass_condition = IVPHELM_STATE = PARK\n";
+  std::ofstream(d.path / "fail.txt")
+      << "lead_condition = DEPLOY = true\npass_condition = IVPHELM_STATE = DRIVE\n";
   std::ofstream(d.path / "bad.txt") << "lead_condition = (DEPLOY = true\n";
   const ToolResult pass = runTool("alogeval", kAlpha + " pass.txt --verbose", d.path);
   BOOST_TEST(pass.code == 0);

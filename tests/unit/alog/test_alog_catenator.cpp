@@ -6,7 +6,8 @@
 #include "OutputBuffer.h"
 
 BOOST_AUTO_TEST_CASE(orders_by_logstart_and_shifts_times) {
-  TempFile later("%% LOGSTART 110\n-1.0 OLD s x\n1.00000         B                    s               2 \n");
+  TempFile later(
+      "%% LOGSTART 110\n-1.0 OLD s x\n1.00000         B                    s               2 \n");
   TempFile earlier("%% LOGSTART 100\n1.0 A s 1\n5.0 A s 3\n");
   AlogCatenator cat;
   std::string error;

@@ -5,7 +5,8 @@
 
 BOOST_AUTO_TEST_CASE(splits_a_double_entry) {
   AlogEntry e;
-  const auto kind = parseAlogLine("3.16074         NAV_X                uSimMarineV22   0.00000      ", e);
+  const auto kind =
+      parseAlogLine("3.16074         NAV_X                uSimMarineV22   0.00000      ", e);
   BOOST_TEST(static_cast<int>(kind) == static_cast<int>(AlogLineKind::Entry));
   BOOST_TEST(e.time == "3.16074");
   BOOST_TEST(e.var == "NAV_X");

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE test_alog_format
 #include <boost/test/unit_test.hpp>
-
 #include <cstdlib>
 
 #include "AlogFormat.h"
@@ -32,12 +31,13 @@ BOOST_AUTO_TEST_CASE(header_block) {
   std::string out;
   appendAlogHeader(out, {"./MOOSLog_14_12_2026_____05_05_33/MOOSLog_14_12_2026_____05_05_33.alog",
                          17972247333.25286, false});
-  BOOST_TEST(out ==
-             "%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%\n"
-             "%% LOG FILE:       ./MOOSLog_14_12_2026_____05_05_33/MOOSLog_14_12_2026_____05_05_33.alog\n"
-             "%% FILE OPENED ON  Thu Jan  1 00:00:00 1970\n"
-             "%% LOGSTART           17972247333.25286\n"
-             "%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%\n");
+  BOOST_TEST(
+      out ==
+      "%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%\n"
+      "%% LOG FILE:       ./MOOSLog_14_12_2026_____05_05_33/MOOSLog_14_12_2026_____05_05_33.alog\n"
+      "%% FILE OPENED ON  Thu Jan  1 00:00:00 1970\n"
+      "%% LOGSTART           17972247333.25286\n"
+      "%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%%\n");
 }
 
 BOOST_AUTO_TEST_CASE(time_column) {

@@ -3,7 +3,6 @@
 // its parsed columns (as a double when the value is a 5-decimal number, else a string).
 #define BOOST_TEST_MODULE test_alog_format_fixtures
 #include <boost/test/unit_test.hpp>
-
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
@@ -45,7 +44,8 @@ void checkLog(const std::filesystem::path& path) {
       appendAlogEntry(rendered, e.timestamp, var, src, value);
     }
     if (rendered != std::string(e.line) + "\n" && ++mismatches <= 5) {
-      BOOST_ERROR("line " << reader.lineNumber() << ":\n  ours: " << rendered << "  file: " << e.line);
+      BOOST_ERROR("line " << reader.lineNumber() << ":\n  ours: " << rendered
+                          << "  file: " << e.line);
     }
   }
   BOOST_TEST(mismatches == 0u);

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE test_alog_grepper
 #include <boost/test/unit_test.hpp>
-
 #include <sstream>
 
 #include "AlogGrepper.h"

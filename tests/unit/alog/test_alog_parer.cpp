@@ -25,7 +25,8 @@ BOOST_AUTO_TEST_CASE(pares_outside_windows_and_hits_everywhere) {
   parer.findMarks(first);
   parer.pare(second, buffer);
   buffer.close();
-  BOOST_TEST(out.read() == "%% LOGSTART 1\n49.0 BIG s b\n50.0 MARK s m\n52.0 BIG s c\n92.0 NAV_X s 1\n");
+  BOOST_TEST(out.read() ==
+             "%% LOGSTART 1\n49.0 BIG s b\n50.0 MARK s m\n52.0 BIG s c\n92.0 NAV_X s 1\n");
   BOOST_TEST(parer.tally().pared == 2u);
   BOOST_TEST(parer.tally().hit == 1u);
 }

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE test_alog_reader
 #include <boost/test/unit_test.hpp>
-
 #include <string>
 
 #include "AlogReader.h"

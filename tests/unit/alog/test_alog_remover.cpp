@@ -50,7 +50,8 @@ BOOST_AUTO_TEST_CASE(removes_by_value_type) {
 }
 
 BOOST_AUTO_TEST_CASE(clean_drops_malformed_and_valueless_lines) {
-  const std::string log = std::string(kSmallLog) + "garbage here\n5.0 EMPTY src   \n6.0 OK src 1 \n";
+  const std::string log =
+      std::string(kSmallLog) + "garbage here\n5.0 EMPTY src   \n6.0 OK src 1 \n";
   RemoveOptions o;
   o.clean = true;
   uint64_t bad = 0;

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE test_alog_scanner
 #include <boost/test/unit_test.hpp>
-
 #include <sstream>
 
 #include "AlogReader.h"

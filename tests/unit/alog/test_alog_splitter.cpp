@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE test_alog_splitter
 #include <boost/test/unit_test.hpp>
-
 #include <filesystem>
 #include <fstream>
 
@@ -40,7 +39,8 @@ BOOST_AUTO_TEST_CASE(one_file_per_variable_with_few_open_files) {
   BOOST_TEST(readAll(fs::path(o.dir) / "REPORT:x.klog").find(" 1 \n") != std::string::npos);
   BOOST_TEST(!fs::exists(fs::path(o.dir) / "REPORT:y.klog"));
   BOOST_TEST(fs::exists(fs::path(o.dir) / "REPORT:z.klog"));
-  BOOST_TEST(readAll(fs::path(o.dir) / "summary.klog").find("var=NAV_X,lines=3") != std::string::npos);
+  BOOST_TEST(readAll(fs::path(o.dir) / "summary.klog").find("var=NAV_X,lines=3") !=
+             std::string::npos);
   fs::remove_all(o.dir);
 }
 

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE test_collision_tally
 #include <boost/test/unit_test.hpp>
-
 #include <sstream>
 
 #include "AlogEntryLines.h"

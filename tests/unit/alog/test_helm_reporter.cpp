@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE test_helm_reporter
 #include <boost/test/unit_test.hpp>
-
 #include <sstream>
 
 #include "AlogEntryLines.h"
@@ -8,8 +7,10 @@
 
 BOOST_AUTO_TEST_CASE(life_event_fields) {
   LifeEvent e;
-  BOOST_REQUIRE(parseLifeEvent(
-      "iter=0,time=2.27, bname=waypt_survey, btype=BHV_Waypoint, event=spawn, seed=helm_startup,iter=1", e));
+  BOOST_REQUIRE(
+      parseLifeEvent("iter=0,time=2.27, bname=waypt_survey, btype=BHV_Waypoint, event=spawn, "
+                     "seed=helm_startup,iter=1",
+                     e));
   BOOST_TEST(e.time == "2.27");
   BOOST_TEST(e.iter == "1");
   BOOST_TEST(e.behavior == "waypt_survey");
@@ -22,7 +23,8 @@ BOOST_AUTO_TEST_CASE(life_report_drops_resent_copies) {
   std::ostringstream os;
   HelmReporter r(HelmReportOptions{HelmReport::Life, false, "", {}}, os);
   const std::string line =
-      "8.9 IVPHELM_LIFE_EVENT pHelmIvP iter=0,time=2.27, bname=a, btype=BHV_X, event=spawn, seed=s,iter=1 ";
+      "8.9 IVPHELM_LIFE_EVENT pHelmIvP iter=0,time=2.27, bname=a, btype=BHV_X, event=spawn, "
+      "seed=s,iter=1 ";
   r.add(make(line));
   r.add(make(line));
   r.finish(100);

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE test_iter_gap_analyzer
 #include <boost/test/unit_test.hpp>
-
 #include <sstream>
 
 #include "AlogEntryLines.h"
@@ -18,7 +17,8 @@ BOOST_AUTO_TEST_CASE(tables_and_collective_figures) {
   a.print(os);
   const std::string r = os.str();
   BOOST_TEST(r.find(">1.25") != std::string::npos);
-  BOOST_TEST(r.find("PHELMIVP        1.30    1.15    0.500    0.000    0.000") != std::string::npos);
+  BOOST_TEST(r.find("PHELMIVP        1.30    1.15    0.500    0.000    0.000") !=
+             std::string::npos);
   BOOST_TEST(r.find("Collective APP_GAP: 1.12") != std::string::npos);
   BOOST_TEST(r.find("Collective APP_LEN: 0.60") != std::string::npos);
 }

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE test_logic_test_sequence
 #include <boost/test/unit_test.hpp>
-
 #include <sstream>
 
 #include "LogicTestSequence.h"

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE test_xy_averager
 #include <boost/test/unit_test.hpp>
-
 #include <sstream>
 
 #include "XYAverager.h"
@@ -8,7 +7,8 @@
 // The users guide's example (population standard deviation).
 BOOST_AUTO_TEST_CASE(guide_example) {
   XYAverager a;
-  for (const char* l : {"2 289.09", "1 357.331", "2 287.762", " 1   358.505 ", "2 289.645", "1 358.952", ""}) {
+  for (const char* l :
+       {"2 289.09", "1 357.331", "2 287.762", " 1   358.505 ", "2 289.645", "1 358.952", ""}) {
     BOOST_TEST(a.addLine(l));
   }
   BOOST_TEST(!a.addLine("1 x"));
@@ -26,6 +26,7 @@ BOOST_AUTO_TEST_CASE(padding) {
   std::ostringstream padded, plain;
   a.print(padded, true);
   a.print(plain, false);
-  BOOST_TEST(padded.str() == "2  100.500000 100.5 100.5 0.000000\n10 1.000000   1     1     0.000000\n");
+  BOOST_TEST(padded.str() ==
+             "2  100.500000 100.5 100.5 0.000000\n10 1.000000   1     1     0.000000\n");
   BOOST_TEST(plain.str() == "2 100.500000 100.5 100.5 0.000000\n10 1.000000 1 1 0.000000\n");
 }
