@@ -21,8 +21,8 @@ BOOST_AUTO_TEST_CASE(reads_lines_and_logstart) {
   BOOST_TEST(r.firstBadLine() == 0u);
 }
 
-BOOST_AUTO_TEST_CASE(lines_longer_than_the_buffer) {
-  const std::string big(3 << 20, 'x');
+BOOST_AUTO_TEST_CASE(lines_longer_than_a_block) {
+  const std::string big(9 << 20, 'x');  // spans three of the reader's 4 MB blocks
   TempFile f("1.0 A src " + big + "\n2.0 B src y\n");
   AlogReader r;
   BOOST_REQUIRE(r.open(f.str()));
@@ -31,6 +31,24 @@ BOOST_AUTO_TEST_CASE(lines_longer_than_the_buffer) {
   BOOST_TEST(e.value.size() == big.size());
   BOOST_REQUIRE(r.nextEntry(e));
   BOOST_TEST(e.var == "B");
+}
+
+BOOST_AUTO_TEST_CASE(every_line_survives_block_boundaries) {
+  std::string text;
+  for (int i = 0; i < 400000; ++i) text += std::to_string(i) + ".5 VAR_" + std::to_string(i % 7) + " src v \n";
+  TempFile f(text);
+  AlogReader r;
+  BOOST_REQUIRE(r.open(f.str()));
+  AlogEntry e;
+  int n = 0;
+  bool in_order = true;
+  while (r.nextEntry(e)) {
+    in_order = in_order && e.timestamp == n + 0.5 && e.var == "VAR_" + std::to_string(n % 7);
+    ++n;
+  }
+  BOOST_TEST(n == 400000);
+  BOOST_TEST(in_order);
+  BOOST_TEST(r.firstBadLine() == 0u);
 }
 
 BOOST_AUTO_TEST_CASE(truncated_last_line_is_bad) {
