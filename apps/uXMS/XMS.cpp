@@ -175,9 +175,10 @@ bool XMS::OnNewMail(MOOSMSG_LIST& mail) {
   return true;
 }
 
-bool XMS::ReportDue(bool forced) const {
-  if (forced) return true;
+bool XMS::ReportDue() const {
+  if (key_redraw_) return true;
   if (!IsConnected()) return false;  // nothing to show yet, and no community for the header
+  if (reports_ == 0) return true;    // even when paused, the first report shows the scope
   const ScopeSettings& s = scope_->settings();
   if (s.refresh_mode == RefreshMode::Paused) return false;
   if (last_report_real_ >= 0 && MOOSRealTime() - last_report_real_ < s.term_report_interval)
@@ -187,11 +188,10 @@ bool XMS::ReportDue(bool forced) const {
 
 bool XMS::Iterate() {
   AppCastingMOOSApp::Iterate();
-  bool forced = false;
   // A key that changes anything shows its effect at once, in any refresh mode; so space and
   // 'u' write one report and stay paused.
   for (char c : input_->readAvailable())
-    if (keys_->onKey(c)) forced = true;
+    if (keys_->onKey(c)) key_redraw_ = true;
   SyncSubscriptions();
   if (awaiting_current_values_ && IsConnected()) {
     // The DB answers in order, so once this request is answered the current values of
@@ -202,7 +202,7 @@ bool XMS::Iterate() {
     awaiting_current_values_ = false;
     return true;
   }
-  if (print_reports_ && ReportDue(forced)) WriteReport();
+  if (print_reports_ && ReportDue()) WriteReport();
   PostReport("noterm");  // answers appcast requests
   return true;
 }
@@ -216,6 +216,7 @@ bool XMS::buildReport() {
 
 void XMS::WriteReport() {
   mail_changed_ = false;
+  key_redraw_ = false;
   last_report_real_ = MOOSRealTime();
   ++reports_;
   colors_in_report_ = true;

@@ -32,7 +32,7 @@ class XMS : public AppCastingMOOSApp {
  private:
   void DeclareParams();
   void SyncSubscriptions();
-  bool ReportDue(bool forced) const;
+  bool ReportDue() const;
   void WriteReport();
 
   XMSCommandLine cl_;
@@ -47,6 +47,7 @@ class XMS : public AppCastingMOOSApp {
 
   bool mail_changed_ = true;  // the first report comes without waiting for mail
   bool awaiting_current_values_ = false;
+  bool key_redraw_ = false;  // a key changed something: redraw now, whatever the mode
   double last_report_real_ = -1;
   unsigned reports_ = 0;
   bool to_terminal_ = false;

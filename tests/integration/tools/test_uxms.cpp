@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <set>
 
 #include "MOOSDBProcess.h"
 #include "PtyProcess.h"
@@ -296,4 +297,23 @@ BOOST_AUTO_TEST_CASE(publishes_its_report_as_an_appcast_without_colors) {
   BOOST_CHECK(contains(cast, "proc=uXMS_"));
   BOOST_CHECK(contains(cast, "(SCOPING:EVENTS)"));
   BOOST_CHECK(!contains(cast, "\033"));
+}
+
+BOOST_AUTO_TEST_CASE(paused_shows_a_first_report_and_streaming_keeps_reporting) {
+  MOOSDBProcess db;
+  const std::string paused = runUntilDone(server(db) + std::vector<std::string>{"X", "-p"});
+  BOOST_CHECK(contains(paused, "(SCOPING:PAUSED)"));
+  // Streaming: a report every iteration without any mail, the iteration counter rising.
+  const std::string streaming =
+      runUntilDone(server(db) + std::vector<std::string>{"X", "--mode=streaming"}, 3);
+  size_t count = 0;
+  for (size_t at = streaming.find("(SCOPING:STREAMING)"); at != std::string::npos;
+       at = streaming.find("(SCOPING:STREAMING)", at + 1))
+    ++count;
+  BOOST_CHECK_EQUAL(count, 3u);
+  std::set<std::string> headers;  // "uXMS_N #1   0/0(<iteration>)", one per report
+  for (size_t at = streaming.find("uXMS_"); at != std::string::npos;
+       at = streaming.find("uXMS_", at + 1))
+    headers.insert(streaming.substr(at, streaming.find('\n', at) - at));
+  BOOST_CHECK_EQUAL(headers.size(), 3u);
 }
