@@ -1,6 +1,7 @@
 #include "AlogEntry.h"
 
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -93,7 +94,8 @@ bool parseDouble(std::string_view s, double& out) {
   // from_chars rejects a leading '+', which strtod-based readers accept.
   if (*first == '+') ++first;
   auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), out);
-  return ec == std::errc() && ptr == s.data() + s.size();
+  // "nan" and "inf" parse, but are no time or value a MOOS app posts.
+  return ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(out);
 }
 
 }  // namespace

@@ -43,4 +43,11 @@ BOOST_AUTO_TEST_CASE(classifies_other_lines) {
              static_cast<int>(AlogLineKind::Malformed));
   BOOST_TEST(static_cast<int>(parseAlogLine("12.0 NAV_X", e)) ==
              static_cast<int>(AlogLineKind::Malformed));
+  BOOST_TEST(static_cast<int>(parseAlogLine("nan NAV_X src 1", e)) ==
+             static_cast<int>(AlogLineKind::Malformed));
+  BOOST_TEST(static_cast<int>(parseAlogLine("1e400 NAV_X src 1", e)) ==
+             static_cast<int>(AlogLineKind::Malformed));
+  BOOST_TEST(static_cast<int>(parseAlogLine("1.5e2 NAV_X src 1", e)) ==
+             static_cast<int>(AlogLineKind::Entry));
+  BOOST_TEST(e.timestamp == 150.0);
 }
