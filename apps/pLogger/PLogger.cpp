@@ -45,8 +45,7 @@ ParamTable::Handler boolInto(bool& target) {
 }
 
 double realNow() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace
@@ -181,13 +180,13 @@ bool PLogger::startSession(std::string& error) {
   // LOGSTART is this process's MOOS time without the skew to the DB, as in the original.
   log_start_ = MOOSLocalTime();
   if (!session_.open(sessionOptions(), std::time(nullptr), error)) return false;
-  for (const std::string& note : session_.notes()) std::cerr << GetAppName() << ": " << note << "\n";
+  for (const std::string& note : session_.notes())
+    std::cerr << GetAppName() << ": " << note << "\n";
   std::cout << "Logging to " << session_.folder() << "\n";
   if (!summary_file_.empty()) {
     std::ofstream summary(summary_file_, std::ios::trunc);
     summary << "LastOpenedLoggingDirectory=" << session_.folder() << "\n";
-    if (!summary)
-      std::cerr << GetAppName() << ": could not write " << summary_file_ << "\n";
+    if (!summary) std::cerr << GetAppName() << ": could not write " << summary_file_ << "\n";
   }
   Notify("LOGGER_DIRECTORY", session_.folder());
   last_directory_post_ = MOOSTime();
@@ -257,11 +256,14 @@ void PLogger::handleMessage(const CMOOSMsg& msg, double now) {
     it->second.last_heard = now;
     it->second.reported_missing = false;
   } else if (wildcard_logging_) {
-    switch (wildcards_.route(key)) {
+    bool first = false;
+    switch (wildcards_.route(key, &first)) {
       case WildcardRoute::Log:
+        if (first) std::cout << "  Added wildcard logging of " << key << "\n";
         session_.logAsync(msg);
         break;
       case WildcardRoute::Exclude:
+        if (first) std::cout << "  Added wildcard logging of " << key << "  (xlog)\n";
         session_.logExcluded(msg);
         break;
       case WildcardRoute::Ignore:

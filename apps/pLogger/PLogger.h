@@ -75,8 +75,8 @@ class PLogger : public CMOOSApp {
 
   // Run state.
   LogSession session_;
-  std::string parent_;   // PATH or GlobalLogPath, resolved at start-up
-  std::string cmd_var_;  // <APPNAME>_CMD
+  std::string parent_;     // PATH or GlobalLogPath, resolved at start-up
+  std::string cmd_var_;    // <APPNAME>_CMD
   std::string community_;  // the global Community until the DB names its own
   double log_start_ = 0;
   double last_directory_post_ = 0;

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -34,7 +35,11 @@ void BackgroundWriter::write(FileId file, std::string& bytes) {
   if (bytes.empty()) return;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (closed_ || file >= fds_.size() || pending_ + bytes.size() > options_.max_pending_bytes) {
+    // Only a failing file's chunks are refused for space: the others drain within a retry.
+    const bool refuse =
+        closed_ || file >= fds_.size() ||
+        (failing_.count(fds_[file]) && pending_ + bytes.size() > options_.max_pending_bytes);
+    if (refuse) {
       dropped_bytes_ += bytes.size();
     } else {
       pending_ += bytes.size();
@@ -77,41 +82,48 @@ void BackgroundWriter::run() {
     writing_ = true;
     lock.unlock();
 
-    std::string error;
-    int failed_fd = -1;
+    // A file that fails keeps its remaining chunks, in order, for the retry; the other
+    // files' chunks are still written, so one bad file does not hold up the rest.
+    std::deque<Chunk> kept;
+    std::vector<std::pair<int, std::string>> failures;  // fd, error
     size_t batch_written = 0;
-    while (!batch.empty()) {
-      Chunk& c = batch.front();
-      const size_t before = c.done;
-      const bool ok = writeChunk(c, error);
-      batch_written += c.done - before;
-      if (!ok) {
-        failed_fd = c.fd;
-        break;
+    for (Chunk& c : batch) {
+      const bool failed_before = std::any_of(failures.begin(), failures.end(),
+                                             [&](const auto& f) { return f.first == c.fd; });
+      if (!failed_before) {
+        const size_t before = c.done;
+        std::string error;
+        const bool ok = writeChunk(c, error);
+        batch_written += c.done - before;
+        if (ok) continue;
+        failures.emplace_back(c.fd, error);
       }
-      batch.pop_front();
+      kept.push_back(std::move(c));
     }
 
     lock.lock();
     writing_ = false;
     written_bytes_ += batch_written;
     pending_ -= batch_written;
-    if (failed_fd < 0) {
+    failing_.clear();
+    for (const auto& f : failures) failing_.insert(f.first);
+    if (failures.empty()) {
       problem_.clear();
     } else {
       for (size_t i = 0; i < fds_.size(); ++i)
-        if (fds_[i] == failed_fd) problem_ = paths_[i] + ": " + error;
+        if (fds_[i] == failures.front().first)
+          problem_ = paths_[i] + ": " + failures.front().second;
       if (stopping_) {
         // Last attempt failed: what is left cannot be written, so it is counted as lost.
-        for (const Chunk& c : batch) dropped_bytes_ += c.bytes.size() - c.done;
+        for (const Chunk& c : kept) dropped_bytes_ += c.bytes.size() - c.done;
         for (const Chunk& c : queue_) dropped_bytes_ += c.bytes.size() - c.done;
         queue_.clear();
         pending_ = 0;
       } else {
-        // Keep the order of the file: the failed remainder goes back in front.
-        while (!batch.empty()) {
-          queue_.push_front(std::move(batch.back()));
-          batch.pop_back();
+        // Before what arrived meanwhile, to keep each file's order.
+        while (!kept.empty()) {
+          queue_.push_front(std::move(kept.back()));
+          kept.pop_back();
         }
         retry_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                       std::chrono::duration<double>(options_.retry_interval_s));

@@ -1,9 +1,11 @@
 // Writes log files on a thread of its own, so a slow or stalled disk never holds up the
 // thread that drains the DB's mail. Callers hand over whole lines in chunks; the thread
 // writes each chunk with write(2) as soon as it gets it. A failing write (full disk, I/O
-// error) never throws: the unwritten bytes are kept and retried every `retry_interval_s`,
+// error) never throws: that file's unwritten bytes are kept and retried every
+// `retry_interval_s` (the other files keep being written, once per retry meanwhile),
 // problem() says what went wrong, and while more than `max_pending_bytes` wait, new chunks
-// are dropped whole and counted, so memory stays bounded and files keep whole lines.
+// for a failing file are dropped whole and counted, so memory stays bounded and files keep
+// whole lines.
 #pragma once
 
 #include <condition_variable>
@@ -12,6 +14,7 @@
 #include <deque>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -64,7 +67,8 @@ class BackgroundWriter {
   std::deque<Chunk> queue_;
   std::vector<int> fds_;
   std::vector<std::string> paths_;
-  size_t pending_ = 0;   // bytes in queue_ plus the batch being written
+  std::set<int> failing_;  // fds whose last write failed
+  size_t pending_ = 0;  // bytes in queue_ plus the batch being written
   bool writing_ = false;
   bool stopping_ = false;
   bool closed_ = false;

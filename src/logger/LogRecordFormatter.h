@@ -10,9 +10,9 @@
 #include "MOOSMsg.h"
 
 struct LogRecordOptions {
-  double log_start = 0;        // MOOS time the time column counts from
-  int double_precision = 5;    // decimals of double values
-  bool log_aux_src = false;    // source column gains ":<aux source>" when there is one
+  double log_start = 0;         // MOOS time the time column counts from
+  int double_precision = 5;     // decimals of double values
+  bool log_aux_src = false;     // source column gains ":<aux source>" when there is one
   bool mark_externals = false;  // ... and "@<community>" for mail from another community
   std::string community;        // this community, for mark_externals
   bool mark_data_type = false;  // values get a "D:" or "S:" prefix

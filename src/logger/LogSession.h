@@ -20,17 +20,17 @@
 #include "SyncLogTable.h"
 
 struct LogSessionOptions {
-  std::string stem = "MOOSLog";  // `File`
-  std::string parent = "./";     // `PATH` or the global GlobalLogPath
-  bool time_stamp = true;        // `FileTimeStamp`
-  bool utc = false;              // `UTCLogDirectories`
-  bool async_log = true;         // write the .alog
-  bool exclusion_log = false;    // write the .xlog
-  bool sync_log = false;         // write the .slog
+  std::string stem = "MOOSLog";        // `File`
+  std::string parent = "./";           // `PATH` or the global GlobalLogPath
+  bool time_stamp = true;              // `FileTimeStamp`
+  bool utc = false;                    // `UTCLogDirectories`
+  bool async_log = true;               // write the .alog
+  bool exclusion_log = false;          // write the .xlog
+  bool sync_log = false;               // write the .slog
   std::vector<std::string> sync_vars;  // .slog columns, in Log order
-  std::string mission_file;      // copied as ROOT._moos when set and readable
-  std::string hoof_file;         // copied as ROOT._hoof when set (legacy pHelm TaskFile)
-  LogRecordOptions record;       // record.log_start is LOGSTART
+  std::string mission_file;            // copied as ROOT._moos when set and readable
+  std::string hoof_file;               // copied as ROOT._hoof when set (legacy pHelm TaskFile)
+  LogRecordOptions record;             // record.log_start is LOGSTART
   size_t handoff_bytes = 256u << 10;
   BackgroundWriter::Options writer;
 };

@@ -37,8 +37,9 @@ WildcardRoute WildcardSelector::classify(const std::string& var) const {
   return exclusion_log_ ? WildcardRoute::Exclude : WildcardRoute::Ignore;
 }
 
-WildcardRoute WildcardSelector::route(const std::string& var) {
+WildcardRoute WildcardSelector::route(const std::string& var, bool* first) {
   auto it = decided_.find(var);
+  if (first) *first = it == decided_.end();
   if (it != decided_.end()) return it->second;
   const WildcardRoute r = classify(var);
   decided_.emplace(var, r);

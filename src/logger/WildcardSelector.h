@@ -24,8 +24,9 @@ class WildcardSelector {
   const std::vector<std::string>& omitPatterns() const { return omit_; }
   bool exclusionLog() const { return exclusion_log_; }
 
-  // The decision for `var`, remembered so each name is matched against the lists once.
-  WildcardRoute route(const std::string& var);
+  // The decision for `var`, remembered so each name is matched against the lists once;
+  // `first` (if given) tells whether this was the first time `var` was seen.
+  WildcardRoute route(const std::string& var, bool* first = nullptr);
 
  private:
   WildcardRoute classify(const std::string& var) const;

@@ -63,9 +63,12 @@ int main(int argc, char** argv) {
   double rate = 100000, duration = 60;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a.rfind("--rate=", 0) == 0) rate = std::atof(a.c_str() + 7);
-    else if (a.rfind("--seconds=", 0) == 0) duration = std::atof(a.c_str() + 10);
-    else if (a == "--quick") duration = 3;
+    if (a.rfind("--rate=", 0) == 0)
+      rate = std::atof(a.c_str() + 7);
+    else if (a.rfind("--seconds=", 0) == 0)
+      duration = std::atof(a.c_str() + 10);
+    else if (a == "--quick")
+      duration = 3;
     else {
       std::cerr << "usage: plogger_bench [--rate=N] [--seconds=S] [--quick]\n";
       return 2;
@@ -79,8 +82,9 @@ int main(int argc, char** argv) {
     const fs::path mission = dir / "bench.moos";
     std::ofstream(mission) << "ServerPort = " << db.port() << "\nProcessConfig = pLogger\n{\n"
                            << "  AppTick = 5\n  File = BENCH\n  FileTimeStamp = false\n"
-                           << "  PATH = " << dir.string() << "\n  LoggingDirectorySummaryFile = "
-                           << (dir / "last").string() << "\n  Log = BENCH_D @ 0\n"
+                           << "  PATH = " << dir.string()
+                           << "\n  LoggingDirectorySummaryFile = " << (dir / "last").string()
+                           << "\n  Log = BENCH_D @ 0\n"
                            << "  Log = BENCH_S @ 0\n  Log = READY @ 0\n}\n";
     moos::test::TestProcess logger("pLogger", {mission.string()});
     moos::test::WireTestClient pub(db.port());
@@ -94,7 +98,8 @@ int main(int argc, char** argv) {
 
     // Packets of 1 ms worth of messages, sent on a fixed schedule so the rate holds even if
     // one packet is late; at rate 0 packets of 500 go out back to back.
-    const size_t per_packet = rate > 0 ? std::max<size_t>(1, static_cast<size_t>(rate / 1000)) : 500;
+    const size_t per_packet =
+        rate > 0 ? std::max<size_t>(1, static_cast<size_t>(rate / 1000)) : 500;
     const auto period = rate > 0 ? std::chrono::duration_cast<Clock::duration>(
                                        std::chrono::duration<double>(per_packet / rate))
                                  : Clock::duration(0);

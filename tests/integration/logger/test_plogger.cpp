@@ -3,13 +3,12 @@
 // what was published (count, order, values, sources, binary payloads), in a folder named
 // as documented, with the mission file copied beside them.
 #define BOOST_TEST_MODULE plogger
-#include <boost/test/unit_test.hpp>
-
 #include <signal.h>
 #include <stdlib.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <boost/test/unit_test.hpp>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -156,7 +155,9 @@ BOOST_AUTO_TEST_CASE(known_stream_is_logged_exactly) {
   const std::string mission_text =
       "ServerHost = localhost\nServerPort = " + std::to_string(db.port()) +
       "\nCommunity = itest\n\nProcessConfig = pLogger\n{\n  AppTick = 10\n  File = LOG_IT\n"
-      "  PATH = " + (dir.path / "logs").string() + "/\n  LogAuxSrc = true\n"
+      "  PATH = " +
+      (dir.path / "logs").string() +
+      "/\n  LogAuxSrc = true\n"
       "  WildCardLogging = true\n  WildCardOmitPattern = DB_*, *_STATUS\n"
       "  WildCardOmitPattern = LOGGER_DIRECTORY\n  WildCardExclusionLog = true\n"
       "  Log = SLOW @ 3600\n}\n";
@@ -209,7 +210,8 @@ BOOST_AUTO_TEST_CASE(known_stream_is_logged_exactly) {
   const fs::path folder = findFolder(dir.path / "logs", "LOG_IT_");
   BOOST_REQUIRE(!folder.empty());
   const std::string root = folder.filename().string();
-  BOOST_TEST(std::regex_match(root, std::regex(R"(LOG_IT_\d{1,2}_\d{1,2}_\d{4}_____\d\d_\d\d_\d\d)")));
+  BOOST_TEST(
+      std::regex_match(root, std::regex(R"(LOG_IT_\d{1,2}_\d{1,2}_\d{4}_____\d\d_\d\d_\d\d)")));
   for (const char* ext : {".alog", ".blog", ".ylog", ".xlog", "._moos"})
     BOOST_TEST(fs::exists(folder / (root + ext)), root + ext);
   BOOST_TEST(readFile(folder / "alpha._bhv") == "Behavior = BHV_Waypoint\n{\n}\n");
@@ -252,9 +254,9 @@ BOOST_AUTO_TEST_CASE(known_stream_is_logged_exactly) {
                         std::fabs(got[i].time - (want[i].time - start)) < 2e-5;
       if (!same && bad++ < 5)
         BOOST_ERROR("entry " << i << ": got " << got[i].var << " " << got[i].src << " ["
-                             << got[i].value << "] at " << got[i].time << ", want "
-                             << want[i].var << " " << want[i].src << " [" << want[i].value
-                             << "] at " << want[i].time - start);
+                             << got[i].value << "] at " << got[i].time << ", want " << want[i].var
+                             << " " << want[i].src << " [" << want[i].value << "] at "
+                             << want[i].time - start);
     }
     BOOST_TEST(bad == 0u);
   };

@@ -53,7 +53,7 @@ BOOST_AUTO_TEST_CASE(full_disk_is_reported_retried_and_bounded) {
   std::string more(40, 'y');
   w.write(*f, more);  // over the bound: dropped whole
   BOOST_TEST(w.bytesDropped() == 40u);
-  w.close();          // the last attempt fails too: counted as lost
+  w.close();  // the last attempt fails too: counted as lost
   BOOST_TEST(w.bytesDropped() == 80u);
   BOOST_TEST(w.bytesPending() == 0u);
 }
@@ -68,4 +68,26 @@ BOOST_AUTO_TEST_CASE(writes_after_close_are_dropped) {
   std::string late = "late\n";
   w.write(*f, late);
   BOOST_TEST(w.bytesDropped() == 5u);
+}
+
+BOOST_AUTO_TEST_CASE(one_failing_file_does_not_hold_up_the_others) {
+  LoggerTestDir dir;
+  BackgroundWriter::Options options;
+  options.max_pending_bytes = 64;
+  options.retry_interval_s = 0.05;
+  BackgroundWriter w(options);
+  std::string error;
+  auto full = w.open("/dev/full", error);
+  auto good = w.open(dir.str() + "/good", error);
+  BOOST_REQUIRE(full && good);
+  std::string bad(60, 'x'), line = "kept\n";
+  w.write(*full, bad);
+  w.write(*good, line);
+  for (int i = 0; i < 100 && readFile(dir.str() + "/good").empty(); ++i) w.waitWritten(0.02);
+  BOOST_TEST(readFile(dir.str() + "/good") == "kept\n");
+  std::string more(100, 'z');  // over the bound, but for a healthy file
+  w.write(*good, more);
+  w.close();
+  BOOST_TEST(readFile(dir.str() + "/good") == "kept\n" + std::string(100, 'z'));
+  BOOST_TEST(w.bytesDropped() == 60u);
 }

@@ -1,9 +1,8 @@
 #define BOOST_TEST_MODULE test_log_folder
-#include <boost/test/unit_test.hpp>
-
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <boost/test/unit_test.hpp>
 #include <filesystem>
 #include <fstream>
 

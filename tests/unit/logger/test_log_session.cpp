@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE test_log_session
 #include <boost/test/unit_test.hpp>
-
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -65,9 +64,10 @@ BOOST_AUTO_TEST_CASE(folder_files_headers_and_lines) {
   CMOOSMsg dbg = msg("MOOS_DEBUG", "note", 3);
   s.logSystem(dbg);
   BOOST_TEST(s.close());
-  BOOST_TEST(readFile(alog) == header(alog) +
-                                   "1.00000         A                    src             one \n"
-                                   "2.00000         B                    src             2.50000      \n");
+  BOOST_TEST(readFile(alog) ==
+             header(alog) +
+                 "1.00000         A                    src             one \n"
+                 "2.00000         B                    src             2.50000      \n");
   BOOST_TEST(readFile(s.filePath("ylog")).find("3          MOOS_DEBUG") != std::string::npos);
   BOOST_TEST(s.linesLogged() == 2u);
 }

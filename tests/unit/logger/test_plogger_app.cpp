@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE test_plogger_app
 #include <boost/test/unit_test.hpp>
-
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -36,9 +35,7 @@ struct Fixture {
     app.Step();
     return true;
   }
-  std::string file(const std::string& ext) const {
-    return dir.str() + "/LOG/LOG." + ext;
-  }
+  std::string file(const std::string& ext) const { return dir.str() + "/LOG/LOG." + ext; }
   // Shuts down as on SIGTERM; returns whether the app asked to quit.
   bool shutdown() {
     app.RequestShutdown();
@@ -85,16 +82,18 @@ BOOST_AUTO_TEST_CASE(logs_only_what_was_asked_for) {
   BOOST_TEST(contains(alog, " NAV_X                uSim            12.50000     \n"));
   BOOST_TEST(contains(alog, " MOOS_DEBUG           pHelmIvP        hello \n"));
   BOOST_TEST(!contains(alog, "OTHER"));
-  BOOST_TEST(contains(readFile(f.file("ylog")), " MOOS_DEBUG           pHelmIvP             hello"));
+  BOOST_TEST(
+      contains(readFile(f.file("ylog")), " MOOS_DEBUG           pHelmIvP             hello"));
   BOOST_TEST(contains(readFile(f.file("_moos")), "  Log = NAV_X @ 0\n"));
-  BOOST_TEST(readFile(f.dir.str() + "/last") == "LastOpenedLoggingDirectory=" + f.dir.str() +
-                                                   "/LOG\n");
+  BOOST_TEST(readFile(f.dir.str() + "/last") ==
+             "LastOpenedLoggingDirectory=" + f.dir.str() + "/LOG\n");
 }
 
 BOOST_AUTO_TEST_CASE(wildcard_logging_with_omissions_and_exclusion_log) {
   Fixture f;
-  BOOST_REQUIRE(f.start("  WildCardLogging = true\n  WildCardOmitPattern = *_STATUS\n"
-                        "  WildCardExclusionLog = true\n"));
+  BOOST_REQUIRE(
+      f.start("  WildCardLogging = true\n  WildCardOmitPattern = *_STATUS\n"
+              "  WildCardExclusionLog = true\n"));
   BOOST_TEST(f.comms.Subscriptions().wildcards().count({"*", "*"}) == 1u);
   const double now = MOOSTime();
   f.comms.Deliver("NAV_X", 1.0, "uSim", now);
@@ -205,4 +204,38 @@ BOOST_AUTO_TEST_CASE(unwritable_place_fails_start_up) {
   const bool started = f.start("");
   fs::current_path(old);
   BOOST_TEST(!started);
+}
+
+// /dev/full fails every write with ENOSPC, as a full disk does; a symlink puts it where
+// pLogger will write.
+BOOST_AUTO_TEST_CASE(full_disk_at_start_up_is_an_error) {
+  Fixture f;
+  fs::create_directories(f.dir.path / "LOG");
+  fs::create_symlink("/dev/full", f.dir.path / "LOG" / "LOG.alog");
+  BOOST_TEST(!f.start(""));
+}
+
+BOOST_AUTO_TEST_CASE(full_disk_while_running_is_a_run_warning) {
+  Fixture f;
+  fs::create_directories(f.dir.path / "LOG");
+  fs::create_symlink("/dev/full", f.dir.path / "LOG" / "LOG.blog");  // no header to fail on
+  BOOST_REQUIRE(f.start("  Log = IMG @ 0\n  Log = A @ 0\n"));
+  const std::string bytes("\x01\x02\x03", 3);
+  CMOOSMsg img(MOOS_NOTIFY, "IMG", bytes.data(), bytes.size(), MOOSTime());
+  img.SetSource("iCam");
+  f.comms.Deliver(img);
+  f.app.Step();
+  bool warned = false;
+  for (int i = 0; i < 100 && !warned; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    f.app.Step();
+    for (const std::string& note : f.posted("MOOS_DEBUG"))
+      warned = warned || (contains(note, "log write failed") && contains(note, "LOG.blog"));
+  }
+  BOOST_TEST(warned);
+  f.comms.Deliver("A", 1.0, "x", MOOSTime());  // the other files keep working
+  f.app.Step();
+  BOOST_TEST(f.shutdown());
+  BOOST_TEST(contains(readFile(f.file("alog")), " A                    x "));
+  BOOST_TEST(contains(readFile(f.file("alog")), "<MOOS_BINARY>File=LOG.blog,Offset="));
 }

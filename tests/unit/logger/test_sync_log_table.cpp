@@ -5,7 +5,9 @@
 
 namespace {
 CMOOSMsg d(const std::string& key, double v) { return CMOOSMsg(MOOS_NOTIFY, key, v, 0); }
-std::string cell(const std::string& text) { return text + std::string(18 - text.size(), ' ') + " "; }
+std::string cell(const std::string& text) {
+  return text + std::string(18 - text.size(), ' ') + " ";
+}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(header_lists_the_columns) {

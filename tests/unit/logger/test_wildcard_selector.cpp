@@ -32,6 +32,15 @@ BOOST_AUTO_TEST_CASE(accept_list_and_exclusion_log) {
   BOOST_TEST((s.route("nav_x") == WildcardRoute::Exclude));  // case-sensitive
 }
 
+BOOST_AUTO_TEST_CASE(first_sight_is_reported) {
+  WildcardSelector s;
+  bool first = false;
+  s.route("A", &first);
+  BOOST_TEST(first);
+  s.route("A", &first);
+  BOOST_TEST(!first);
+}
+
 BOOST_AUTO_TEST_CASE(decisions_follow_later_pattern_changes) {
   WildcardSelector s;
   BOOST_TEST((s.route("A_STATUS") == WildcardRoute::Log));
