@@ -22,11 +22,37 @@ void putInt32(char* p, int32_t v) {
   std::memcpy(p, b, 4);
 }
 
+// Every field of `m` but its value, which encodes as an empty string.
+CMOOSMsg withoutValue(const CMOOSMsg& m) {
+  CMOOSMsg head;
+  head.m_nID = m.m_nID;
+  head.m_cMsgType = m.m_cMsgType;
+  head.m_cDataType = m.m_cDataType;
+  head.m_sSrc = m.m_sSrc;
+  head.m_sSrcAux = m.m_sSrcAux;
+  head.m_sOriginatingCommunity = m.m_sOriginatingCommunity;
+  head.m_sKey = m.m_sKey;
+  head.m_dfTime = m.m_dfTime;
+  head.m_dfVal = m.m_dfVal;
+  head.m_dfVal2 = m.m_dfVal2;
+  return head;
+}
+
+// Encodes `m` without its value, with msg_len (first field) and the value's length prefix
+// (last 4 bytes, spec §3.3) already counting a value of `value_size` bytes.
+void appendWithoutValue(std::string& out, const CMOOSMsg& m, size_t value_size) {
+  const size_t at = out.size();
+  wire::appendMessage(out, withoutValue(m));
+  putInt32(out.data() + at, static_cast<int32_t>(out.size() - at + value_size));
+  putInt32(out.data() + out.size() - 4, static_cast<int32_t>(value_size));
+}
+
 }  // namespace
 
 void ClientOutbox::open() {
   open_start_ = buf_.size();
   open_count_ = 0;
+  open_shared_bytes_ = 0;
   buf_.resize(buf_.size() + wire::kPacketHeaderSize);
   if (led_by_null_) {
     wire::appendMessage(buf_, nullMessage(-1));
@@ -37,54 +63,63 @@ void ClientOutbox::open() {
 void ClientOutbox::close() {
   if (open_start_ == kNoOpen) return;
   char* header = buf_.data() + open_start_;
-  putInt32(header, static_cast<int32_t>(buf_.size() - open_start_));
+  putInt32(header, static_cast<int32_t>(buf_.size() - open_start_ + open_shared_bytes_));
   putInt32(header + 4, open_count_);
   header[8] = 0;
   open_start_ = kNoOpen;
   open_count_ = 0;
+  open_shared_bytes_ = 0;
+}
+
+void ClientOutbox::roomFor(size_t message_size) {
+  if (open_start_ != kNoOpen && !led_by_null_ &&
+      buf_.size() - open_start_ + open_shared_bytes_ + message_size > kPacketSoftLimit)
+    close();
+  if (open_start_ == kNoOpen) open();
 }
 
 void ClientOutbox::addEncoded(std::string_view message) {
-  if (open_start_ != kNoOpen && !led_by_null_ &&
-      buf_.size() - open_start_ + message.size() > kPacketSoftLimit)
-    close();
-  if (open_start_ == kNoOpen) open();
+  roomFor(message.size());
   buf_.append(message);
   ++open_count_;
 }
 
 std::string_view ClientOutbox::add(const CMOOSMsg& message) {
-  if (open_start_ != kNoOpen && !led_by_null_ &&
-      buf_.size() - open_start_ + message.GetSizeInBytesWhenSerialised() > kPacketSoftLimit)
-    close();
-  if (open_start_ == kNoOpen) open();
+  roomFor(message.GetSizeInBytesWhenSerialised());
   const size_t at = buf_.size();
   if (message.m_sVal.size() < kLargePayload) {
     wire::appendMessage(buf_, message);
   } else {
-    // The codec sizes its output with resize(), which zero-fills: for a large payload that
-    // is a second pass over it. Encode the message with an empty value instead, then patch
-    // the two lengths that change (msg_len first, the value's length prefix last, spec §3.3)
-    // and append the payload with a plain copy.
-    CMOOSMsg head;
-    head.m_nID = message.m_nID;
-    head.m_cMsgType = message.m_cMsgType;
-    head.m_cDataType = message.m_cDataType;
-    head.m_sSrc = message.m_sSrc;
-    head.m_sSrcAux = message.m_sSrcAux;
-    head.m_sOriginatingCommunity = message.m_sOriginatingCommunity;
-    head.m_sKey = message.m_sKey;
-    head.m_dfTime = message.m_dfTime;
-    head.m_dfVal = message.m_dfVal;
-    head.m_dfVal2 = message.m_dfVal2;
-    wire::appendMessage(buf_, head);
-    const size_t n = message.m_sVal.size();
-    putInt32(buf_.data() + at, static_cast<int32_t>(buf_.size() - at + n));
-    putInt32(buf_.data() + buf_.size() - 4, static_cast<int32_t>(n));
+    // The codec sizes its output with resize(), which zero-fills: for a large value that is
+    // a second pass over it, so the value is appended with a plain copy instead.
+    appendWithoutValue(buf_, message, message.m_sVal.size());
     buf_.append(message.m_sVal);
   }
   ++open_count_;
   return std::string_view(buf_).substr(at);
+}
+
+void ClientOutbox::appendHead(std::string_view head, std::shared_ptr<const std::string> value) {
+  roomFor(head.size() + value->size());
+  buf_.append(head);
+  shared_bytes_ += value->size();
+  open_shared_bytes_ += value->size();
+  shared_.push_back({buf_.size(), std::move(value)});
+  ++open_count_;
+}
+
+std::string_view ClientOutbox::addShared(const CMOOSMsg& head,
+                                         std::shared_ptr<const std::string> value) {
+  std::string encoded;
+  appendWithoutValue(encoded, head, value->size());
+  appendHead(encoded, std::move(value));
+  const size_t len = encoded.size();
+  return std::string_view(buf_).substr(buf_.size() - len);
+}
+
+void ClientOutbox::addEncodedShared(std::string_view head,
+                                    std::shared_ptr<const std::string> value) {
+  appendHead(head, std::move(value));
 }
 
 void ClientOutbox::addPacket(const CMOOSMsg& message) {
@@ -112,23 +147,32 @@ void ClientOutbox::replyTo(double db_time) {
   close();
 }
 
-bool ClientOutbox::hasReady() const {
-  if (led_by_null_) return open_start_ == kNoOpen ? !buf_.empty() : open_start_ > 0;
-  return !buf_.empty();
-}
-
-void ClientOutbox::takeReady(std::string& out) {
+void ClientOutbox::takeReady(OutboundBatch& out) {
   if (!led_by_null_) close();
   const size_t ready = open_start_ == kNoOpen ? buf_.size() : open_start_;
   if (ready == 0) return;
   if (ready == buf_.size() && out.empty()) {
-    out.swap(buf_);
+    out.bytes.swap(buf_);
+    out.pieces.swap(shared_);
     buf_.clear();
-  } else {
-    out.append(buf_, 0, ready);
-    buf_.erase(0, ready);
-    if (open_start_ != kNoOpen) open_start_ -= ready;
+    shared_.clear();
+    shared_bytes_ = 0;
+    return;
   }
+  // A piece at offset `ready` ends a message of the ready part: the open packet's first
+  // bytes are its header.
+  const size_t base = out.bytes.size();
+  out.bytes.append(buf_, 0, ready);
+  size_t moved = 0;
+  while (moved < shared_.size() && shared_[moved].at <= ready) {
+    shared_bytes_ -= shared_[moved].data->size();
+    out.pieces.push_back({base + shared_[moved].at, std::move(shared_[moved].data)});
+    ++moved;
+  }
+  shared_.erase(shared_.begin(), shared_.begin() + static_cast<std::ptrdiff_t>(moved));
+  for (SharedPiece& p : shared_) p.at -= ready;
+  buf_.erase(0, ready);
+  if (open_start_ != kNoOpen) open_start_ -= ready;
 }
 
 }  // namespace moos::db

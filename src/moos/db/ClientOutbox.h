@@ -1,14 +1,17 @@
 // The bytes the DB owes one client, already in wire form: complete packets followed by at
 // most one open packet that mail is still being added to. Keeping mail encoded means a
 // message is encoded once per delivery and the socket gets the whole backlog in one write.
+// Large values can be held by reference (addShared), so fan-out does not copy them.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 
 #include "MOOSMsg.h"
+#include "OutboundBatch.h"
 
 namespace moos::db {
 
@@ -28,6 +31,10 @@ class ClientOutbox {
   void addEncoded(std::string_view message);
   // Encodes into the open packet; returns the message's bytes, valid until the next change.
   std::string_view add(const CMOOSMsg& message);
+  // Like add() for a message whose value is `value`, held by reference: `head` carries every
+  // other field (its own value is ignored). Returns the encoded head for addEncodedShared().
+  std::string_view addShared(const CMOOSMsg& head, std::shared_ptr<const std::string> value);
+  void addEncodedShared(std::string_view head, std::shared_ptr<const std::string> value);
   // Queues `message` as a packet of its own, closing any open packet first (used for the
   // WELCOME, which must arrive before anything else and is not a reply).
   void addPacket(const CMOOSMsg& message);
@@ -39,19 +46,23 @@ class ClientOutbox {
   void replyTo(double db_time);
   // Moves every complete packet into `out` (appended). For asynchronous clients the open
   // packet is closed first; a synchronous client's held mail stays until its next request.
-  void takeReady(std::string& out);
-  bool hasReady() const;
+  void takeReady(OutboundBatch& out);
 
-  size_t bytes() const { return buf_.size(); }
-  size_t messagesHeld() const { return open_count_; }
+  // Wire bytes queued, shared values included.
+  size_t bytes() const { return buf_.size() + shared_bytes_; }
 
  private:
   void open();
   void close();
+  void roomFor(size_t message_size);
+  void appendHead(std::string_view head, std::shared_ptr<const std::string> value);
 
   bool led_by_null_;
   std::string buf_;
+  std::vector<SharedPiece> shared_;  // values spliced into buf_, ascending offsets
+  size_t shared_bytes_ = 0;
   size_t open_start_ = kNoOpen;  // offset of the open packet's header in buf_
+  size_t open_shared_bytes_ = 0;  // shared value bytes inside the open packet
   int32_t open_count_ = 0;
   static constexpr size_t kNoOpen = static_cast<size_t>(-1);
 };

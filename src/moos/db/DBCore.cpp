@@ -76,9 +76,15 @@ void DBCore::takeDirty(std::vector<ClientId>& out) {
   dirty_.clear();
 }
 
-void DBCore::takeReady(ClientId id, std::string& out) {
+void DBCore::takeReady(ClientId id, OutboundBatch& out) {
   auto it = clients_.find(id);
   if (it != clients_.end()) it->second->outbox.takeReady(out);
+}
+
+void DBCore::takeReady(ClientId id, std::string& out) {
+  OutboundBatch batch;
+  takeReady(id, batch);
+  out += batch.flatten();
 }
 
 void DBCore::takeCutOff(std::vector<std::pair<ClientId, std::string>>& out) {
@@ -195,15 +201,41 @@ bool DBCore::admitToQueue(DBClient& c, size_t bytes) {
   return true;
 }
 
-void DBCore::deliver(DBClient& c, const CMOOSMsg& msg, std::string_view& encoded) {
-  if (!admitToQueue(c, msg.GetSizeInBytesWhenSerialised())) return;
+void DBCore::deliver(DBClient& c, const CMOOSMsg& msg, std::string_view& encoded,
+                     const std::shared_ptr<const std::string>& shared) {
+  const size_t size = msg.GetSizeInBytesWhenSerialised() + (shared ? shared->size() : 0);
+  if (!admitToQueue(c, size)) return;
   // The first subscriber gets the message encoded straight into its outbox; the others copy
   // those bytes (they stay valid: no other outbox shares that buffer).
-  if (encoded.empty())
+  if (shared) {
+    if (encoded.empty())
+      encoded = c.outbox.addShared(msg, shared);
+    else
+      c.outbox.addEncodedShared(encoded, shared);
+  } else if (encoded.empty()) {
     encoded = c.outbox.add(msg);
-  else
+  } else {
     c.outbox.addEncoded(encoded);
+  }
   if (c.async) markDirty(c);
+}
+
+std::shared_ptr<const std::string> DBCore::shareValue(std::string& value) {
+  // The deleter runs on the event loop like everything else; the pool outlives the core if
+  // a buffer is still being written when the core goes.
+  return std::shared_ptr<const std::string>(
+      new std::string(std::move(value)), [pool = value_pool_](const std::string* p) {
+        constexpr size_t kKeep = 4;
+        if (pool->free.size() < kKeep) pool->free.push_back(std::move(*const_cast<std::string*>(p)));
+        delete p;
+      });
+}
+
+void DBCore::recycleInto(std::string& value) {
+  if (value_pool_->free.empty()) return;
+  value = std::move(value_pool_->free.back());
+  value_pool_->free.pop_back();
+  value.clear();
 }
 
 void DBCore::refreshFilterMatches(DBVariable& v, const std::string& writer) {
@@ -245,12 +277,16 @@ void DBCore::notify(DBClient* from, CMOOSMsg& msg) {
   refreshFilterMatches(v, msg.m_sSrc);
 
   std::string_view encoded;
+  std::shared_ptr<const std::string> shared;
   for (Subscription& s : v.subs) {
     if (!s.active()) continue;
     const double interval = s.effectiveInterval();
     if (interval > 0 && t - s.last_sent < interval) continue;  // skipped, not delayed
     s.last_sent = t;
-    deliver(*s.client, msg, encoded);
+    // A large value moves (no copy) into one shared buffer that every outbox and the store
+    // refer to.
+    if (!shared && msg.m_sVal.size() >= kShareValuesFrom) shared = shareValue(msg.m_sVal);
+    deliver(*s.client, msg, encoded, shared);
   }
 
   const ClientId writer = from ? from->id : 0;
@@ -259,6 +295,8 @@ void DBCore::notify(DBClient* from, CMOOSMsg& msg) {
   // Move assignment hands the old value's buffers back to `msg`, which the server reuses
   // for decoding, so a steady stream of writes allocates nothing.
   v.last = std::move(msg);
+  if (shared) recycleInto(msg.m_sVal);  // msg is the caller's decode slot: give it capacity
+  v.shared_value = std::move(shared);
   v.written_at = t;
   ++v.writes;
   v.updateFrequency(t);
@@ -274,7 +312,7 @@ void DBCore::queueCurrentValue(DBClient& c, DBVariable& v, double t) {
   else
     m.m_dfVal = -1;
   std::string_view encoded;
-  deliver(c, m, encoded);
+  deliver(c, m, encoded, m.m_cDataType == MOOS_DOUBLE ? nullptr : v.shared_value);
   if (Subscription* s = v.find(&c)) s->last_sent = t;
 }
 
@@ -350,6 +388,7 @@ void DBCore::serverRequest(DBClient& c, const CMOOSMsg& msg) {
     for (auto it = vars.rbegin(); it != vars.rend(); ++it) {
       const DBVariable& v = **it;
       CMOOSMsg m = v.last;
+      if (v.shared_value) m.m_sVal = *v.shared_value;
       m.m_cMsgType = MOOS_NOTIFY;
       m.m_cDataType = v.type;
       m.m_sKey = v.name;
@@ -393,6 +432,7 @@ void DBCore::clearAll() {
     v->last = CMOOSMsg();
     v->last.m_sSrcAux = aux;
     v->last.m_sOriginatingCommunity = community;
+    v->shared_value.reset();
     v->type = MOOS_NOT_SET;
     v->written_at = -1;
     v->writes = v->writes_at_stamp = 0;

@@ -58,8 +58,12 @@ class DBCore {
 
   // Clients that have bytes ready since the last call (each listed once).
   void takeDirty(std::vector<ClientId>& out);
-  // Appends the client's complete packets to `out`.
+  // Appends the client's complete packets to `out`: a gather list for the socket, or (for
+  // tests) flattened into plain bytes.
+  void takeReady(ClientId id, OutboundBatch& out);
   void takeReady(ClientId id, std::string& out);
+  // Values at least this long are held once, by reference, however many subscribers get them.
+  static constexpr size_t kShareValuesFrom = 64u << 10;
   // Clients that went over their queue bound since the last call, with the reason.
   void takeCutOff(std::vector<std::pair<ClientId, std::string>>& out);
 
@@ -83,7 +87,9 @@ class DBCore {
   void clearAll();
   void refreshFilterMatches(DBVariable& v, const std::string& writer);
   // Queues one copy of `msg` for `c`; `encoded` caches its encoding across subscribers.
-  void deliver(DBClient& c, const CMOOSMsg& msg, std::string_view& encoded);
+  // With `shared` set, that is the value and msg's own is ignored.
+  void deliver(DBClient& c, const CMOOSMsg& msg, std::string_view& encoded,
+               const std::shared_ptr<const std::string>& shared);
   bool admitToQueue(DBClient& c, size_t bytes);
   void queueCurrentValue(DBClient& c, DBVariable& v, double now);
   void post(const std::string& key, const std::string& value);
@@ -97,6 +103,16 @@ class DBCore {
   std::string rwSummaryReport();
   std::string procSummary(DBClient& c);
   std::vector<std::string> subscribedNames(const DBClient& c);
+
+  std::shared_ptr<const std::string> shareValue(std::string& value);
+  void recycleInto(std::string& value);
+
+  // Buffers of shared values whose last reader is done, handed back to decoding so a
+  // stream of large values does not allocate (and page-fault) a new buffer per message.
+  struct ValuePool {
+    std::vector<std::string> free;
+  };
+  std::shared_ptr<ValuePool> value_pool_ = std::make_shared<ValuePool>();
 
   DBCoreOptions options_;
   std::string db_name_;

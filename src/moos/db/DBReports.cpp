@@ -31,11 +31,11 @@ std::string valueText(const DBVariable& v) {
       std::snprintf(buf, sizeof(buf), "%.1f", v.last.m_dfVal);
       return buf;
     case MOOS_STRING:
-      return v.last.m_sVal.size() > 25 ? v.last.m_sVal.substr(0, 22) + "..." : v.last.m_sVal;
+      return v.value().size() > 25 ? v.value().substr(0, 22) + "..." : v.value();
     case MOOS_BINARY_STRING: {
-      const double n = static_cast<double>(v.last.m_sVal.size());
+      const double n = static_cast<double>(v.value().size());
       if (n < 1024)
-        std::snprintf(buf, sizeof(buf), "*binary* %zu    B", v.last.m_sVal.size());
+        std::snprintf(buf, sizeof(buf), "*binary* %zu    B", v.value().size());
       else if (n < 1024 * 1024)
         std::snprintf(buf, sizeof(buf), "*binary* %.3f KB", n / 1024);
       else

@@ -118,37 +118,37 @@ class Connection : public std::enable_shared_from_this<Connection> {
   // write_some rather than write so that partial progress is seen (back-pressure, stalls).
   void flush() {
     if (writing_ || closed_ || stage_ != Stage::Serving) return;
-    if (out_off_ == out_.size()) {
+    if (out_off_ == out_size_) {
       out_.clear();
       out_off_ = 0;
       server_.core().takeReady(id_, out_);
+      out_size_ = out_.size();
       // Everything before was written, so a stall can only be measured from here on.
-      if (!out_.empty()) last_progress_ = Clock::now();
+      if (out_size_) last_progress_ = Clock::now();
     }
     server_.reviewCongestion(this);
-    if (out_off_ == out_.size()) return;
+    if (out_off_ == out_size_) return;
+    gather();
     writing_ = true;
     auto self = shared_from_this();
-    socket_.async_write_some(
-        asio::buffer(out_.data() + out_off_, out_.size() - out_off_),
-        [self](const boost::system::error_code& ec, size_t n) {
-          self->writing_ = false;
-          if (ec) {
-            self->close("write failed: " + ec.message());
-          } else {
-            self->out_off_ += n;
-            self->last_progress_ = Clock::now();
-            self->flush();
-          }
-          self->server_.flushAll();
-        });
+    socket_.async_write_some(iov_, [self](const boost::system::error_code& ec, size_t n) {
+      self->writing_ = false;
+      if (ec) {
+        self->close("write failed: " + ec.message());
+      } else {
+        self->out_off_ += n;
+        self->last_progress_ = Clock::now();
+        self->flush();
+      }
+      self->server_.flushAll();
+    });
   }
 
   // Bytes owed to the client: the part of the current write not yet taken by the socket
   // plus what the core still holds.
   size_t pending() const {
     const DBClient* c = server_.core().client(id_);
-    return (out_.size() - out_off_) + (c ? c->outbox.bytes() : 0);
+    return (out_size_ - out_off_) + (c ? c->outbox.bytes() : 0);
   }
   bool progressing() const { return secondsSince(last_progress_) < kStallSeconds; }
   bool serving() const { return stage_ == Stage::Serving && !closed_; }
@@ -190,6 +190,30 @@ class Connection : public std::enable_shared_from_this<Connection> {
 
  private:
   enum class Stage { Banner, Handshake, Serving, Refused };
+
+  // The unwritten rest of out_ as a writev list: encoded bytes with the shared values
+  // spliced in (at most kMaxIov entries; the next write continues where this one stops).
+  void gather() {
+    static constexpr size_t kMaxIov = 64;
+    iov_.clear();
+    size_t skip = out_off_;
+    auto add = [&](const char* p, size_t n) {
+      if (skip >= n) {
+        skip -= n;
+        return;
+      }
+      iov_.emplace_back(p + skip, n - skip);
+      skip = 0;
+    };
+    size_t from = 0;
+    for (const SharedPiece& piece : out_.pieces) {
+      if (iov_.size() + 2 > kMaxIov) return;
+      add(out_.bytes.data() + from, piece.at - from);
+      add(piece.data->data(), piece.data->size());
+      from = piece.at;
+    }
+    add(out_.bytes.data() + from, out_.bytes.size() - from);
+  }
 
   std::string describe() const {
     return name_.empty() ? peer_ : "\"" + name_ + "\" (" + peer_ + ")";
@@ -276,12 +300,12 @@ class Connection : public std::enable_shared_from_this<Connection> {
     if (!a.id) {
       server_.log("refusing " + peer_ + ": " + a.refusal);
       stage_ = Stage::Refused;
-      out_ = std::move(a.poison_packet);
+      refusal_ = std::move(a.poison_packet);
       writing_ = true;
       auto self = shared_from_this();
       // Send the POISON, then half-close and wait (briefly, see sweep) for the peer's EOF
       // so the POISON is not destroyed by a reset.
-      asio::async_write(socket_, asio::buffer(out_),
+      asio::async_write(socket_, asio::buffer(refusal_),
                         [self](const boost::system::error_code& ec, size_t) {
                           self->writing_ = false;
                           boost::system::error_code ignored;
@@ -315,8 +339,11 @@ class Connection : public std::enable_shared_from_this<Connection> {
   InputBuffer in_;
   size_t want_ = 0;  // size of the packet being received, once its prefix is in
   PacketDecoder decoder_;
-  std::string out_;
-  size_t out_off_ = 0;
+  OutboundBatch out_;            // being written
+  size_t out_size_ = 0;          // its wire size
+  size_t out_off_ = 0;           // bytes of it written so far
+  std::vector<asio::const_buffer> iov_;
+  std::string refusal_;          // the POISON for a refused peer
 };
 
 int DBServer::Impl::listen(std::string& error) {

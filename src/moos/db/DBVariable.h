@@ -3,6 +3,7 @@
 // live as long as the DB.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct DBVariable {
   explicit DBVariable(std::string name_) : name(std::move(name_)) {}
 
   bool written() const { return type != MOOS_NOT_SET; }
+  // The stored value: large values live in `shared_value` (and `last.m_sVal` is empty).
+  const std::string& value() const { return shared_value ? *shared_value : last.m_sVal; }
   Subscription* find(const DBClient* c) {
     for (Subscription& s : subs)
       if (s.client == c) return &s;
@@ -49,6 +52,7 @@ struct DBVariable {
   std::string name;
   char type = MOOS_NOT_SET;  // locked by the first write after creation or DB_CLEAR
   CMOOSMsg last;             // the last accepted write, as forwarded
+  std::shared_ptr<const std::string> shared_value;  // its value, when held by reference
   double written_at = -1;    // DB clock
   uint64_t writes = 0;
   double freq = 0;
