@@ -21,3 +21,4 @@ target_link_libraries(helm PUBLIC logic ivpbuild ivpcore moos_util Boost::header
 set(MOOSIVP_BEHAVIOR_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/behaviors CACHE INTERNAL "")
 target_compile_definitions(helm PRIVATE
   MOOSIVP_BUILD_BEHAVIOR_DIR="${MOOSIVP_BEHAVIOR_OUTPUT_DIR}")
+add_subdirectory(sdk)
