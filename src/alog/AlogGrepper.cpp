@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <ostream>
-#include <unordered_set>
+#include <unordered_map>
 
 #include "AlogReader.h"
 #include "MBUtils.h"
@@ -72,7 +72,10 @@ void AlogGrepper::run(AlogReader& reader, OutputBuffer& out) {
   const bool copy_header = options_.columns.empty() && options_.pick == GrepPick::All;
   const bool buffered = options_.sort;
   std::vector<KeptLine> kept;
-  std::unordered_set<std::string> seen;
+  // The duplicates pLogger writes are the MOOSDB re-sending a variable's latest value, so
+  // comparing with each variable's last kept line finds them in memory per variable.
+  std::unordered_map<std::string, std::string> last_by_var;
+  std::string var_key;
   std::string text;
   std::string final_text;
   bool have_final = false;
@@ -98,7 +101,12 @@ void AlogGrepper::run(AlogReader& reader, OutputBuffer& out) {
       if (!any_kept || entry.timestamp > latest) latest = entry.timestamp;
     }
     any_kept = true;
-    if (options_.remove_duplicates && !seen.insert(std::string(entry.line)).second) continue;
+    if (options_.remove_duplicates) {
+      var_key.assign(entry.var);
+      std::string& last = last_by_var[var_key];
+      if (last == entry.line) continue;
+      last.assign(entry.line);
+    }
     tally_.keep(entry);
 
     if (options_.pick == GrepPick::First) {
