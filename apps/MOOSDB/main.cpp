@@ -60,8 +60,8 @@ int main(int argc, char** argv) {
   std::string mission_path = "Mission.moos";
   moos::db::DBServerOptions options;
   double warp = 1.0;
-  std::string port_arg, community_arg, warp_arg, timeout_arg, response_arg, queue_arg,
-      message_arg, host_arg;
+  std::string port_arg, community_arg, warp_arg, timeout_arg, response_arg, queue_arg, message_arg,
+      host_arg;
   bool mission_given = false;
 
   for (int i = 1; i < argc; ++i) {
@@ -140,8 +140,8 @@ int main(int argc, char** argv) {
   moos::db::DBServer server(options, log);
   const int bound = server.listen(error);
   if (!bound) return fail(error);
-  std::cout << "MOOSDB listening on port " << bound << " (community "
-            << options.core.community << ", time warp " << warp << ")" << std::endl;
+  std::cout << "MOOSDB listening on port " << bound << " (community " << options.core.community
+            << ", time warp " << warp << ")" << std::endl;
   server.run();
   return 0;
 }

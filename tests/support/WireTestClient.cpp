@@ -19,8 +19,7 @@ namespace moos::test {
 namespace {
 
 double monotonic() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 std::string formatInterval(double v) {
@@ -104,7 +103,9 @@ CMOOSMsg WireTestClient::makeTiming() const {
   return m;
 }
 
-void WireTestClient::notify(const std::string& key, double value) { send({makeNotify(key, value)}); }
+void WireTestClient::notify(const std::string& key, double value) {
+  send({makeNotify(key, value)});
+}
 void WireTestClient::notify(const std::string& key, const std::string& value) {
   send({makeNotify(key, value)});
 }

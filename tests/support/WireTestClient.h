@@ -36,7 +36,7 @@ class WireTestClient {
   CMOOSMsg handshake(const std::string& name, bool async = true, double timeout_s = 5.0);
   const std::string& name() const { return name_; }
 
-  void sendRaw(std::string_view bytes);  // anything, e.g. a bad banner
+  void sendRaw(std::string_view bytes);              // anything, e.g. a bad banner
   void send(const std::vector<CMOOSMsg>& messages);  // one packet
   // Convenience posts, each one packet: NOTIFY double / string / binary, REGISTER,
   // UNREGISTER, wildcard (un)register, SERVER_REQUEST, TIMING.
@@ -59,8 +59,7 @@ class WireTestClient {
   std::optional<std::vector<CMOOSMsg>> receivePacket(double timeout_s);
   // Reads packets until `done` is true for a message or `timeout_s` passes, and returns
   // every message read except TIMING echoes (the one that satisfied `done` included).
-  std::vector<CMOOSMsg> collect(const std::function<bool(const CMOOSMsg&)>& done,
-                                double timeout_s);
+  std::vector<CMOOSMsg> collect(const std::function<bool(const CMOOSMsg&)>& done, double timeout_s);
   // Waits up to `timeout_s` for the server to close the connection, discarding any data.
   bool waitClosed(double timeout_s);
   bool closed() const { return closed_; }

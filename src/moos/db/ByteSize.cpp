@@ -15,10 +15,14 @@ std::optional<size_t> parseByteSize(const std::string& text) {
   if (unit.size() > 1 && unit.back() == 'B') unit.pop_back();
   if (unit.size() > 1 && unit.back() == 'I') unit.pop_back();
   unsigned shift = 0;
-  if (unit == "K") shift = 10;
-  else if (unit == "M") shift = 20;
-  else if (unit == "G") shift = 30;
-  else if (!unit.empty() && unit != "B") return std::nullopt;
+  if (unit == "K")
+    shift = 10;
+  else if (unit == "M")
+    shift = 20;
+  else if (unit == "G")
+    shift = 30;
+  else if (!unit.empty() && unit != "B")
+    return std::nullopt;
   if (n > (std::numeric_limits<size_t>::max() >> shift)) return std::nullopt;
   return static_cast<size_t>(n) << shift;
 }

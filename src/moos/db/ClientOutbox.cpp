@@ -142,8 +142,7 @@ void ClientOutbox::replyTo(double db_time) {
   // one (same size, every string empty).
   std::string stamped;
   wire::appendMessage(stamped, nullMessage(db_time));
-  std::memcpy(buf_.data() + open_start_ + wire::kPacketHeaderSize, stamped.data(),
-              stamped.size());
+  std::memcpy(buf_.data() + open_start_ + wire::kPacketHeaderSize, stamped.data(), stamped.size());
   close();
 }
 

@@ -61,7 +61,7 @@ class ClientOutbox {
   std::string buf_;
   std::vector<SharedPiece> shared_;  // values spliced into buf_, ascending offsets
   size_t shared_bytes_ = 0;
-  size_t open_start_ = kNoOpen;  // offset of the open packet's header in buf_
+  size_t open_start_ = kNoOpen;   // offset of the open packet's header in buf_
   size_t open_shared_bytes_ = 0;  // shared value bytes inside the open packet
   int32_t open_count_ = 0;
   static constexpr size_t kNoOpen = static_cast<size_t>(-1);

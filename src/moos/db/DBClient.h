@@ -26,11 +26,11 @@ struct DBClient {
 
   ClientId id;
   std::string name;
-  bool async;               // V10 client: TIMING echoes and pushed mail
-  double pacing = 0;        // TIMING echo dval2 from --response
+  bool async;         // V10 client: TIMING echoes and pushed mail
+  double pacing = 0;  // TIMING echo dval2 from --response
   ClientOutbox outbox;
-  bool dirty = false;       // has bytes for the socket; listed in DBCore::dirty_
-  bool cut_off = false;     // went over its queue bound; the server closes it
+  bool dirty = false;               // has bytes for the socket; listed in DBCore::dirty_
+  bool cut_off = false;             // went over its queue bound; the server closes it
   std::set<std::string> published;  // sorted for the summaries
   std::vector<WildcardFilter> filters;
   TimingStats timing;

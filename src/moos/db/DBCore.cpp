@@ -226,7 +226,8 @@ std::shared_ptr<const std::string> DBCore::shareValue(std::string& value) {
   return std::shared_ptr<const std::string>(
       new std::string(std::move(value)), [pool = value_pool_](const std::string* p) {
         constexpr size_t kKeep = 4;
-        if (pool->free.size() < kKeep) pool->free.push_back(std::move(*const_cast<std::string*>(p)));
+        if (pool->free.size() < kKeep)
+          pool->free.push_back(std::move(*const_cast<std::string*>(p)));
         delete p;
       });
 }
@@ -246,8 +247,7 @@ void DBCore::refreshFilterMatches(DBVariable& v, const std::string& writer) {
   // O(all stored filters), run only when the writer or the filter set changed.
   for (auto& [id, c] : clients_) {
     for (const WildcardFilter& f : c->filters) {
-      if (!wildcardMatch(f.var_pattern, v.name) || !wildcardMatch(f.app_pattern, writer))
-        continue;
+      if (!wildcardMatch(f.var_pattern, v.name) || !wildcardMatch(f.app_pattern, writer)) continue;
       Subscription& s = v.findOrAdd(c.get());
       s.via_filter = true;
       s.filter_interval = f.interval;

@@ -28,8 +28,8 @@ struct DBCoreOptions {
   // One message is always accepted into an empty queue, so a single large message fits.
   size_t max_client_queue = 32u << 20;
   ResponsePolicy response;
-  std::function<double()> clock;                      // DB time (warped); default MOOSLocalTime
-  std::function<void(const std::string&)> log;        // console lines; default: none
+  std::function<double()> clock;                // DB time (warped); default MOOSLocalTime
+  std::function<void(const std::string&)> log;  // console lines; default: none
 };
 
 class DBCore {
@@ -40,9 +40,9 @@ class DBCore {
   DBCore& operator=(const DBCore&) = delete;
 
   struct Admission {
-    ClientId id = 0;           // 0 = refused
-    std::string refusal;       // why, when refused
-    std::string poison_packet; // the POISON to send before closing, when refused
+    ClientId id = 0;            // 0 = refused
+    std::string refusal;        // why, when refused
+    std::string poison_packet;  // the POISON to send before closing, when refused
   };
   // Handles the handshake packet's messages (spec §4.2). On success the WELCOME is the first
   // thing in the new client's outbox and DB_EVENT connected=<name> has been posted.

@@ -23,11 +23,11 @@ using tcp = asio::ip::tcp;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-constexpr size_t kReadChunk = 64u << 10;          // minimum free space offered to each read
-constexpr double kSweepSeconds = 0.1;             // time-out checks
-constexpr double kClosingGraceSeconds = 2.0;      // how long a POISONed peer may linger
-constexpr size_t kIdleBufferKeep = 256u << 10;    // read buffer kept between big packets
-constexpr double kStallSeconds = 0.25;            // no write progress this long = not reading
+constexpr size_t kReadChunk = 64u << 10;        // minimum free space offered to each read
+constexpr double kSweepSeconds = 0.1;           // time-out checks
+constexpr double kClosingGraceSeconds = 2.0;    // how long a POISONed peer may linger
+constexpr size_t kIdleBufferKeep = 256u << 10;  // read buffer kept between big packets
+constexpr double kStallSeconds = 0.25;          // no write progress this long = not reading
 
 double secondsSince(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -49,7 +49,9 @@ class DBServer::Impl {
 
   int listen(std::string& error);
   void run();
-  void stop() { asio::post(io_, [this] { shutdown(); }); }
+  void stop() {
+    asio::post(io_, [this] { shutdown(); });
+  }
 
   // Called at the end of every handler that may have produced mail or cut-offs.
   void flushAll();
@@ -339,11 +341,11 @@ class Connection : public std::enable_shared_from_this<Connection> {
   InputBuffer in_;
   size_t want_ = 0;  // size of the packet being received, once its prefix is in
   PacketDecoder decoder_;
-  OutboundBatch out_;            // being written
-  size_t out_size_ = 0;          // its wire size
-  size_t out_off_ = 0;           // bytes of it written so far
+  OutboundBatch out_;    // being written
+  size_t out_size_ = 0;  // its wire size
+  size_t out_off_ = 0;   // bytes of it written so far
   std::vector<asio::const_buffer> iov_;
-  std::string refusal_;          // the POISON for a refused peer
+  std::string refusal_;  // the POISON for a refused peer
 };
 
 int DBServer::Impl::listen(std::string& error) {
@@ -384,8 +386,8 @@ void DBServer::Impl::accept() {
 }
 
 void DBServer::Impl::scheduleSweep() {
-  sweep_.expires_after(std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(kSweepSeconds)));
+  sweep_.expires_after(
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kSweepSeconds)));
   sweep_.async_wait([this](const boost::system::error_code& ec) {
     if (ec || stopping_) return;
     std::vector<std::shared_ptr<Connection>> all;

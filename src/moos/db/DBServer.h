@@ -13,11 +13,11 @@ namespace moos::db {
 
 struct DBServerOptions {
   std::string host = "0.0.0.0";
-  int port = 9000;                     // 0 = let the kernel pick a free port
-  double client_timeout = 5.0;         // real seconds of silence before a client is dropped
-  double handshake_timeout = 5.0;      // real seconds for banner + handshake packet
-  size_t max_message_size = 64u << 20; // bytes; larger packets close the connection
-  double status_period = 2.0;          // MOOS (warped) seconds between DB_* refreshes
+  int port = 9000;                      // 0 = let the kernel pick a free port
+  double client_timeout = 5.0;          // real seconds of silence before a client is dropped
+  double handshake_timeout = 5.0;       // real seconds for banner + handshake packet
+  size_t max_message_size = 64u << 20;  // bytes; larger packets close the connection
+  double status_period = 2.0;           // MOOS (warped) seconds between DB_* refreshes
   DBCoreOptions core;
 };
 

@@ -14,11 +14,11 @@ namespace moos::db {
 
 struct Subscription {
   DBClient* client;
-  double interval = 0;     // of the explicit REGISTER
+  double interval = 0;  // of the explicit REGISTER
   double filter_interval = 0;
   double last_sent = -1e300;
-  bool registered = false;   // by REGISTER (or a wildcard REGISTER's initial match)
-  bool via_filter = false;   // a wildcard filter matches the current writer
+  bool registered = false;  // by REGISTER (or a wildcard REGISTER's initial match)
+  bool via_filter = false;  // a wildcard filter matches the current writer
 
   bool active() const { return registered || via_filter; }
   double effectiveInterval() const { return registered ? interval : filter_interval; }
@@ -53,7 +53,7 @@ struct DBVariable {
   char type = MOOS_NOT_SET;  // locked by the first write after creation or DB_CLEAR
   CMOOSMsg last;             // the last accepted write, as forwarded
   std::shared_ptr<const std::string> shared_value;  // its value, when held by reference
-  double written_at = -1;    // DB clock
+  double written_at = -1;                           // DB clock
   uint64_t writes = 0;
   double freq = 0;
   double freq_stamp = 0;

@@ -7,7 +7,8 @@ namespace {
 int32_t readInt32(const char* p) {
   const auto* b = reinterpret_cast<const unsigned char*>(p);
   return static_cast<int32_t>(static_cast<uint32_t>(b[0]) | static_cast<uint32_t>(b[1]) << 8 |
-                              static_cast<uint32_t>(b[2]) << 16 | static_cast<uint32_t>(b[3]) << 24);
+                              static_cast<uint32_t>(b[2]) << 16 |
+                              static_cast<uint32_t>(b[3]) << 24);
 }
 }  // namespace
 

@@ -58,8 +58,7 @@ bool scan(const char* p, const char* end, MsgView& m) {
 }  // namespace
 
 double monotonicSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 BenchClient::BenchClient(const std::string& host, int port) : buf_(256u << 10) {

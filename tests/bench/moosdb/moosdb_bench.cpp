@@ -5,6 +5,8 @@
 //   moosdb_bench                       starts our MOOSDB ($MOOSIVP_BIN) on a free port
 //   moosdb_bench --host=H --port=P     measures a running MOOSDB
 //   --quick                            smaller runs (CTest smoke test)
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <bit>
@@ -15,7 +17,6 @@
 #include <optional>
 #include <string>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 #include "BenchClient.h"
@@ -126,7 +127,8 @@ double oneToOne(const Settings& s, long total, int per_packet, const std::string
     }
   }
   rx.join();
-  if (!end) return failure("loss or reordering in 1->1 (" + std::to_string(per_packet) + "/packet)"), 0;
+  if (!end)
+    return failure("loss or reordering in 1->1 (" + std::to_string(per_packet) + "/packet)"), 0;
   if (bytes_out) *bytes_out = bytes;
   return static_cast<double>(total) / (*end - start);
 }
@@ -194,8 +196,7 @@ double fanIn(const Settings& s, int n, long per_publisher) {
     });
   for (auto& t : tx) t.join();
   for (auto& t : rx) t.join();
-  if (bad || delivered != per_publisher * n * n)
-    return failure("loss or reordering in fan-in"), 0;
+  if (bad || delivered != per_publisher * n * n) return failure("loss or reordering in fan-in"), 0;
   return static_cast<double>(delivered) / (*std::max_element(ends.begin(), ends.end()) - start);
 }
 

@@ -2,7 +2,6 @@
 // with a log line saying why, while a healthy publisher/subscriber pair keeps its service.
 #define BOOST_TEST_MODULE moosdb_bad_peers
 #include <boost/test/unit_test.hpp>
-
 #include <chrono>
 #include <fstream>
 #include <memory>
@@ -36,7 +35,8 @@ struct HealthyPair {
 
 std::string le32(int32_t v) {
   std::string s(4, '\0');
-  for (int i = 0; i < 4; ++i) s[i] = static_cast<char>((static_cast<uint32_t>(v) >> (8 * i)) & 0xff);
+  for (int i = 0; i < 4; ++i)
+    s[i] = static_cast<char>((static_cast<uint32_t>(v) >> (8 * i)) & 0xff);
   return s;
 }
 
@@ -239,7 +239,8 @@ BOOST_AUTO_TEST_CASE(stalled_reader_cut_off_memory_bounded) {
   reader.join();
   BOOST_TEST(healthy_got == static_cast<size_t>(total));
   bool cut = false;
-  for (auto& m : watcher.collect([](const CMOOSMsg& m) { return m.GetString() == "disconnected=stalled"; }, 5))
+  for (auto& m : watcher.collect(
+           [](const CMOOSMsg& m) { return m.GetString() == "disconnected=stalled"; }, 5))
     cut = cut || m.GetString() == "disconnected=stalled";
   BOOST_TEST(cut);
   BOOST_TEST(db.process().output().find("outbound queue over its bound") != std::string::npos);

@@ -2,9 +2,8 @@
 // synchronous clients, TIMING echoes, silent-client time-out, time warp, server requests
 // and the DB_* variables.
 #define BOOST_TEST_MODULE moosdb_clients
-#include <boost/test/unit_test.hpp>
-
 #include <algorithm>
+#include <boost/test/unit_test.hpp>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -169,7 +168,9 @@ BOOST_AUTO_TEST_CASE(mail_pushed_without_the_subscriber_sending_anything) {
   WireTestClient other(db.port());
   other.handshake("other");
   // The watcher sends nothing; the DB's own DB_EVENT still arrives at once.
-  auto got = only(watcher.collect([](const CMOOSMsg& m) { return m.GetString() == "connected=other"; }, 2), "DB_EVENT");
+  auto got =
+      only(watcher.collect([](const CMOOSMsg& m) { return m.GetString() == "connected=other"; }, 2),
+           "DB_EVENT");
   BOOST_REQUIRE(!got.empty());
   BOOST_TEST(got.back().GetString() == "connected=other");
   BOOST_TEST(got.back().GetSource() == "MOOSDB_#1");

@@ -190,7 +190,7 @@ BOOST_AUTO_TEST_CASE(wildcard_by_source_on_every_write) {
   bob.handshake("bob");
   sub.wildcardRegister("*", "ali*");
   sync(sub);
-  bob.notify("SHARED", 1.0);    // first written by bob: not for sub
+  bob.notify("SHARED", 1.0);  // first written by bob: not for sub
   sync(bob);
   alice.notify("SHARED", 2.0);  // later written by alice: delivered (the original would not)
   alice.notify("A_ONLY", 3.0);
@@ -254,7 +254,8 @@ BOOST_AUTO_TEST_CASE(no_loss_no_reordering) {
       batch.clear();
     }
   }
-  auto got = only(sub.collect([&](const CMOOSMsg& m) { return m.GetDouble() == n - 1; }, 20), "SEQ");
+  auto got =
+      only(sub.collect([&](const CMOOSMsg& m) { return m.GetDouble() == n - 1; }, 20), "SEQ");
   BOOST_REQUIRE_EQUAL(got.size(), static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) BOOST_REQUIRE_EQUAL(got[i].GetDouble(), i);
 }

@@ -83,8 +83,8 @@ struct Fixture {
     m.m_sSrc = src;
     return m;
   }
-  CMOOSMsg wild(char type, const std::string& src, const std::string& app,
-                const std::string& var, double interval = 0) {
+  CMOOSMsg wild(char type, const std::string& src, const std::string& app, const std::string& var,
+                double interval = 0) {
     CMOOSMsg m(type, src,
                "AppPattern=" + app + ",VarPattern=" + var + ",Interval=" + std::to_string(interval),
                clock);
@@ -217,7 +217,7 @@ BOOST_AUTO_TEST_CASE(wildcard_filters_tested_on_every_write) {
   auto sub = f.connect("sub"), a = f.connect("alpha"), b = f.connect("beta");
   f.send(b, {f.notify("beta", "P_1", 1.0)});
   f.send(sub, {f.wild(MOOS_WILDCARD_REGISTER, "sub", "alp*", "P_*")});
-  BOOST_TEST(f.takeKey(sub, "P_1").empty());  // last writer beta does not match
+  BOOST_TEST(f.takeKey(sub, "P_1").empty());   // last writer beta does not match
   f.send(a, {f.notify("alpha", "P_1", 2.0)});  // the original would never deliver this
   f.send(b, {f.notify("beta", "P_1", 3.0)});   // by beta: not for the filter
   f.send(a, {f.notify("alpha", "P_2", 4.0), f.notify("alpha", "Q_1", 5.0)});
@@ -346,9 +346,9 @@ BOOST_AUTO_TEST_CASE(proc_and_var_summary) {
 BOOST_AUTO_TEST_CASE(status_variables) {
   Fixture f;
   auto w = f.connect("watch"), s = f.connect("sync", false);
-  f.send(w, {f.reg("watch", "DB_CLIENTS"), f.reg("watch", "DB_QOS"),
-             f.reg("watch", "DB_RWSUMMARY"), f.reg("watch", "DB_VARSUMMARY"),
-             f.reg("watch", "DB_UPTIME"), f.reg("watch", "DB_EVENT")});
+  f.send(w, {f.reg("watch", "DB_CLIENTS"), f.reg("watch", "DB_QOS"), f.reg("watch", "DB_RWSUMMARY"),
+             f.reg("watch", "DB_VARSUMMARY"), f.reg("watch", "DB_UPTIME"),
+             f.reg("watch", "DB_EVENT")});
   f.take(w);
   f.take(s);
   f.clock += 2;
