@@ -136,6 +136,7 @@ bool MOOSAsyncCommClient::Impl::start(const MOOSClientOptions& options) {
   opt_ = options;
   running_ = true;
   stopping_ = false;
+  io_.restart();  // a client may be run again after Close()
   work_.emplace(io_.get_executor());
   asio::post(io_, [this] { connect(); });
   thread_ = std::thread([this] { io_.run(); });

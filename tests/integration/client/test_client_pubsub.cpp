@@ -228,3 +228,16 @@ BOOST_AUTO_TEST_CASE(tiny_bounds_slow_down_but_never_drop) {
   for (const CMOOSMsg& m : mail) ordered = ordered && m.GetDouble() == expect++;
   BOOST_CHECK(ordered);
 }
+
+BOOST_AUTO_TEST_CASE(a_closed_client_can_run_again) {
+  moos::test::MOOSDBProcess db;
+  MOOSAsyncCommClient c;
+  BOOST_REQUIRE(c.Run("127.0.0.1", db.port(), "again"));
+  BOOST_REQUIRE(c.WaitUntilConnected(5));
+  c.Close();
+  BOOST_CHECK(!c.IsConnected());
+  BOOST_CHECK(!c.Notify("X", 1.0));  // closed: refused
+  // Another name: the DB may not have seen the first connection close yet.
+  BOOST_REQUIRE(c.Run("127.0.0.1", db.port(), "again2"));
+  BOOST_CHECK(c.WaitUntilConnected(10));
+}
