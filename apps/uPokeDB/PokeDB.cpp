@@ -59,7 +59,8 @@ bool PokeDB::Iterate() {
     return true;
   }
   const std::vector<std::string> vars = PokedVariables();
-  std::cout << "\n\n" << pokeReport(kPriorHeading, vars, before) << "\n\n"
+  std::cout << "\n\n"
+            << pokeReport(kPriorHeading, vars, before) << "\n\n"
             << pokeReport(kAfterHeading, vars, after) << std::flush;
   done_ = true;
   RequestQuit();

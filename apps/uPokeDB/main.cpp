@@ -14,8 +14,7 @@ int main(int argc, char* argv[]) {
   std::vector<std::string> args = cl.framework_args;
   const bool info_only = std::find_if(args.begin(), args.end(), [](const std::string& a) {
                            return a == "-h" || a == "--help" || a == "-e" || a == "--example" ||
-                                  a == "-i" || a == "--interface" || a == "-v" ||
-                                  a == "--version";
+                                  a == "-i" || a == "--interface" || a == "-v" || a == "--version";
                          }) != args.end();
   if (!info_only && cl.pokes.empty()) {
     std::cerr << "uPokeDB: nothing to poke (give VAR=value pairs; see --help)\n";

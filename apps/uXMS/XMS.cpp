@@ -35,24 +35,27 @@ XMS::XMS(XMSCommandLine command_line) : cl_(std::move(command_line)) {
 void XMS::DeclareParams() {
   ScopeSettings& c = config_;
   ParamTable& t = Params();
-  t.add("var", "string list", "", "MOOS variables to scope on (several lines allowed)",
-        [&c](const std::string& v, std::string&) {
-          c.addVars(v);
-          return true;
-        },
-        true);
-  t.add("source", "string list", "", "apps whose every variable is scoped on",
-        [&c](const std::string& v, std::string&) {
-          c.addSources(v);
-          return true;
-        },
-        true);
-  t.add("history_var", "string", "", "the variable of the history mode (last line wins)",
-        [&c](const std::string& v, std::string&) {
-          c.history_var = stripBlankEnds(v);
-          return true;
-        },
-        true);
+  t.add(
+      "var", "string list", "", "MOOS variables to scope on (several lines allowed)",
+      [&c](const std::string& v, std::string&) {
+        c.addVars(v);
+        return true;
+      },
+      true);
+  t.add(
+      "source", "string list", "", "apps whose every variable is scoped on",
+      [&c](const std::string& v, std::string&) {
+        c.addSources(v);
+        return true;
+      },
+      true);
+  t.add(
+      "history_var", "string", "", "the variable of the history mode (last line wins)",
+      [&c](const std::string& v, std::string&) {
+        c.history_var = stripBlankEnds(v);
+        return true;
+      },
+      true);
   t.add("display_virgins", "bool", "true", "show variables never written (as n/a)",
         boolInto(c.display_virgins));
   t.add("display_empty_strings", "bool", "true", "show variables holding an empty string",
@@ -93,8 +96,8 @@ void XMS::DeclareParams() {
     why = "expected <variable or app>, <red|green|blue|cyan|magenta>";
     return false;
   };
-  t.add("colormap", "var-or-app, color", "", "draw lines of that variable or app in a color",
-        color, true);
+  t.add("colormap", "var-or-app, color", "", "draw lines of that variable or app in a color", color,
+        true);
   t.add("color_map", "var-or-app, color", "", "same as colormap", color, true);
   t.add("refresh_mode", "events|streaming|paused", "events", "when reports are written",
         [&c](const std::string& v, std::string& why) {
@@ -233,7 +236,8 @@ void XMS::WriteReport() {
 void XMS::PrintHelp(std::ostream& out) const {
   out << "Usage: uXMS [file.moos] [OPTIONS] [MOOSVar ...]\n"
       << "Options:\n"
-      << "  --alias=<ProcessName>\n      Launch uXMS with the given process name rather than uXMS.\n"
+      << "  --alias=<ProcessName>\n      Launch uXMS with the given process name rather than "
+         "uXMS.\n"
       << "  --all,-a\n      Show ALL MOOS variables in the MOOSDB\n"
       << "  --clean,-c\n      Ignore scope variables in file.moos\n"
       << "  --colormap=<MOOSVar>,<color>\n"

@@ -51,6 +51,6 @@ class XMS : public AppCastingMOOSApp {
   double last_report_real_ = -1;
   unsigned reports_ = 0;
   bool to_terminal_ = false;
-  bool print_reports_ = true;    // false with TERM_REPORTING = false (appcasts only)
+  bool print_reports_ = true;      // false with TERM_REPORTING = false (appcasts only)
   bool colors_in_report_ = false;  // the terminal gets colors, the published appcast not
 };

@@ -22,17 +22,37 @@ bool ConsoleKeys::onKey(char c) {
   if (prompt_ != Prompt::None) return onPromptKey(c);
   ScopeSettings& s = scope_.settings();
   switch (c) {
-    case 's': toggle(s.display_source); break;
-    case 't': toggle(s.display_time); break;
-    case 'c': toggle(s.display_community); break;
-    case 'v': toggle(s.display_virgins); break;
-    case 'x': toggle(s.display_aux_source); break;
-    case 'j': toggle(s.display_history_var); break;
-    case 'w': toggle(s.wrap); break;
+    case 's':
+      toggle(s.display_source);
+      break;
+    case 't':
+      toggle(s.display_time);
+      break;
+    case 'c':
+      toggle(s.display_community);
+      break;
+    case 'v':
+      toggle(s.display_virgins);
+      break;
+    case 'x':
+      toggle(s.display_aux_source);
+      break;
+    case 'j':
+      toggle(s.display_history_var);
+      break;
+    case 'w':
+      toggle(s.wrap);
+      break;
     case '\'':
-    case '`': toggle(s.trunc); break;
-    case 'd': setContent(ContentMode::Scoping); break;
-    case 'z': setContent(ContentMode::History); break;
+    case '`':
+      toggle(s.trunc);
+      break;
+    case 'd':
+      setContent(ContentMode::Scoping);
+      break;
+    case 'z':
+      setContent(ContentMode::History);
+      break;
     case 'h':
       if (s.content_mode == ContentMode::Help)
         s.content_mode = resume_mode_;
@@ -61,27 +81,40 @@ bool ConsoleKeys::onKey(char c) {
       break;
     case '{':
       s.trunc = true;
-      s.trunc_len = std::max(s.trunc_len - std::min(s.trunc_len, kTruncStep),
-                             ScopeSettings::kMinTruncLen);
+      s.trunc_len =
+          std::max(s.trunc_len - std::min(s.trunc_len, kTruncStep), ScopeSettings::kMinTruncLen);
       break;
     case '/':
       prompt_ = Prompt::Filter;
       typed_.clear();
       break;
-    case '?': s.filter.clear(); break;
+    case '?':
+      s.filter.clear();
+      break;
     case '+':
     case '-':
       prompt_ = c == '+' ? Prompt::Include : Prompt::Exclude;
       typed_.clear();
       setContent(ContentMode::Procs);
       break;
-    case 'a': scope_.revertToStartup(); break;
-    case 'A': s.display_all = true; break;
+    case 'a':
+      scope_.revertToStartup();
+      break;
+    case 'A':
+      s.display_all = true;
+      break;
     case 'u':
-    case ' ': s.refresh_mode = RefreshMode::Paused; break;
-    case 'r': s.refresh_mode = RefreshMode::Streaming; break;
-    case 'e': s.refresh_mode = RefreshMode::Events; break;
-    default: return false;  // unknown keys change nothing
+    case ' ':
+      s.refresh_mode = RefreshMode::Paused;
+      break;
+    case 'r':
+      s.refresh_mode = RefreshMode::Streaming;
+      break;
+    case 'e':
+      s.refresh_mode = RefreshMode::Events;
+      break;
+    default:
+      return false;  // unknown keys change nothing
   }
   return true;
 }
@@ -107,8 +140,7 @@ void ConsoleKeys::finishPrompt() {
   if (prompt_ == Prompt::Filter) {
     scope_.settings().filter = typed_;
   } else {
-    const ProcessTable::Process* p =
-        typed_.empty() ? nullptr : scope_.processes().byId(typed_[0]);
+    const ProcessTable::Process* p = typed_.empty() ? nullptr : scope_.processes().byId(typed_[0]);
     if (p && prompt_ == Prompt::Include) scope_.includeProcess(p->name);
     if (p && prompt_ == Prompt::Exclude) scope_.excludeProcess(p->name);
     scope_.settings().content_mode = resume_mode_;
@@ -119,10 +151,14 @@ void ConsoleKeys::finishPrompt() {
 
 std::string ConsoleKeys::promptLine() const {
   switch (prompt_) {
-    case Prompt::Filter: return "Filter > [" + typed_ + "]";
-    case Prompt::Include: return "Include a process > [" + typed_ + "]";
-    case Prompt::Exclude: return "Exclude a process > [" + typed_ + "]";
-    case Prompt::None: break;
+    case Prompt::Filter:
+      return "Filter > [" + typed_ + "]";
+    case Prompt::Include:
+      return "Include a process > [" + typed_ + "]";
+    case Prompt::Exclude:
+      return "Exclude a process > [" + typed_ + "]";
+    case Prompt::None:
+      break;
   }
   return "";
 }

@@ -17,7 +17,8 @@ std::optional<PokeRequest> PokeRequest::parse(const std::string& arg) {
   p.var_ = stripBlankEnds(arg.substr(0, p.forced_string_ ? eq - 1 : eq));
   if (p.var_.empty() || strContainsWhite(p.var_)) return std::nullopt;
   p.raw_ = stripBlankEnds(arg.substr(eq + 1));
-  if (!p.raw_.empty() && p.raw_.back() == ',') p.raw_ = stripBlankEnds(p.raw_.substr(0, p.raw_.size() - 1));
+  if (!p.raw_.empty() && p.raw_.back() == ',')
+    p.raw_ = stripBlankEnds(p.raw_.substr(0, p.raw_.size() - 1));
   return p;
 }
 

@@ -6,9 +6,8 @@
 
 namespace {
 // '1' first, as in the guide's figures, then letters and the other digits.
-constexpr const char kIds[] =
-    "1abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ23456789";
-}
+constexpr const char kIds[] = "1abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ23456789";
+}  // namespace
 
 ProcessTable::Process* ProcessTable::find(const std::string& name) {
   for (Process& p : procs_)

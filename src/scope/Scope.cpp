@@ -16,8 +16,13 @@ Scope::Scope(ScopeSettings settings)
       history_(ScopeSettings::kMaxHistory) {}
 
 bool Scope::fromWantedSource(const std::string& source) const {
-  std::set<std::string> sources = wantedSources();
-  return sources.count(source) != 0;
+  // Runs for every message, so it looks the name up instead of building wantedSources().
+  if (std::find(settings_.sources.begin(), settings_.sources.end(), source) !=
+      settings_.sources.end())
+    return true;
+  for (const ProcessTable::Process& p : procs_.processes())
+    if (p.name == source) return p.mark == ProcessTable::Mark::Included;
+  return false;
 }
 
 bool Scope::scoped(const std::string& var) const {
@@ -46,10 +51,14 @@ bool Scope::onMail(const CMOOSMsg& msg, double now) {
   if (!settings_.history_var.empty() && var == settings_.history_var) history_.add(msg);
 
   switch (settings_.content_mode) {
-    case ContentMode::Scoping: return scoped(var);
-    case ContentMode::History: return var == settings_.history_var;
-    case ContentMode::Procs: return var == "DB_CLIENTS" || var == "PROC_WATCH_SUMMARY";
-    case ContentMode::Help: break;
+    case ContentMode::Scoping:
+      return scoped(var);
+    case ContentMode::History:
+      return var == settings_.history_var;
+    case ContentMode::Procs:
+      return var == "DB_CLIENTS" || var == "PROC_WATCH_SUMMARY";
+    case ContentMode::Help:
+      break;
   }
   return false;
 }
@@ -110,8 +119,7 @@ std::vector<std::string> Scope::scopingRows() const {
       if (settings_.display_virgins) rows.push_back(var);
       continue;
     }
-    if (!settings_.display_empty_strings && msg->IsString() && msg->GetString().empty())
-      continue;
+    if (!settings_.display_empty_strings && msg->IsString() && msg->GetString().empty()) continue;
     if (procs_.isExcluded(msg->GetSource())) continue;
     rows.push_back(var);
   }

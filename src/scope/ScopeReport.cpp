@@ -23,8 +23,8 @@ std::string sourceCell(const CMOOSMsg& msg, const ScopeSettings& s) {
 // Adds one variable's line(s): wrapping continues the value on lines of its own.
 void addValueRows(TextTable& table, std::vector<std::string> cells, const std::string& value,
                   const ScopeSettings& s, const std::string& color) {
-  std::vector<std::string> parts = s.wrap ? wrapValue(value, s.wrap_len)
-                                          : std::vector<std::string>{value};
+  std::vector<std::string> parts =
+      s.wrap ? wrapValue(value, s.wrap_len) : std::vector<std::string>{value};
   for (size_t i = 0; i < parts.size(); ++i) {
     std::vector<std::string> row = i == 0 ? cells : std::vector<std::string>(cells.size());
     row.push_back(parts[i]);
@@ -72,9 +72,8 @@ std::string historyReport(const Scope& scope, const ColorMap& colors) {
     cells.push_back(sourceCell(msg, s));
     cells.push_back(s.display_time ? timeText(msg.GetTime() - scope.dbStartTime()) : "");
     cells.push_back(s.display_community ? msg.GetCommunity() : "");
-    addValueRows(table, cells,
-                 "(" + std::to_string(entries[i].count) + ") " + shownValue(msg, s), s,
-                 colors.codeFor(s.history_var, msg.GetSource(), msg.GetCommunity()));
+    addValueRows(table, cells, "(" + std::to_string(entries[i].count) + ") " + shownValue(msg, s),
+                 s, colors.codeFor(s.history_var, msg.GetSource(), msg.GetCommunity()));
   }
   return table.render();
 }
@@ -146,10 +145,14 @@ std::string scopeReport(const Scope& scope, double now, bool with_colors) {
   static const ColorMap kNoColors;
   const ColorMap& colors = with_colors ? scope.settings().colors : kNoColors;
   switch (scope.settings().content_mode) {
-    case ContentMode::History: return historyReport(scope, colors);
-    case ContentMode::Procs: return processReport(scope, now);
-    case ContentMode::Help: return helpReport();
-    case ContentMode::Scoping: break;
+    case ContentMode::History:
+      return historyReport(scope, colors);
+    case ContentMode::Procs:
+      return processReport(scope, now);
+    case ContentMode::Help:
+      return helpReport();
+    case ContentMode::Scoping:
+      break;
   }
   return scopingReport(scope, colors);
 }

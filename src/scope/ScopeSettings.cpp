@@ -23,19 +23,26 @@ std::optional<ContentMode> contentModeFromString(const std::string& text) {
 
 std::string refreshModeName(RefreshMode mode) {
   switch (mode) {
-    case RefreshMode::Streaming: return "STREAMING";
-    case RefreshMode::Paused: return "PAUSED";
-    case RefreshMode::Events: break;
+    case RefreshMode::Streaming:
+      return "STREAMING";
+    case RefreshMode::Paused:
+      return "PAUSED";
+    case RefreshMode::Events:
+      break;
   }
   return "EVENTS";
 }
 
 std::string contentModeName(ContentMode mode) {
   switch (mode) {
-    case ContentMode::History: return "HISTORY";
-    case ContentMode::Procs: return "PROCS";
-    case ContentMode::Help: return "HELP";
-    case ContentMode::Scoping: break;
+    case ContentMode::History:
+      return "HISTORY";
+    case ContentMode::Procs:
+      return "PROCS";
+    case ContentMode::Help:
+      return "HELP";
+    case ContentMode::Scoping:
+      break;
   }
   return "SCOPING";
 }

@@ -32,10 +32,8 @@ std::optional<int> portNumber(const std::string& text) {
 }  // namespace
 
 bool takeServerOption(const std::string& arg, ServerAddress& address, std::string& bad) {
-  static const char* const hosts[] = {"host", "serverhost", "server_host", "mooshost",
-                                      "moos_host"};
-  static const char* const ports[] = {"port", "serverport", "server_port", "moosport",
-                                      "moos_port"};
+  static const char* const hosts[] = {"host", "serverhost", "server_host", "mooshost", "moos_host"};
+  static const char* const ports[] = {"port", "serverport", "server_port", "moosport", "moos_port"};
   std::string value;
   if (optionValue(arg, hosts, std::size(hosts), value)) {
     if (stripBlankEnds(value).empty())

@@ -8,8 +8,7 @@ const std::vector<std::string>& colorNames() {
 }
 
 std::optional<std::string> colorCode(const std::string& name) {
-  static const char* const codes[] = {"\033[31m", "\033[32m", "\033[34m", "\033[36m",
-                                      "\033[35m"};
+  static const char* const codes[] = {"\033[31m", "\033[32m", "\033[34m", "\033[36m", "\033[35m"};
   const std::string lower = tolower(stripBlankEnds(name));
   for (size_t i = 0; i < colorNames().size(); ++i)
     if (colorNames()[i] == lower) return std::string(codes[i]);

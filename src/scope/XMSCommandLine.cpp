@@ -51,16 +51,23 @@ bool XMSCommandLine::takeOption(const std::string& arg) {
     edit([v](ScopeSettings& s) { s.history_var = v; });
   } else if (optionValue(arg, "mode", v)) {
     auto mode = refreshModeFromString(v);
-    if (!mode) problems.push_back("bad --mode (want paused, events or streaming): " + arg);
-    else edit([m = *mode](ScopeSettings& s) { s.refresh_mode = m; });
+    if (!mode)
+      problems.push_back("bad --mode (want paused, events or streaming): " + arg);
+    else
+      edit([m = *mode](ScopeSettings& s) { s.refresh_mode = m; });
   } else if (optionValue(arg, "show", v)) {
     for (const std::string& raw : parseString(v, ',')) {
       const std::string col = tolower(stripBlankEnds(raw));
-      if (col == "source") edit([](ScopeSettings& s) { s.display_source = true; });
-      else if (col == "time") edit([](ScopeSettings& s) { s.display_time = true; });
-      else if (col == "community") edit([](ScopeSettings& s) { s.display_community = true; });
-      else if (col == "aux") edit([](ScopeSettings& s) { s.display_aux_source = true; });
-      else problems.push_back("bad --show column \"" + col + "\" (source, time, community, aux)");
+      if (col == "source")
+        edit([](ScopeSettings& s) { s.display_source = true; });
+      else if (col == "time")
+        edit([](ScopeSettings& s) { s.display_time = true; });
+      else if (col == "community")
+        edit([](ScopeSettings& s) { s.display_community = true; });
+      else if (col == "aux")
+        edit([](ScopeSettings& s) { s.display_aux_source = true; });
+      else
+        problems.push_back("bad --show column \"" + col + "\" (source, time, community, aux)");
     }
   } else if (optionValue(arg, "src", v)) {
     edit([v](ScopeSettings& s) { s.addSources(v); });
@@ -79,14 +86,19 @@ bool XMSCommandLine::takeOption(const std::string& arg) {
   } else if (optionValue(arg, "mask", v)) {
     for (const std::string& raw : parseString(v, ',')) {
       const std::string m = tolower(stripBlankEnds(raw));
-      if (m == "virgin" || m == "virgins") edit([](ScopeSettings& s) { s.display_virgins = false; });
-      else if (m == "empty") edit([](ScopeSettings& s) { s.display_empty_strings = false; });
-      else problems.push_back("bad --mask \"" + m + "\" (virgin, empty)");
+      if (m == "virgin" || m == "virgins")
+        edit([](ScopeSettings& s) { s.display_virgins = false; });
+      else if (m == "empty")
+        edit([](ScopeSettings& s) { s.display_empty_strings = false; });
+      else
+        problems.push_back("bad --mask \"" + m + "\" (virgin, empty)");
     }
   } else if (optionValue(arg, "reports", v)) {
     unsigned n = 0;
-    if (!setUIntOnString(n, v) || n == 0) problems.push_back("bad --reports (want N > 0): " + arg);
-    else reports = n;
+    if (!setUIntOnString(n, v) || n == 0)
+      problems.push_back("bad --reports (want N > 0): " + arg);
+    else
+      reports = n;
   } else if (optionValue(arg, "alias", v)) {
     alias = v;
   } else {
@@ -95,9 +107,8 @@ bool XMSCommandLine::takeOption(const std::string& arg) {
   return true;
 }
 
-XMSCommandLine XMSCommandLine::parse(
-    const std::vector<std::string>& args,
-    const std::function<bool(const std::string&)>& is_block_name) {
+XMSCommandLine XMSCommandLine::parse(const std::vector<std::string>& args,
+                                     const std::function<bool(const std::string&)>& is_block_name) {
   XMSCommandLine cl;
   std::vector<std::string> vars;
   for (size_t i = 0; i < args.size(); ++i) {

@@ -1,10 +1,9 @@
 // uPokeDB against a real MOOSDB (users guide ch. 56): every documented form of a poke, the
 // server given by a mission file or by --host/--port, and the before/after report.
 #define BOOST_TEST_MODULE upokedb
-#include <boost/test/unit_test.hpp>
-
 #include <sys/wait.h>
 
+#include <boost/test/unit_test.hpp>
 #include <cstdio>
 
 #include "MOOSDBProcess.h"
@@ -113,8 +112,8 @@ BOOST_AUTO_TEST_CASE(type_mismatch_has_no_effect_and_shows_so) {
 BOOST_AUTO_TEST_CASE(moostime_macro) {
   MOOSDBProcess db;
   const double before = MOOSTime();
-  PokeResult r = poke(db, {"FOOBAR=color:red,temp=blue,timestamp=@MOOSTIME",
-                           "TIME_OF_START=@MOOSTIME"});
+  PokeResult r =
+      poke(db, {"FOOBAR=color:red,temp=blue,timestamp=@MOOSTIME", "TIME_OF_START=@MOOSTIME"});
   const double after = MOOSTime();
   BOOST_CHECK_EQUAL(r.exit_code, 0);
   CMOOSMsg start = current(db, "TIME_OF_START");
@@ -144,8 +143,8 @@ BOOST_AUTO_TEST_CASE(server_from_the_mission_file) {
 
 BOOST_AUTO_TEST_CASE(bad_arguments_exit_with_an_error) {
   MOOSDBProcess db;
-  BOOST_CHECK_EQUAL(poke(db, {}).exit_code, 1);           // nothing to poke
-  BOOST_CHECK_EQUAL(poke(db, {"=5"}).exit_code, 1);       // no name
+  BOOST_CHECK_EQUAL(poke(db, {}).exit_code, 1);      // nothing to poke
+  BOOST_CHECK_EQUAL(poke(db, {"=5"}).exit_code, 1);  // no name
   BOOST_CHECK_EQUAL(poke(db, {"X=1", "--port=x"}).exit_code, 1);
 }
 

@@ -2,10 +2,9 @@
 // follow one another on stdout when it is not a terminal) and from a pseudo-terminal with
 // keys typed into it.
 #define BOOST_TEST_MODULE uxms
-#include <boost/test/unit_test.hpp>
-
 #include <sys/wait.h>
 
+#include <boost/test/unit_test.hpp>
 #include <cstdio>
 #include <set>
 
@@ -82,7 +81,8 @@ BOOST_AUTO_TEST_CASE(shows_values_sources_and_virgins) {
 
 BOOST_AUTO_TEST_CASE(shows_what_upokedb_pokes_with_time_since_db_start) {
   MOOSDBProcess db;
-  TestProcess xms("uXMS", server(db) + std::vector<std::string>{"FOO", "TEMP", "--show=source,time"});
+  TestProcess xms("uXMS",
+                  server(db) + std::vector<std::string>{"FOO", "TEMP", "--show=source,time"});
   BOOST_REQUIRE(xms.waitForOutput("n/a", 10));
   TestProcess poke("uPokeDB", {"FOO=bar", "TEMP:=98.6", "--host=127.0.0.1",
                                "--port=" + std::to_string(db.port())});
@@ -130,7 +130,8 @@ BOOST_AUTO_TEST_CASE(history_mode_folds_repeated_values) {
   std::remove(mission.c_str());
   const std::string r = lastReport(hist.output());
   BOOST_TEST_MESSAGE(r);
-  BOOST_CHECK(contains(r, "DESIRED_HEADING  pHelmIvP            (1) 157"));  // the value it joined with
+  BOOST_CHECK(
+      contains(r, "DESIRED_HEADING  pHelmIvP            (1) 157"));  // the value it joined with
   BOOST_CHECK(contains(r, "(2) 160"));
   BOOST_CHECK(r.find("(2) 160") < r.find("(1) 161"));
 }

@@ -2,6 +2,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "ConsoleKeys.h"
+#include "ScopeReport.h"
 #include "scope_test_mail.h"
 
 namespace {
@@ -114,4 +115,28 @@ BOOST_AUTO_TEST_CASE(include_and_exclude_by_id) {
   type(keys, "a");
   BOOST_CHECK(!scope.wantsAllVariables());
   BOOST_CHECK(scope.wantedSources().empty());
+}
+
+BOOST_AUTO_TEST_CASE(any_key_sequence_is_survived) {
+  ScopeSettings s;
+  s.addVars("A, B");
+  s.history_var = "H";
+  Scope scope(s);
+  ConsoleKeys keys(scope);
+  scope.onMail(mailString("DB_CLIENTS", "pX,pY,", "MOOSDB"), 1);
+  unsigned seed = 12345;
+  for (int i = 0; i < 20000; ++i) {
+    seed = seed * 1103515245u + 12345u;
+    keys.onKey(static_cast<char>((seed >> 16) & 0xFF));
+    if (i % 7 == 0) scope.onMail(mailDouble(i % 2 ? "A" : "H", i % 5, i % 3 ? "pX" : "pY"), i);
+    if (i % 50 == 0) {
+      scopeReport(scope, i);
+      keys.promptLine();
+    }
+  }
+  const ScopeSettings& after = scope.settings();
+  BOOST_CHECK(after.history_lines >= ScopeSettings::kMinHistory &&
+              after.history_lines <= ScopeSettings::kMaxHistory);
+  BOOST_CHECK(after.trunc_len >= ScopeSettings::kMinTruncLen &&
+              after.trunc_len <= ScopeSettings::kMaxTruncLen);
 }

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE poke_command_line
 #include <boost/test/unit_test.hpp>
-
 #include <sstream>
 
 #include "PokeCommandLine.h"

@@ -67,9 +67,8 @@ BOOST_AUTO_TEST_CASE(truncation_wrapping_and_color) {
   scope.onMail(mailString("LONG", std::string(30, 'x') + std::string(30, 'y')), 0);
   scope.settings().trunc = true;
   scope.settings().trunc_len = 10;
-  BOOST_CHECK(has(scopeReport(scope, 0),
-                  *colorCode("magenta") + "LONG" + std::string(20, ' ') + "\"xxxxxxxxxx...\"" +
-                      kColorReset));
+  BOOST_CHECK(has(scopeReport(scope, 0), *colorCode("magenta") + "LONG" + std::string(20, ' ') +
+                                             "\"xxxxxxxxxx...\"" + kColorReset));
   scope.settings().trunc = false;
   scope.settings().wrap = true;
   scope.settings().wrap_len = 25;
@@ -88,8 +87,10 @@ BOOST_AUTO_TEST_CASE(history_report_counts_and_limits) {
   Scope scope(s);
   scope.onMail(mailDouble("DB_UPTIME", 0, "MOOSDB", 0), 0);
   scope.onMail(mailDouble("DESIRED_HEADING", 113, "pHelmIvP", 21.67), 0);
-  for (int i = 0; i < 13; ++i) scope.onMail(mailDouble("DESIRED_HEADING", 114, "pHelmIvP", 24.94), 0);
-  for (int v = 150; v < 160; ++v) scope.onMail(mailDouble("DESIRED_HEADING", v, "pHelmIvP", 30 + v), 0);
+  for (int i = 0; i < 13; ++i)
+    scope.onMail(mailDouble("DESIRED_HEADING", 114, "pHelmIvP", 24.94), 0);
+  for (int v = 150; v < 160; ++v)
+    scope.onMail(mailDouble("DESIRED_HEADING", v, "pHelmIvP", 30 + v), 0);
   std::string r = scopeReport(scope, 0);
   BOOST_CHECK(has(r, "VarName          (S)ource  (T)ime  (C)  VarValue (HISTORY:EVENTS)\n"));
   BOOST_CHECK(has(r, "DESIRED_HEADING  pHelmIvP  189.00       (1) 159\n"));

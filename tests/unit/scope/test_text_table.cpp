@@ -1,17 +1,18 @@
 #define BOOST_TEST_MODULE text_table
 #include <boost/test/unit_test.hpp>
 
-#include "TextTable.h"
 #include "TerminalColor.h"
+#include "TextTable.h"
 
 BOOST_AUTO_TEST_CASE(columns_as_wide_as_their_widest_cell) {
   TextTable t({"A", "Bee", "C"});
   t.addRow({"long_name", "x", "value"});
   t.addRow({"s"});
-  BOOST_CHECK_EQUAL(t.render(), "A          Bee  C\n"
-                                "---------  ---  -\n"
-                                "long_name  x    value\n"
-                                "s\n");
+  BOOST_CHECK_EQUAL(t.render(),
+                    "A          Bee  C\n"
+                    "---------  ---  -\n"
+                    "long_name  x    value\n"
+                    "s\n");
   BOOST_CHECK_EQUAL(t.rowCount(), 2u);
 }
 

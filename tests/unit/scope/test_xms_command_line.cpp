@@ -31,8 +31,8 @@ BOOST_AUTO_TEST_CASE(variables_are_added_to_the_file_list_unless_clean) {
 BOOST_AUTO_TEST_CASE(documented_options) {
   ScopeSettings s = applied({"--all", "-g", "--mode=streaming", "--show=source,time,community,aux",
                              "--src=pHelmIvP,pMarineViewer", "--trunc=30", "--termint=2",
-                             "--history=DESIRED_HEADING", "--colormap=NAV_X,blue",
-                             "--colorany=A,B", "--filter=NAV", "--mask=virgin,empty"});
+                             "--history=DESIRED_HEADING", "--colormap=NAV_X,blue", "--colorany=A,B",
+                             "--filter=NAV", "--mask=virgin,empty"});
   BOOST_CHECK(s.display_all);
   BOOST_CHECK(!s.display_virgins);
   BOOST_CHECK(!s.display_empty_strings);
@@ -97,9 +97,9 @@ BOOST_AUTO_TEST_CASE(second_argument_alias_as_pantler_passes_it) {
 }
 
 BOOST_AUTO_TEST_CASE(bad_values_are_problems) {
-  for (const char* bad : {"--mode=fast", "--trunc=5", "--trunc=x", "--termint=11", "--show=size",
-                          "--colormap=NAV_X,yellow", "--mask=all", "--bogus", "--reports=0",
-                          "--serverport=abc"})
+  for (const char* bad :
+       {"--mode=fast", "--trunc=5", "--trunc=x", "--termint=11", "--show=size",
+        "--colormap=NAV_X,yellow", "--mask=all", "--bogus", "--reports=0", "--serverport=abc"})
     BOOST_CHECK_MESSAGE(!parse({bad}).problems.empty(), bad);
   BOOST_CHECK_EQUAL(*parse({"--reports=3"}).reports, 3u);
 }
