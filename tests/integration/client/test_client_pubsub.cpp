@@ -241,3 +241,20 @@ BOOST_AUTO_TEST_CASE(a_closed_client_can_run_again) {
   BOOST_REQUIRE(c.Run("127.0.0.1", db.port(), "again2"));
   BOOST_CHECK(c.WaitUntilConnected(10));
 }
+
+BOOST_AUTO_TEST_CASE(sixteen_mib_binary_round_trip) {
+  moos::test::MOOSDBProcess db;
+  auto sub = startClient("sub", db.port());
+  auto pub = startClient("pub", db.port());
+  BOOST_REQUIRE(sub->WaitUntilConnected(5) && pub->WaitUntilConnected(5));
+  sub->Register("HUGE", 0);
+  MOOSMSG_LIST answers;
+  BOOST_REQUIRE(sub->ServerRequest("VAR_SUMMARY", answers, 3));  // the registration is in
+  std::vector<unsigned char> data(16u << 20);
+  for (size_t i = 0; i < data.size(); ++i) data[i] = static_cast<unsigned char>(i ^ (i >> 9));
+  BOOST_REQUIRE(pub->Notify("HUGE", data));
+  MOOSMSG_LIST mail;
+  BOOST_REQUIRE(collectUntil(*sub, mail, [](const MOOSMSG_LIST& m) { return !m.empty(); }, 20));
+  BOOST_CHECK(mail.front().IsBinary());
+  BOOST_CHECK(mail.front().GetBinaryDataAsVector() == data);
+}
