@@ -113,8 +113,11 @@ int main(int argc, char** argv) {
   if (!openInput(kTool, in_file, reader)) return 1;
   OutputBuffer out;
   if (!openOutput(kTool, out_file, force, out)) return 1;
+  // Sorting streams in two passes, each with its own reader.
+  AlogReader second_pass;
+  if (options.sort && !openInput(kTool, in_file, second_pass)) return 1;
   AlogGrepper grepper(options);
-  grepper.run(reader, out);
+  grepper.run(reader, out, options.sort ? &second_pass : nullptr);
   const bool single_values = !options.columns.empty() || options.pick != GrepPick::All;
   if (options.report && !single_values) {
     out.flush();  // the report follows the lines when both go to stdout

@@ -1,21 +1,11 @@
 #include "AlogGrepper.h"
 
-#include <algorithm>
 #include <ostream>
-#include <unordered_map>
 
 #include "AlogReader.h"
+#include "AlogSorter.h"
 #include "MBUtils.h"
 #include "OutputBuffer.h"
-
-namespace {
-
-struct KeptLine {
-  double time;
-  std::string text;
-};
-
-}  // namespace
 
 bool parseGrepColumns(const std::string& spec, std::vector<GrepColumn>& columns) {
   columns.clear();
@@ -68,20 +58,47 @@ bool AlogGrepper::render(const AlogEntry& entry, std::string& text) const {
   return true;
 }
 
-void AlogGrepper::run(AlogReader& reader, OutputBuffer& out) {
-  const bool copy_header = options_.columns.empty() && options_.pick == GrepPick::All;
-  const bool buffered = options_.sort;
-  std::vector<KeptLine> kept;
-  // The duplicates pLogger writes are the MOOSDB re-sending a variable's latest value, so
-  // comparing with each variable's last kept line finds them in memory per variable.
-  std::unordered_map<std::string, std::string> last_by_var;
-  std::string var_key;
-  std::string text;
-  std::string final_text;
-  bool have_final = false;
-  double latest = 0;
-  bool any_kept = false;
+void AlogGrepper::restart() {
+  tally_ = FilterTally{};
+  last_by_var_.clear();
+  latest_ = 0;
+  any_kept_ = false;
+}
 
+bool AlogGrepper::select(const AlogEntry& entry, std::string& text) {
+  if (!options_.patterns.matchesEntry(entry.var, entry.src)) {
+    tally_.drop(entry);
+    return false;
+  }
+  if (!render(entry, text)) return false;
+  // Out-of-order entries are counted before duplicates go: that is what sorting fixed.
+  if (options_.sort) {
+    if (any_kept_ && entry.timestamp < latest_) ++tally_.resorts;
+    if (!any_kept_ || entry.timestamp > latest_) latest_ = entry.timestamp;
+  }
+  any_kept_ = true;
+  if (options_.remove_duplicates) {
+    var_key_.assign(entry.var);
+    std::string& last = last_by_var_[var_key_];
+    if (last == entry.line) return false;
+    last.assign(entry.line);
+  }
+  tally_.keep(entry);
+  return true;
+}
+
+void AlogGrepper::run(AlogReader& reader, OutputBuffer& out, AlogReader* second_pass) {
+  const bool copy_header = options_.columns.empty() && options_.pick == GrepPick::All;
+  if (options_.sort && second_pass && options_.pick == GrepPick::All) {
+    SortHooks hooks;
+    hooks.render = [this](const AlogEntry& entry, std::string& text) { return select(entry, text); };
+    hooks.restart = [this] { restart(); };
+    hooks.copy_header = copy_header;
+    AlogSorter(SortOptions{}).sort(reader, *second_pass, out, hooks);
+    return;
+  }
+  std::string text, final_text;
+  bool have_final = false;
   AlogEntry entry;
   AlogLineKind kind;
   while (reader.next(entry, kind)) {
@@ -89,26 +106,7 @@ void AlogGrepper::run(AlogReader& reader, OutputBuffer& out) {
       if (copy_header) out.writeLine(entry.line);
       continue;
     }
-    if (kind != AlogLineKind::Entry) continue;
-    if (!options_.patterns.matchesEntry(entry.var, entry.src)) {
-      tally_.drop(entry);
-      continue;
-    }
-    if (!render(entry, text)) continue;
-    // Out-of-order entries are counted before duplicates go: that is what sorting fixed.
-    if (options_.sort) {
-      if (any_kept && entry.timestamp < latest) ++tally_.resorts;
-      if (!any_kept || entry.timestamp > latest) latest = entry.timestamp;
-    }
-    any_kept = true;
-    if (options_.remove_duplicates) {
-      var_key.assign(entry.var);
-      std::string& last = last_by_var[var_key];
-      if (last == entry.line) continue;
-      last.assign(entry.line);
-    }
-    tally_.keep(entry);
-
+    if (kind != AlogLineKind::Entry || !select(entry, text)) continue;
     if (options_.pick == GrepPick::First) {
       out.writeLine(text);
       return;
@@ -116,16 +114,9 @@ void AlogGrepper::run(AlogReader& reader, OutputBuffer& out) {
     if (options_.pick == GrepPick::Final) {
       final_text = text;
       have_final = true;
-    } else if (buffered) {
-      kept.push_back({entry.timestamp, text});
     } else {
       out.writeLine(text);
     }
   }
   if (have_final) out.writeLine(final_text);
-  if (buffered) {
-    std::stable_sort(kept.begin(), kept.end(),
-                     [](const KeptLine& a, const KeptLine& b) { return a.time < b.time; });
-    for (const auto& k : kept) out.writeLine(k.text);
-  }
 }

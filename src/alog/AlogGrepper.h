@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "AlogEntry.h"
@@ -35,14 +36,24 @@ class AlogGrepper {
   explicit AlogGrepper(GrepOptions options) : options_(std::move(options)) {}
 
   // Streams `reader` into `out`. Header lines are copied unless columns are chosen or a
-  // single (first/final) line is asked for.
-  void run(AlogReader& reader, OutputBuffer& out);
+  // single (first/final) line is asked for. Sorting streams too, in two passes over the
+  // file: `second_pass` is another reader of it (without one, file order is kept).
+  void run(AlogReader& reader, OutputBuffer& out, AlogReader* second_pass = nullptr);
   const FilterTally& tally() const { return tally_; }
 
  private:
   // The text written for one kept entry; false if --subpat finds no such field.
   bool render(const AlogEntry& entry, std::string& text) const;
+  // Match, render, de-duplicate and count one entry; true if it is kept.
+  bool select(const AlogEntry& entry, std::string& text);
+  void restart();
 
   GrepOptions options_;
   FilterTally tally_;
+  // The duplicates pLogger writes are the MOOSDB re-sending a variable's latest value, so
+  // comparing with each variable's last kept line finds them in memory per variable.
+  std::unordered_map<std::string, std::string> last_by_var_;
+  std::string var_key_;
+  double latest_ = 0;
+  bool any_kept_ = false;
 };

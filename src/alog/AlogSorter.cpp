@@ -32,7 +32,8 @@ namespace {
 // whether it left too late (older than one already out). Both passes of the sort run
 // exactly this, so they agree on which entries are late. Header lines go to `header`.
 template <typename Header, typename Leave>
-void replayCache(AlogReader& reader, size_t capacity, Header header, Leave leave) {
+void replayCache(AlogReader& reader, size_t capacity, const SortRenderer& render, Header header,
+                 Leave leave) {
   std::priority_queue<Pending, std::vector<Pending>, Later> cache;
   bool emitted = false;
   double last = 0;
@@ -50,10 +51,11 @@ void replayCache(AlogReader& reader, size_t capacity, Header header, Leave leave
   AlogEntry entry;
   AlogLineKind kind;
   uint64_t order = 0;
+  std::string text;
   while (reader.next(entry, kind)) {
     if (kind == AlogLineKind::Comment && order == 0) header(entry.line);
-    if (kind != AlogLineKind::Entry) continue;
-    cache.push({entry.timestamp, ++order, std::string(entry.line)});
+    if (kind != AlogLineKind::Entry || !render(entry, text)) continue;
+    cache.push({entry.timestamp, ++order, text});
     if (cache.size() > capacity) pop();
   }
   while (!cache.empty()) pop();
@@ -62,10 +64,20 @@ void replayCache(AlogReader& reader, size_t capacity, Header header, Leave leave
 }  // namespace
 
 void AlogSorter::sort(AlogReader& first, AlogReader& second, OutputBuffer& out) {
+  SortHooks hooks;
+  hooks.render = [](const AlogEntry& entry, std::string& text) {
+    text.assign(entry.line);
+    return true;
+  };
+  sort(first, second, out, hooks);
+}
+
+void AlogSorter::sort(AlogReader& first, AlogReader& second, OutputBuffer& out,
+                      const SortHooks& hooks) {
   // Pass 1 finds the late entries and keeps them, in time order.
   std::vector<Pending> late;
   replayCache(
-      first, options_.cache_size, [](std::string_view) {},
+      first, options_.cache_size, hooks.render, [](std::string_view) {},
       [&](Pending&& p, bool is_late) {
         ++tally_.entries;
         if (is_late) late.push_back(std::move(p));
@@ -75,9 +87,13 @@ void AlogSorter::sort(AlogReader& first, AlogReader& second, OutputBuffer& out) 
   tally_.held_aside = late.size();
 
   // Pass 2 writes the in-time entries, merging the late ones in at their places.
+  if (hooks.restart) hooks.restart();
   size_t next_late = 0;
   replayCache(
-      second, options_.cache_size, [&](std::string_view line) { out.writeLine(line); },
+      second, options_.cache_size, hooks.render,
+      [&](std::string_view line) {
+        if (hooks.copy_header) out.writeLine(line);
+      },
       [&](Pending&& p, bool is_late) {
         if (is_late) return;
         while (next_late < late.size() && late[next_late].time < p.time) {

@@ -7,8 +7,11 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <string>
+
+#include "AlogEntry.h"
 
 class AlogReader;
 class OutputBuffer;
@@ -23,6 +26,17 @@ struct SortTally {
   uint64_t held_aside = 0;          // arrived later than the cache could wait for
 };
 
+// Decides whether an entry goes to the output and as what text. It is called once per
+// entry in each of the two passes, in file order, so it may keep state as long as
+// `restart` resets that state between the passes.
+using SortRenderer = std::function<bool(const AlogEntry& entry, std::string& text)>;
+
+struct SortHooks {
+  SortRenderer render;
+  std::function<void()> restart;
+  bool copy_header = true;
+};
+
 class AlogSorter {
  public:
   explicit AlogSorter(SortOptions options) : options_(options) {}
@@ -30,6 +44,8 @@ class AlogSorter {
   // Copies the header and the entries in time order (equal times keep file order).
   // `first` and `second` are two readers of the same file, read one after the other.
   void sort(AlogReader& first, AlogReader& second, OutputBuffer& out);
+  // The same for a selection of the entries, rendered by `hooks` (aloggrep -s).
+  void sort(AlogReader& first, AlogReader& second, OutputBuffer& out, const SortHooks& hooks);
   // Lists each adjacent out-of-order pair on `os`, as the original's --check does.
   void check(AlogReader& reader, std::ostream& os);
   const SortTally& tally() const { return tally_; }

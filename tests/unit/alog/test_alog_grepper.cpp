@@ -11,12 +11,13 @@ namespace {
 
 std::string grep(GrepOptions options, FilterTally* tally = nullptr) {
   TempFile in(kSmallLog), out;
-  AlogReader reader;
+  AlogReader reader, second;
   BOOST_REQUIRE(reader.open(in.str()));
+  BOOST_REQUIRE(second.open(in.str()));
   OutputBuffer buffer;
   BOOST_REQUIRE(buffer.openFile(out.str()));
   AlogGrepper grepper(options);
-  grepper.run(reader, buffer);
+  grepper.run(reader, buffer, &second);
   buffer.close();
   if (tally) *tally = grepper.tally();
   return out.read();
