@@ -1,0 +1,3 @@
+# App-level tests of the vehicle-in-the-loop apps, driven through InProcessComms.
+moos_unit_test(test_usimmarine_app SOURCES test_usimmarine_app.cpp LIBS usimmarine_app
+               LABELS unit vehicle)
