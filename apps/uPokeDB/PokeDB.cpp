@@ -9,6 +9,7 @@
 namespace {
 constexpr double kAnswerTimeout = 2.0;  // seconds to wait for the DB's ALL answer
 constexpr int kMaxAttempts = 5;         // unanswered requests before giving up
+constexpr double kWaitNotice = 2.0;     // real seconds unconnected before saying so
 }  // namespace
 
 PokeDB::PokeDB(std::vector<PokeRequest> pokes) : pokes_(std::move(pokes)) {
@@ -29,13 +30,27 @@ std::vector<std::string> PokeDB::PokedVariables() const {
   return vars;
 }
 
+bool PokeDB::OnStartUp() {
+  started_real_ = MOOSRealTime();
+  return true;
+}
+
 bool PokeDB::OnConnectToServer() {
   for (const std::string& var : PokedVariables()) Register(var, 0);
   return true;
 }
 
 bool PokeDB::Iterate() {
-  if (done_ || !IsConnected()) return true;
+  if (done_) return true;
+  if (!IsConnected()) {
+    // The client retries quietly; say once what is awaited, so a wrong port is noticed.
+    if (!said_waiting_ && MOOSRealTime() - started_real_ > kWaitNotice) {
+      std::cerr << GetAppName() << ": waiting for a MOOSDB at " << GetServerHost() << ":"
+                << GetServerPort() << " (Ctrl-C to give up)\n";
+      said_waiting_ = true;
+    }
+    return true;
+  }
   MOOSMSG_LIST before, after;
   // The pokes and the second request travel in order on one connection, so the DB answers
   // the second request after it has applied the pokes.

@@ -23,6 +23,7 @@ class PokeDB : public CMOOSApp {
   void PrintHelp(std::ostream& out) const override;
 
  protected:
+  bool OnStartUp() override;
   bool OnConnectToServer() override;
   bool Iterate() override;
 
@@ -32,4 +33,6 @@ class PokeDB : public CMOOSApp {
   bool done_ = false;
   bool failed_ = false;
   int attempts_ = 0;
+  double started_real_ = 0;
+  bool said_waiting_ = false;
 };
