@@ -25,17 +25,28 @@ double cpuNow() {
   return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
-// Mean CPU seconds per call of fn, repeating until at least min_seconds have been used.
-double timeIt(const std::function<void()>& fn, double min_seconds = 0.3, int max_calls = 100000) {
+double wallNow() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+struct Timing {
+  double cpu = 0;   // mean CPU seconds per call
+  double wall = 0;  // mean wall seconds per call
+};
+
+// Repeats fn until at least min_seconds of CPU time have been used (or max_calls made).
+Timing timeIt(const std::function<void()>& fn, double min_seconds = 0.3, int max_calls = 100000) {
   int calls = 0;
-  const double start = cpuNow();
+  const double cpu0 = cpuNow(), wall0 = wallNow();
   double elapsed = 0;
   do {
     fn();
     ++calls;
-    elapsed = cpuNow() - start;
+    elapsed = cpuNow() - cpu0;
   } while (elapsed < min_seconds && calls < max_calls);
-  return elapsed / calls;
+  return {elapsed / calls, (wallNow() - wall0) / calls};
 }
 
 double angleDiff(double a, double b) {
@@ -150,29 +161,30 @@ void runProblem(Problem& p) {
 
   // The helm seeds each solve with the previous decision; time both ways.
   unsigned long long nodes_seeded = 0;
-  const double seeded = timeIt([&] {
+  const Timing seeded = timeIt([&] {
     IvPProblem* prob = nullptr;
     solveOnce(&decision, prob);
     nodes_seeded = prob->getNodeCount();
     delete prob;
   });
-  const double unseeded = timeIt([&] {
+  const Timing unseeded = timeIt([&] {
     IvPProblem* prob = nullptr;
     solveOnce(nullptr, prob);
     delete prob;
   });
-  BruteForceResult brute;
+  BruteForceResult oracle;
   std::string err;
   bool ok = true;
-  const double brute_s = timeIt([&] { ok = bruteForceSolve(p.domain, view, brute, err); }, 0.5, 5);
+  const Timing brute = timeIt([&] { ok = bruteForceSolve(p.domain, view, oracle, err); }, 0.5, 5);
   const bool exact =
-      ok && std::fabs(value - brute.value) <= 1e-9 * std::max(1.0, std::fabs(brute.value));
+      ok && std::fabs(value - oracle.value) <= 1e-9 * std::max(1.0, std::fabs(oracle.value));
   std::printf(
       "problem=%s points=%.0f functions=%zu pieces=%d solve_us=%.2f solve_unseeded_us=%.2f "
-      "brute_us=%.1f speedup=%.0f speedup_unseeded=%.0f nodes=%llu nodes_unseeded=%llu exact=%d\n",
-      p.name.c_str(), p.domain.getTotalPts(), p.fs.size(), pieces, seeded * 1e6, unseeded * 1e6,
-      brute_s * 1e6, brute_s / seeded, brute_s / unseeded, nodes_seeded, nodes_unseeded,
-      exact ? 1 : 0);
+      "brute_us=%.1f speedup=%.0f speedup_unseeded=%.0f solve_wall_us=%.2f brute_wall_us=%.1f "
+      "nodes=%llu nodes_unseeded=%llu exact=%d\n",
+      p.name.c_str(), p.domain.getTotalPts(), p.fs.size(), pieces, seeded.cpu * 1e6,
+      unseeded.cpu * 1e6, brute.cpu * 1e6, brute.cpu / seeded.cpu, brute.cpu / unseeded.cpu,
+      seeded.wall * 1e6, brute.wall * 1e6, nodes_seeded, nodes_unseeded, exact ? 1 : 0);
   std::fflush(stdout);
 }
 
@@ -195,11 +207,11 @@ void buildTimes() {
   auto reflectTime = [&](const std::string& name, const std::function<void(OF_Reflector&)>& setup) {
     int pieces = 0;
     const double t = timeIt([&] {
-      OF_Reflector r(&aof);
-      setup(r);
-      pieces = r.create();
-      delete r.extractIvPFunction();
-    });
+                       OF_Reflector r(&aof);
+                       setup(r);
+                       pieces = r.create();
+                       delete r.extractIvPFunction();
+                     }).cpu;
     std::printf("build=%s pieces=%d build_ms=%.3f\n", name.c_str(), pieces, t * 1e3);
   };
   reflectTime("reflector_gaussian_501x501_1000",
@@ -223,28 +235,28 @@ void buildTimes() {
   IvPDomain cs = courseSpeed();
   int pieces = 0;
   double t = timeIt([&] {
-    ZAIC_PEAK z(cs, "course");
-    z.setSummit(135);
-    z.setBaseWidth(180);
-    z.setSummitDelta(0);
-    z.setValueWrap(true);
-    IvPFunction* f = z.extractIvPFunction();
-    pieces = f->size();
-    delete f;
-  });
+               ZAIC_PEAK z(cs, "course");
+               z.setSummit(135);
+               z.setBaseWidth(180);
+               z.setSummitDelta(0);
+               z.setValueWrap(true);
+               IvPFunction* f = z.extractIvPFunction();
+               pieces = f->size();
+               delete f;
+             }).cpu;
   std::printf("build=zaic_peak_course_360 pieces=%d build_us=%.2f\n", pieces, t * 1e6);
   t = timeIt([&] {
-    IvPFunction* f = zaicCoupled(cs, 135, 2.0);
-    pieces = f->size();
-    delete f;
-  });
+        IvPFunction* f = zaicCoupled(cs, 135, 2.0);
+        pieces = f->size();
+        delete f;
+      }).cpu;
   std::printf("build=zaic_course_speed_coupled pieces=%d build_us=%.2f\n", pieces, t * 1e6);
   AOF_Transit transit(cs, 40, 2.5);
   t = timeIt([&] {
-    IvPFunction* f = reflect(transit, 1000);
-    pieces = f->size();
-    delete f;
-  });
+        IvPFunction* f = reflect(transit, 1000);
+        pieces = f->size();
+        delete f;
+      }).cpu;
   std::printf("build=reflector_course_speed_1000 pieces=%d build_ms=%.3f\n", pieces, t * 1e3);
 }
 
