@@ -26,7 +26,7 @@ DBCore::DBCore(DBCoreOptions options) : options_(std::move(options)) {
   if (!options_.clock) options_.clock = [] { return MOOSLocalTime(); };
   if (!options_.log) options_.log = [](const std::string&) {};
   db_name_ = "MOOSDB_" + options_.community;
-  start_time_ = now();
+  start_time_ = clockNow();
   // Publish the DB_* variables at once so they exist, typed, before any client asks.
   publishStatus();
 }
@@ -94,7 +94,7 @@ void DBCore::takeCutOff(std::vector<std::pair<ClientId, std::string>>& out) {
 
 DBCore::Admission DBCore::admit(const std::vector<CMOOSMsg>& handshake) {
   Admission result;
-  const double t = now();
+  const double t = clockNow();
   auto refuse = [&](std::string why) {
     CMOOSMsg poison = dbMessage(MOOS_POISON, MOOS_STRING, t);
     poison.m_sVal = why;
@@ -140,10 +140,20 @@ void DBCore::disconnect(ClientId id) {
 }
 
 void DBCore::handlePacket(ClientId id, std::span<CMOOSMsg> messages) {
+  handlePacket(id, messages, options_.clock());
+}
+
+void DBCore::handlePacket(ClientId id, std::span<CMOOSMsg> messages, double now) {
   auto it = clients_.find(id);
   if (it == clients_.end()) return;
+  // Everything this packet causes is stamped with one reading of the clock.
+  packet_time_ = now;
+  struct Reset {
+    double& t;
+    ~Reset() { t = -1; }
+  } reset{packet_time_};
   DBClient& c = *it->second;
-  const double t = now();
+  const double t = now;
   size_t first = 0;
   // Only a leading TIMING is a heartbeat (spec §6.2); the echo leads its own packet and
   // whatever mail follows joins it.
@@ -269,7 +279,7 @@ void DBCore::notify(DBClient* from, CMOOSMsg& msg) {
     v.mismatch_logged = true;
     return;
   }
-  const double t = now();
+  const double t = clockNow();
   msg.m_cMsgType = MOOS_NOTIFY;
   if (msg.m_sOriginatingCommunity.empty()) msg.m_sOriginatingCommunity = options_.community;
   // Filters are tested on every write against its writer, not only on the first write
@@ -322,7 +332,7 @@ void DBCore::registerVar(DBClient& c, const std::string& name, double interval) 
   Subscription& s = v.findOrAdd(&c);
   s.registered = true;
   s.interval = std::max(0.0, interval);
-  if (v.written()) queueCurrentValue(c, v, now());
+  if (v.written()) queueCurrentValue(c, v, clockNow());
 }
 
 void DBCore::unregisterVar(DBClient& c, const std::string& name) {
@@ -355,7 +365,7 @@ void DBCore::wildcardRegister(DBClient& c, const CMOOSMsg& msg) {
   else
     c.filters.push_back(f);
   ++filter_generation_;
-  const double t = now();
+  const double t = clockNow();
   for (DBVariable* v : sortedVariables()) {
     if (!wildcardMatch(f.var_pattern, v->name) || !wildcardMatch(f.app_pattern, v->last.m_sSrc))
       continue;
@@ -382,7 +392,7 @@ void DBCore::wildcardUnregister(DBClient& c, const CMOOSMsg& msg) {
 
 void DBCore::serverRequest(DBClient& c, const CMOOSMsg& msg) {
   const std::string& what = msg.m_sKey;
-  const double t = now();
+  const double t = clockNow();
   if (what == "ALL") {
     auto vars = sortedVariables();
     for (auto it = vars.rbegin(); it != vars.rend(); ++it) {
@@ -442,11 +452,11 @@ void DBCore::clearAll() {
     v->filter_generation = 0;
   }
   for (auto& [id, c] : clients_) c->published.clear();
-  start_time_ = now();
+  start_time_ = clockNow();
 }
 
 void DBCore::post(const std::string& key, const std::string& value) {
-  CMOOSMsg m = dbMessage(MOOS_NOTIFY, MOOS_STRING, now());
+  CMOOSMsg m = dbMessage(MOOS_NOTIFY, MOOS_STRING, clockNow());
   m.m_sKey = key;
   m.m_sSrc = db_name_;
   m.m_sVal = value;
@@ -454,7 +464,7 @@ void DBCore::post(const std::string& key, const std::string& value) {
 }
 
 void DBCore::post(const std::string& key, double value) {
-  CMOOSMsg m = dbMessage(MOOS_NOTIFY, MOOS_DOUBLE, now());
+  CMOOSMsg m = dbMessage(MOOS_NOTIFY, MOOS_DOUBLE, clockNow());
   m.m_sKey = key;
   m.m_sSrc = db_name_;
   m.m_dfVal = value;
@@ -462,7 +472,7 @@ void DBCore::post(const std::string& key, double value) {
 }
 
 void DBCore::publishStatus() {
-  const double t = now();
+  const double t = clockNow();
   post("DB_TIME", t);
   post("DB_UPTIME", t - start_time_);
   post("DB_CLIENTS", clientsReport());

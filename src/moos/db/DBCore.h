@@ -53,6 +53,9 @@ class DBCore {
   // Processes one packet from a client (spec §5, §6.2, §7).
   // The messages may be modified and their contents swapped out (values move into the store).
   void handlePacket(ClientId id, std::span<CMOOSMsg> messages);
+  // The same at DB time `now`, so a server can read the clock once per batch of packets
+  // (clock reads are a measurable share of per-message cost in a VM).
+  void handlePacket(ClientId id, std::span<CMOOSMsg> messages, double now);
   // The periodic DB_TIME/DB_UPTIME/DB_CLIENTS/DB_VARSUMMARY/DB_QOS/DB_RWSUMMARY refresh.
   void publishStatus();
 
@@ -74,6 +77,7 @@ class DBCore {
   double now() const { return options_.clock(); }
 
  private:
+  double clockNow() const { return packet_time_ >= 0 ? packet_time_ : options_.clock(); }
   DBVariable& variable(const std::string& name);
   std::vector<DBVariable*> sortedVariables();
   std::vector<DBClient*> clientsNewestFirst() const;
@@ -117,6 +121,7 @@ class DBCore {
   DBCoreOptions options_;
   std::string db_name_;
   double start_time_;
+  double packet_time_ = -1;  // the time of the packet being handled, -1 outside one
   ClientId next_id_ = 1;
   uint64_t filter_generation_ = 1;
   std::unordered_map<std::string, std::unique_ptr<DBVariable>> vars_;

@@ -248,6 +248,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
     }
     in_.filled(n);
     last_heard_ = Clock::now();
+    batch_time_ = server_.core().now();
     if (stage_ == Stage::Refused)
       in_.clear();  // a refused peer's bytes are read only to notice its EOF
     else
@@ -291,7 +292,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
       if (stage_ == Stage::Handshake)
         handshake();
       else
-        server_.core().handlePacket(id_, decoder_.messages());
+        server_.core().handlePacket(id_, decoder_.messages(), batch_time_);
     }
   }
 
@@ -340,6 +341,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
   Clock::time_point last_heard_;
   InputBuffer in_;
   size_t want_ = 0;  // size of the packet being received, once its prefix is in
+  double batch_time_ = 0;  // DB time of the read being consumed
   PacketDecoder decoder_;
   OutboundBatch out_;    // being written
   size_t out_size_ = 0;  // its wire size
