@@ -41,7 +41,6 @@ class AlogReader {
   // 0 when every line so far was fine.
   uint64_t firstBadLine() const { return first_bad_line_; }
   uint64_t badLineCount() const { return bad_lines_; }
-  void markBadLine();
   // True once a read(2) failed (I/O error): the rest of the file is unknown.
   bool readFailed() const;
   // The LOGSTART value from the header, once it has been read.
@@ -57,6 +56,7 @@ class AlogReader {
   void readAhead();            // the background thread
   bool takeBlock(Block& out);  // false at the end of the input
   void giveBack(Block& block);
+  void markBadLine();
 
   int fd_ = -1;
   std::string path_;
