@@ -29,8 +29,9 @@ class PDMap {
   }
   void reserve(size_t n) { m_boxes.reserve(n); }
   const IvPBox& bx(int i) const { return m_boxes[i]; }
-  // Editing boxes invalidates the grid; call updateGrid() again before fast lookups.
-  IvPBox& bx(int i) {
+  // Editing a box drops the index; call updateGrid() again before fast lookups. (A separate
+  // name, so that reading through a non-const map never drops it by accident.)
+  IvPBox& editBox(int i) {
     m_index.reset();
     return m_boxes[i];
   }

@@ -37,7 +37,9 @@ BOOST_AUTO_TEST_CASE(evaluation_with_and_without_index) {
   BOOST_CHECK_EQUAL(m.getMinWT(), 0);
   PDMap copy = m;
   BOOST_CHECK(copy.getIndex() != nullptr);
-  copy.bx(0).setWT(1, 1);  // editing drops the index
+  BOOST_CHECK_EQUAL(copy.bx(1).wt(1), 3);  // reading keeps the index
+  BOOST_CHECK(copy.getIndex() != nullptr);
+  copy.editBox(0).setWT(1, 1);  // editing drops the index
   BOOST_CHECK(copy.getIndex() == nullptr);
 }
 
@@ -57,7 +59,7 @@ BOOST_AUTO_TEST_CASE(coverage_check) {
   BOOST_CHECK(why.find("not covered") != std::string::npos);
   PDMap outside(m.getDomain());
   outside.addBox(extra);
-  outside.bx(0).setPTS(0, 8, 12);
+  outside.editBox(0).setPTS(0, 8, 12);
   BOOST_CHECK(!outside.checkBounds(why));
   PDMap wrongdim(m.getDomain());
   wrongdim.addBox(IvPBox(2));
