@@ -125,6 +125,7 @@ class MOOSAsyncCommClient::Impl {
   std::vector<char> chunk_ = std::vector<char>(kReadChunk);
   double last_timing_real_ = 0;
   double write_pacing_s_ = 0;
+  double paced_until_real_ = 0;  // no packet before this (real time) unless a TIMING is due
   bool db_async_ = true;
   std::string last_failure_;  // the last connection failure reported
   SkewEstimator skew_;
@@ -444,6 +445,7 @@ bool MOOSAsyncCommClient::Impl::handleWelcome(const std::vector<CMOOSMsg>& msgs)
   skew_.reset(w.m_dfVal, opt_.skew_correction && !same_host);
   SetMOOSSkew(skew_.skew());
   write_pacing_s_ = 0;
+  paced_until_real_ = 0;
   last_timing_real_ = 0;  // so the first packet carries a TIMING
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -524,6 +526,7 @@ void MOOSAsyncCommClient::Impl::kickWrite() {
     if (writing_ || !connected_) return;
     bool timing = now_real - last_timing_real_ >= kHeartbeatPeriod;
     if (outbox_.empty() && !timing) return;
+    if (now_real < paced_until_real_ && !timing) return;  // the pacing timer kicks again
     write_buf_.clear();
     moos::wire::PacketWriter packet(write_buf_);
     if (timing) {
@@ -561,6 +564,7 @@ void MOOSAsyncCommClient::Impl::kickWrite() {
                       cv_.notify_all();
                       // The DB may ask for consolidation (TIMING echo dval2); honour it.
                       if (write_pacing_s_ > 0) {
+                        paced_until_real_ = MOOSRealTime() + write_pacing_s_;
                         pacing_timer_.expires_after(seconds(write_pacing_s_));
                         pacing_timer_.async_wait([this, gen](const boost::system::error_code& e) {
                           if (!e && gen == gen_) kickWrite();

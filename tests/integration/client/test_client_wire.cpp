@@ -171,6 +171,39 @@ BOOST_AUTO_TEST_CASE(handshake_timing_posts_and_skew) {
   SetMOOSSkew(0);
 }
 
+BOOST_AUTO_TEST_CASE(consolidation_period_from_the_timing_echo_paces_writes) {
+  Server server;
+  auto client = moos::test::startClient("paced", server.port());
+  ServerSide s = server.accept();
+  s.expectHandshake();
+  s.welcome(0, "h", "c");
+  BOOST_REQUIRE(client->WaitUntilConnected(5));
+  s.readPacket();  // the first TIMING
+  CMOOSMsg echo(MOOS_TIMING, "_async_timing", MOOSLocalTime(), MOOSLocalTime());
+  echo.SetDoubleAux(0.4);  // --response=paced:400
+  s.send({echo});
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the echo is read
+  client->Notify("P1", 1.0);
+  auto first = s.readUntil([](const std::vector<CMOOSMsg>& all) {
+    for (const CMOOSMsg& m : all)
+      if (m.GetKey() == "P1") return true;
+    return false;
+  });
+  auto sent1 = std::chrono::steady_clock::now();
+  client->Notify("P2", 2.0);
+  client->Notify("P3", 3.0);
+  auto second = s.readUntil([](const std::vector<CMOOSMsg>& all) {
+    for (const CMOOSMsg& m : all)
+      if (m.GetKey() == "P3") return true;
+    return false;
+  });
+  double gap = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent1).count();
+  BOOST_CHECK_GT(gap, 0.3);
+  size_t data = 0;
+  for (const CMOOSMsg& m : second) data += m.GetMsgType() == MOOS_NOTIFY;
+  BOOST_CHECK_EQUAL(data, 2u);  // both, once, after the pause
+}
+
 BOOST_AUTO_TEST_CASE(oversized_posts_are_refused) {
   Server server;
   auto client = std::make_unique<MOOSAsyncCommClient>();
