@@ -332,8 +332,8 @@ Latency withStalledReader(const Settings& s, int iterations, bool& cut_off) {
     }
   });
   Latency l = pingPong(s, iterations);
-  stop = true;
-  publisher.join();
+  // The flow goes on until the stalled client is cut off (or 10 s pass), however short the
+  // latency run was.
   cut_off = false;
   const std::string gone = "disconnected=" + stalled.name();
   watcher.receive(
@@ -341,7 +341,9 @@ Latency withStalledReader(const Settings& s, int iterations, bool& cut_off) {
         if (m.key == "DB_EVENT" && m.sval == gone) cut_off = true;
         return !cut_off;
       },
-      1.0);
+      10.0);
+  stop = true;
+  publisher.join();
   return l;
 }
 
