@@ -7,3 +7,9 @@ add_custom_target(bench_alog_run
           MOOSIVP_SHARED=${CMAKE_SOURCE_DIR}/../shared $<TARGET_FILE:bench_alog>
   DEPENDS bench_alog aloggrep alogscan alogclip
   USES_TERMINAL)
+
+# A 16 MB run keeps the benchmark itself working (label "bench", a few seconds).
+add_test(NAME bench_alog_smoke COMMAND bench_alog 16)
+set_tests_properties(bench_alog_smoke PROPERTIES LABELS bench TIMEOUT 120
+  ENVIRONMENT "MOOSIVP_BIN=${CMAKE_BINARY_DIR}/bin;MOOSIVP_SHARED=${CMAKE_SOURCE_DIR}/../shared")
+add_dependencies(bench_alog aloggrep alogscan alogclip)
