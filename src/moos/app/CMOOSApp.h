@@ -44,16 +44,17 @@ class CMOOSApp {
   // process exit code (0 after a normal quit).
   int Main(int argc, char* argv[], const std::string& default_name);
 
-  // Runs the app until RequestQuit() (or Iterate/OnStartUp returning false with
-  // --moos_quit_on_iterate_fail). The argc/argv form also applies the core switches.
+  // Runs the app until RequestQuit(), SIGINT/SIGTERM (under Main) or, with
+  // --moos_quit_on_iterate_fail, Iterate() returning false. Returns false if OnStartUp()
+  // fails or no usable port is configured. The argc/argv form also applies the core switches.
   bool Run(const std::string& name, const std::string& mission_file);
   bool Run(const std::string& name, const std::string& mission_file, int argc, char* argv[]);
   // Thread-safe; Run() returns after the current step.
   void RequestQuit();
 
   // Step-wise lifecycle without sockets (unit tests, embedding). StartUp reads the
-  // configuration from `mission` exactly as Run would, attaches `comms` (which must outlive
-  // the app or the next StartUp), and calls OnStartUp(). Step() does one loop turn:
+  // configuration from `mission` exactly as Run would, attaches `comms` (which must stay
+  // alive while the app is stepped), and calls OnStartUp(). Step() does one loop turn:
   // connection events, all waiting mail into OnNewMail(), Iterate(), _STATUS when due.
   bool StartUp(const std::string& name, const MissionFile& mission, MOOSComms& comms);
   bool Step();
