@@ -14,9 +14,8 @@ namespace {
 
 constexpr double kDirectoryPostPeriod = 10.0;  // MOOS seconds between LOGGER_DIRECTORY posts
 constexpr double kMonitorSilence = 10.0;       // MOOS seconds before a MONITOR warning
-// Shutdown: mail keeps being taken until the connection has been quiet this long (real
-// seconds), so what the DB had already sent when the signal came is all on disk; the cap
-// keeps a community that never stops talking from holding the shutdown up.
+// Shutdown without an answer from the DB: mail keeps being taken until the connection has
+// been quiet this long (real seconds). The cap also bounds the wait for the DB's answer.
 constexpr double kDrainQuietPeriod = 0.15;
 constexpr double kDrainMaxPeriod = 2.0;
 
@@ -331,20 +330,30 @@ bool PLogger::Iterate() {
   return true;
 }
 
-void PLogger::drainAndQuit() {
+bool PLogger::takeWaitingMail() {
   MOOSMSG_LIST mail;
-  const double start = realNow();
-  double last_mail = start;
-  while (Comms() && realNow() - start < kDrainMaxPeriod) {
-    if (Comms()->Fetch(mail)) {
-      mail.sort([](const CMOOSMsg& a, const CMOOSMsg& b) { return a.GetTime() < b.GetTime(); });
-      OnNewMail(mail);
-      mail.clear();
-      last_mail = realNow();
-    } else if (realNow() - last_mail >= kDrainQuietPeriod) {
-      break;
-    } else {
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  if (!Comms() || !Comms()->Fetch(mail)) return false;
+  mail.sort([](const CMOOSMsg& a, const CMOOSMsg& b) { return a.GetTime() < b.GetTime(); });
+  OnNewMail(mail);
+  return true;
+}
+
+void PLogger::drainAndQuit() {
+  takeWaitingMail();
+  // The DB answers a server request after all the mail it had queued for us, so once the
+  // answer is in, so is everything the DB sent before it heard from us.
+  MOOSMSG_LIST answers;
+  if (IsConnected() && ServerRequest("VAR_SUMMARY", answers, kDrainMaxPeriod)) {
+    takeWaitingMail();
+  } else {
+    // No answer (no DB, or it is not answering): take mail until the line goes quiet.
+    const double start = realNow();
+    double last_mail = start;
+    while (realNow() - start < kDrainMaxPeriod && realNow() - last_mail < kDrainQuietPeriod) {
+      if (takeWaitingMail())
+        last_mail = realNow();
+      else
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
   }
   const uint64_t lines = session_.linesLogged();

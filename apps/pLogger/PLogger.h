@@ -44,6 +44,8 @@ class PLogger : public CMOOSApp {
   void handleMessage(const CMOOSMsg& msg, double now);
   void handleCommand(const CMOOSMsg& msg);
   void restartSession();
+  // Hands all waiting mail to OnNewMail(); false if there was none.
+  bool takeWaitingMail();
   void drainAndQuit();
   void checkWriter();
   void checkMonitors(double now);

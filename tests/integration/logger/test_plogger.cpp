@@ -298,9 +298,9 @@ BOOST_AUTO_TEST_CASE(sigint_also_loses_nothing) {
   c.handshake("pub");
   BOOST_REQUIRE(waitUntilLogging(c, dir.path, "LOG_INT"));
   std::vector<CMOOSMsg> packet;
-  for (int i = 0; i < 30000; ++i) {
+  for (int i = 0; i < 200000; ++i) {
     packet.push_back(c.makeNotify("V", static_cast<double>(i)));
-    if (packet.size() == 100) c.send(packet), packet.clear();
+    if (packet.size() == 1000) c.send(packet), packet.clear();
   }
   barrier(c);
   const int status = logger.process->stop(SIGINT, 15);
@@ -309,7 +309,7 @@ BOOST_AUTO_TEST_CASE(sigint_also_loses_nothing) {
   std::vector<Entry> got;
   for (const Entry& e : entries(readFile(dir.path / "LOG_INT" / "LOG_INT.alog")))
     if (e.var == "V") got.push_back(e);
-  BOOST_TEST_REQUIRE(got.size() == 30000u);
+  BOOST_TEST_REQUIRE(got.size() == 200000u);
   for (size_t i = 0; i < got.size(); ++i)
     if (got[i].value != fixed5(static_cast<double>(i))) {
       BOOST_ERROR("entry " << i << " is " << got[i].value);
