@@ -78,6 +78,11 @@ bool PtyProcess::waitForOutput(const std::string& needle, double timeout_s) {
   return true;
 }
 
+void PtyProcess::drain(double seconds) {
+  const auto start = Clock::now();
+  for (double left = seconds; left > 0; left = seconds - secondsSince(start)) readFor(left);
+}
+
 void PtyProcess::mark() {
   readFor(0);
   out_.clear();

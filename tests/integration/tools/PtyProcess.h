@@ -23,6 +23,8 @@ class PtyProcess {
   // Reads until everything drawn since the last mark() contains `needle`, up to
   // `timeout_s`. Returns whether it was seen.
   bool waitForOutput(const std::string& needle, double timeout_s);
+  // Reads whatever the child draws during the next `seconds`.
+  void drain(double seconds);
   // Forgets what was drawn so far, so the next wait looks only at newer output.
   void mark();
   const std::string& output() const { return out_; }

@@ -38,9 +38,10 @@ bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-// The last report in a stream of reports: each opens with a bar of '=', its header line
-// and another bar.
+// The last report in the output. On a terminal each report starts by clearing the screen;
+// in a pipe each opens with a bar of '=', its header line and another bar.
 std::string lastReport(const std::string& out) {
+  if (size_t clear = out.rfind("\033[2J"); clear != std::string::npos) return out.substr(clear);
   std::vector<size_t> bars;
   size_t line = 0;
   while (line < out.size()) {
@@ -259,6 +260,20 @@ BOOST_AUTO_TEST_CASE(keys_through_a_terminal) {
   xms.mark();
   xms.type("e");
   BOOST_CHECK(xms.waitForOutput("(SCOPING:EVENTS)", 5));
+  // 'A' shows every variable, 'a' goes back; the scoped variable keeps updating after the
+  // wildcard subscription is undone.
+  w.notify("UNSCOPED", 7.0);
+  settle(w);
+  xms.mark();
+  xms.type("A");
+  BOOST_CHECK(xms.waitForOutput("UNSCOPED", 5));
+  xms.type("a");
+  xms.mark();
+  w.notify("DEPLOY", std::string("after_revert"));
+  settle(w);
+  BOOST_CHECK(xms.waitForOutput("\"after_revert\"", 5));
+  xms.drain(0.5);  // the rest of that report
+  BOOST_CHECK(!contains(lastReport(xms.output()), "UNSCOPED"));
   xms.type("\003");  // Ctrl-C ends it
   auto status = xms.waitExit(5);
   BOOST_REQUIRE(status);
