@@ -1,0 +1,269 @@
+#include "BHV_Waypoint.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "AngleUtils.h"
+#include "BuildUtils.h"
+#include "GeomUtils.h"
+#include "MBUtils.h"
+#include "TrackLine.h"
+#include "OF_Coupler.h"
+#include "XYFormatUtils.h"
+#include "ZAIC_PEAK.h"
+
+BHV_Waypoint::BHV_Waypoint(IvPDomain domain) : IvPBehavior(domain) {
+  IvPBehavior::setParam("name", "waypoint");
+  m_domain = subDomain(m_domain, "course,speed");
+  addInfoVars("NAV_X, NAV_Y, NAV_HEADING");
+}
+
+bool BHV_Waypoint::setParam(std::string param, std::string value) {
+  param = tolower(stripBlankEnds(param));
+  value = stripBlankEnds(value);
+  if (param == "points" || param == "polygon" || param == "point") return setPoints(param, value);
+  if (param == "speed") return setNonNegDoubleOnString(m_speed, value);
+  if (param == "speed_alt") return setDoubleOnString(m_speed_alt, value);
+  if (param == "use_alt_speed") return setBooleanOnString(m_use_alt_speed, value);
+  if (param == "capture_radius" || param == "radius") {
+    double r = 0;
+    if (!setNonNegDoubleOnString(r, value)) return false;
+    m_engine.setCaptureRadius(r);
+    return true;
+  }
+  if (param == "slip_radius" || param == "nm_radius") {
+    double r = 0;
+    if (!setNonNegDoubleOnString(r, value)) return false;
+    m_engine.setSlipRadius(r);
+    return true;
+  }
+  if (param == "capture_line") {
+    const std::string v = tolower(value);
+    if (v == "true") m_engine.setCaptureLine(WaypointEngine::CaptureLine::On);
+    else if (v == "false") m_engine.setCaptureLine(WaypointEngine::CaptureLine::Off);
+    else if (v == "absolute") m_engine.setCaptureLine(WaypointEngine::CaptureLine::Absolute);
+    else return false;
+    return true;
+  }
+  if (param == "lead") return setDoubleOnString(m_lead, value);
+  if (param == "lead_damper") return setDoubleOnString(m_lead_damper, value);
+  if (param == "lead_to_start") return setBooleanOnString(m_lead_to_start, value);
+  if (param == "crs_spd_zaic_ratio") {
+    double ratio = 0;
+    if (!setDoubleOnString(ratio, value) || ratio < 1 || ratio > 99) return false;
+    m_crs_spd_ratio = ratio;
+    return true;
+  }
+  if (param == "order") {
+    const std::string v = tolower(value);
+    if (v != "normal" && v != "reverse" && v != "reversed" && v != "toggle") return false;
+    m_engine.setToggle(v == "toggle");
+    m_engine.setReverse(v == "reverse" || v == "reversed");
+    return true;
+  }
+  if (param == "repeat") {
+    if (tolower(value) == "forever") {
+      m_engine.setRepeatForever(true);
+      IvPBehavior::setParam("perpetual", "true");
+      return true;
+    }
+    unsigned int repeat = 0;
+    if (!setUIntOnString(repeat, value)) return false;
+    m_engine.setRepeatForever(false);
+    m_engine.setRepeat(repeat);
+    // Repeating only makes sense if the behavior outlives its first completion.
+    if (repeat > 0) IvPBehavior::setParam("perpetual", "true");
+    return true;
+  }
+  if (param == "post_suffix") {
+    if (strContainsWhite(value)) return false;
+    m_post_suffix = (value.empty() || value[0] == '_') ? value : "_" + value;
+    return true;
+  }
+  if (param == "wpt_status_var") return setNonWhiteVarOnString(m_status_var, value);
+  if (param == "wpt_index_var") return setNonWhiteVarOnString(m_index_var, value);
+  if (param == "wptflag" || param == "cycleflag") {
+    auto flag = VarDataPair::parseFlag(value);
+    if (!flag) return false;
+    flag->key = "repeatable";
+    (param == "wptflag" ? m_wpt_flags : m_cycle_flags).push_back(*flag);
+    return true;
+  }
+  if (param == "efficiency_measure") {
+    const std::string v = tolower(value);
+    return v == "off" || v == "all";
+  }
+  if (param == "visual_hints") {
+    // Rendering choices for viewers; each comma-separated item must be a hint=value pair.
+    for (const auto& hint : parseString(value, ','))
+      if (hint.find('=') == std::string::npos) return false;
+    return true;
+  }
+  return false;
+}
+
+bool BHV_Waypoint::setPoints(const std::string& param, const std::string& value) {
+  XYSegList points;
+  if (param == "point") {
+    const XYPoint pt = string_to_point(value);
+    if (!pt.valid()) return false;
+    points.add_vertex(pt);
+  } else {
+    points = string_to_seglist(value);
+    if (!points.valid()) points = string_to_poly_general(value);
+  }
+  if (!points.valid()) return false;
+  m_engine.setSegList(points);
+  m_first_run = true;
+  return true;
+}
+
+double BHV_Waypoint::cruiseSpeed() const {
+  return (m_use_alt_speed && m_speed_alt >= 0) ? m_speed_alt : m_speed;
+}
+
+std::string BHV_Waypoint::suffixed(const std::string& var) const { return var + m_post_suffix; }
+
+IvPFunction* BHV_Waypoint::onRunState() {
+  bool okx = false;
+  bool oky = false;
+  const double osx = getBufferDoubleVal("NAV_X", okx);
+  const double osy = getBufferDoubleVal("NAV_Y", oky);
+  if (!okx || !oky) {
+    postWMessage("No ownship X/Y info in info_buffer.");
+    return nullptr;
+  }
+  if (m_engine.empty()) {
+    postWMessage("No waypoints given.");
+    return nullptr;
+  }
+  if (m_first_run) {
+    // The first leg starts where the vehicle is when the behavior first runs.
+    m_engine.setPrevPoint(osx, osy);
+    m_first_run = false;
+    postMessage("VIEW_SEGLIST", m_engine.getSegList().get_spec());
+  }
+
+  const auto status = m_engine.setNextWaypoint(osx, osy);
+  if (status == WaypointEngine::Status::Advanced || status == WaypointEngine::Status::Cycled ||
+      status == WaypointEngine::Status::Completed) {
+    m_reached = m_engine.getPrevPoint();
+    postEventFlags(m_wpt_flags, osx, osy);
+  }
+  if (status == WaypointEngine::Status::Cycled || status == WaypointEngine::Status::Completed) {
+    postEventFlags(m_cycle_flags, osx, osy);
+    postMessage(suffixed("CYCLE_INDEX"), static_cast<double>(m_engine.getCycles()));
+  }
+  if (status == WaypointEngine::Status::Cycled) {
+    postMessage(suffixed(m_status_var), "behavior-name=" + m_descriptor + ",cycled", "repeatable");
+  }
+  if (status == WaypointEngine::Status::Completed) {
+    postMessage(suffixed(m_status_var), "behavior-name=" + m_descriptor + ",completed",
+                "repeatable");
+    m_engine.reset();
+    m_first_run = true;
+    setComplete();
+    postViewPoints(false);
+    return nullptr;
+  }
+
+  const XYPoint next = m_engine.getPoint();
+  const bool track = m_lead > 0 && (m_engine.getCurrIndex() > 0 || m_engine.getCycles() > 0 ||
+                                    m_lead_to_start);
+  const XYPoint steer =
+      track ? trackLinePoint(m_engine.getPrevPoint(), next, osx, osy, m_lead, m_lead_damper) : next;
+  postStatus(osx, osy);
+  postViewPoints(true, steer);
+  IvPFunction* ipf = buildFunction(osx, osy, steer);
+  if (!ipf) postWMessage("Problem Creating the IvP Function");
+  return ipf;
+}
+
+void BHV_Waypoint::postStatus(double osx, double osy) {
+  const XYPoint next = m_engine.getPoint();
+  const double dist = distPointToPoint(osx, osy, next.x(), next.y());
+  const double speed = cruiseSpeed();
+  const std::string eta = speed > 0 ? doubleToString(dist / speed, 0) : "inf";
+  postMessage(suffixed(m_status_var),
+              "vname=" + m_us_name + ",behavior-name=" + m_descriptor +
+                  ",index=" + uintToString(m_engine.getCurrIndex()) +
+                  ",hits=" + uintToString(m_engine.getCaptureHits()) + "/" +
+                  uintToString(m_engine.getTotalHits()) +
+                  ",cycles=" + uintToString(m_engine.getCycles()) +
+                  ",dist=" + doubleToString(dist, 0) + ",eta=" + eta);
+  postMessage(suffixed(m_index_var), static_cast<double>(m_engine.getCurrIndex()));
+}
+
+void BHV_Waypoint::postEventFlags(const std::vector<VarDataPair>& flags, double osx, double osy) {
+  const XYPoint next = m_engine.getPoint();
+  const std::pair<const char*, double> macros[] = {
+      {"X", osx},      {"Y", osy},      {"OSX", osx},          {"OSY", osy},
+      {"NX", next.x()}, {"NY", next.y()}, {"PX", m_reached.x()}, {"PY", m_reached.y()}};
+  for (VarDataPair flag : flags) {
+    if (flag.is_string) {
+      for (const auto& [name, v] : macros) {
+        const std::string text = doubleToStringX(v, 2);
+        flag.sval = findReplace(flag.sval, std::string("$[") + name + "]", text);
+        flag.sval = findReplace(flag.sval, std::string("$(") + name + ")", text);
+      }
+    }
+    if (flag.is_string) {
+      postMessage(flag.var, flag.sval, "repeatable");
+    } else {
+      postMessage(flag.var, flag.dval, "repeatable");
+    }
+  }
+}
+
+void BHV_Waypoint::postViewPoints(bool active, const XYPoint& steer) {
+  XYPoint next = m_engine.empty() ? XYPoint(0, 0) : m_engine.getPoint();
+  next.set_label(m_us_name + "'s nextpt");
+  next.set_type("waypoint");
+  next.set_source(m_descriptor);
+  next.set_active(active);
+  postMessage("VIEW_POINT", next.get_spec());
+  // The steering point only helps when it is visibly apart from the waypoint.
+  XYPoint track = steer.valid() ? steer : next;
+  const bool show = active && distPointToPoint(track.x(), track.y(), next.x(), next.y()) > 5;
+  track.set_label(m_us_name + "'s trackpt");
+  track.set_type("waypoint");
+  track.set_source(m_descriptor);
+  track.set_active(show);
+  postMessage("VIEW_POINT", track.get_spec(), "trackpt");
+}
+
+void BHV_Waypoint::onIdleState() {
+  if (!m_engine.empty()) postViewPoints(false);
+}
+
+void BHV_Waypoint::onCompleteState() { postViewPoints(false); }
+
+IvPFunction* BHV_Waypoint::buildFunction(double osx, double osy, const XYPoint& steer) {
+  const double speed = cruiseSpeed();
+  ZAIC_PEAK spd(subDomain(m_domain, "speed"), "speed");
+  spd.setParams(speed, speed / 2, 1.6, 20, 0, 100);
+  ZAIC_PEAK crs(subDomain(m_domain, "course"), "course");
+  crs.setParams(relAng(osx, osy, steer.x(), steer.y()), 0, 180, 50, 0, 100);
+  crs.setValueWrap(true);
+  bool okh = false;
+  const double heading = getBufferDoubleVal("NAV_HEADING", okh);
+  if (okh) {
+    // A mild preference for the present heading keeps turns decisive, not dithering.
+    const int i = crs.addComponent();
+    crs.setParams(angle360(heading), 30, 180, 5, 0, 20, i);
+  }
+  IvPFunction* spd_ipf = spd.extractIvPFunction();
+  IvPFunction* crs_ipf = crs.extractIvPFunction();
+  if (!spd_ipf || !crs_ipf) {
+    delete spd_ipf;
+    delete crs_ipf;
+    postWMessage("ZAIC problems: " + spd.getWarnings() + crs.getWarnings());
+    return nullptr;
+  }
+  OF_Coupler coupler;
+  return coupler.couple(crs_ipf, spd_ipf, m_crs_spd_ratio, 100 - m_crs_spd_ratio);
+}
+
+extern "C" IvPBehavior* createBehavior(std::string name, IvPDomain domain) {
+  return new BHV_Waypoint(domain);
+}

@@ -1,0 +1,47 @@
+// Drives through a list of waypoints (guide ch. 23): capture and slip radii, capture
+// line, order and repeats, track-line following with lead and lead_damper, status posts,
+// flags with macros, and a course x speed function from two coupled ZAIC_PEAKs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "IvPBehavior.h"
+#include "VarDataPair.h"
+#include "WaypointEngine.h"
+#include "XYPoint.h"
+
+class BHV_Waypoint : public IvPBehavior {
+ public:
+  explicit BHV_Waypoint(IvPDomain domain);
+  bool setParam(std::string param, std::string value) override;
+  IvPFunction* onRunState() override;
+  void onIdleState() override;
+  void onCompleteState() override;
+
+ private:
+  bool setPoints(const std::string& param, const std::string& value);
+  double cruiseSpeed() const;
+  void postStatus(double osx, double osy);
+  void postEventFlags(const std::vector<VarDataPair>& flags, double osx, double osy);
+  void postViewPoints(bool active, const XYPoint& steer = XYPoint());
+  IvPFunction* buildFunction(double osx, double osy, const XYPoint& steer);
+  std::string suffixed(const std::string& var) const;
+
+  WaypointEngine m_engine;
+  double m_speed = 0;
+  double m_speed_alt = -1;
+  bool m_use_alt_speed = false;
+  double m_lead = -1;
+  double m_lead_damper = -1;
+  bool m_lead_to_start = false;
+  double m_crs_spd_ratio = 50;
+  std::string m_post_suffix;
+  std::string m_status_var = "WPT_STAT";
+  std::string m_index_var = "WPT_INDEX";
+  std::vector<VarDataPair> m_wpt_flags;
+  std::vector<VarDataPair> m_cycle_flags;
+
+  bool m_first_run = true;
+  XYPoint m_reached;  // the waypoint reached last, for the $[PX] $[PY] macros
+};
