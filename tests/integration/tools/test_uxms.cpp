@@ -333,3 +333,40 @@ BOOST_AUTO_TEST_CASE(paused_shows_a_first_report_and_streaming_keeps_reporting) 
     headers.insert(streaming.substr(at, streaming.find('\n', at) - at));
   BOOST_CHECK_EQUAL(headers.size(), 3u);
 }
+
+BOOST_AUTO_TEST_CASE(include_and_exclude_a_process_through_the_terminal) {
+  MOOSDBProcess db;
+  WireTestClient gps(db.port()), helm(db.port());
+  gps.handshake("pGPS");
+  helm.handshake("pHelmIvP");
+  gps.notify("GPS_X", 19.5);
+  helm.notify("DEPLOY", std::string("true"));
+  settle(gps);
+  settle(helm);
+  PtyProcess xms("uXMS", server(db) + std::vector<std::string>{"DEPLOY"});
+  BOOST_REQUIRE(xms.waitForOutput("\"true\"", 10));
+  // DB_CLIENTS comes every 2 s; the processes table fills from it.
+  xms.type("p");
+  BOOST_REQUIRE(xms.waitForOutput("pGPS", 10));
+  xms.drain(0.3);
+  const std::string table = lastReport(xms.output());
+  const size_t row = table.rfind('\n', table.find("pGPS")) + 1;
+  const char id = table[row];
+  BOOST_TEST_MESSAGE("pGPS has ID " << id);
+  xms.type("+");
+  BOOST_REQUIRE(xms.waitForOutput("Include a process > []", 5));
+  xms.mark();
+  xms.type(std::string(1, id) + "\r");
+  BOOST_CHECK(xms.waitForOutput("GPS_X", 5));  // back in scoping, with pGPS's variables
+  BOOST_CHECK(xms.waitForOutput("19.5", 5));
+  xms.type("-");
+  BOOST_REQUIRE(xms.waitForOutput("Exclude a process > []", 5));
+  xms.drain(0.3);
+  BOOST_CHECK(contains(lastReport(xms.output()), "+" + std::string(1, id)));  // marked included
+  xms.mark();
+  xms.type(std::string(1, id) + "\r");  // now excluded: what it wrote last is hidden
+  xms.drain(1.0);
+  const std::string r = lastReport(xms.output());
+  BOOST_CHECK(contains(r, "DEPLOY"));
+  BOOST_CHECK(!contains(r, "GPS_X"));
+}
