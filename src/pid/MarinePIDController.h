@@ -18,7 +18,10 @@ struct MarinePIDConfig {
   double max_elevator = 13;
   double speed_factor = 0;    // non-zero: thrust = desired speed * speed_factor, no speed PID
   bool depth_control = true;
-  double stale_time = 10;     // MOOS s without helm or nav updates before commanding stops
+  // MOOS seconds without helm (DESIRED_*) or nav (NAV_*) updates before commanding stops;
+  // 0 disables the check.
+  double helm_stale_time = 10;
+  double nav_stale_time = 10;
 };
 
 struct ActuatorCommand {

@@ -76,7 +76,7 @@ BOOST_AUTO_TEST_CASE(stops_when_parked_or_stale) {
   BOOST_TEST(std::string(pid.idleReason(2)) == "helm not driving");
   pid.setHelmDriving(true);
   BOOST_TEST(pid.step(3).has_value());
-  // No helm posting for longer than stale_time (10 s).
+  // No helm posting for longer than helm_stale_time (10 s).
   pid.setNavHeading(0, 20);
   pid.setNavSpeed(0, 20);
   BOOST_TEST(!pid.step(20));

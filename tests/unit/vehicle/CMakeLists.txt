@@ -1,3 +1,5 @@
 # App-level tests of the vehicle-in-the-loop apps, driven through InProcessComms.
 moos_unit_test(test_usimmarine_app SOURCES test_usimmarine_app.cpp LIBS usimmarine_app
                LABELS unit vehicle)
+moos_unit_test(test_pmarinepid_app SOURCES test_pmarinepid_app.cpp LIBS pmarinepid_app
+               LABELS unit vehicle)
