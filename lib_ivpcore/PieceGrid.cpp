@@ -54,24 +54,28 @@ void PieceGrid::build(const std::vector<int>& points, const std::vector<int>& lo
 
   std::vector<int> clo(m_dim), chi(m_dim);
   std::vector<uint32_t> counts(total + 1, 0);
+  // A box with nothing inside the domain (bad input) is registered nowhere.
   auto box_cells = [&](size_t b) {
+    bool inside = true;
     for (int d = 0; d < m_dim; ++d) {
       int l = std::max(0, lohi[2 * m_dim * b + 2 * d]);
       int h = std::min(points[d] - 1, lohi[2 * m_dim * b + 2 * d + 1]);
+      inside = inside && l <= h;
       clo[d] = l >> m_shift[d];
-      chi[d] = std::max(clo[d], h >> m_shift[d]);
+      chi[d] = h >> m_shift[d];
       m_box_cells[b * m_dim + d] = clo[d];
     }
+    return inside;
   };
   for (size_t b = 0; b < nbox; ++b) {
-    box_cells(b);
+    if (!box_cells(b)) continue;
     forEachCellCoord(clo.data(), chi.data(), [&](size_t cell, const int*) { ++counts[cell + 1]; });
   }
   for (size_t c = 0; c < total; ++c) counts[c + 1] += counts[c];
   m_cell_start = counts;
   m_items.resize(counts[total]);
   for (size_t b = 0; b < nbox; ++b) {
-    box_cells(b);
+    if (!box_cells(b)) continue;
     forEachCellCoord(clo.data(), chi.data(), [&](size_t cell, const int*) {
       m_items[counts[cell]++] = static_cast<uint32_t>(b);
     });

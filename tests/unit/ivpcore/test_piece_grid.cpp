@@ -54,3 +54,16 @@ BOOST_AUTO_TEST_CASE(point_lookup) {
   p = -1;
   BOOST_CHECK_EQUAL(grid.findPoint(&p), -1);
 }
+
+BOOST_AUTO_TEST_CASE(boxes_outside_the_domain_are_ignored) {
+  std::vector<int> points = {10, 10};
+  std::vector<int> lohi = {0, 9, 0, 9, 50, 60, 0, 9, 3, 2, 0, 9, -5, -1, 0, 9};
+  PieceGrid grid;
+  grid.build(points, lohi);
+  int lo[2] = {0, 0}, hi[2] = {9, 9};
+  std::vector<uint32_t> got;
+  grid.forEachIntersecting(lo, hi, [&](uint32_t b) { got.push_back(b); });
+  BOOST_CHECK(got == std::vector<uint32_t>({0}));
+  int p[2] = {5, 5};
+  BOOST_CHECK_EQUAL(grid.findPoint(p), 0);
+}
