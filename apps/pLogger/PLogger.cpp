@@ -239,6 +239,13 @@ bool PLogger::OnConnectToServer() {
   return true;
 }
 
+bool PLogger::OnDisconnectFromServer() {
+  // The DB keeps no mail for a client that is gone (and cuts off one that reads too slowly).
+  std::cerr << GetAppName()
+            << ": lost the MOOSDB connection; postings made until it is back are not logged\n";
+  return true;
+}
+
 bool PLogger::OnNewMail(MOOSMSG_LIST& mail) {
   const double now = MOOSTime();
   for (const CMOOSMsg& msg : mail) handleMessage(msg, now);

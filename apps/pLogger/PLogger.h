@@ -26,6 +26,7 @@ class PLogger : public CMOOSApp {
  protected:
   bool OnStartUp() override;
   bool OnConnectToServer() override;
+  bool OnDisconnectFromServer() override;
   bool OnNewMail(MOOSMSG_LIST& mail) override;
   bool Iterate() override;
 

@@ -143,11 +143,20 @@ int main(int argc, char** argv) {
     std::printf("%s_lost=%zu\n", tag.c_str(), sent - std::min(sent, logged));
     std::printf("%s_seconds=%.2f\n", tag.c_str(), send_time);
     std::printf("%s_msgs_per_s=%.0f\n", tag.c_str(), logged / send_time);
+    // Until pLogger had written the last message and exited: what it really sustained.
+    const double end_to_end = seconds(Clock::now() - start);
+    std::printf("%s_end_to_end_msgs_per_s=%.0f\n", tag.c_str(), logged / end_to_end);
     std::printf("%s_cpu_percent=%.1f\n", tag.c_str(), 100.0 * cpu / send_time);
     std::printf("%s_alog_mb=%.1f\n", tag.c_str(), fs::file_size(alog) / 1e6);
     std::printf("%s_shutdown_s=%.2f\n", tag.c_str(), stop_time);
     std::printf("%s_exit_code=%d\n", tag.c_str(), WIFEXITED(status) ? WEXITSTATUS(status) : -1);
-    if (logged != sent || !WIFEXITED(status) || WEXITSTATUS(status) != 0) rc = 1;
+    if (logged != sent || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      // Say why: pLogger's and the DB's own words (a cut-off names the queue bound).
+      std::cerr << "pLogger stderr:\n"
+                << logger.errorOutput() << "MOOSDB output:\n"
+                << db.process().output() << db.process().errorOutput();
+      rc = 1;
+    }
   } catch (const std::exception& e) {
     std::cerr << "plogger_bench: " << e.what() << "\n";
     rc = 1;
