@@ -77,9 +77,11 @@ void PMarinePID::registerVariables() {
 
 bool PMarinePID::OnNewMail(MOOSMSG_LIST& mail) {
   AppCastingMOOSApp::OnNewMail(mail);
+  // Freshness is judged by arrival time on our own clock, so skew between the poster's
+  // clock and ours cannot make inputs look stale.
+  const double t = MOOSTime();
   for (const CMOOSMsg& msg : mail) {
     const std::string key = msg.GetKey();
-    const double t = msg.GetTime();
     if (key == "IVPHELM_STATE") {
       m_helm_state = msg.GetString();
       m_helm_state_ok = strBegins(toupper(m_helm_state), "DRIVE");
