@@ -85,10 +85,10 @@ bool BHV_Waypoint::setParam(std::string param, std::string value) {
   if (param == "wptflag" || param == "cycleflag") {
     auto flag = VarDataPair::parseFlag(value);
     if (!flag) return false;
-    flag->key = "repeatable";
     (param == "wptflag" ? m_wpt_flags : m_cycle_flags).push_back(*flag);
     return true;
   }
+  if (param == "wptflag_on_start") return setBooleanOnString(m_wptflag_on_start, value);
   if (param == "efficiency_measure") {
     const std::string v = tolower(value);
     return v == "off" || v == "all";
@@ -137,21 +137,25 @@ IvPFunction* BHV_Waypoint::onRunState() {
     postWMessage("No waypoints given.");
     return nullptr;
   }
+  m_osx = osx;
+  m_osy = osy;
   if (m_first_run) {
     // The first leg starts where the vehicle is when the behavior first runs.
     m_engine.setPrevPoint(osx, osy);
+    m_reached = XYPoint(osx, osy);
     m_first_run = false;
     postMessage("VIEW_SEGLIST", m_engine.getSegList().get_spec());
+    if (m_wptflag_on_start) postEventFlags(m_wpt_flags);
   }
 
   const auto status = m_engine.setNextWaypoint(osx, osy);
   if (status == WaypointEngine::Status::Advanced || status == WaypointEngine::Status::Cycled ||
       status == WaypointEngine::Status::Completed) {
     m_reached = m_engine.getPrevPoint();
-    postEventFlags(m_wpt_flags, osx, osy);
+    postEventFlags(m_wpt_flags);
   }
   if (status == WaypointEngine::Status::Cycled || status == WaypointEngine::Status::Completed) {
-    postEventFlags(m_cycle_flags, osx, osy);
+    postEventFlags(m_cycle_flags);
     postMessage(suffixed("CYCLE_INDEX"), static_cast<double>(m_engine.getCycles()));
   }
   if (status == WaypointEngine::Status::Cycled) {
@@ -194,25 +198,28 @@ void BHV_Waypoint::postStatus(double osx, double osy) {
   postMessage(suffixed(m_index_var), static_cast<double>(m_engine.getCurrIndex()));
 }
 
-void BHV_Waypoint::postEventFlags(const std::vector<VarDataPair>& flags, double osx, double osy) {
-  const XYPoint next = m_engine.getPoint();
-  const std::pair<const char*, double> macros[] = {
-      {"X", osx},      {"Y", osy},      {"OSX", osx},          {"OSY", osy},
-      {"NX", next.x()}, {"NY", next.y()}, {"PX", m_reached.x()}, {"PY", m_reached.y()}};
-  for (VarDataPair flag : flags) {
+void BHV_Waypoint::postEventFlags(const std::vector<VarDataPair>& flags) {
+  for (const VarDataPair& flag : flags) {
     if (flag.is_string) {
-      for (const auto& [name, v] : macros) {
-        const std::string text = doubleToStringX(v, 2);
-        flag.sval = findReplace(flag.sval, std::string("$[") + name + "]", text);
-        flag.sval = findReplace(flag.sval, std::string("$(") + name + ")", text);
-      }
-    }
-    if (flag.is_string) {
-      postMessage(flag.var, flag.sval, "repeatable");
+      postMessage(flag.var, expandMacros(flag.sval), "repeatable");
     } else {
       postMessage(flag.var, flag.dval, "repeatable");
     }
   }
+}
+
+std::string BHV_Waypoint::expandMacros(std::string text) const {
+  const XYPoint next = m_engine.empty() ? XYPoint(0, 0) : m_engine.getPoint();
+  const std::pair<const char*, double> macros[] = {
+      {"OSX", m_osx},  {"OSY", m_osy},  {"NX", next.x()}, {"NY", next.y()},
+      {"PX", m_reached.x()}, {"PY", m_reached.y()}, {"X", m_osx}, {"Y", m_osy},
+      {"SPEED", cruiseSpeed()}};
+  for (const auto& [name, v] : macros) {
+    const std::string value = doubleToStringX(v, 2);
+    text = findReplace(text, std::string("$[") + name + "]", value);
+    text = findReplace(text, std::string("$(") + name + ")", value);
+  }
+  return IvPBehavior::expandMacros(text);
 }
 
 void BHV_Waypoint::postViewPoints(bool active, const XYPoint& steer) {

@@ -18,12 +18,15 @@ class BHV_Waypoint : public IvPBehavior {
   IvPFunction* onRunState() override;
   void onIdleState() override;
   void onCompleteState() override;
+  // Adds SPEED and the position macros X, Y (ownship, also OSX, OSY), NX, NY (next
+  // waypoint), PX, PY (the one just reached), in $[..] and $(..) forms.
+  std::string expandMacros(std::string text) const override;
 
  private:
   bool setPoints(const std::string& param, const std::string& value);
   double cruiseSpeed() const;
   void postStatus(double osx, double osy);
-  void postEventFlags(const std::vector<VarDataPair>& flags, double osx, double osy);
+  void postEventFlags(const std::vector<VarDataPair>& flags);
   void postViewPoints(bool active, const XYPoint& steer = XYPoint());
   IvPFunction* buildFunction(double osx, double osy, const XYPoint& steer);
   std::string suffixed(const std::string& var) const;
@@ -42,6 +45,10 @@ class BHV_Waypoint : public IvPBehavior {
   std::vector<VarDataPair> m_wpt_flags;
   std::vector<VarDataPair> m_cycle_flags;
 
+  bool m_wptflag_on_start = false;
+
   bool m_first_run = true;
+  double m_osx = 0;
+  double m_osy = 0;
   XYPoint m_reached;  // the waypoint reached last, for the $[PX] $[PY] macros
 };

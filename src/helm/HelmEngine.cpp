@@ -343,6 +343,7 @@ void HelmEngine::startHelm(HelmIterationResult& out) {
     postLifeEvent(out, LifeEvent{m_buffer.getCurrTime(), m_iteration, bhv.getDescriptor(),
                                  bhv.getBehaviorType(), "spawn", "helm startup"});
     try {
+      bhv.postFlags("configflags");
       bhv.onHelmStart();
     } catch (const std::exception& e) {
       failBehavior(*slot, std::string("onHelmStart threw: ") + e.what(), out);
@@ -380,8 +381,9 @@ void HelmEngine::spawnFromUpdates(HelmIterationResult& out) {
       bhv.ignoreUpdateOnce(update);
       postLifeEvent(out, LifeEvent{m_buffer.getCurrTime(), m_iteration, bhv.getDescriptor(),
                                    tmpl.type, "spawn", update});
-      bhv.postFlags("spawnflags");
       try {
+        bhv.postFlags("spawnflags");
+        bhv.postFlags("configflags");
         bhv.onHelmStart();
       } catch (...) {
         failBehavior(*slot, "onHelmStart threw", out);

@@ -52,7 +52,8 @@ bool IvPBehavior::setParam(std::string param, std::string value) {
     return true;
   }
   if (param == "runflag" || param == "idleflag" || param == "activeflag" ||
-      param == "inactiveflag" || param == "endflag" || param == "spawnflag")
+      param == "inactiveflag" || param == "endflag" || param == "spawnflag" ||
+      param == "configflag")
     return setFlag(param + "s", value);
   if (param == "updates") return setNonWhiteVarOnString(m_update_var, value);
   if (param == "duration") {
@@ -237,15 +238,17 @@ void IvPBehavior::postFlags(const std::string& flag_type) {
   auto it = m_flags.find(flag_type);
   if (it == m_flags.end()) return;
   for (VarDataPair flag : it->second) {
-    // The macros every behavior knows; behaviors with more (waypoint indices...) post
-    // those flags themselves.
-    if (flag.is_string) {
-      flag.sval = findReplace(flag.sval, "$[OWNSHIP]", m_us_name);
-      flag.sval = findReplace(flag.sval, "$[BHVNAME]", m_descriptor);
-      flag.sval = findReplace(flag.sval, "$[BHVTYPE]", m_behavior_type);
-    }
+    if (flag.is_string) flag.sval = expandMacros(flag.sval);
     addMessage(flag);
   }
+}
+
+std::string IvPBehavior::expandMacros(std::string text) const {
+  if (text.find("$[") == std::string::npos) return text;
+  text = findReplace(text, "$[OWNSHIP]", m_us_name);
+  text = findReplace(text, "$[BHVNAME]", m_descriptor);
+  text = findReplace(text, "$[BHVTYPE]", m_behavior_type);
+  return findReplace(text, "$[DUR_RUN_TIME]", doubleToStringX(m_duration_elapsed, 1));
 }
 
 void IvPBehavior::setComplete() {

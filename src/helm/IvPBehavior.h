@@ -42,6 +42,9 @@ class IvPBehavior {
   virtual void onCompleteState() {}
   virtual void onIdleToRunState() {}
   virtual void onRunToIdleState() {}
+  // Expands $[MACRO]s in flag values. The superclass knows OWNSHIP, BHVNAME, BHVTYPE and
+  // DUR_RUN_TIME (seconds on the duration clock); a behavior adds its own and calls this.
+  virtual std::string expandMacros(std::string text) const;
 
   // ---- Invoked by the helm (not overloadable).
   // Applies this iteration's `updates` posts addressed to this behavior (guide §7.2.5).
@@ -50,7 +53,7 @@ class IvPBehavior {
   // Duration time-out, nostarve staleness, run conditions, and a usable domain.
   bool isRunnable();
   // flag_type: "runflags", "idleflags", "activeflags", "inactiveflags", "endflags",
-  // "spawnflags".
+  // "spawnflags", "configflags".
   void postFlags(const std::string& flag_type);
 
   // ---- Helm-side plumbing.
