@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "MissionFile.h"
-#include "PokeCommandLine.h"
+#include "ServerAddress.h"
 #include "XMS.h"
 #include "XMSCommandLine.h"
 

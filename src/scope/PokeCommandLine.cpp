@@ -2,10 +2,6 @@
 
 #include "MBUtils.h"
 
-bool isMissionFileName(const std::string& arg) {
-  return !strBegins(arg, "-") && (strEnds(arg, ".moos") || strEnds(arg, ".moos++"));
-}
-
 PokeCommandLine PokeCommandLine::parse(const std::vector<std::string>& args) {
   PokeCommandLine cl;
   for (const std::string& arg : args) {

@@ -24,6 +24,3 @@ struct PokeCommandLine {
   // The framework arguments with the server address added.
   std::vector<std::string> frameworkArgs() const;
 };
-
-// True for "*.moos" and "*.moos++".
-bool isMissionFileName(const std::string& arg);

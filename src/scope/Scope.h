@@ -38,7 +38,8 @@ class Scope {
   // Run-time changes from the console (53.3.3, 53.6).
   void includeProcess(const std::string& name);
   void excludeProcess(const std::string& name);
-  // 'a': back to the variables shown at start-up (no --all, no included processes).
+  // 'a': back to the variables shown at start-up (display_all and sources as configured,
+  // no included or excluded processes).
   void revertToStartup();
 
   // The variables the scoping report lists, in name order, after the filter, the masks and
@@ -54,7 +55,6 @@ class Scope {
   }
   const HistoryLog& history() const { return history_; }
   const ProcessTable& processes() const { return procs_; }
-  ProcessTable& processes() { return procs_; }
   const std::optional<std::string>& procWatchSummary() const { return proc_watch_summary_; }
 
  private:

@@ -80,5 +80,9 @@ void promptForServer(ServerAddress& address, std::istream& in, std::ostream& out
   out << "  The port is set to \"" << *address.port << "\"\n" << std::flush;
 }
 
+bool isMissionFileName(const std::string& arg) {
+  return !strBegins(arg, "-") && (strEnds(arg, ".moos") || strEnds(arg, ".moos++"));
+}
+
 std::string hostArgument(const std::string& host) { return "--moos_host=" + host; }
 std::string portArgument(int port) { return "--moos_port=" + std::to_string(port); }

@@ -21,6 +21,9 @@ bool takeServerOption(const std::string& arg, ServerAddress& address, std::strin
 // An empty answer (or end of input) takes the default; a bad port is asked again.
 void promptForServer(ServerAddress& address, std::istream& in, std::ostream& out);
 
+// True for a mission file argument: "*.moos" or "*.moos++".
+bool isMissionFileName(const std::string& arg);
+
 // The framework's spelling of the address, for an app's argument list.
 std::string hostArgument(const std::string& host);
 std::string portArgument(int port);

@@ -1,7 +1,6 @@
 #include "XMSCommandLine.h"
 
 #include "MBUtils.h"
-#include "PokeCommandLine.h"
 
 namespace {
 
