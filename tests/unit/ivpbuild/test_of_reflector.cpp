@@ -304,3 +304,29 @@ BOOST_AUTO_TEST_CASE(three_dimensions) {
   BOOST_REQUIRE(f->evalPoint({7, 12, 4}, v));
   BOOST_CHECK_CLOSE(v, 100, 1e-9);
 }
+
+BOOST_AUTO_TEST_CASE(queued_refinements_and_repeatable_builds) {
+  Fig34 aof;
+  auto build = [&] {
+    OF_Reflector r(&aof);
+    r.setParam("uniform_piece", "discrete @ x:50,y:50");
+    r.setParam("refine_region", "native @ x:-50:150,y:-250:-50");
+    r.setParam("refine_piece", "discrete @ x:10,y:10");
+    r.setParam("refine_region", "native @ x:30:70,y:-170:-130");  // a second, nested pair
+    r.setParam("refine_piece", "discrete @ x:2,y:2");
+    r.setParam("smart_amount", 50);
+    r.setParam("auto_peak", "true");
+    r.create();
+    return std::unique_ptr<IvPFunction>(r.extractIvPFunction());
+  };
+  std::unique_ptr<IvPFunction> a = build(), b = build();
+  requireCoverage(a.get());
+  BOOST_REQUIRE_EQUAL(a->size(), b->size());
+  for (int i = 0; i < a->size(); ++i) BOOST_CHECK(a->getPDMap()->bx(i) == b->getPDMap()->bx(i));
+  // Inside the inner region no piece is wider than 2 points.
+  for (const IvPBox& box : a->getPDMap()->boxes())
+    if (box.pt(0, 0) >= 280 && box.pt(0, 1) <= 320 && box.pt(1, 0) >= 80 && box.pt(1, 1) <= 120) {
+      BOOST_CHECK_LE(box.extent(0), 2);
+      BOOST_CHECK_LE(box.extent(1), 2);
+    }
+}
