@@ -114,11 +114,12 @@ void BackgroundWriter::run() {
         if (fds_[i] == failures.front().first)
           problem_ = paths_[i] + ": " + failures.front().second;
       if (stopping_) {
-        // Last attempt failed: what is left cannot be written, so it is counted as lost.
-        for (const Chunk& c : kept) dropped_bytes_ += c.bytes.size() - c.done;
-        for (const Chunk& c : queue_) dropped_bytes_ += c.bytes.size() - c.done;
-        queue_.clear();
-        pending_ = 0;
+        // Last attempt failed: those bytes cannot be written, so they count as lost. What
+        // was queued meanwhile still gets its own attempt on the next turn.
+        for (const Chunk& c : kept) {
+          dropped_bytes_ += c.bytes.size() - c.done;
+          pending_ -= c.bytes.size() - c.done;
+        }
       } else {
         // Before what arrived meanwhile, to keep each file's order.
         while (!kept.empty()) {
