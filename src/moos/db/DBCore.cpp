@@ -443,7 +443,6 @@ void DBCore::clearAll() {
     v->last.m_sSrcAux = aux;
     v->last.m_sOriginatingCommunity = community;
     v->shared_value.reset();
-    v->type = MOOS_NOT_SET;
     v->written_at = -1;
     v->writes = v->writes_at_stamp = 0;
     v->freq = 0;

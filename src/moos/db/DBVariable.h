@@ -27,7 +27,8 @@ struct Subscription {
 struct DBVariable {
   explicit DBVariable(std::string name_) : name(std::move(name_)) {}
 
-  bool written() const { return type != MOOS_NOT_SET; }
+  // Written since creation or the last DB_CLEAR; the next write locks the type anew.
+  bool written() const { return written_at >= 0; }
   // The stored value: large values live in `shared_value` (and `last.m_sVal` is empty).
   const std::string& value() const { return shared_value ? *shared_value : last.m_sVal; }
   Subscription* find(const DBClient* c) {
@@ -50,7 +51,9 @@ struct DBVariable {
   }
 
   std::string name;
-  char type = MOOS_NOT_SET;  // locked by the first write after creation or DB_CLEAR
+  // Locked by the first write after creation or DB_CLEAR; DB_CLEAR leaves the old letter
+  // for the ALL answer, as the original does, until that write.
+  char type = MOOS_NOT_SET;
   CMOOSMsg last;             // the last accepted write, as forwarded
   std::shared_ptr<const std::string> shared_value;  // its value, when held by reference
   double written_at = -1;                           // DB clock

@@ -1,6 +1,6 @@
 # Black-box tests of the MOOSDB program over the wire; each case starts its own DB on a
 # kernel-chosen port, so they run in parallel.
-foreach(t test_moosdb_delivery test_moosdb_clients test_moosdb_bad_peers)
+foreach(t test_moosdb_delivery test_moosdb_clients test_moosdb_bad_peers test_moosdb_vectors)
   moos_unit_test(${t} SOURCES ${t}.cpp LIBS moos_test_support LABELS "integration;moosdb"
                  TIMEOUT 120)
   add_dependencies(${t} MOOSDB)

@@ -1,0 +1,138 @@
+// Compatibility with the original MOOSDB: the client side of captured connections
+// (../shared/spec/moos-wire-vectors) is replayed byte for byte against our DB, and every
+// reply must carry the same messages as the original's (types, names, sources, values,
+// ids), packet for packet. Time stamps differ by nature; the DB_* variables describe a
+// different DB; the one documented deviation (docs/moosdb.md: wildcard unregister removes
+// the filter) is named where it applies.
+#define BOOST_TEST_MODULE moosdb_vectors
+#include <boost/test/unit_test.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "MOOSDBProcess.h"
+#include "WireCodec.h"
+#include "WireTestClient.h"
+
+using moos::test::MOOSDBProcess;
+using moos::test::WireTestClient;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Chunk {
+  bool from_client = false;
+  int number = 0;
+  std::string bytes;
+};
+
+std::vector<Chunk> loadVector(const std::string& file) {
+  const char* shared = std::getenv("MOOSIVP_SHARED");
+  const fs::path path =
+      fs::path(shared ? shared : "../shared") / "spec" / "moos-wire-vectors" / file;
+  std::ifstream in(path);
+  BOOST_REQUIRE_MESSAGE(in, "cannot read " << path);
+  std::vector<Chunk> chunks;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("@ ", 0) == 0) {
+      Chunk c;
+      c.from_client = line.find("C->S") != std::string::npos;
+      c.number = std::atoi(line.c_str() + line.find("chunk=") + 6);
+      chunks.push_back(c);
+    } else if (!line.empty() && line[0] != '#' && !chunks.empty()) {
+      std::istringstream hex(line);
+      std::string byte;
+      while (hex >> byte) chunks.back().bytes += static_cast<char>(std::stoi(byte, nullptr, 16));
+    }
+  }
+  return chunks;
+}
+
+bool describesTheDB(const CMOOSMsg& m) { return m.GetKey().rfind("DB_", 0) == 0; }
+
+std::string describe(const CMOOSMsg& m) {
+  std::ostringstream s;
+  s << m.GetMsgType() << m.GetType() << " key=" << m.GetKey() << " src=" << m.GetSource()
+    << " id=" << m.GetMsgID();
+  if (m.GetMsgType() == MOOS_NOTIFY) {
+    s << " aux=" << m.GetSourceAux() << " community=" << m.GetCommunity();
+    if (m.IsDouble())
+      s << " dval=" << m.GetDouble();
+    else if (m.GetKey() != "VAR_SUMMARY")  // lists every variable, the DB_* ones included
+      s << " sval=" << m.GetString();
+  }
+  if (m.GetMsgType() == MOOS_WELCOME || m.GetMsgType() == MOOS_POISON)
+    s << " sval=" << m.GetString() << " community=" << m.GetCommunity();
+  return s.str();
+}
+
+std::vector<std::string> comparable(const std::vector<CMOOSMsg>& msgs) {
+  std::vector<std::string> out;
+  for (const CMOOSMsg& m : msgs)
+    if (!describesTheDB(m)) out.push_back(describe(m));
+  return out;
+}
+
+// Replays `file`; `adjust(chunk, expected)` may edit the expectation for a server chunk.
+void replay(const std::string& file,
+            const std::function<void(int, std::vector<std::string>&)>& adjust = {}) {
+  MOOSDBProcess db({"--moos_community=wiretest"});
+  WireTestClient c(db.port());
+  for (const Chunk& chunk : loadVector(file)) {
+    if (chunk.from_client) {
+      c.sendRaw(chunk.bytes);
+      continue;
+    }
+    std::vector<CMOOSMsg> original;
+    std::string why;
+    BOOST_REQUIRE(moos::wire::decodePacket(chunk.bytes, original, why));
+    std::vector<std::string> expected = comparable(original);
+    if (adjust) adjust(chunk.number, expected);
+    auto ours = c.receivePacket(5);
+    BOOST_REQUIRE_MESSAGE(ours, file << " chunk " << chunk.number << ": no reply");
+    const std::vector<std::string> got = comparable(*ours);
+    auto joined = [](const std::vector<std::string>& v) {
+      std::string out;
+      for (const auto& x : v) out += "\n    " + x;
+      return out;
+    };
+    BOOST_TEST(got == expected, file << " chunk " << chunk.number << "\n  ours:" << joined(got)
+                                     << "\n  original:" << joined(expected));
+  }
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(spec_client_echo_type_lock_and_all) {
+  replay("13-spec-client-all-request.hex");
+}
+
+BOOST_AUTO_TEST_CASE(sync_client_with_the_real_library) { replay("03-sync-client.hex"); }
+
+BOOST_AUTO_TEST_CASE(sync_server_requests_and_command) {
+  replay("21-sync-server-requests.hex", [](int chunk, std::vector<std::string>& expected) {
+    // After the wildcard unregister the original still delivers Q_W2, a variable created
+    // later, because it keeps the filter; ours removes it (docs/moosdb.md, item 3).
+    std::erase_if(expected, [&](const std::string& s) {
+      return chunk == 13 && s.find("key=Q_W2") != std::string::npos;
+    });
+  });
+}
+
+BOOST_AUTO_TEST_CASE(duplicate_name) {
+  MOOSDBProcess db({"--moos_community=wiretest"});
+  WireTestClient first(db.port()), second(db.port());
+  const auto a = loadVector("11-duplicate-name-first.hex");
+  const auto b = loadVector("12-duplicate-name-poisoned.hex");
+  first.sendRaw(a[0].bytes + a[1].bytes);
+  BOOST_REQUIRE(first.receivePacket(5));
+  second.sendRaw(b[0].bytes + b[1].bytes);
+  auto poison = second.receivePacket(5);
+  BOOST_REQUIRE(poison);
+  std::vector<CMOOSMsg> original;
+  std::string why;
+  BOOST_REQUIRE(moos::wire::decodePacket(b[2].bytes, original, why));
+  BOOST_TEST(comparable(*poison) == comparable(original));
+}
