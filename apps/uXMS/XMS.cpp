@@ -70,10 +70,11 @@ void XMS::DeclareParams() {
         boolInto(c.display_all));
   t.add("display_history_var", "bool", "true", "show the variable name in the history mode",
         boolInto(c.display_history_var));
-  t.add("trunc_data", "int 0|[10,1000]", "0", "truncate string values to N characters (0: no)",
+  t.add("trunc_data", "int 0|[10,1000] or bool", "0",
+        "truncate string values to N characters (0 or false: no; true: 40)",
         [&c](const std::string& v, std::string& why) {
           if (c.setTruncation(v)) return true;
-          why = "expected 0 or a length in [10,1000]";
+          why = "expected true, false, 0 or a length in [10,1000]";
           return false;
         });
   t.add("wrap_data", "bool", "false", "wrap long string values over several lines",

@@ -61,6 +61,12 @@ void ScopeSettings::addVars(const std::string& comma_list) { addNames(vars, comm
 void ScopeSettings::addSources(const std::string& comma_list) { addNames(sources, comma_list); }
 
 bool ScopeSettings::setTruncation(const std::string& text) {
+  // The guide documents trunc_data both as a Boolean and as a length; both are accepted.
+  bool on = false;
+  if (setBooleanOnString(on, stripBlankEnds(text))) {
+    trunc = on;
+    return true;
+  }
   unsigned len = 0;
   if (!setUIntOnString(len, stripBlankEnds(text))) return false;
   if (len == 0) {

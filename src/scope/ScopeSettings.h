@@ -55,5 +55,6 @@ struct ScopeSettings {
   void addVars(const std::string& comma_list);
   void addSources(const std::string& comma_list);
   // `trunc_data = N` / --trunc=N: N in [10, 1000] switches truncation on at N; 0 off.
+  // `true`/`false` switch it on (at the current length) or off.
   bool setTruncation(const std::string& text);
 };

@@ -370,3 +370,23 @@ BOOST_AUTO_TEST_CASE(include_and_exclude_a_process_through_the_terminal) {
   BOOST_CHECK(contains(r, "DEPLOY"));
   BOOST_CHECK(!contains(r, "GPS_X"));
 }
+
+BOOST_AUTO_TEST_CASE(run_alias_as_pantler_passes_it_names_block_and_client) {
+  MOOSDBProcess db;
+  WireTestClient gps(db.port());
+  gps.handshake("iGPS");
+  gps.notify("GPS_SPEED", 0.0);
+  gps.notify("GPS_X", std::string("19.3,"));
+  settle(gps);
+  const std::string mission = moos::test::writeTempFile(
+      "ServerHost = 127.0.0.1\nServerPort = " + std::to_string(db.port()) +
+          "\nProcessConfig = uXMS_GPS\n{\n  SOURCE = iGPS\n  trunc_data = true\n}\n",
+      ".moos");
+  const std::string r = lastReport(runUntilDone({mission, "uXMS_GPS"}));
+  std::remove(mission.c_str());
+  BOOST_TEST_MESSAGE(r);
+  BOOST_CHECK(contains(r, "uXMS_GPS #1"));  // the alias, without a random suffix
+  BOOST_CHECK(contains(r, "0/0("));         // no configuration warnings
+  BOOST_CHECK(contains(r, "GPS_SPEED"));
+  BOOST_CHECK(contains(r, "\"19.3,\""));
+}

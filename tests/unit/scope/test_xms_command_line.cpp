@@ -103,3 +103,18 @@ BOOST_AUTO_TEST_CASE(bad_values_are_problems) {
     BOOST_CHECK_MESSAGE(!parse({bad}).problems.empty(), bad);
   BOOST_CHECK_EQUAL(*parse({"--reports=3"}).reports, 3u);
 }
+
+BOOST_AUTO_TEST_CASE(trunc_data_as_boolean_or_length) {
+  ScopeSettings s;
+  BOOST_CHECK(s.setTruncation("true"));
+  BOOST_CHECK(s.trunc);
+  BOOST_CHECK_EQUAL(s.trunc_len, ScopeSettings::kDefaultTruncLen);
+  BOOST_CHECK(s.setTruncation("false"));
+  BOOST_CHECK(!s.trunc);
+  BOOST_CHECK(s.setTruncation("100"));
+  BOOST_CHECK_EQUAL(s.trunc_len, 100u);
+  BOOST_CHECK(s.setTruncation("0"));
+  BOOST_CHECK(!s.trunc);
+  BOOST_CHECK(!s.setTruncation("9"));
+  BOOST_CHECK(!s.setTruncation("1001"));
+}
