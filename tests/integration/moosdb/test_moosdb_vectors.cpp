@@ -103,7 +103,41 @@ void replay(const std::string& file,
   }
 }
 
+// For asynchronous clients the packet boundaries differ by design (ours pushes mail at once,
+// the original holds some until the client sends), so the whole stream of messages is
+// compared instead, TIMING echoes left out.
+void replayStream(const std::string& file) {
+  MOOSDBProcess db({"--moos_community=wiretest"});
+  WireTestClient c(db.port());
+  std::vector<std::string> expected, got;
+  auto keep = [](const std::vector<CMOOSMsg>& msgs, std::vector<std::string>& into) {
+    for (const CMOOSMsg& m : msgs)
+      if (m.GetMsgType() != MOOS_TIMING && !describesTheDB(m)) into.push_back(describe(m));
+  };
+  for (const Chunk& chunk : loadVector(file)) {
+    if (chunk.from_client) {
+      c.sendRaw(chunk.bytes);
+    } else {
+      std::vector<CMOOSMsg> original;
+      std::string why;
+      BOOST_REQUIRE(moos::wire::decodePacket(chunk.bytes, original, why));
+      keep(original, expected);
+    }
+    while (auto p = c.receivePacket(0.05)) keep(*p, got);
+  }
+  while (got.size() < expected.size()) {
+    auto p = c.receivePacket(5);
+    if (!p) break;
+    keep(*p, got);
+  }
+  BOOST_TEST(got == expected, boost::test_tools::per_element());
+}
+
 }  // namespace
+
+BOOST_AUTO_TEST_CASE(async_client_with_the_real_library) {
+  replayStream("07-async-client-requests.hex");
+}
 
 BOOST_AUTO_TEST_CASE(spec_client_echo_type_lock_and_all) {
   replay("13-spec-client-all-request.hex");
