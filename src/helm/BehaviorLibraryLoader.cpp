@@ -30,8 +30,10 @@ void loadBehaviorDirectory(const std::string& dir, BehaviorRegistry& registry,
     const std::string type = file.substr(3, file.size() - 6);
     if (registry.knows(type)) continue;
     try {
+      // rtld_now: a symbol the library lacks is a load error naming the file, not a crash
+      // at the first call.
       auto lib = std::make_shared<boost::dll::shared_library>(
-          path, boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local);
+          path, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
       if (!lib->has("createBehavior")) {
         report.lines.push_back("  About to load behavior library: " + type + " ... FAILED");
         report.errors.push_back(path.string() + ": no createBehavior() factory");

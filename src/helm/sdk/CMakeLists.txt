@@ -1,15 +1,16 @@
-# The behavior SDK as a package: one static archive (the helm, logic, IvPBuild, IvP core
-# and util objects, all position-independent) plus their headers, found by out-of-tree
+# The behavior SDK as a package: one static archive (the helm, logic, IvPBuild, IvP core,
+# geometry and util objects, all position-independent) plus their headers, found by out-of-tree
 # behavior projects with find_package(IvPHelm CONFIG REQUIRED) and linked as
 # IvPHelm::IvPHelm. Works from this build tree (-DIvPHelm_DIR=<build>) and from an install
 # prefix (cmake --install <build> --component ivphelm_sdk --prefix <dir>).
 add_library(ivphelm_sdk STATIC
   $<TARGET_OBJECTS:helm> $<TARGET_OBJECTS:logic> $<TARGET_OBJECTS:ivpbuild>
-  $<TARGET_OBJECTS:ivpcore> $<TARGET_OBJECTS:moos_util>)
+  $<TARGET_OBJECTS:ivpcore> $<TARGET_OBJECTS:geometry> $<TARGET_OBJECTS:moos_util>)
 set_target_properties(ivphelm_sdk PROPERTIES LINKER_LANGUAGE CXX OUTPUT_NAME ivphelm)
 
 set(IVPHELM_HEADER_DIRS
   ${PROJECT_SOURCE_DIR}/src/helm ${PROJECT_SOURCE_DIR}/src/logic ${PROJECT_SOURCE_DIR}/src/util
+  ${PROJECT_SOURCE_DIR}/src/geometry
   ${PROJECT_SOURCE_DIR}/lib_ivpbuild ${PROJECT_SOURCE_DIR}/lib_ivpcore)
 set(IVPHELM_HEADERS "")
 foreach(dir ${IVPHELM_HEADER_DIRS})

@@ -51,9 +51,14 @@ void checkCruiseLoads(const fs::path& dir) {
                                     "c.bhv");
   helm.configure(file);
   BOOST_REQUIRE(helm.getConfigProblems().empty());
+  helm.handleMail("NAV_X", 3.0);
+  helm.handleMail("NAV_Y", 4.0);
   auto r = helm.iterate(1);
   BOOST_REQUIRE(r.decided);
   BOOST_CHECK_CLOSE(r.decision["speed"], 2.4, 1e-9);
+  bool viewed = false;
+  for (const auto& p : r.posts) viewed |= p.var == "VIEW_POINT" && p.sval.find("x=3") != std::string::npos;
+  BOOST_CHECK(viewed);
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
-// The docs/helm.md example: prefers one speed, built with a ZAIC_PEAK.
+// The docs/helm.md example: prefers one speed, built with a ZAIC_PEAK; posts its position
+// as a VIEW_POINT to show the geometry headers are part of the SDK.
 #include "BuildUtils.h"
 #include "IvPBehavior.h"
 #include "MBUtils.h"
+#include "XYPoint.h"
 #include "ZAIC_PEAK.h"
 
 class BHV_Cruise : public IvPBehavior {
@@ -16,6 +18,10 @@ class BHV_Cruise : public IvPBehavior {
     return false;
   }
   IvPFunction* onRunState() override {
+    bool okx = false;
+    bool oky = false;
+    const XYPoint here(getBufferDoubleVal("NAV_X", okx), getBufferDoubleVal("NAV_Y", oky));
+    if (okx && oky) postMessage("VIEW_POINT", here.get_spec());
     ZAIC_PEAK zaic(m_domain, "speed");
     zaic.setSummit(m_speed);
     zaic.setBaseWidth(0.5);
