@@ -28,7 +28,14 @@ extern "C" void restoreAndReraise(int sig) {
 }  // namespace
 
 ConsoleInput::ConsoleInput() {
-  if (!isatty(STDIN_FILENO) || tcgetattr(STDIN_FILENO, &g_saved) != 0) return;
+  if (!isatty(STDIN_FILENO)) return;
+  // A background process (`uXMS &`, or launched by pAntler in its own group) that touched
+  // the terminal would be stopped by SIGTTIN/SIGTTOU; it goes without keys instead.
+  if (tcgetpgrp(STDIN_FILENO) != getpgrp()) {
+    open_ = false;
+    return;
+  }
+  if (tcgetattr(STDIN_FILENO, &g_saved) != 0) return;
   termios raw = g_saved;
   raw.c_lflag &= ~static_cast<tcflag_t>(ICANON | ECHO);
   raw.c_cc[VMIN] = 0;
