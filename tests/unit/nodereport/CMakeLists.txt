@@ -1,0 +1,3 @@
+moos_unit_test(test_node_record SOURCES test_node_record.cpp LIBS node_report LABELS unit nodereport)
+moos_unit_test(test_node_reporter SOURCES test_node_reporter.cpp LIBS node_report
+               LABELS unit nodereport)
