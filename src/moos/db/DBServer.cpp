@@ -499,7 +499,17 @@ void DBServer::Impl::run() {
   accept();
   scheduleSweep();
   scheduleStatus();
-  io_.run();
+  // A handler that throws (out of memory for a huge packet, say) must not take the DB down:
+  // Asio can resume the loop. The connection involved has no pending read any more, so the
+  // sweep times it out.
+  for (;;) {
+    try {
+      io_.run();
+      return;
+    } catch (const std::exception& e) {
+      log(std::string("internal error in a handler: ") + e.what() + "; continuing");
+    }
+  }
 }
 
 DBServer::DBServer(DBServerOptions options, std::function<void(const std::string&)> log)
