@@ -178,7 +178,9 @@ LogSessionOptions PLogger::sessionOptions() const {
 bool PLogger::startSession(std::string& error) {
   // LOGSTART is this process's MOOS time without the skew to the DB, as in the original.
   log_start_ = MOOSLocalTime();
-  if (!session_.open(sessionOptions(), std::time(nullptr), error)) return false;
+  const std::time_t wall_clock = std::time(nullptr);
+  if (!session_.open(sessionOptions(), wall_clock, error)) return false;
+  session_wall_clock_ = wall_clock;
   for (const std::string& note : session_.notes())
     std::cerr << GetAppName() << ": " << note << "\n";
   std::cout << "Logging to " << session_.folder() << "\n";
@@ -310,6 +312,10 @@ void PLogger::restartSession() {
   restart_requested_ = false;
   const std::string old_folder = session_.folder();
   if (!session_.close()) runWarning("lines were lost closing " + old_folder);
+  // A stamped name only changes with the second; opening the same name again would
+  // truncate the session just closed.
+  while (time_stamp_ && std::time(nullptr) == session_wall_clock_)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   Notify("MOOS_DEBUG", "Closing : " + old_folder);
   std::string error;
   if (!startSession(error)) {

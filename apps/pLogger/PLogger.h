@@ -6,6 +6,7 @@
 #pragma once
 
 #include <atomic>
+#include <ctime>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -82,6 +83,7 @@ class PLogger : public CMOOSApp {
   std::string cmd_var_;    // <APPNAME>_CMD
   std::string community_;  // the global Community until the DB names its own
   double log_start_ = 0;
+  std::time_t session_wall_clock_ = 0;  // names the current session's folder
   double last_directory_post_ = 0;
   bool restart_requested_ = false;
   std::atomic<int> shutdown_requests_{0};

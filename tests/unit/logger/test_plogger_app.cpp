@@ -20,13 +20,14 @@ struct Fixture {
   InProcessComms comms{"pLogger", "alpha"};
   PLogger app;
   std::string mission_path;
+  bool time_stamp = false;  // plain names keep file() simple
 
   bool start(const std::string& block, const std::string& globals = "") {
     mission_path = dir.str() + "/m.moos";
-    const std::string text = globals + "ProcessConfig = pLogger\n{\n  File = LOG\n" +
-                             "  FileTimeStamp = false\n  PATH = " + dir.str() + "\n" +
-                             "  LoggingDirectorySummaryFile = " + dir.str() + "/last\n" + block +
-                             "}\n";
+    const std::string text =
+        globals + "ProcessConfig = pLogger\n{\n  File = LOG\n" +
+        "  FileTimeStamp = " + (time_stamp ? "true" : "false") + "\n  PATH = " + dir.str() + "\n" +
+        "  LoggingDirectorySummaryFile = " + dir.str() + "/last\n" + block + "}\n";
     std::ofstream(mission_path) << text;
     std::string error;
     auto mission = MissionFile::load(mission_path, error);
@@ -157,6 +158,53 @@ BOOST_AUTO_TEST_CASE(restart_opens_a_new_session) {
   f.app.Step();
   BOOST_TEST(f.shutdown());
   BOOST_TEST(contains(readFile(f.file("alog")), " A                    x "));
+}
+
+BOOST_AUTO_TEST_CASE(restart_with_stamped_names_keeps_both_sessions) {
+  Fixture f;
+  f.time_stamp = true;
+  BOOST_REQUIRE(f.start("  Log = A @ 0\n"));
+  f.comms.Deliver("A", 1.0, "first", MOOSTime());
+  f.app.Step();
+  f.comms.Deliver("LOGGER_RESTART", std::string("true"), "uPokeDB", MOOSTime());
+  f.app.Step();
+  f.comms.Deliver("A", 2.0, "second", MOOSTime());
+  f.app.Step();
+  BOOST_TEST(f.shutdown());
+  const auto dirs = f.posted("LOGGER_DIRECTORY");
+  BOOST_REQUIRE(dirs.size() == 2u);
+  BOOST_TEST(dirs[0] != dirs[1]);
+  auto alog_of = [](const std::string& folder) {
+    return readFile(folder + "/" + fs::path(folder).filename().string() + ".alog");
+  };
+  BOOST_TEST(contains(alog_of(dirs[0]), " first "));
+  BOOST_TEST(contains(alog_of(dirs[1]), " second "));
+}
+
+BOOST_AUTO_TEST_CASE(sync_log_rows) {
+  Fixture f;
+  BOOST_REQUIRE(f.start("  Log = X @ 0\n  Log = Y @ 0, NOSYNC\n  SyncLog = true @ 0.1\n"));
+  f.comms.Deliver("X", 4.5, "s", MOOSTime());
+  f.app.Step();
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  f.app.Step();
+  BOOST_TEST(f.shutdown());
+  const std::string slog = readFile(f.file("slog"));
+  BOOST_TEST(contains(slog, "%%   (2) X\n"));
+  BOOST_TEST(!contains(slog, ") Y\n"));
+  BOOST_TEST(contains(slog, " 4.5 "));
+}
+
+BOOST_AUTO_TEST_CASE(monitored_variable_that_stays_away) {
+  Fixture f;
+  // At warp 100 the 10 s of MOOS time pass in 0.1 s.
+  BOOST_REQUIRE(f.start("  Log = GPS @ 0, MONITOR\n", "MOOSTimeWarp = 100\n"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  f.app.Step();
+  f.app.Step();
+  BOOST_TEST(f.posted("MOOS_DEBUG") ==
+             std::vector<std::string>{"pLogger: Monitored Variable \"GPS\" is not appearing"});
+  BOOST_TEST(f.shutdown());
 }
 
 BOOST_AUTO_TEST_CASE(mail_waiting_at_shutdown_is_written) {
