@@ -71,9 +71,6 @@ class DBCore {
   void takeCutOff(std::vector<std::pair<ClientId, std::string>>& out);
 
   const DBClient* client(ClientId id) const;
-  size_t clientCount() const { return clients_.size(); }
-  const std::string& dbName() const { return db_name_; }
-  const std::string& community() const { return options_.community; }
   double now() const { return options_.clock(); }
 
  private:
