@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <ctime>
 #include <iomanip>
+#include <set>
 
 #include "MBUtils.h"
 #include "MacroExpander.h"
@@ -197,23 +198,28 @@ std::string PMissionEval::expand(const std::string& text) const {
   return expandMacros(text, [this](const std::string& name) { return macro(name); });
 }
 
-void PMissionEval::postFlags(const std::vector<MissionFlag>& flags) {
+void PMissionEval::postFlags(const std::vector<MissionFlag>& flags,
+                             std::set<std::string>& posted) {
   for (const MissionFlag& f : flags) {
     const std::string value = expand(f.value);
     if (auto number = f.numberValue(value)) Notify(f.var, *number);
     else Notify(f.var, value);
+    posted.insert(f.var);
   }
 }
 
 void PMissionEval::finish() {
   const bool passed = grade() == MissionGrade::Pass;
   reportEvent(std::string("Mission evaluated: ") + gradeText(grade()));
-  postFlags(passed ? m_pass_flags : m_fail_flags);
-  postFlags(m_result_flags);
+  std::set<std::string> posted;
+  postFlags(passed ? m_pass_flags : m_fail_flags, posted);
+  postFlags(m_result_flags, posted);
   Notify("MISSION_LCHECK_STAT", m_sequence.checkStatus());
   m_posted_check_status = m_sequence.checkStatus();
-  Notify("MISSION_RESULT", gradeText(grade()));
-  Notify("MISSION_EVALUATED", "true");
+  // The built-in postings give way to flags the user aimed at the same variables (the
+  // guide's examples all configure result_flag = MISSION_EVALUATED = true).
+  if (!posted.count("MISSION_RESULT")) Notify("MISSION_RESULT", gradeText(grade()));
+  if (!posted.count("MISSION_EVALUATED")) Notify("MISSION_EVALUATED", "true");
   if (m_report_file.empty() || m_report_columns.empty()) return;
   std::vector<std::string> columns;
   for (const std::string& c : m_report_columns) columns.push_back(expand(c));

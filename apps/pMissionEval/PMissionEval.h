@@ -6,6 +6,7 @@
 #pragma once
 
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,8 @@ class PMissionEval : public AppCastingMOOSApp {
   std::vector<std::string> variablesRead() const;
   void update();
   void finish();
-  void postFlags(const std::vector<MissionFlag>& flags);
+  // Posts each flag with its macros expanded; adds the variables to `posted`.
+  void postFlags(const std::vector<MissionFlag>& flags, std::set<std::string>& posted);
   std::string expand(const std::string& text) const;
 
   LogicSequence m_sequence;
