@@ -130,15 +130,16 @@ void BackgroundWriter::run() {
                                       std::chrono::duration<double>(options_.retry_interval_s));
       }
     }
-    if (queue_.empty()) written_.notify_all();
+    if (queue_.empty() || !failures.empty()) written_.notify_all();
   }
   written_.notify_all();
 }
 
 bool BackgroundWriter::waitWritten(double timeout_s) {
   std::unique_lock<std::mutex> lock(mutex_);
-  return written_.wait_for(lock, std::chrono::duration<double>(timeout_s),
-                           [this] { return queue_.empty() && !writing_; });
+  written_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                    [this] { return (queue_.empty() && !writing_) || !problem_.empty(); });
+  return queue_.empty() && !writing_;
 }
 
 void BackgroundWriter::close() {

@@ -37,8 +37,8 @@ class BackgroundWriter {
   std::optional<FileId> open(const std::string& path, std::string& error);
   // Queues `bytes` (taken over; the string is left empty) for writing to `file`.
   void write(FileId file, std::string& bytes);
-  // Waits until everything handed over has been written, up to `timeout_s` real seconds.
-  // True if nothing is left waiting.
+  // Waits until everything handed over has been written, or a write has failed (no use
+  // waiting for a full disk), up to `timeout_s` real seconds. True if nothing is left waiting.
   bool waitWritten(double timeout_s);
   // Writes what is queued (one last attempt for bytes that keep failing), closes the files
   // and stops the thread. Later writes are dropped.
