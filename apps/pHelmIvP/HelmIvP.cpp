@@ -72,6 +72,14 @@ void HelmIvP::declareParams() {
       },
       true);
   t.add(
+      "standby", "seconds", "off",
+      "be a standby helm: take over after this long without another helm's IVPHELM_STATE",
+      [this](const std::string& v, std::string& why) {
+        if (setPosDoubleOnString(m_options.standby, v)) return true;
+        why = "expected a positive number of seconds";
+        return false;
+      });
+  t.add(
       "verbose", "verbose|terse|quiet", "terse", "terminal output per iteration",
       [this](const std::string& v, std::string& why) {
         const std::string mode = tolower(stripBlankEnds(v));
@@ -100,7 +108,8 @@ void HelmIvP::declareInterface() {
       .subscribes("HELM_MAP_CLEAR", "any value clears the duplication filter")
       .subscribes("IVPHELM_REJOURNAL", "the next IVPHELM_SUMMARY is complete")
       .subscribes("<behavior variables>", "conditions, updates, nostarve and info variables")
-      .publishes("IVPHELM_STATE", "DRIVE, PARK or MALCONFIG, every iteration")
+      .subscribes("IVPHELM_STATE", "another helm's heartbeat (standby helm, ch. 5.7)")
+      .publishes("IVPHELM_STATE", "DRIVE, PARK, MALCONFIG, STANDBY, DRIVE+, PARK+, DISABLED")
       .publishes("IVPHELM_ALLSTOP", "clear, or why the helm posts all-stop values")
       .publishes("IVPHELM_SUMMARY", "iteration summary for uHelmScope (journaled)")
       .publishes("IVPHELM_DOMAIN", "the decision domain, once")
@@ -181,6 +190,8 @@ bool HelmIvP::OnNewMail(MOOSMSG_LIST& mail) {
   for (const auto& msg : mail) {
     if (m_ok_skew >= 0 && std::fabs(now - msg.GetTime()) > m_ok_skew) continue;
     const std::string& key = msg.GetKey();
+    // Only another helm's heartbeat matters; this helm's own comes back as mail too.
+    if (key == "IVPHELM_STATE" && msg.GetSource() == GetMOOSName()) continue;
     if (key == "HELM_VERBOSE") {
       const std::string mode = tolower(stripBlankEnds(msg.GetString()));
       if (mode == "verbose" || mode == "terse" || mode == "quiet") m_verbose = mode;
@@ -220,7 +231,8 @@ void HelmIvP::printIteration(const HelmIterationResult& r) {
   if (m_verbose == "quiet") return;
   if (m_verbose == "terse") {
     // The appcast takes the terminal when it reports there; the heartbeat is for the rest.
-    if (!GetTermReporting()) std::cout << (r.decided ? '$' : '*') << std::flush;
+    const char beat = r.state == HelmState::Disabled ? '!' : (r.decided ? '$' : '*');
+    if (!GetTermReporting()) std::cout << beat << std::flush;
     return;
   }
   std::cout << "Iteration: " << r.iteration << " ****\nHelm Summary -----\n";
@@ -243,7 +255,7 @@ void HelmIvP::printIteration(const HelmIterationResult& r) {
 
 bool HelmIvP::buildReport() {
   if (!m_engine) return true;
-  m_msgs << "Helm State:   " << helmStateName(m_engine->getState()) << "\n";
+  m_msgs << "Helm State:   " << m_engine->getStateName() << "\n";
   m_msgs << "AllStop:      " << (m_last.allstop.empty() ? "n/a" : m_last.allstop) << "\n";
   m_msgs << "Iteration:    " << m_engine->getIteration() << "\n";
   m_msgs << "Domain:       " << m_engine->getDomainSpec() << "\n";

@@ -47,6 +47,7 @@ const char* const kOverrideVars[] = {"MOOS_MANUAL_OVERRIDE", "MOOS_MANUAL_OVERID
 HelmEngine::HelmEngine(HelmOptions options, const BehaviorRegistry& registry)
     : m_options(std::move(options)), m_registry(registry) {
   m_state = m_options.start_in_drive ? HelmState::Drive : HelmState::Park;
+  if (m_options.standby > 0) m_state = HelmState::Standby;
   if (m_options.domain.size() == 0) m_problems.push_back("the helm has no decision domain");
 }
 
@@ -152,11 +153,13 @@ void HelmEngine::checkNames() {
 // ---------------------------------------------------------------- mail
 
 void HelmEngine::handleMail(const std::string& var, const std::string& value, double msg_time) {
+  if (m_state == HelmState::Disabled) return;
   m_buffer.setValue(var, value);
   noteMail(var, value, msg_time);
 }
 
 void HelmEngine::handleMail(const std::string& var, double value, double msg_time) {
+  if (m_state == HelmState::Disabled) return;
   m_buffer.setValue(var, value);
   noteMail(var, doubleToStringX(value), msg_time);
 }
@@ -175,6 +178,9 @@ void HelmEngine::noteMail(const std::string& var, const std::string& value, doub
       m_override_time = t;
       m_override_pending = true;
     }
+  } else if (var == "IVPHELM_STATE") {
+    m_other_state = stripBlankEnds(value);
+    m_other_time = m_buffer.getCurrTime();
   } else if (var == "HELM_MAP_CLEAR") {
     m_filter.clear();
   } else if (var == "IVPHELM_REJOURNAL") {
@@ -185,7 +191,8 @@ void HelmEngine::noteMail(const std::string& var, const std::string& value, doub
 std::vector<std::string> HelmEngine::getRegistrations() const {
   std::vector<std::string> vars(std::begin(kOverrideVars), std::end(kOverrideVars));
   for (const auto& v : m_options.other_override_vars) addUnique(vars, v);
-  for (const char* v : {"HELM_MAP_CLEAR", "HELM_VERBOSE", "IVPHELM_REJOURNAL"}) addUnique(vars, v);
+  for (const char* v : {"HELM_MAP_CLEAR", "HELM_VERBOSE", "IVPHELM_REJOURNAL", "IVPHELM_STATE"})
+    addUnique(vars, v);
   for (const auto& v : m_modes.getConditionVars()) addUnique(vars, v);
   for (const auto& s : m_slots)
     for (const auto& v : s->bhv->getInfoVars()) addUnique(vars, v);
@@ -209,6 +216,13 @@ HelmIterationResult HelmEngine::iterate(double t, double utc_time) {
   HelmIterationResult out;
   m_buffer.setCurrTime(t);
   ++m_iterate_calls;
+  out.state = m_state;
+  if (m_state == HelmState::Disabled) return out;
+  if (standbyIteration(out) || checkDisabled(out)) {
+    out.state = m_state;
+    m_buffer.clearDeltaVectors();
+    return out;
+  }
   if (m_state != HelmState::Malconfig) applyOverride(out);
 
   if (m_state == HelmState::Drive) {
@@ -218,22 +232,51 @@ HelmIterationResult HelmEngine::iterate(double t, double utc_time) {
     postAllStopReason(out);
   }
   if (m_iterate_calls == 1) {
-    postInitializations(out, false);
+    // A standby helm leaves the community's variables as the primary set them.
+    if (m_options.standby <= 0) postInitializations(out, false);
     postOnce(out, "IVPHELM_DOMAIN", getDomainSpec());
     if (!m_modes.empty()) postOnce(out, "IVPHELM_MODESET", m_modes.getModeSetSpec());
     for (const auto& f : m_bhv_files)
       out.posts.push_back(VarDataPair::make("PLOGGER_CMD", "COPY_FILE_REQUEST = " + f));
-  } else if (m_iterate_calls == 2) {
+  } else if (m_iterate_calls == 2 && m_options.standby <= 0) {
     // initialize_ waited one iteration for the MOOSDB to report a value first.
     postInitializations(out, true);
   }
-  out.posts.push_back(VarDataPair::make("IVPHELM_STATE", helmStateName(m_state)));
+  out.posts.push_back(VarDataPair::make("IVPHELM_STATE", getStateName()));
   out.state = m_state;
   out.allstop = m_allstop;
   out.iteration = m_iteration;
   // Values received since this iteration began are kept for the next one.
   m_buffer.clearDeltaVectors();
   return out;
+}
+
+bool HelmEngine::standbyIteration(HelmIterationResult& out) {
+  if (m_state != HelmState::Standby) return false;
+  const double now = m_buffer.getCurrTime();
+  // Until a heartbeat arrives, the gap is counted from the standby helm's own start.
+  if (m_other_state.empty() && m_other_time == 0) m_other_time = now;
+  if (now - m_other_time <= m_options.standby) {
+    if (m_iterate_calls == 1) postOnce(out, "IVPHELM_DOMAIN", getDomainSpec());
+    out.posts.push_back(VarDataPair::make("IVPHELM_STATE", "STANDBY"));
+    return true;
+  }
+  // Take-over is for good; the primary's later heartbeats are ignored (checkDisabled).
+  m_took_over = true;
+  m_state = m_override_request == "true" ? HelmState::Park : HelmState::Drive;
+  m_override_pending = false;
+  return false;
+}
+
+bool HelmEngine::checkDisabled(HelmIterationResult& out) {
+  if (m_took_over || m_options.standby > 0 || m_other_state.empty() ||
+      m_other_state == "STANDBY" || m_other_state == "DISABLED")
+    return false;
+  // Another helm drives this vehicle: stop once, then fall silent for good.
+  postAllStop(out);
+  out.posts.push_back(VarDataPair::make("IVPHELM_STATE", "DISABLED"));
+  m_state = HelmState::Disabled;
+  return true;
 }
 
 void HelmEngine::applyOverride(HelmIterationResult& out) {
@@ -328,7 +371,7 @@ void HelmEngine::driveIteration(HelmIterationResult& out, double utc_time) {
   std::string statevars;
   for (const auto& v : getRegistrations()) {
     if (v.rfind("MOOS_MANUAL", 0) == 0 || v == "HELM_MAP_CLEAR" || v == "HELM_VERBOSE" ||
-        v == "IVPHELM_REJOURNAL")
+        v == "IVPHELM_REJOURNAL" || v == "IVPHELM_STATE")
       continue;
     statevars += (statevars.empty() ? "" : ",") + v;
   }

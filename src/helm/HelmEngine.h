@@ -53,7 +53,8 @@ class HelmEngine {
   // One "InitializeBehavior: ..." line per behavior built, for the start-up banner.
   const std::vector<std::string>& getConfigReport() const { return m_config_report; }
 
-  // Helm-local time in seconds since launch; mail is stamped with the current time.
+  // Mail on IVPHELM_STATE is taken as another helm's heartbeat: the caller drops the
+  // helm's own posts. Helm-local time in seconds since launch; mail is stamped with it.
   void setCurrTime(double t) { m_buffer.setCurrTime(t); }
   void handleMail(const std::string& var, const std::string& value, double msg_time = -1);
   void handleMail(const std::string& var, double value, double msg_time = -1);
@@ -65,6 +66,7 @@ class HelmEngine {
   std::vector<std::string> getRegistrations() const;
 
   HelmState getState() const { return m_state; }
+  std::string getStateName() const { return helmStateName(m_state, m_took_over); }
   const InfoBuffer& getInfoBuffer() const { return m_buffer; }
   std::vector<std::string> getBehaviorNames() const;
   unsigned long getIteration() const { return m_iteration; }
@@ -91,6 +93,9 @@ class HelmEngine {
   // IVPHELM_ALLSTOP is posted only when the reason changes.
   void postAllStopReason(HelmIterationResult& out);
   void applyOverride(HelmIterationResult& out);
+  // Standby and primary roles (guide §5.7); true when this iteration ends here.
+  bool standbyIteration(HelmIterationResult& out);
+  bool checkDisabled(HelmIterationResult& out);
   void collectMessages(HelmIterationResult& out);
   void postInitializations(HelmIterationResult& out, bool deferred);
   void postOnce(HelmIterationResult& out, const std::string& var, const std::string& value);
@@ -121,6 +126,11 @@ class HelmEngine {
   std::string m_last_allstop_posted;
   std::map<std::string, std::string> m_last_helm_posts;  // for post-on-change helm vars
   std::vector<double> m_last_decision;
+
+  // Another helm's heartbeat: its last IVPHELM_STATE and when it came.
+  std::string m_other_state;
+  double m_other_time = 0;
+  bool m_took_over = false;
 
   // The latest MOOS_MANUAL_OVERRIDE-style request, by message time (latest wins).
   std::string m_override_request;  // "", "true" or "false"

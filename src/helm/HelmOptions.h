@@ -14,4 +14,7 @@ struct HelmOptions {
   bool park_on_allstop = false;
   std::string helm_prefix;  // "FOO" gives FOO_DESIRED_SPEED
   std::vector<std::string> other_override_vars;
+  // > 0: a standby helm, taking over after this many seconds without another helm's
+  // IVPHELM_STATE heartbeat.
+  double standby = -1;
 };

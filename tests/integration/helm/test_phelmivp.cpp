@@ -34,13 +34,14 @@ struct HelmRun {
   std::unique_ptr<TestProcess> helm;
   std::unique_ptr<WireTestClient> client;
 
-  explicit HelmRun(const std::string& extra_config = "", const std::string& bhv = kBhv) {
+  explicit HelmRun(const std::string& extra_config = "", const std::string& bhv = kBhv,
+                   const std::string& extra_blocks = "") {
     bhv_path = writeTempFile(bhv, ".bhv");
     moos_path = writeTempFile("ServerHost = localhost\nServerPort = " + std::to_string(db.port()) +
                                   "\nCommunity = alpha\n"
                                   "ProcessConfig = pHelmIvP\n{\n  AppTick = 10\n  CommsTick = 10\n"
                                   "  domain = course:0:359:360\n  domain = speed:0:4:21\n" +
-                                  extra_config + "}\n",
+                                  extra_config + "}\n" + extra_blocks,
                               ".moos");
     helm = std::make_unique<TestProcess>("pHelmIvP", std::vector<std::string>{moos_path, bhv_path});
     BOOST_REQUIRE_MESSAGE(helm->waitForOutput("pHelmIvP is Running", 10),
@@ -128,4 +129,24 @@ BOOST_AUTO_TEST_CASE(start_in_drive_and_malconfig) {
     BOOST_CHECK(run.waitFor("IVPHELM_STATE", "MALCONFIG"));
     BOOST_CHECK(run.helm->running());
   }
+}
+
+// Guide §5.7, the Kilo crash case: a standby helm takes over (DRIVE+) once the primary's
+// heartbeat stops.
+BOOST_AUTO_TEST_CASE(standby_helm_takes_over_from_a_crashed_primary) {
+  HelmRun run("  start_in_drive = true\n", kBhv,
+              "ProcessConfig = pHelmIvP_Standby\n{\n  AppTick = 10\n  CommsTick = 10\n"
+              "  domain = course:0:359:360\n  domain = speed:0:4:21\n  standby = 1\n}\n");
+  TestProcess standby("pHelmIvP", {run.moos_path, run.bhv_path, "--alias=pHelmIvP_Standby"});
+  BOOST_REQUIRE(standby.waitForOutput("pHelmIvP is Running", 10));
+  BOOST_CHECK(run.waitFor("IVPHELM_STATE", "STANDBY"));
+  BOOST_CHECK(run.waitFor("IVPHELM_STATE", "DRIVE"));
+  run.client->notify("DEPLOY", "true");
+  BOOST_CHECK(run.waitFor("DESIRED_SPEED", 1.2));
+  run.helm->stop(9);  // the primary crashes
+  run.mark();
+  BOOST_CHECK(run.waitFor("IVPHELM_STATE", "DRIVE+", 10));
+  run.mark();
+  BOOST_CHECK(run.waitFor("DESIRED_SPEED", 1.2));
+  BOOST_CHECK(standby.running());
 }

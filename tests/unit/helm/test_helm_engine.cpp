@@ -440,3 +440,63 @@ BOOST_AUTO_TEST_CASE(nostarve_fails_the_behavior) {
   BOOST_CHECK(posted(r, "IVPHELM_ALLSTOP", "BehaviorError"));
   BOOST_CHECK_EQUAL(postsOf(r, "BHV_ERROR").size(), 1u);
 }
+
+// Guide §5.7: a standby helm takes over after N seconds without another helm's heartbeat
+// (DRIVE+), and the primary, seeing it, stops once (DISABLED) and falls silent.
+BOOST_AUTO_TEST_CASE(standby_takeover_and_disabled_primary) {
+  const char* bhv =
+      "initialize DEPLOY = true\n"
+      "Behavior = BHV_TestSpeed\n{\n name = s\n condition = DEPLOY = true\n speed = 2\n}\n";
+  HelmFixture primary(bhv);
+  HelmOptions o;
+  o.standby = 2;
+  HelmFixture standby(bhv, o);
+
+  primary.mail("MOOS_MANUAL_OVERRIDE", "false");
+  standby.mail("MOOS_MANUAL_OVERRIDE", "false");
+  standby.mail("DEPLOY", "true");
+  for (int i = 0; i < 3; ++i) {
+    auto p = primary.step();
+    BOOST_CHECK(posted(p, "IVPHELM_STATE", "DRIVE"));
+    standby.mail("IVPHELM_STATE", "DRIVE");
+    auto s = standby.step();
+    BOOST_CHECK(posted(s, "IVPHELM_STATE", "STANDBY"));
+    BOOST_CHECK(postsOf(s, "DESIRED_SPEED").empty());
+    BOOST_CHECK(postsOf(s, "DEPLOY").empty());  // no initialize from a standby helm
+    primary.mail("IVPHELM_STATE", "STANDBY");
+  }
+  // The primary hangs: its last heartbeat arrived at t=2. A 2 s gap is tolerated (t=4),
+  // 3 s is not (t=5).
+  BOOST_CHECK(posted(standby.step(), "IVPHELM_STATE", "STANDBY"));
+  auto s = standby.step();
+  BOOST_CHECK(posted(s, "IVPHELM_STATE", "DRIVE+"));
+  BOOST_CHECK(posted(s, "DESIRED_SPEED", "2"));
+  // Take-over is irreversible, whatever the primary posts when it wakes.
+  standby.mail("IVPHELM_STATE", "DRIVE");
+  s = standby.step();
+  BOOST_CHECK(posted(s, "IVPHELM_STATE", "DRIVE+"));
+
+  primary.step();  // its pending iteration
+  primary.mail("IVPHELM_STATE", "DRIVE+");
+  auto p = primary.step();
+  BOOST_CHECK(posted(p, "IVPHELM_STATE", "DISABLED"));
+  BOOST_CHECK(posted(p, "DESIRED_SPEED", "0"));
+  BOOST_CHECK(p.state == HelmState::Disabled);
+  primary.mail("MOOS_MANUAL_OVERRIDE", "false");
+  p = primary.step();
+  BOOST_CHECK(p.posts.empty());
+}
+
+BOOST_AUTO_TEST_CASE(standby_takes_over_parked_under_manual_override) {
+  HelmOptions o;
+  o.standby = 1;
+  HelmFixture f("Behavior = BHV_TestSpeed\n{\n name = s\n}\n", o);
+  f.mail("MOOS_MANUAL_OVERRIDE", "true");
+  f.step();
+  auto r = f.step();
+  r = f.step();
+  BOOST_CHECK(posted(r, "IVPHELM_STATE", "PARK+"));
+  f.mail("MOOS_MANUAL_OVERRIDE", "false");
+  r = f.step();
+  BOOST_CHECK(posted(r, "IVPHELM_STATE", "DRIVE+"));
+}
