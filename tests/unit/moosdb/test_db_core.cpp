@@ -413,3 +413,39 @@ BOOST_AUTO_TEST_CASE(response_policy_wildcards_first) {
   BOOST_TEST(p.secondsFor("other") == 0.03);
   BOOST_TEST(!p.parse("x:abc", error));
 }
+
+BOOST_AUTO_TEST_CASE(large_values_shared_by_every_reader) {
+  Fixture f;
+  auto pub = f.connect("pub"), s1 = f.connect("s1"), s2 = f.connect("s2", false);
+  f.send(s1, {f.reg("s1", "BIG")});
+  f.send(s2, {f.reg("s2", "BIG")});
+  f.take(s2);
+  std::string value(DBCore::kShareValuesFrom + 1000, '\0');
+  for (size_t i = 0; i < value.size(); ++i) value[i] = static_cast<char>(i * 7);
+  f.send(pub, {f.notify("pub", "BIG", value, MOOS_BINARY_STRING)});
+  auto a = f.takeKey(s1, "BIG");
+  BOOST_REQUIRE_EQUAL(a.size(), 1u);
+  BOOST_TEST((a[0].GetString() == value));
+  CMOOSMsg null_msg;
+  null_msg.m_cMsgType = MOOS_NULL_MSG;
+  f.send(s2, {null_msg});
+  auto b = f.takeKey(s2, "BIG");
+  BOOST_REQUIRE_EQUAL(b.size(), 1u);
+  BOOST_TEST((b[0].GetString() == value));
+  // The stored value serves a later REGISTER and the ALL answer.
+  auto late = f.connect("late");
+  f.send(late, {f.reg("late", "BIG")});
+  auto c = f.takeKey(late, "BIG");
+  BOOST_REQUIRE_EQUAL(c.size(), 1u);
+  BOOST_TEST((c[0].GetString() == value));
+  f.send(late, {f.request("late", "ALL")});
+  auto all = f.takeKey(late, "BIG");
+  BOOST_REQUIRE_EQUAL(all.size(), 1u);
+  BOOST_TEST((all[0].GetString() == value));
+  // A second large write replaces it.
+  const std::string second(DBCore::kShareValuesFrom * 2, 'z');
+  f.send(pub, {f.notify("pub", "BIG", second, MOOS_BINARY_STRING)});
+  auto d = f.takeKey(s1, "BIG");
+  BOOST_REQUIRE_EQUAL(d.size(), 1u);
+  BOOST_TEST((d[0].GetString() == second));
+}
