@@ -3,3 +3,5 @@ moos_unit_test(test_usimmarine_app SOURCES test_usimmarine_app.cpp LIBS usimmari
                LABELS unit vehicle)
 moos_unit_test(test_pmarinepid_app SOURCES test_pmarinepid_app.cpp LIBS pmarinepid_app
                LABELS unit vehicle)
+moos_unit_test(test_pnodereporter_app SOURCES test_pnodereporter_app.cpp LIBS pnodereporter_app
+               LABELS unit vehicle)
