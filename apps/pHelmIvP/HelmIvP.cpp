@@ -12,7 +12,9 @@
 HelmIvP::HelmIvP() {
   SetAppSynopsis(
       "The IvP Helm: runs the behaviors of one or more .bhv files each iteration and "
-      "publishes the reconciled decision (DESIRED_HEADING, DESIRED_SPEED, ...).");
+      "publishes the reconciled decision (DESIRED_HEADING, DESIRED_SPEED, ...).\n"
+      "Behavior files may also be named on the command line, in any position:\n"
+      "  pHelmIvP file.moos [file.bhv]...[file.bhv]");
   declareParams();
   declareInterface();
 }

@@ -62,7 +62,7 @@ class HelmEngine {
   // One helm iteration at local time `t`; utc_time only appears in the summary.
   HelmIterationResult iterate(double t, double utc_time = 0);
 
-  // Variables the helm needs from the MOOSDB, and whether that set grew since last asked.
+  // Variables the helm needs from the MOOSDB (it grows as behaviors spawn or ask).
   std::vector<std::string> getRegistrations() const;
 
   HelmState getState() const { return m_state; }
