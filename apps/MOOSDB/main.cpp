@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   std::string port_arg, community_arg, warp_arg, timeout_arg, response_arg, queue_arg, message_arg,
       host_arg;
   bool mission_given = false;
+  bool run_name_given = false;
 
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -88,8 +89,12 @@ int main(int argc, char** argv) {
     } else if (!strBegins(arg, "-") && !mission_given) {
       mission_path = arg;
       mission_given = true;
+    } else if (!strBegins(arg, "-") && !run_name_given) {
+      // The run name pAntler passes second (`MOOSDB mission.moos MOOSDB`); the DB's name
+      // comes from its community, so it is accepted and not used.
+      run_name_given = true;
     } else {
-      return fail("unknown argument \"" + arg + "\" (see --help)");
+      std::cerr << "MOOSDB: ignoring unknown argument \"" << arg << "\" (see --help)\n";
     }
   }
 
