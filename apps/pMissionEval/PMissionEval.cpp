@@ -209,10 +209,18 @@ void PMissionEval::postFlags(const std::vector<MissionFlag>& flags,
 }
 
 void PMissionEval::finish() {
-  const bool passed = grade() == MissionGrade::Pass;
   reportEvent(std::string("Mission evaluated: ") + gradeText(grade()));
+  // The line is written before MISSION_EVALUATED goes out, so a script that stops waiting
+  // on that posting (uMayFinish) finds its result already in the file.
+  if (!m_report_file.empty() && !m_report_columns.empty()) {
+    std::vector<std::string> columns;
+    for (const std::string& c : m_report_columns) columns.push_back(expand(c));
+    m_latest_line = makeReportLine(columns, m_line_format);
+    std::string why;
+    if (!appendReportLine(m_report_file, m_latest_line, why)) reportRunWarning(why);
+  }
   std::set<std::string> posted;
-  postFlags(passed ? m_pass_flags : m_fail_flags, posted);
+  postFlags(grade() == MissionGrade::Pass ? m_pass_flags : m_fail_flags, posted);
   postFlags(m_result_flags, posted);
   Notify("MISSION_LCHECK_STAT", m_sequence.checkStatus());
   m_posted_check_status = m_sequence.checkStatus();
@@ -220,12 +228,6 @@ void PMissionEval::finish() {
   // guide's examples all configure result_flag = MISSION_EVALUATED = true).
   if (!posted.count("MISSION_RESULT")) Notify("MISSION_RESULT", gradeText(grade()));
   if (!posted.count("MISSION_EVALUATED")) Notify("MISSION_EVALUATED", "true");
-  if (m_report_file.empty() || m_report_columns.empty()) return;
-  std::vector<std::string> columns;
-  for (const std::string& c : m_report_columns) columns.push_back(expand(c));
-  m_latest_line = makeReportLine(columns, m_line_format);
-  std::string why;
-  if (!appendReportLine(m_report_file, m_latest_line, why)) reportRunWarning(why);
 }
 
 bool PMissionEval::Iterate() {
