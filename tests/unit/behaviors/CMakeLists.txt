@@ -3,3 +3,6 @@ moos_unit_test(test_builtin_behaviors SOURCES test_builtin_behaviors.cpp LIBS he
 add_dependencies(test_builtin_behaviors behaviors)
 moos_unit_test(test_waypoint_engine SOURCES test_waypoint_engine.cpp LIBS waypoint_core
                LABELS unit)
+moos_unit_test(test_helm_guide_listings SOURCES test_helm_guide_listings.cpp LIBS helm LABELS unit
+               ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}")
+add_dependencies(test_helm_guide_listings behaviors)
