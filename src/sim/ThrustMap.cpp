@@ -40,6 +40,8 @@ bool ThrustMap::setFromString(const std::string& spec, unsigned int* pruned) {
     double thrust = 0;
     double speed = 0;
     if (!setDoubleOnString(thrust, t) || !setDoubleOnString(speed, elem)) return false;
+    // 0:0 is implied in every map, so stating it is not an error.
+    if (thrust == 0 && speed == 0) continue;
     if (!fresh.addPair(thrust, speed)) ++dropped;
   }
   *this = fresh;

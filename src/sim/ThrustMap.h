@@ -15,7 +15,7 @@ class ThrustMap {
   // whether it was kept.
   bool addPair(double thrust, double speed);
   // Replaces the map from "t:s, t:s, ..."; false (map unchanged) if any element does not
-  // parse. Pruned pairs are not errors; `pruned` counts them.
+  // parse. Pruned pairs are not errors; `pruned` counts them (an explicit 0:0 is not one).
   bool setFromString(const std::string& spec, unsigned int* pruned = nullptr);
   // Mirror the positive side onto the negative one, unless negative pairs were given.
   void setReflect(bool reflect) { m_reflect = reflect; }

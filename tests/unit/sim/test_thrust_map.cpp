@@ -43,6 +43,8 @@ BOOST_AUTO_TEST_CASE(guide_pruning_equivalents) {
   ThrustMap m;
   BOOST_TEST(m.setFromString("-120:-5, 20:2.4, 90:4, 100:3, 0:1", &pruned));
   BOOST_TEST(pruned == 3u);  // -120:-5 out of domain, 100:3 below 90:4, 0:1 at zero thrust
+  BOOST_TEST(m.setFromString("0:0, 20:1", &pruned));
+  BOOST_TEST(pruned == 0u);
 }
 
 BOOST_AUTO_TEST_CASE(guide_implied_end_points) {
