@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "MOOSDBProcess.h"
+#include "MOOSTime.h"
 #include "TestProcess.h"
 #include "WireTestClient.h"
 
@@ -85,6 +86,13 @@ bool waitSubscribed(const MOOSDBProcess& db, const std::string& app, const std::
   return !mail.empty() && mail.back().GetKey() == "DB_RWSUMMARY" &&
          std::regex_search(mail.back().GetString(), subscribed);
 }
+
+// The probes stamp their posts with this process's clock; warped like the apps', so mail
+// the apps sort by time keeps the order in which the test posted it.
+struct WarpedClock {
+  WarpedClock() { SetMOOSTimeWarp(kWarp); }
+};
+BOOST_TEST_GLOBAL_FIXTURE(WarpedClock);
 
 }  // namespace
 
