@@ -14,7 +14,7 @@
 
 namespace {
 
-const char* kHelp = R"(Usage: MOOSDB [mission.moos] [options]
+const char* kHelp = R"(Usage: MOOSDB [mission.moos [run_name]] [options]
 
 Runs the MOOSDB of one community. Settings are read from the mission file's globals
 (default file Mission.moos; a missing file is noted and defaults are used) and overridden
@@ -40,7 +40,8 @@ Options:
   -h, --help                  this text
   -v, --version               version
 Accepted and ignored (original options with no effect here): --moos_suicide_disable,
-  --moos_no_colour, --moos_quiet, -s/--single_threaded
+  --moos_no_colour, --moos_quiet, -s/--single_threaded, and the run name pAntler passes
+  second. Other unknown arguments are reported and ignored.
 )";
 
 bool optionValue(const std::string& arg, const std::string& name, std::string& value) {
