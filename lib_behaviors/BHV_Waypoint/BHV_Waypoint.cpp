@@ -22,7 +22,12 @@ bool BHV_Waypoint::setParam(std::string param, std::string value) {
   param = tolower(stripBlankEnds(param));
   value = stripBlankEnds(value);
   if (param == "points" || param == "polygon" || param == "point") return setPoints(param, value);
-  if (param == "speed") return setNonNegDoubleOnString(m_speed, value);
+  if (param == "speed") {
+    double speed = 0;
+    if (!setNonNegDoubleOnString(speed, value) || !std::isfinite(speed)) return false;
+    m_speed = speed;
+    return true;
+  }
   if (param == "speed_alt") return setDoubleOnString(m_speed_alt, value);
   if (param == "use_alt_speed") return setBooleanOnString(m_use_alt_speed, value);
   if (param == "capture_radius" || param == "radius") {

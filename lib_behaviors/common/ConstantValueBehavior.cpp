@@ -17,7 +17,12 @@ ConstantValueBehavior::ConstantValueBehavior(IvPDomain domain, ConstantValueSpec
 bool ConstantValueBehavior::setParam(std::string param, std::string value) {
   param = tolower(stripBlankEnds(param));
   value = stripBlankEnds(value);
-  if (param == m_spec.value_param) return setDoubleOnString(m_desired, value);
+  if (param == m_spec.value_param) {
+    double desired = 0;
+    if (!setDoubleOnString(desired, value) || !std::isfinite(desired)) return false;
+    m_desired = desired;
+    return true;
+  }
   if (param == "peakwidth") return setNonNegDoubleOnString(m_spec.peakwidth, value);
   if (param == "basewidth") return setNonNegDoubleOnString(m_spec.basewidth, value);
   if (param == "summitdelta") return setNonNegDoubleOnString(m_spec.summitdelta, value);

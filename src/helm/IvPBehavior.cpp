@@ -38,7 +38,7 @@ bool IvPBehavior::setParam(std::string param, std::string value) {
   }
   if (param == "priority" || param == "pwt") {
     double pwt = 0;
-    if (!setNonNegDoubleOnString(pwt, value)) return false;
+    if (!setNonNegDoubleOnString(pwt, value) || !std::isfinite(pwt)) return false;
     m_priority_wt = pwt;
     return true;
   }

@@ -500,3 +500,28 @@ BOOST_AUTO_TEST_CASE(standby_takes_over_parked_under_manual_override) {
   r = f.step();
   BOOST_CHECK(posted(r, "IVPHELM_STATE", "DRIVE+"));
 }
+
+// Random .bhv text and mail never crash the reader or the engine.
+BOOST_AUTO_TEST_CASE(garbage_never_crashes) {
+  const std::vector<std::string> pieces = {
+      "Behavior = BHV_TestSpeed", "{", "}", "name = x", "condition = (A = 1", "set MODE = M {",
+      "} E", "initialize A = 1", "updates = U", "templating = spawn", "duration = 1e999",
+      "pwt = 1e999", "speed = -3", "= =", "((((", "endflag = A", "MODE = M", "\x01\xff",
+      "post_mapping = A,SILENT", "nostarve = A, 0.5", "perpetual = true", "runs = 1"};
+  unsigned int seed = 12345;
+  auto next = [&seed] { return seed = seed * 1103515245u + 12345u; };
+  for (int round = 0; round < 300; ++round) {
+    std::string text;
+    const int lines = 1 + static_cast<int>(next() % 25);
+    for (int i = 0; i < lines; ++i) text += pieces[next() % pieces.size()] + "\n";
+    HelmOptions o;
+    o.start_in_drive = true;
+    HelmFixture f(text, o);
+    for (int i = 0; i < 5; ++i) {
+      f.mail("A", std::to_string(next() % 3));
+      f.mail("U", "name=x" + std::to_string(next() % 3) + " # speed=" + std::to_string(next() % 4));
+      f.step();
+    }
+  }
+  BOOST_CHECK(true);
+}
