@@ -93,8 +93,8 @@ int main(int argc, char** argv) {
     const std::string var(entry.var);
     if (std::find(vars.begin(), vars.end(), var) == vars.end()) continue;
     const std::string value(trimmedValue(entry));
-    if (hasNumericValue(entry)) {
-      values.set(var, std::stod(value));
+    if (double number = 0; numericValue(entry, number)) {
+      values.set(var, number);
     } else {
       values.set(var, value);
     }

@@ -130,7 +130,11 @@ std::string_view trimmedValue(const AlogEntry& entry) {
 
 bool hasNumericValue(const AlogEntry& entry) {
   double unused = 0;
-  return parseDouble(trimmedValue(entry), unused);
+  return numericValue(entry, unused);
+}
+
+bool numericValue(const AlogEntry& entry, double& value) {
+  return parseDouble(trimmedValue(entry), value);
 }
 
 std::string_view sourceApp(std::string_view src) { return src.substr(0, src.find(':')); }

@@ -32,5 +32,8 @@ std::string_view trimmedValue(const AlogEntry& entry);
 // line itself does not mark the type).
 bool hasNumericValue(const AlogEntry& entry);
 
+// The same test, with the number kept in `value` when there is one.
+bool numericValue(const AlogEntry& entry, double& value);
+
 // "app:aux" -> "app": the publishing process without auxiliary source details.
 std::string_view sourceApp(std::string_view src);

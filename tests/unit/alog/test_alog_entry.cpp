@@ -51,3 +51,17 @@ BOOST_AUTO_TEST_CASE(classifies_other_lines) {
              static_cast<int>(AlogLineKind::Entry));
   BOOST_TEST(e.timestamp == 150.0);
 }
+
+BOOST_AUTO_TEST_CASE(numeric_value_keeps_the_number_even_where_stod_would_throw) {
+  AlogEntry e;
+  double v = 0;
+  parseAlogLine("2.0 X src 12.5 ", e);
+  BOOST_TEST(numericValue(e, v));
+  BOOST_TEST(v == 12.5);
+  // A subnormal reads as a number; std::stod would throw out_of_range on it.
+  parseAlogLine("2.0 X src 1e-320", e);
+  BOOST_TEST(numericValue(e, v));
+  BOOST_TEST(v > 0);
+  parseAlogLine("2.0 X src hello", e);
+  BOOST_TEST(!numericValue(e, v));
+}
