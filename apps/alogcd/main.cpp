@@ -59,10 +59,6 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (in_file.empty()) {
-    std::cerr << "alogcd: no input .alog file given (see alogcd --help)\n";
-    return 1;
-  }
   AlogReader reader;
   if (!openInput(kTool, in_file, reader)) return 1;
   std::ofstream events;

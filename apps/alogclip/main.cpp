@@ -50,6 +50,7 @@ constexpr ToolInfo kTool{"alogclip", kUsage};
 int main(int argc, char** argv) {
   std::string in_file, out_file;
   std::vector<double> times;
+  double time = 0;
   bool force = false, quiet = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -58,12 +59,9 @@ int main(int argc, char** argv) {
       force = true;
     } else if (arg == "-q" || arg == "--quiet") {
       quiet = true;
-    } else if (isNumberArg(arg) && times.size() < 2) {
-      times.push_back(std::stod(arg));
-    } else if (isAlogFileName(arg) && in_file.empty()) {
-      in_file = arg;
-    } else if (isAlogFileName(arg) && out_file.empty()) {
-      out_file = arg;
+    } else if (times.size() < 2 && parseNumberArg(arg, time)) {
+      times.push_back(time);
+    } else if (takeAlogFiles(arg, in_file, out_file)) {
     } else {
       reportBadArgument(kTool, arg);
       return 1;

@@ -87,10 +87,7 @@ int main(int argc, char** argv) {
       options.pick = GrepPick::First;
     } else if (arg == "--final") {
       options.pick = GrepPick::Final;
-    } else if (isAlogFileName(arg) && in_file.empty()) {
-      in_file = arg;
-    } else if (isAlogFileName(arg) && out_file.empty()) {
-      out_file = arg;
+    } else if (takeAlogFiles(arg, in_file, out_file)) {
     } else if (!arg.empty() && arg[0] != '-') {
       options.patterns.add(arg);
     } else {
@@ -105,10 +102,6 @@ int main(int argc, char** argv) {
   // Data for plotting has no use for the re-sent copies pLogger logs; the original drops
   // them in this mode too.
   if (!options.columns.empty()) options.remove_duplicates = true;
-  if (in_file.empty()) {
-    std::cerr << "aloggrep: no input .alog file given (see aloggrep --help)\n";
-    return 1;
-  }
   AlogReader reader;
   if (!openInput(kTool, in_file, reader)) return 1;
   OutputBuffer out;

@@ -64,10 +64,6 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (in_file.empty()) {
-    std::cerr << "aloghelm: no input .alog file given (see aloghelm --help)\n";
-    return 1;
-  }
   AlogReader reader;
   if (!openInput(kTool, in_file, reader)) return 1;
   std::cout << "Processing on file : " << in_file << "\n";

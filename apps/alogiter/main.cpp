@@ -44,10 +44,6 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (in_file.empty()) {
-    std::cerr << "alogiter: no input .alog file given (see alogiter --help)\n";
-    return 1;
-  }
   AlogReader reader;
   if (!openInput(kTool, in_file, reader)) return 1;
   std::cout << "Processing on file : " << in_file << "\n";

@@ -79,10 +79,6 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (in_file.empty()) {
-    std::cerr << "alogmhash: no input .alog file given (see alogmhash --help)\n";
-    return 1;
-  }
   AlogReader reader;
   if (!openInput(kTool, in_file, reader)) return 1;
   MissionHashReport report;

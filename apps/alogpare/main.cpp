@@ -63,21 +63,12 @@ int main(int argc, char** argv) {
       options.hit_vars.addList(value);
     } else if (optionValue(arg, "--parevars", value)) {
       options.pare_vars.addList(value);
-    } else if (optionValue(arg, "--pare_window", value) && isNumberArg(value) &&
-               std::stod(value) >= 0) {
-      options.window = std::stod(value);
-    } else if (isAlogFileName(arg) && in_file.empty()) {
-      in_file = arg;
-    } else if (isAlogFileName(arg) && out_file.empty()) {
-      out_file = arg;
+    } else if (numberOption(arg, "--pare_window", 0, options.window)) {
+    } else if (takeAlogFiles(arg, in_file, out_file)) {
     } else {
       reportBadArgument(kTool, arg);
       return 1;
     }
-  }
-  if (in_file.empty()) {
-    std::cerr << "alogpare: no input .alog file given (see alogpare --help)\n";
-    return 1;
   }
   AlogReader first, second;
   if (!openInput(kTool, in_file, first) || !openInput(kTool, in_file, second)) return 1;

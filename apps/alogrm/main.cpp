@@ -65,20 +65,13 @@ int main(int argc, char** argv) {
       options.numbers = true;
     } else if (arg == "--clean") {
       options.clean = true;
-    } else if (isAlogFileName(arg) && in_file.empty()) {
-      in_file = arg;
-    } else if (isAlogFileName(arg) && out_file.empty()) {
-      out_file = arg;
+    } else if (takeAlogFiles(arg, in_file, out_file)) {
     } else if (!arg.empty() && arg[0] != '-') {
       options.patterns.add(arg);
     } else {
       reportBadArgument(kTool, arg);
       return 1;
     }
-  }
-  if (in_file.empty()) {
-    std::cerr << "alogrm: no input .alog file given (see alogrm --help)\n";
-    return 1;
   }
   AlogReader reader;
   if (!openInput(kTool, in_file, reader)) return 1;

@@ -72,10 +72,6 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (in_file.empty()) {
-    std::cerr << "alogscan: no input .alog file given (see alogscan --help)\n";
-    return 1;
-  }
   AlogReader reader;
   if (!openInput(kTool, in_file, reader)) return 1;
   AlogScanner scanner(scan);

@@ -37,7 +37,7 @@ constexpr ToolInfo kTool{"alogsort", kUsage};
 
 int main(int argc, char** argv) {
   SortOptions options;
-  std::string in_file, out_file, cache;
+  std::string in_file, out_file;
   bool force = false, check = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -46,20 +46,12 @@ int main(int argc, char** argv) {
       force = true;
     } else if (arg == "--check" || arg == "-c") {
       check = true;
-    } else if (optionValue(arg, "--cache", cache) && isNumberArg(cache) && std::stod(cache) >= 1) {
-      options.cache_size = static_cast<size_t>(std::stod(cache));
-    } else if (isAlogFileName(arg) && in_file.empty()) {
-      in_file = arg;
-    } else if (isAlogFileName(arg) && out_file.empty()) {
-      out_file = arg;
+    } else if (countOption(arg, "--cache", 1, options.cache_size)) {
+    } else if (takeAlogFiles(arg, in_file, out_file)) {
     } else {
       reportBadArgument(kTool, arg);
       return 1;
     }
-  }
-  if (in_file.empty()) {
-    std::cerr << "alogsort: no input .alog file given (see alogsort --help)\n";
-    return 1;
   }
   AlogReader reader;
   if (!openInput(kTool, in_file, reader)) return 1;

@@ -58,9 +58,7 @@ int main(int argc, char** argv) {
     if (arg == "--verbose") {
       verbose = true;
     } else if (optionValue(arg, "--dir", options.dir)) {
-    } else if (optionValue(arg, "--max_fptrs", value) && isNumberArg(value) &&
-               std::stod(value) >= 1) {
-      options.max_open_files = static_cast<size_t>(std::stod(value));
+    } else if (countOption(arg, "--max_fptrs", 1, options.max_open_files)) {
     } else if (optionValue(arg, "--detached", value) && addDetachedSpec(value, options)) {
     } else if (isAlogFileName(arg) && in_file.empty()) {
       in_file = arg;
@@ -69,13 +67,9 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (in_file.empty()) {
-    std::cerr << "alogsplit: no input .alog file given (see alogsplit --help)\n";
-    return 1;
-  }
-  if (options.dir.empty()) options.dir = defaultSplitDir(in_file);
   AlogReader reader;
   if (!openInput(kTool, in_file, reader)) return 1;
+  if (options.dir.empty()) options.dir = defaultSplitDir(in_file);
   struct stat st;
   if (::stat(options.dir.c_str(), &st) == 0) {
     std::cerr << "alogsplit: " << options.dir << " already exists; not overwritten\n";

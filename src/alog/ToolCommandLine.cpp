@@ -3,7 +3,9 @@
 #include <sys/stat.h>
 
 #include <charconv>
+#include <cmath>
 #include <iostream>
+#include <limits>
 
 #include "AlogReader.h"
 #include "OutputBuffer.h"
@@ -37,12 +39,26 @@ bool isAlogFileName(std::string_view arg) {
   return arg.size() > 5 && arg.substr(arg.size() - 5) == ".alog";
 }
 
-bool isNumberArg(std::string_view arg) {
+bool takeAlogFiles(std::string_view arg, std::string& in_file, std::string& out_file) {
+  if (!isAlogFileName(arg)) return false;
+  if (in_file.empty()) {
+    in_file = arg;
+  } else if (out_file.empty()) {
+    out_file = arg;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+bool parseNumberArg(std::string_view arg, double& value) {
   if (arg.empty()) return false;
-  double value = 0;
   const char* first = arg.data() + (arg.front() == '+' ? 1 : 0);
-  auto [ptr, ec] = std::from_chars(first, arg.data() + arg.size(), value);
-  return ec == std::errc() && ptr == arg.data() + arg.size();
+  double parsed = 0;
+  auto [ptr, ec] = std::from_chars(first, arg.data() + arg.size(), parsed);
+  if (ec != std::errc() || ptr != arg.data() + arg.size() || !std::isfinite(parsed)) return false;
+  value = parsed;
+  return true;
 }
 
 bool optionValue(std::string_view arg, std::string_view name, std::string& value) {
@@ -50,6 +66,25 @@ bool optionValue(std::string_view arg, std::string_view name, std::string& value
     return false;
   }
   value = std::string(arg.substr(name.size() + 1));
+  return true;
+}
+
+bool numberOption(std::string_view arg, std::string_view name, double min, double& value) {
+  std::string text;
+  double parsed = 0;
+  if (!optionValue(arg, name, text) || !parseNumberArg(text, parsed) || parsed < min) return false;
+  value = parsed;
+  return true;
+}
+
+bool countOption(std::string_view arg, std::string_view name, size_t min, size_t& value) {
+  double parsed = 0;
+  // The size_t maximum rounds up to 2^64 as a double, so "<" keeps the cast defined.
+  if (!numberOption(arg, name, static_cast<double>(min), parsed) ||
+      parsed >= static_cast<double>(std::numeric_limits<size_t>::max())) {
+    return false;
+  }
+  value = static_cast<size_t>(parsed);
   return true;
 }
 
@@ -83,6 +118,10 @@ bool confirmOverwrite(const std::string& path) {
 }
 
 bool openInput(const ToolInfo& tool, const std::string& path, AlogReader& reader) {
+  if (path.empty()) {
+    std::cerr << tool.name << ": no input .alog file given (see " << tool.name << " --help)\n";
+    return false;
+  }
   if (reader.open(path)) return true;
   std::cerr << tool.name << ": " << reader.error() << "\n";
   return false;

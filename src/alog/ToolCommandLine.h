@@ -2,6 +2,7 @@
 // .alog file names from other words, and the damage report at the end of a run.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -20,11 +21,23 @@ void printVersion(const ToolInfo& tool);
 
 bool isAlogFileName(std::string_view arg);
 
-// "12", "-3.5": a plain number the way the tools take times and windows.
-bool isNumberArg(std::string_view arg);
+// The tools' in.alog [out.alog] convention: the first .alog name is the input, the second
+// the output. True if `arg` was taken as one of them.
+bool takeAlogFiles(std::string_view arg, std::string& in_file, std::string& out_file);
+
+// "12", "-3.5", "+2": true and `value` set when `arg` is a finite number, the way the tools
+// take times and windows.
+bool parseNumberArg(std::string_view arg, double& value);
 
 // For options written "--name=value": true and `value` set when `arg` has that prefix.
 bool optionValue(std::string_view arg, std::string_view name, std::string& value);
+
+// For "--name=N": true and `value` set when N is a number no smaller than `min`.
+bool numberOption(std::string_view arg, std::string_view name, double min, double& value);
+
+// For "--name=N" giving a count: as numberOption, the fraction dropped; a count too large
+// for a size_t is refused rather than wrapped.
+bool countOption(std::string_view arg, std::string_view name, size_t min, size_t& value);
 
 // Prints "<tool>: unrecognized argument: X" with a pointer to --help on stderr.
 void reportBadArgument(const ToolInfo& tool, std::string_view arg);
@@ -36,7 +49,8 @@ bool reportInputDamage(const ToolInfo& tool, const AlogReader& reader);
 // Asks on the terminal before overwriting an existing file; true to go ahead.
 bool confirmOverwrite(const std::string& path);
 
-// Opens the input log; on failure says why on stderr and returns false.
+// Opens the input log; when `path` is empty (none was given on the command line) or it
+// cannot be opened, says so on stderr and returns false.
 bool openInput(const ToolInfo& tool, const std::string& path, AlogReader& reader);
 
 // Points `out` at `path` (stdout when empty), asking before replacing a file unless
