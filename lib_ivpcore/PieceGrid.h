@@ -43,6 +43,10 @@ class PieceGrid {
  private:
   template <class Fn>
   void forEachCellCoord(const int* clo, const int* chi, Fn&& fn) const;
+  // Clamps [lo, hi] to the grid and walks the cells it overlaps:
+  // fn(cell, its coordinates, the coordinates of the query's first cell).
+  template <class Fn>
+  void forEachQueryCell(const int* lo, const int* hi, Fn&& fn) const;
 
   int m_dim = 0;
   std::vector<int> m_points;
@@ -85,7 +89,7 @@ void PieceGrid::forEachCellCoord(const int* clo, const int* chi, Fn&& fn) const 
 }
 
 template <class Fn>
-void PieceGrid::forEachCell(const int* lo, const int* hi, Fn&& fn) const {
+void PieceGrid::forEachQueryCell(const int* lo, const int* hi, Fn&& fn) const {
   if (m_dim == 0 || m_cell_start.empty()) return;
   int clo[16], chi[16];
   std::vector<int> heap;
@@ -103,29 +107,17 @@ void PieceGrid::forEachCell(const int* lo, const int* hi, Fn&& fn) const {
     pl[d] = l >> m_shift[d];
     ph[d] = h >> m_shift[d];
   }
-  forEachCellCoord(pl, ph, [&](size_t cell, const int*) { fn(cell); });
+  forEachCellCoord(pl, ph, [&](size_t cell, const int* cc) { fn(cell, cc, pl); });
+}
+
+template <class Fn>
+void PieceGrid::forEachCell(const int* lo, const int* hi, Fn&& fn) const {
+  forEachQueryCell(lo, hi, [&](size_t cell, const int*, const int*) { fn(cell); });
 }
 
 template <class Fn>
 void PieceGrid::forEachIntersecting(const int* lo, const int* hi, Fn&& fn) const {
-  if (m_dim == 0 || m_cell_start.empty()) return;
-  int clo[16], chi[16];
-  std::vector<int> heap;
-  int* pl = clo;
-  int* ph = chi;
-  if (m_dim > 16) {
-    heap.resize(2 * m_dim);
-    pl = heap.data();
-    ph = heap.data() + m_dim;
-  }
-  for (int d = 0; d < m_dim; ++d) {
-    int l = lo[d] < 0 ? 0 : lo[d];
-    int h = hi[d] >= m_points[d] ? m_points[d] - 1 : hi[d];
-    if (l > h) return;
-    pl[d] = l >> m_shift[d];
-    ph[d] = h >> m_shift[d];
-  }
-  forEachCellCoord(pl, ph, [&](size_t cell, const int* cc) {
+  forEachQueryCell(lo, hi, [&](size_t cell, const int* cc, const int* pl) {
     for (const uint32_t* it = cellBegin(cell); it != cellEnd(cell); ++it) {
       const uint32_t b = *it;
       const int* bc = &m_box_cells[static_cast<size_t>(b) * m_dim];
