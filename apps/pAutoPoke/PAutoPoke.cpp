@@ -4,6 +4,7 @@
 
 #include "DBRWSummary.h"
 #include "MBUtils.h"
+#include "WebOption.h"
 
 PAutoPoke::PAutoPoke() {
   SetAppSynopsis(
@@ -11,14 +12,15 @@ PAutoPoke::PAutoPoke() {
       "required number of nodes (UFSB_NODE_COUNT) and the required apps are present. It "
       "stands in for the person who would click DEPLOY in a headless mission.");
   Params()
-      .add("flag", "VAR=value", "none", "a variable and value to post (repeatable)",
-           [this](const std::string& v, std::string& why) {
-             auto flag = MissionFlag::parse(v);
-             if (!flag) return why = "expected VAR=value", false;
-             m_flags.push_back(*flag);
-             return true;
-           },
-           true)
+      .add(
+          "flag", "VAR=value", "none", "a variable and value to post (repeatable)",
+          [this](const std::string& v, std::string& why) {
+            auto flag = MissionFlag::parse(v);
+            if (!flag) return why = "expected VAR=value", false;
+            m_flags.push_back(*flag);
+            return true;
+          },
+          true)
       .add("required_nodes", m_required_nodes, "nodes (UFSB_NODE_COUNT) needed before posting")
       .add("required_apps", m_required_apps,
            "apps that must be connected to the MOOSDB before posting (ours)");
@@ -27,6 +29,12 @@ PAutoPoke::PAutoPoke() {
       .subscribes("UFSB_NODE_COUNT", "vehicles known to the shore broker (for required_nodes)")
       .subscribes("<flag variables>", "their current value, shown in the appcast")
       .publishes("<flag variables>", "the configured flags, once");
+}
+
+void PAutoPoke::PrintHelp(std::ostream& out) const {
+  AppCastingMOOSApp::PrintHelp(out);
+  out << "\nOptions of pAutoPoke:\n";
+  printWebOptionHelp(out);
 }
 
 bool PAutoPoke::OnStartUp() {
@@ -62,9 +70,12 @@ bool PAutoPoke::OnNewMail(MOOSMSG_LIST& mail) {
         m_apps_present.push_back(app.app);
     } else if (key == "UFSB_NODE_COUNT") {
       double count = 0;
-      if (msg.IsDouble()) m_node_count = msg.GetDouble();
-      else if (setDoubleOnString(count, msg.GetString())) m_node_count = count;
-      else reportRunWarning("UFSB_NODE_COUNT is not a number: " + msg.GetString());
+      if (msg.IsDouble())
+        m_node_count = msg.GetDouble();
+      else if (setDoubleOnString(count, msg.GetString()))
+        m_node_count = count;
+      else
+        reportRunWarning("UFSB_NODE_COUNT is not a number: " + msg.GetString());
     }
   }
   return true;
@@ -83,8 +94,10 @@ bool PAutoPoke::ready() const {
 
 void PAutoPoke::postFlags() {
   for (const MissionFlag& f : m_flags) {
-    if (auto number = f.numberValue(f.value)) Notify(f.var, *number);
-    else Notify(f.var, f.value);
+    if (auto number = f.numberValue(f.value))
+      Notify(f.var, *number);
+    else
+      Notify(f.var, f.value);
   }
   m_posted = true;
   reportEvent("Flags posted: " + std::to_string(m_flags.size()));

@@ -14,6 +14,8 @@ class PAutoPoke : public AppCastingMOOSApp {
  public:
   PAutoPoke();
 
+  void PrintHelp(std::ostream& out) const override;
+
   bool flagsPosted() const { return m_posted; }
 
  protected:

@@ -7,14 +7,15 @@
 
 #include "MBUtils.h"
 #include "MacroExpander.h"
+#include "WebOption.h"
 
 namespace {
 
 // The built-in macros (guide ch. 67.3.5); any other macro names a MOOS variable.
 const char* const kBuiltInMacros[] = {
-    "GRADE", "MHASH_SHORT", "MHASH_LSHORT", "MHASH", "MISSION_HASH", "MHASH_UTC",
-    "MISSION_FORM", "MISSION_MOD", "MMOD", "WALL_TIME", "DATE", "TIME", "YEAR", "MONTH", "DAY",
-    "HOUR", "MIN", "SEC"};
+    "GRADE",        "MHASH_SHORT", "MHASH_LSHORT", "MHASH",     "MISSION_HASH", "MHASH_UTC",
+    "MISSION_FORM", "MISSION_MOD", "MMOD",         "WALL_TIME", "DATE",         "TIME",
+    "YEAR",         "MONTH",       "DAY",          "HOUR",      "MIN",          "SEC"};
 
 bool isBuiltInMacro(const std::string& name) {
   return std::find(std::begin(kBuiltInMacros), std::end(kBuiltInMacros), name) !=
@@ -58,11 +59,18 @@ PMissionEval::PMissionEval() {
       .subscribes("<macro variables>", "every $[VAR] in flags and report columns")
       .subscribes("DB_UPTIME", "for $[WALL_TIME]")
       .subscribes("MISSION_HASH", "for $[MHASH], $[MHASH_SHORT], $[MHASH_LSHORT], $[MHASH_UTC]")
-      .publishes("MISSION_LCHECK_STAT", "where the check stands: unmet_lead_cond: [..], pass, "
-                                        "fail: aspect N: ..")
+      .publishes("MISSION_LCHECK_STAT",
+                 "where the check stands: unmet_lead_cond: [..], pass, "
+                 "fail: aspect N: ..")
       .publishes("MISSION_RESULT", "the grade, pass or fail, once evaluated")
       .publishes("MISSION_EVALUATED", "true, once evaluated")
       .publishes("<flag variables>", "pass_flag, fail_flag and result_flag postings");
+}
+
+void PMissionEval::PrintHelp(std::ostream& out) const {
+  AppCastingMOOSApp::PrintHelp(out);
+  out << "\nOptions of pMissionEval:\n";
+  printWebOptionHelp(out);
 }
 
 void PMissionEval::declareParams() {
@@ -93,16 +101,15 @@ void PMissionEval::declareParams() {
            condition(ConditionKind::Pass), true)
       .add("fail_condition", "condition", "none", "must not hold for the aspect to pass",
            condition(ConditionKind::Fail), true)
-      .add("pass_flag", "VAR=value", "none", "posted once evaluated, if passed",
-           flag(m_pass_flags), true)
-      .add("fail_flag", "VAR=value", "none", "posted once evaluated, if failed",
-           flag(m_fail_flags), true)
-      .add("result_flag", "VAR=value", "none", "posted once evaluated", flag(m_result_flags),
+      .add("pass_flag", "VAR=value", "none", "posted once evaluated, if passed", flag(m_pass_flags),
            true)
+      .add("fail_flag", "VAR=value", "none", "posted once evaluated, if failed", flag(m_fail_flags),
+           true)
+      .add("result_flag", "VAR=value", "none", "posted once evaluated", flag(m_result_flags), true)
       .add("mission_form", m_mission_form, "the mission's name, for $[MISSION_FORM]")
       .add("mission_mod", m_mission_mod, "the mission variant, for $[MISSION_MOD]")
-      .add("report_column", "text", "none", "a column of the report line (macros expanded)",
-           column, true)
+      .add("report_column", "text", "none", "a column of the report line (macros expanded)", column,
+           true)
       .add("result_col", "text", "none", "same as report_column (the guide uses both)", column,
            true)
       .add("report_file", m_report_file, "file the report line is appended to")
@@ -159,10 +166,14 @@ bool PMissionEval::OnNewMail(MOOSMSG_LIST& mail) {
     if (instant && msg.GetTime() != *instant) update();
     instant = msg.GetTime();
     const std::string& key = msg.GetKey();
-    if (msg.IsDouble()) m_values.set(key, msg.GetDouble());
-    else m_values.set(key, msg.GetString());
-    if (key == "MISSION_HASH") m_mhash = MissionHash::fromPosting(msg.GetString());
-    else if (key == "DB_UPTIME" && msg.IsDouble()) m_db_uptime = msg.GetDouble();
+    if (msg.IsDouble())
+      m_values.set(key, msg.GetDouble());
+    else
+      m_values.set(key, msg.GetString());
+    if (key == "MISSION_HASH")
+      m_mhash = MissionHash::fromPosting(msg.GetString());
+    else if (key == "DB_UPTIME" && msg.IsDouble())
+      m_db_uptime = msg.GetDouble();
     reportEvent("Mail:" + key);
   }
   update();
@@ -181,8 +192,8 @@ std::optional<std::string> PMissionEval::macro(const std::string& name) const {
     if (!m_db_uptime) return std::nullopt;
     return doubleToString(*m_db_uptime / GetMOOSTimeWarp(), 2);
   }
-  if (name == "MHASH_SHORT" || name == "MHASH_LSHORT" || name == "MHASH_UTC" ||
-      name == "MHASH" || name == "MISSION_HASH") {
+  if (name == "MHASH_SHORT" || name == "MHASH_LSHORT" || name == "MHASH_UTC" || name == "MHASH" ||
+      name == "MISSION_HASH") {
     if (!m_mhash) return std::nullopt;
     if (name == "MHASH_SHORT") return m_mhash->shortForm();
     if (name == "MHASH_LSHORT") return m_mhash->longShort();
@@ -198,12 +209,13 @@ std::string PMissionEval::expand(const std::string& text) const {
   return expandMacros(text, [this](const std::string& name) { return macro(name); });
 }
 
-void PMissionEval::postFlags(const std::vector<MissionFlag>& flags,
-                             std::set<std::string>& posted) {
+void PMissionEval::postFlags(const std::vector<MissionFlag>& flags, std::set<std::string>& posted) {
   for (const MissionFlag& f : flags) {
     const std::string value = expand(f.value);
-    if (auto number = f.numberValue(value)) Notify(f.var, *number);
-    else Notify(f.var, value);
+    if (auto number = f.numberValue(value))
+      Notify(f.var, *number);
+    else
+      Notify(f.var, value);
     posted.insert(f.var);
   }
 }
@@ -256,10 +268,11 @@ bool PMissionEval::buildReport() {
   for (const std::string& var : variablesRead())
     if (std::find(names.begin(), names.end(), var) == names.end()) names.push_back(var);
   std::sort(names.begin(), names.end());
-  m_msgs << std::left << std::setw(14) << "Macro" << "CurrVal\n"
-         << std::setw(14) << "-----" << "-------\n";
-  for (const std::string& n : names)
-    m_msgs << std::setw(14) << n << macro(n).value_or("") << "\n";
+  m_msgs << std::left << std::setw(14) << "Macro"
+         << "CurrVal\n"
+         << std::setw(14) << "-----"
+         << "-------\n";
+  for (const std::string& n : names) m_msgs << std::setw(14) << n << macro(n).value_or("") << "\n";
 
   m_msgs << "\n" << bar << "\nLogic Sequence:\n" << bar << "\n\n";
   m_msgs << "Index  Status   Lead  Pass  Fail\n-----  -------  ----  ----  ----\n";
@@ -269,7 +282,9 @@ bool PMissionEval::buildReport() {
            << aspects[i].lead.size() << std::setw(6) << aspects[i].pass.size()
            << aspects[i].fail.size() << "\n";
 
-  m_msgs << "\n" << bar << "\nReporting:\n" << bar << "\n"
+  m_msgs << "\n"
+         << bar << "\nReporting:\n"
+         << bar << "\n"
          << "  report_file: " << m_report_file << "\n";
   for (const std::string& c : m_report_columns) m_msgs << "   report_col: " << c << "\n";
   m_msgs << "  latest_line: " << m_latest_line << "\n";

@@ -21,6 +21,8 @@ class PMissionEval : public AppCastingMOOSApp {
  public:
   PMissionEval();
 
+  void PrintHelp(std::ostream& out) const override;
+
   MissionGrade grade() const { return m_sequence.grade(); }
   const LogicSequence& sequence() const { return m_sequence; }
   const std::string& latestLine() const { return m_latest_line; }

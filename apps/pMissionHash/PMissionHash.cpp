@@ -1,6 +1,7 @@
 #include "PMissionHash.h"
 
 #include "MBUtils.h"
+#include "WebOption.h"
 
 namespace {
 const char* const kViewerWarning =
@@ -19,8 +20,15 @@ PMissionHash::PMissionHash() : m_rng(std::random_device{}()) {
   Interface()
       .subscribes("DB_CLIENTS", "warns while pMarineViewer is connected")
       .subscribes("RESET_MHASH", "makes and posts a new hash")
-      .publishes("MISSION_HASH", "mhash=250127-1826S-LUSH-ARMY,utc=1738020397.43 (mission_hash_var)")
+      .publishes("MISSION_HASH",
+                 "mhash=250127-1826S-LUSH-ARMY,utc=1738020397.43 (mission_hash_var)")
       .publishes("<mhash_short_var>", "LUSH-ARMY, when configured");
+}
+
+void PMissionHash::PrintHelp(std::ostream& out) const {
+  AppCastingMOOSApp::PrintHelp(out);
+  out << "\nOptions of pMissionHash:\n";
+  printWebOptionHelp(out);
 }
 
 void PMissionHash::OnConfigWarning(const std::string& warning) {
@@ -85,8 +93,7 @@ void PMissionHash::postHash() {
 
 bool PMissionHash::Iterate() {
   AppCastingMOOSApp::Iterate();
-  if (IsConnected() && (m_last_post < 0 || MOOSTime() - m_last_post >= kRepostInterval))
-    postHash();
+  if (IsConnected() && (m_last_post < 0 || MOOSTime() - m_last_post >= kRepostInterval)) postHash();
   AppCastingMOOSApp::PostReport();
   return true;
 }

@@ -16,6 +16,8 @@ class PMissionHash : public AppCastingMOOSApp {
 
   PMissionHash();
 
+  void PrintHelp(std::ostream& out) const override;
+
   const MissionHash& hash() const { return m_hash; }
 
  protected:

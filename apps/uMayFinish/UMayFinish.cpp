@@ -3,6 +3,7 @@
 #include <ostream>
 
 #include "MBUtils.h"
+#include "WebOption.h"
 
 UMayFinish::UMayFinish() {
   SetAppSynopsis(
@@ -22,9 +23,9 @@ UMayFinish::UMayFinish() {
 void UMayFinish::PrintHelp(std::ostream& out) const {
   AppCastingMOOSApp::PrintHelp(out);
   out << "\nOptions of uMayFinish:\n"
-      << "  --max_time=<secs>\n      Maximum DB_UPTIME before exiting (overrides max_db_uptime).\n"
-      << "  --web, -w\n      Show where the documentation is.\n"
-      << "\nExit codes:\n  0  finish_var reached finish_val\n  1  DB_UPTIME exceeded the limit\n"
+      << "  --max_time=<secs>\n      Maximum DB_UPTIME before exiting (overrides max_db_uptime).\n";
+  printWebOptionHelp(out);
+  out << "\nExit codes:\n  0  finish_var reached finish_val\n  1  DB_UPTIME exceeded the limit\n"
       << "  2  interrupted before either\n  3  could not run\n";
 }
 
@@ -75,10 +76,12 @@ bool UMayFinish::finishValueSeen() const {
 void UMayFinish::decide() {
   if (m_exit_code) return;
   // Both may arrive in one batch; the mission having finished is the more useful answer.
-  if (finishValueSeen()) m_exit_code = kFinished;
+  if (finishValueSeen())
+    m_exit_code = kFinished;
   else if (m_max_db_uptime >= 0 && m_db_uptime && *m_db_uptime > m_max_db_uptime)
     m_exit_code = kTimedOut;
-  else return;
+  else
+    return;
   reportEvent(*m_exit_code == kFinished ? "Finish condition met" : "Max DB uptime exceeded");
 }
 
@@ -101,7 +104,9 @@ bool UMayFinish::buildReport() {
          << "  Max DBTime: " << doubleToStringX(m_max_db_uptime, 2) << "\n\n"
          << "State:\n"
          << "  DB_UPTIME: "
-         << (m_max_db_uptime < 0 ? "n/a" : m_db_uptime ? doubleToString(*m_db_uptime, 1) : "")
+         << (m_max_db_uptime < 0 ? "n/a"
+             : m_db_uptime       ? doubleToString(*m_db_uptime, 1)
+                                 : "")
          << "\n";
   if (!m_finish_var.empty())
     m_msgs << "  " << m_finish_var << ": " << m_finish_var_value.value_or("") << "\n";

@@ -1,8 +1,8 @@
 #include "MissionHash.h"
 
-#include <iterator>
 #include <cstdio>
 #include <ctime>
+#include <iterator>
 #include <vector>
 
 #include "MBUtils.h"
@@ -12,18 +12,17 @@ namespace {
 // Short, harmless, easy to say over a radio: the point of the words is that two people can
 // compare hashes at a glance.
 constexpr const char* kWords[] = {
-    "ABLE", "ACID", "AQUA", "ARCH", "ARMY", "AXIS", "BAKE", "BALD", "BARN", "BEAM", "BELL",
-    "BIRD", "BLUE", "BOAT", "BOLD", "BOLT", "BUOY", "CALM", "CAPE", "CARD", "CASK", "CAVE",
-    "CLAY", "COAL", "COIN", "COLD", "CORE", "CRAB", "DARK", "DAWN", "DEER", "DESK", "DIAL",
-    "DOCK", "DOVE", "DRUM", "DUNE", "DUSK", "EAST", "ECHO", "EDGE", "EPIC", "FARM", "FAST",
-    "FERN", "FISH", "FLAG", "FOAM", "FORK", "GALE", "GATE", "GLOW", "GOLD", "GULF", "HALO",
-    "HARP", "HAWK", "HELM", "HILL", "HUSK", "ICED", "IRON", "ISLE", "JADE", "JAZZ", "KEEL",
-    "KELP", "KIND", "KITE", "KNOT", "LAKE", "LAMP", "LARK", "LEAF", "LIME", "LION", "LOFT",
-    "LUSH", "MAST", "MEEK", "MILK", "MINT", "MIST", "MOON", "MOSS", "NEAR", "NEST", "NOON",
-    "OAKS", "OPAL", "OVAL", "PALM", "PEAK", "PIER", "PINE", "POND", "PORT", "RAFT", "RAIN",
-    "REEF", "ROPE", "ROSE", "RUBY", "SAFE", "SAIL", "SALT", "SAND", "SEAL", "SHIP", "SILK",
-    "SNOW", "SOFT", "STAR", "SWAN", "TIDE", "TIME", "TOWN", "TUNA", "VASE", "VINE", "WARM",
-    "WAVE", "WEST", "WIND", "WING", "WOLF", "YARD", "ZINC"};
+    "ABLE", "ACID", "AQUA", "ARCH", "ARMY", "AXIS", "BAKE", "BALD", "BARN", "BEAM", "BELL", "BIRD",
+    "BLUE", "BOAT", "BOLD", "BOLT", "BUOY", "CALM", "CAPE", "CARD", "CASK", "CAVE", "CLAY", "COAL",
+    "COIN", "COLD", "CORE", "CRAB", "DARK", "DAWN", "DEER", "DESK", "DIAL", "DOCK", "DOVE", "DRUM",
+    "DUNE", "DUSK", "EAST", "ECHO", "EDGE", "EPIC", "FARM", "FAST", "FERN", "FISH", "FLAG", "FOAM",
+    "FORK", "GALE", "GATE", "GLOW", "GOLD", "GULF", "HALO", "HARP", "HAWK", "HELM", "HILL", "HUSK",
+    "ICED", "IRON", "ISLE", "JADE", "JAZZ", "KEEL", "KELP", "KIND", "KITE", "KNOT", "LAKE", "LAMP",
+    "LARK", "LEAF", "LIME", "LION", "LOFT", "LUSH", "MAST", "MEEK", "MILK", "MINT", "MIST", "MOON",
+    "MOSS", "NEAR", "NEST", "NOON", "OAKS", "OPAL", "OVAL", "PALM", "PEAK", "PIER", "PINE", "POND",
+    "PORT", "RAFT", "RAIN", "REEF", "ROPE", "ROSE", "RUBY", "SAFE", "SAIL", "SALT", "SAND", "SEAL",
+    "SHIP", "SILK", "SNOW", "SOFT", "STAR", "SWAN", "TIDE", "TIME", "TOWN", "TUNA", "VASE", "VINE",
+    "WARM", "WAVE", "WEST", "WIND", "WING", "WOLF", "YARD", "ZINC"};
 
 std::string pick(std::mt19937& rng) {
   return kWords[std::uniform_int_distribution<size_t>(0, std::size(kWords) - 1)(rng)];

@@ -15,7 +15,7 @@ struct MissionHash {
   // Reads a MISSION_HASH posting. A value without an "mhash=" field is taken as the hash.
   static MissionHash fromPosting(const std::string& posting);
 
-  std::string posting() const;     // "mhash=250117-1614B-MEEK-EROS,utc=1737148477.26"
-  std::string shortForm() const;   // "MEEK-EROS": the two words
-  std::string longShort() const;   // "B-MEEK-EROS": the letter and the two words
+  std::string posting() const;    // "mhash=250117-1614B-MEEK-EROS,utc=1737148477.26"
+  std::string shortForm() const;  // "MEEK-EROS": the two words
+  std::string longShort() const;  // "B-MEEK-EROS": the letter and the two words
 };

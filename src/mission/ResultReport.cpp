@@ -8,9 +8,12 @@
 
 bool parseReportLineFormat(const std::string& text, ReportLineFormat& format) {
   const std::string t = tolower(stripBlankEnds(text));
-  if (t == "white") format = ReportLineFormat::White;
-  else if (t == "csp") format = ReportLineFormat::Csp;
-  else return false;
+  if (t == "white")
+    format = ReportLineFormat::White;
+  else if (t == "csp")
+    format = ReportLineFormat::Csp;
+  else
+    return false;
   return true;
 }
 

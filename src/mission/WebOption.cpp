@@ -12,3 +12,7 @@ bool answerWebOption(int argc, char* argv[], const std::string& app, std::ostrea
   }
   return false;
 }
+
+void printWebOptionHelp(std::ostream& out) {
+  out << "  --web, -w\n      Show where the documentation is.\n";
+}

@@ -7,3 +7,5 @@
 
 // True (after printing the address) when argv holds --web or -w.
 bool answerWebOption(int argc, char* argv[], const std::string& app, std::ostream& out);
+// The --help entry for it.
+void printWebOptionHelp(std::ostream& out);

@@ -65,8 +65,8 @@ int exitCode(TestProcess& p, double timeout_s) {
 // subscriber the current value), or a message of type MOOS_NOT_SET.
 CMOOSMsg waitFor(WireTestClient& c, const std::string& var, double timeout_s) {
   c.registerVar(var);
-  for (const CMOOSMsg& m : c.collect([&](const CMOOSMsg& m) { return m.GetKey() == var; },
-                                     timeout_s))
+  for (const CMOOSMsg& m :
+       c.collect([&](const CMOOSMsg& m) { return m.GetKey() == var; }, timeout_s))
     if (m.GetKey() == var) return m;
   return {};
 }
@@ -141,21 +141,23 @@ BOOST_AUTO_TEST_CASE(headless_mission_passes_writes_results_and_umayfinish_retur
   MOOSDBProcess db = startDB();
   Workspace ws("pass");
   const std::string results = ws.path("results.txt");
-  const std::string mission = ws.mission(
-      db,
-      "ProcessConfig = pMissionHash\n{\n  mhash_short_var = MHASH_SHORT\n}\n\n"
-      "ProcessConfig = pAutoPoke\n{\n  flag = DEPLOY = true\n}\n\n"
-      "ProcessConfig = pMissionEval\n{\n  AppTick = 10\n"
-      "  lead_condition = ARRIVED = true\n  pass_condition = DEPLOY = true\n"
-      "  pass_condition = ODOMETRY < 1500\n  fail_condition = COLLISIONS > 0\n"
-      "  mission_form = alpha\n  mission_mod = headless\n  report_file = " + results + "\n"
-      "  report_line_format = csp\n"
-      "  report_column = form=$[MISSION_FORM]\n  report_column = mmod=$[MMOD]\n"
-      "  report_column = grade=$[GRADE]\n  report_column = odometry=$[ODOMETRY]\n"
-      "  report_column = mhash=$[MHASH_LSHORT]\n"
-      "  pass_flag = RESULT = success\n  fail_flag = RESULT = failed\n"
-      "  result_flag = MISSION_EVALUATED = true\n}\n\n"
-      "ProcessConfig = uMayFinish\n{\n  max_db_uptime = 3600\n}\n");
+  const std::string mission =
+      ws.mission(db,
+                 "ProcessConfig = pMissionHash\n{\n  mhash_short_var = MHASH_SHORT\n}\n\n"
+                 "ProcessConfig = pAutoPoke\n{\n  flag = DEPLOY = true\n}\n\n"
+                 "ProcessConfig = pMissionEval\n{\n  AppTick = 10\n"
+                 "  lead_condition = ARRIVED = true\n  pass_condition = DEPLOY = true\n"
+                 "  pass_condition = ODOMETRY < 1500\n  fail_condition = COLLISIONS > 0\n"
+                 "  mission_form = alpha\n  mission_mod = headless\n  report_file = " +
+                     results +
+                     "\n"
+                     "  report_line_format = csp\n"
+                     "  report_column = form=$[MISSION_FORM]\n  report_column = mmod=$[MMOD]\n"
+                     "  report_column = grade=$[GRADE]\n  report_column = odometry=$[ODOMETRY]\n"
+                     "  report_column = mhash=$[MHASH_LSHORT]\n"
+                     "  pass_flag = RESULT = success\n  fail_flag = RESULT = failed\n"
+                     "  result_flag = MISSION_EVALUATED = true\n}\n\n"
+                     "ProcessConfig = uMayFinish\n{\n  max_db_uptime = 3600\n}\n");
 
   TestProcess hash("pMissionHash", {mission});
   WireTestClient probe(db.port());
@@ -178,8 +180,8 @@ BOOST_AUTO_TEST_CASE(headless_mission_passes_writes_results_and_umayfinish_retur
   probe.notify("ARRIVED", "true");
 
   BOOST_TEST(exitCode(finish, 15) == 0);
-  BOOST_TEST(readFile(results) == "form=alpha, mmod=headless, grade=pass, odometry=1200, mhash=" +
-                                      lshort + "\n");
+  BOOST_TEST(readFile(results) ==
+             "form=alpha, mmod=headless, grade=pass, odometry=1200, mhash=" + lshort + "\n");
   BOOST_TEST(waitFor(probe, "RESULT", 5).GetString() == "success");
   BOOST_TEST(waitFor(probe, "MISSION_RESULT", 5).GetString() == "pass");
   BOOST_TEST(waitFor(probe, "MISSION_LCHECK_STAT", 5).GetString() == "pass");
@@ -190,9 +192,12 @@ BOOST_AUTO_TEST_CASE(failed_mission_is_graded_fail) {
   Workspace ws("fail");
   const std::string results = ws.path("results.log");
   const std::string mission = ws.mission(
-      db, "ProcessConfig = pMissionEval\n{\n  AppTick = 10\n"
-          "  lead_condition = ARRIVED = true\n  fail_condition = COLLISIONS > 0\n"
-          "  report_file = " + results + "\n  report_column = grade=$[GRADE]\n"
+      db,
+      "ProcessConfig = pMissionEval\n{\n  AppTick = 10\n"
+      "  lead_condition = ARRIVED = true\n  fail_condition = COLLISIONS > 0\n"
+      "  report_file = " +
+          results +
+          "\n  report_column = grade=$[GRADE]\n"
           "  report_column = hits=$[COLLISIONS]\n}\n\n"
           "ProcessConfig = uMayFinish\n{\n  finish_var = MISSION_RESULT\n  finish_val = fail\n}\n");
   TestProcess eval("pMissionEval", {mission});
@@ -215,8 +220,9 @@ BOOST_AUTO_TEST_CASE(umayfinish_returns_1_once_db_uptime_passes_max_time) {
   // 4 s of DB time is 0.4 s of wall time at warp 10.
   TestProcess finish("uMayFinish", {mission, "--max_time=4"});
   BOOST_TEST(exitCode(finish, 15) == 1);
-  TestProcess configured("uMayFinish", {ws.mission(db, "ProcessConfig = uMayFinish\n{\n"
-                                                       "  max_db_uptime = 4\n}\n")});
+  TestProcess configured("uMayFinish", {ws.mission(db,
+                                                   "ProcessConfig = uMayFinish\n{\n"
+                                                   "  max_db_uptime = 4\n}\n")});
   BOOST_TEST(exitCode(configured, 15) == 1);
 }
 
@@ -226,7 +232,7 @@ BOOST_AUTO_TEST_CASE(umayfinish_other_exit_codes) {
   const std::string mission = ws.mission(db, "ProcessConfig = uMayFinish\n{\n}\n");
   TestProcess waiting("uMayFinish", {mission});
   BOOST_REQUIRE(waitSubscribed(db, "uMayFinish", "MISSION_EVALUATED", 10));
-  BOOST_TEST(exitCode(waiting, 0.5) == -1);  // still waiting
+  BOOST_TEST(exitCode(waiting, 0.5) == -1);                // still waiting
   BOOST_TEST(WEXITSTATUS(waiting.stop(SIGTERM, 5)) == 2);  // interrupted before finishing
 
   TestProcess no_mission("uMayFinish", {});

@@ -45,8 +45,9 @@ BOOST_AUTO_TEST_CASE(fail_condition_or_unmet_pass_condition_fails) {
     v.set("COLLISIONS", collide ? 1.0 : 0.0);
     BOOST_TEST(seq.update(v));
     BOOST_TEST((seq.grade() == MissionGrade::Fail));
-    BOOST_TEST(seq.checkStatus() == (collide ? "fail: aspect 0: met_fail_cond: [COLLISIONS > 0]"
-                                             : "fail: aspect 0: unmet_pass_cond: [ODOMETRY < 1500]"));
+    BOOST_TEST(seq.checkStatus() == (collide
+                                         ? "fail: aspect 0: met_fail_cond: [COLLISIONS > 0]"
+                                         : "fail: aspect 0: unmet_pass_cond: [ODOMETRY < 1500]"));
   }
 }
 

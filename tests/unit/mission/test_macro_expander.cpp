@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE macro_expander
 #include <boost/test/unit_test.hpp>
-
 #include <map>
 
 #include "MacroExpander.h"

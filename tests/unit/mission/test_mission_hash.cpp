@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE mission_hash
 #include <boost/test/unit_test.hpp>
-
 #include <regex>
 #include <set>
 
@@ -32,8 +31,7 @@ BOOST_AUTO_TEST_CASE(generates_date_time_letter_and_two_words) {
   std::mt19937 rng(7);
   const double t = 1738020397.43;
   const auto h = MissionHash::generate(t, rng);
-  BOOST_TEST(std::regex_match(h.hash, std::regex(R"(\d{6}-\d{4}[A-Z]-[A-Z]{4}-[A-Z]{4})")),
-             h.hash);
+  BOOST_TEST(std::regex_match(h.hash, std::regex(R"(\d{6}-\d{4}[A-Z]-[A-Z]{4}-[A-Z]{4})")), h.hash);
   BOOST_TEST(h.utc == "1738020397.43");
   BOOST_TEST(MissionHash::fromPosting(h.posting()).hash == h.hash);
   std::set<std::string> seen;

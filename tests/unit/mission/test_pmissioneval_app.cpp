@@ -1,8 +1,7 @@
 #define BOOST_TEST_MODULE pmissioneval_app
-#include <boost/test/unit_test.hpp>
-
 #include <unistd.h>
 
+#include <boost/test/unit_test.hpp>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -40,7 +39,9 @@ std::string alphaBlock(const std::string& report_file) {
       "  lead_condition = ARRIVED = true\n  pass_condition = WPT_FLAG = 10\n"
       "  pass_condition = CYCLE_FLAG = 2\n\n"
       "  mission_form   = alpha_ufld\n  mission_mod    = mod1\n"
-      "  report_file    = " + report_file + "\n  report_line_format = csp\n"
+      "  report_file    = " +
+      report_file +
+      "\n  report_line_format = csp\n"
       "  report_column  = grade=$[GRADE]\n  report_column  = form=$[MISSION_FORM]\n"
       "  report_column  = mmod=$[MMOD]\n  report_column  = mhash_short=$[MHASH_SHORT]\n"
       "  report_column  = lshort_short=$[MHASH_LSHORT]\n"
@@ -63,12 +64,12 @@ BOOST_AUTO_TEST_CASE(alpha_event_flags_pass_and_write_the_report_line) {
   const std::string results = dir.file("results.txt");
   PMissionEval app;
   InProcessComms comms("pMissionEval", "alpha");
-  BOOST_REQUIRE(app.StartUp("pMissionEval", MissionFile::fromString(alphaBlock(results), "a.moos"),
-                            comms));
+  BOOST_REQUIRE(
+      app.StartUp("pMissionEval", MissionFile::fromString(alphaBlock(results), "a.moos"), comms));
   BOOST_TEST(app.GetAppCast().getConfigWarningCount() == 0u);
   BOOST_TEST(app.sequence().aspects().size() == 2u);
-  for (const char* var : {"CYCLE_FLAG", "WPT_FLAG", "ARRIVED", "ODOMETRY", "DB_UPTIME",
-                          "MISSION_HASH"})
+  for (const char* var :
+       {"CYCLE_FLAG", "WPT_FLAG", "ARRIVED", "ODOMETRY", "DB_UPTIME", "MISSION_HASH"})
     BOOST_TEST(comms.Subscriptions().has(var), var);
   comms.Connect();
   comms.Deliver("MISSION_HASH", "mhash=250117-1614B-MEEK-EROS,utc=1737148477.26", "pMissionHash",
@@ -113,8 +114,8 @@ BOOST_AUTO_TEST_CASE(a_missed_count_fails_the_first_aspect) {
   const std::string results = dir.file("results.txt");
   PMissionEval app;
   InProcessComms comms("pMissionEval", "alpha");
-  BOOST_REQUIRE(app.StartUp("pMissionEval", MissionFile::fromString(alphaBlock(results), "a.moos"),
-                            comms));
+  BOOST_REQUIRE(
+      app.StartUp("pMissionEval", MissionFile::fromString(alphaBlock(results), "a.moos"), comms));
   comms.Connect();
   comms.Deliver("WPT_FLAG", 4.0, "pHelmIvP", 5);
   comms.Deliver("CYCLE_FLAG", 1.0, "pHelmIvP", 6);
@@ -137,14 +138,13 @@ BOOST_AUTO_TEST_CASE(one_instant_is_graded_before_the_next_in_a_single_batch) {
   // both postings arrive in one batch, yet the grade is made at ARRIVED's instant.
   PMissionEval app;
   InProcessComms comms("pMissionEval", "alpha");
-  BOOST_REQUIRE(app.StartUp(
-      "pMissionEval",
-      MissionFile::fromString(block("lead_condition = ARRIVED = true\n"
-                                    "pass_condition = ODOMETRY < 1500\n"
-                                    "pass_condition = FOUND_OBJECT = true\n"
-                                    "fail_condition = COLLISIONS > 0\n"),
-                              "a.moos"),
-      comms));
+  BOOST_REQUIRE(app.StartUp("pMissionEval",
+                            MissionFile::fromString(block("lead_condition = ARRIVED = true\n"
+                                                          "pass_condition = ODOMETRY < 1500\n"
+                                                          "pass_condition = FOUND_OBJECT = true\n"
+                                                          "fail_condition = COLLISIONS > 0\n"),
+                                                    "a.moos"),
+                            comms));
   comms.Connect();
   comms.Deliver("FOUND_OBJECT", "true", "x", 1);
   comms.Deliver("COLLISIONS", 0.0, "x", 1);
@@ -202,7 +202,9 @@ BOOST_AUTO_TEST_CASE(guide_aliases_and_white_format) {
       "pMissionEval",
       MissionFile::fromString(block("lead_condition = (OB_TOTAL_ENCOUNTERS > 25)\n"
                                     "pass_condition = OB_TOTAL_COLLISIONS = 0\n"
-                                    "result_file = " + results + "\n"
+                                    "result_file = " +
+                                    results +
+                                    "\n"
                                     "result_col = min_sep=10\nreport_column = grade=$[GRADE]\n"
                                     "report_column = encounters=$[OB_TOTAL_ENCOUNTERS]\n"),
                               "o.moos"),
@@ -218,14 +220,14 @@ BOOST_AUTO_TEST_CASE(guide_aliases_and_white_format) {
 BOOST_AUTO_TEST_CASE(bad_config_and_unwritable_report_are_warnings) {
   PMissionEval app;
   InProcessComms comms("pMissionEval", "alpha");
-  BOOST_REQUIRE(app.StartUp(
-      "pMissionEval",
-      MissionFile::fromString(block("lead_condition = (A = 1\nlead_condition = B = 1\n"
-                                    "pass_flag = NOEQUALS\nreport_line_format = tabs\n"
-                                    "report_file = /no/such/dir/results.txt\n"
-                                    "report_column = a=$[A]\n"),
-                              "b.moos"),
-      comms));
+  BOOST_REQUIRE(
+      app.StartUp("pMissionEval",
+                  MissionFile::fromString(block("lead_condition = (A = 1\nlead_condition = B = 1\n"
+                                                "pass_flag = NOEQUALS\nreport_line_format = tabs\n"
+                                                "report_file = /no/such/dir/results.txt\n"
+                                                "report_column = a=$[A]\n"),
+                                          "b.moos"),
+                  comms));
   BOOST_TEST(app.GetAppCast().getConfigWarningCount() >= 3u);
   comms.Connect();
   comms.Deliver("B", 1.0, "x", 1);

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE pmissionhash_app
 #include <boost/test/unit_test.hpp>
-
 #include <regex>
 
 #include "InProcessComms.h"
@@ -11,8 +10,9 @@ const std::regex kPosting(R"(mhash=\d{6}-\d{4}[A-Z]-[A-Z]{4}-[A-Z]{4},utc=\d+\.\
 }
 
 BOOST_AUTO_TEST_CASE(posts_on_connect_and_again_every_30_s) {
-  const char* mission = "TERM_REPORTING = false\nProcessConfig = pMissionHash\n{\n"
-                        "  mhash_short_var = MHASH_SHORT\n}\n";
+  const char* mission =
+      "TERM_REPORTING = false\nProcessConfig = pMissionHash\n{\n"
+      "  mhash_short_var = MHASH_SHORT\n}\n";
   PMissionHash app;
   InProcessComms comms("pMissionHash", "shoreside");
   BOOST_REQUIRE(app.StartUp("pMissionHash", MissionFile::fromString(mission, "s.moos"), comms));
@@ -60,8 +60,9 @@ BOOST_AUTO_TEST_CASE(reset_makes_a_new_hash_and_a_viewer_is_warned_about) {
 }
 
 BOOST_AUTO_TEST_CASE(short_var_equal_to_hash_var_is_refused) {
-  const char* mission = "TERM_REPORTING = false\nProcessConfig = pMissionHash\n{\n"
-                        "  mission_hash_var = MHASH\n  mhash_short_var = MHASH\n}\n";
+  const char* mission =
+      "TERM_REPORTING = false\nProcessConfig = pMissionHash\n{\n"
+      "  mission_hash_var = MHASH\n  mhash_short_var = MHASH\n}\n";
   PMissionHash app;
   InProcessComms comms("pMissionHash", "shoreside");
   BOOST_REQUIRE(app.StartUp("pMissionHash", MissionFile::fromString(mission, "s.moos"), comms));

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE result_report
 #include <boost/test/unit_test.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>

@@ -55,11 +55,11 @@ BOOST_AUTO_TEST_CASE(times_out_with_1_after_max_db_uptime) {
 BOOST_AUTO_TEST_CASE(finish_wins_over_timeout_in_one_batch_and_numbers_compare_as_numbers) {
   UMayFinish app;
   InProcessComms comms("uMayFinish", "shoreside");
-  BOOST_REQUIRE(app.StartUp(
-      "uMayFinish",
-      MissionFile::fromString(block("finish_var = LAPS\nfinish_val = 3\nmax_db_uptime = 5\n"),
-                              "m.moos"),
-      comms));
+  BOOST_REQUIRE(
+      app.StartUp("uMayFinish",
+                  MissionFile::fromString(
+                      block("finish_var = LAPS\nfinish_val = 3\nmax_db_uptime = 5\n"), "m.moos"),
+                  comms));
   comms.Connect();
   comms.Deliver("DB_UPTIME", 6.0);
   comms.Deliver("LAPS", 3.0);
