@@ -69,7 +69,8 @@ void HelmIvP::declareParams() {
       "apps to see in DB_CLIENTS before behaviors' start-up mail is released (repeatable)",
       [this](const std::string& v, std::string&) {
         for (const auto& app : parseString(v, ','))
-          if (!stripBlankEnds(app).empty()) m_hold_on_apps.push_back(stripBlankEnds(app));
+          if (!stripBlankEnds(app).empty())
+            m_options.hold_on_apps.push_back(stripBlankEnds(app));
         return true;
       },
       true);
@@ -110,6 +111,7 @@ void HelmIvP::declareInterface() {
       .subscribes("HELM_MAP_CLEAR", "any value clears the duplication filter")
       .subscribes("IVPHELM_REJOURNAL", "the next IVPHELM_SUMMARY is complete")
       .subscribes("<behavior variables>", "conditions, updates, nostarve and info variables")
+      .subscribes("DB_CLIENTS", "the connected apps, for hold_on_app")
       .subscribes("IVPHELM_STATE", "another helm's heartbeat (standby helm, ch. 5.7)")
       .publishes("IVPHELM_STATE", "DRIVE, PARK, MALCONFIG, STANDBY, DRIVE+, PARK+, DISABLED")
       .publishes("IVPHELM_ALLSTOP", "clear, or why the helm posts all-stop values")
@@ -153,8 +155,6 @@ bool HelmIvP::OnStartUp() {
     std::cout << "Processing Behavior File: " << path << " END\n";
   }
   if (m_bhv_files.empty()) reportConfigWarning("no behavior files given (behaviors = file.bhv)");
-  if (!m_hold_on_apps.empty())
-    reportConfigWarning("hold_on_app is not honoured yet: start-up mail is released at once");
 
   m_engine = std::make_unique<HelmEngine>(m_options, m_registry);
   m_engine->configure(file);

@@ -34,7 +34,6 @@ class HelmIvP : public AppCastingMOOSApp {
   std::vector<std::string> m_bhv_files;
   std::vector<std::string> m_behavior_dirs;
   HelmOptions m_options;
-  std::vector<std::string> m_hold_on_apps;
   double m_ok_skew = 60;  // seconds; negative = any skew accepted
   std::string m_verbose = "terse";
 

@@ -178,6 +178,9 @@ void HelmEngine::noteMail(const std::string& var, const std::string& value, doub
       m_override_time = t;
       m_override_pending = true;
     }
+  } else if (var == "DB_CLIENTS") {
+    for (const auto& app : parseString(value, ','))
+      if (!stripBlankEnds(app).empty()) m_apps_seen.insert(stripBlankEnds(app));
   } else if (var == "IVPHELM_STATE") {
     m_other_state = stripBlankEnds(value);
     m_other_time = m_buffer.getCurrTime();
@@ -197,6 +200,7 @@ std::vector<std::string> HelmEngine::getRegistrations() const {
   for (const auto& s : m_slots)
     for (const auto& v : s->bhv->getInfoVars()) addUnique(vars, v);
   for (const auto& t : m_templates) addUnique(vars, t.update_var);
+  if (!m_options.hold_on_apps.empty()) addUnique(vars, "DB_CLIENTS");
   for (const auto& init : m_inits)
     if (init.deferred) addUnique(vars, init.var);
   // The helm computes mode variables itself; mail on them would only confuse it.
@@ -297,6 +301,7 @@ void HelmEngine::driveIteration(HelmIterationResult& out, double utc_time) {
   ++m_iteration;
   const auto loop_start = Clock::now();
   if (!m_helm_started) startHelm(out);
+  releaseHeldMessages(out);
 
   for (const auto& [var, value] : m_modes.evaluate(m_buffer)) {
     m_buffer.setValue(var, value);
@@ -371,7 +376,7 @@ void HelmEngine::driveIteration(HelmIterationResult& out, double utc_time) {
   std::string statevars;
   for (const auto& v : getRegistrations()) {
     if (v.rfind("MOOS_MANUAL", 0) == 0 || v == "HELM_MAP_CLEAR" || v == "HELM_VERBOSE" ||
-        v == "IVPHELM_REJOURNAL" || v == "IVPHELM_STATE")
+        v == "IVPHELM_REJOURNAL" || v == "IVPHELM_STATE" || v == "DB_CLIENTS")
       continue;
     statevars += (statevars.empty() ? "" : ",") + v;
   }
@@ -394,6 +399,22 @@ void HelmEngine::startHelm(HelmIterationResult& out) {
       failBehavior(*slot, "onHelmStart threw", out);
     }
   }
+  if (!m_options.hold_on_apps.empty()) holdStartupMessages();
+}
+
+void HelmEngine::holdStartupMessages() {
+  for (auto& slot : m_slots)
+    for (auto& msg : slot->bhv->takeMessages())
+      m_held.emplace_back(slot->bhv->getDescriptor(), std::move(msg));
+}
+
+void HelmEngine::releaseHeldMessages(HelmIterationResult& out) {
+  if (m_held.empty()) return;
+  for (const auto& app : m_options.hold_on_apps)
+    if (!m_apps_seen.count(app)) return;
+  for (auto& [name, msg] : m_held)
+    if (m_filter.pass(name, msg)) out.posts.push_back(std::move(msg));
+  m_held.clear();
 }
 
 void HelmEngine::spawnFromUpdates(HelmIterationResult& out) {

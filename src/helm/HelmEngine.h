@@ -97,6 +97,9 @@ class HelmEngine {
   bool standbyIteration(HelmIterationResult& out);
   bool checkDisabled(HelmIterationResult& out);
   void collectMessages(HelmIterationResult& out);
+  // hold_on_app: keeps the onHelmStart() posts until every named app has been seen.
+  void holdStartupMessages();
+  void releaseHeldMessages(HelmIterationResult& out);
   void postInitializations(HelmIterationResult& out, bool deferred);
   void postOnce(HelmIterationResult& out, const std::string& var, const std::string& value);
   void postLifeEvent(HelmIterationResult& out, const LifeEvent& event);
@@ -126,6 +129,9 @@ class HelmEngine {
   std::string m_last_allstop_posted;
   std::map<std::string, std::string> m_last_helm_posts;  // for post-on-change helm vars
   std::vector<double> m_last_decision;
+
+  std::vector<std::pair<std::string, VarDataPair>> m_held;  // behavior name, post
+  std::set<std::string> m_apps_seen;
 
   // Another helm's heartbeat: its last IVPHELM_STATE and when it came.
   std::string m_other_state;

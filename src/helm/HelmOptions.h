@@ -14,6 +14,8 @@ struct HelmOptions {
   bool park_on_allstop = false;
   std::string helm_prefix;  // "FOO" gives FOO_DESIRED_SPEED
   std::vector<std::string> other_override_vars;
+  // Apps to see in DB_CLIENTS before the posts behaviors make in onHelmStart() go out.
+  std::vector<std::string> hold_on_apps;
   // > 0: a standby helm, taking over after this many seconds without another helm's
   // IVPHELM_STATE heartbeat.
   double standby = -1;

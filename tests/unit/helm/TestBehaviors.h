@@ -34,6 +34,10 @@ class BHV_TestSpeed : public IvPBehavior {
       m_say = value;
       return true;
     }
+    if (param == "start_say") {
+      m_start_say = value;
+      return true;
+    }
     return false;
   }
   IvPFunction* onRunState() override {
@@ -54,6 +58,9 @@ class BHV_TestSpeed : public IvPBehavior {
     }
     return new IvPFunction(map);
   }
+  void onHelmStart() override {
+    if (!m_start_say.empty()) postMessage("STARTED", m_start_say);
+  }
   void onIdleState() override { ++idle_calls; }
   void onIdleToRunState() override { ++idle_to_run; }
   void onRunToIdleState() override { ++run_to_idle; }
@@ -67,6 +74,7 @@ class BHV_TestSpeed : public IvPBehavior {
   double m_speed = 1;
   int m_runs = 0;
   std::string m_say;
+  std::string m_start_say;
 };
 
 // Throws from onRunState.

@@ -525,3 +525,29 @@ BOOST_AUTO_TEST_CASE(garbage_never_crashes) {
   }
   BOOST_CHECK(true);
 }
+
+// hold_on_app: onHelmStart() posts wait until every named app shows up in DB_CLIENTS.
+BOOST_AUTO_TEST_CASE(hold_on_app_delays_startup_posts) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  o.hold_on_apps = {"pBasicContactMgr", "pTaskManager"};
+  HelmFixture f("Behavior = BHV_TestSpeed\n{\n name = s\n start_say = hello\n}\n", o);
+  const auto regs = f.helm->getRegistrations();
+  BOOST_CHECK(std::find(regs.begin(), regs.end(), "DB_CLIENTS") != regs.end());
+  auto r = f.step();
+  BOOST_CHECK(postsOf(r, "STARTED").empty());
+  BOOST_CHECK(r.decided);  // the behaviors themselves run
+  f.mail("DB_CLIENTS", "pHelmIvP,pBasicContactMgr");
+  r = f.step();
+  BOOST_CHECK(postsOf(r, "STARTED").empty());
+  f.mail("DB_CLIENTS", "pHelmIvP,pBasicContactMgr,pTaskManager");
+  r = f.step();
+  BOOST_CHECK((postsOf(r, "STARTED") == std::vector<std::string>{"hello"}));
+  r = f.step();
+  BOOST_CHECK(postsOf(r, "STARTED").empty());
+
+  HelmOptions plain;
+  plain.start_in_drive = true;
+  HelmFixture g("Behavior = BHV_TestSpeed\n{\n name = s\n start_say = hello\n}\n", plain);
+  BOOST_CHECK((postsOf(g.step(), "STARTED") == std::vector<std::string>{"hello"}));
+}
