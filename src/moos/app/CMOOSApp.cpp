@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -47,6 +48,10 @@ ParamTable::Handler store(std::optional<T>& slot, bool (*parse)(T&, const std::s
 bool parseDouble(double& d, const std::string& s) { return setDoubleOnString(d, s); }
 bool parseInt(int& i, const std::string& s) { return setIntOnString(i, s); }
 bool parseBool(bool& b, const std::string& s) { return setBooleanOnString(b, s); }
+
+// A port as written in the mission file or on the command line. Anything outside the TCP
+// range becomes 0, "not specified", rather than an undefined cast from a huge double.
+int portNumber(double value) { return value >= 0 && value <= 65535 ? static_cast<int>(value) : 0; }
 
 template <class T>
 std::optional<T> firstOf(const std::optional<T>& a, const std::optional<T>& b,
@@ -132,9 +137,11 @@ void CMOOSApp::Configure(const std::string& name, const MissionFile& mission) {
   SetMOOSTimeWarp(warp);
 
   if (auto h = mission.global("ServerHost"); h && !h->empty()) server_host_ = *h;
-  if (auto p = mission.globalDouble("ServerPort")) server_port_ = static_cast<int>(*p);
+  if (auto p = mission.globalDouble("ServerPort")) server_port_ = portNumber(*p);
   if (auto h = cl.value("moos_host")) server_host_ = *h;
-  if (auto p = cl.value("moos_port"); p && isNumber(*p)) server_port_ = std::atoi(p->c_str());
+  // strtol, unlike atoi, is defined on overflow; its integer prefix is what atoi read.
+  if (auto p = cl.value("moos_port"); p && isNumber(*p))
+    server_port_ = portNumber(static_cast<double>(std::strtol(p->c_str(), nullptr, 10)));
 
   // Ticks, with the original's precedence: the block's own name beats the command line,
   // which beats the block's moos_* spelling.
@@ -155,7 +162,9 @@ void CMOOSApp::Configure(const std::string& name, const MissionFile& mission) {
   if (comms_tick_ < 0) comms_tick_ = 1;
   std::optional<double> cl_mode = cl_double("moos_iterate_mode");
   std::optional<int> mode = firstOf(
-      block_.iterate_mode, cl_mode ? std::optional<int>(static_cast<int>(*cl_mode)) : std::nullopt,
+      block_.iterate_mode,
+      // Clamped before the cast: "1e99" would not fit an int.
+      cl_mode ? std::optional<int>(static_cast<int>(std::clamp(*cl_mode, 0.0, 2.0))) : std::nullopt,
       block_.moos_iterate_mode);
   if (mode) SetIterateMode(*mode);
 

@@ -148,6 +148,24 @@ BOOST_AUTO_TEST_CASE(command_line_overrides) {
   BOOST_CHECK_EQUAL(app.GetAppFreq(), 10);  // the block's AppTick beats the command line
 }
 
+BOOST_AUTO_TEST_CASE(numbers_too_large_for_an_int_are_not_cast) {
+  TestApp app;
+  InProcessComms comms("uTest");
+  app.SetCommandLine(
+      AppCommandLine::parse(std::vector<std::string>{"uTest", "--moos_iterate_mode=1e99"}));
+  BOOST_REQUIRE(
+      app.StartUp("uTest", MissionFile::fromString("ServerPort = 1e99\n", "t.moos"), comms));
+  BOOST_CHECK_EQUAL(app.GetServerPort(), 0);  // "not specified"
+  BOOST_CHECK_EQUAL(app.GetIterateMode(), 2);
+
+  TestApp other;
+  InProcessComms other_comms("uTest");
+  other.SetCommandLine(
+      AppCommandLine::parse(std::vector<std::string>{"uTest", "--moos_port=99999999999999999999"}));
+  BOOST_REQUIRE(other.StartUp("uTest", MissionFile::fromString(kMission, "t.moos"), other_comms));
+  BOOST_CHECK_EQUAL(other.GetServerPort(), 0);
+}
+
 BOOST_AUTO_TEST_CASE(commands_are_routed_to_OnCommandMsg) {
   TestApp app;
   InProcessComms comms("uTest");
