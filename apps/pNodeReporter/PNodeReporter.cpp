@@ -30,6 +30,7 @@ void PNodeReporter::declareParams() {
   ParamTable& t = Params();
   NodeReporterConfig& c = m_reporter.config();
   t.add("platform_type", c.platform_type, "TYPE field (kayak, uuv, ship...)");
+  t.add("vessel_type", c.platform_type, "older name of platform_type");
   t.add("platform_color", c.platform_color, "COLOR field");
   t.add("platform_group", c.group, "GROUP field");
   t.add("group", c.group, "same as platform_group");
@@ -89,6 +90,16 @@ void PNodeReporter::declareParams() {
           return m_reporter.addRider(v, why);
         }, true);
   t.add("paused", "bool", "false", "start without posting reports", boolean(m_paused));
+  t.add("alt_nav_prefix", "string", "", "prefix of an alternate nav solution (e.g. NAV_GT_)",
+        [this](const std::string& v, std::string& why) {
+          std::string p = toupper(stripBlankEnds(v));
+          if (p.empty() || strContainsWhite(p)) return why = "expected a variable prefix", false;
+          if (p.back() != '_') p += "_";
+          m_alt_prefix = p;
+          return true;
+        });
+  t.add("alt_nav_name", m_alt_name, "NAME of the alternate report ('_X': vehicle name + _X)");
+  t.add("alt_nav_group", m_alt_group, "GROUP of the alternate report");
   t.add("nav_grace_period", "double >= 0", "10", "s before missing navigation is a run warning",
         nonNeg(m_nav_grace_period));
 }
@@ -116,10 +127,18 @@ bool PNodeReporter::OnStartUp() {
   double lat = 0;
   double lon = 0;
   CMOOSGeodesy geo;
-  if (m_MissionReader.GetValue("LatOrigin", lat) && m_MissionReader.GetValue("LongOrigin", lon) &&
-      geo.Initialise(lat, lon))
-    m_reporter.setGeodesy(geo);
-  else if (m_reporter.config().crossfill != CrossFillPolicy::Literal)
+  const bool geo_ok = m_MissionReader.GetValue("LatOrigin", lat) &&
+                      m_MissionReader.GetValue("LongOrigin", lon) && geo.Initialise(lat, lon);
+  if (geo_ok) m_reporter.setGeodesy(geo);
+  if (!m_alt_prefix.empty()) {
+    NodeReporterConfig alt = m_reporter.config();
+    alt.name = (!m_alt_name.empty() && m_alt_name.front() == '_') ? community + m_alt_name
+                                                                   : m_alt_name;
+    if (!m_alt_group.empty()) alt.group = m_alt_group;
+    m_alt_reporter = NodeReporter(alt);
+    if (geo_ok) m_alt_reporter.setGeodesy(geo);
+  }
+  if (!geo_ok && m_reporter.config().crossfill != CrossFillPolicy::Literal)
     reportConfigWarning("crossfill_policy needs LatOrigin/LongOrigin");
   registerVariables();
   return true;
@@ -137,6 +156,9 @@ void PNodeReporter::registerVariables() {
                         "IVPHELM_ALLSTOP", "PNR_PAUSE", "LOAD_WARNING", "MISSION_HASH"})
     Register(v, 0);
   for (const NodeRider& r : m_reporter.riders()) Register(r.var(), 0);
+  if (!m_alt_prefix.empty())
+    for (const char* v : {"X", "Y", "LAT", "LONG", "SPEED", "HEADING", "DEPTH", "YAW"})
+      Register(m_alt_prefix + v, 0);
   for (const std::string& v : m_platform_report.variables()) Register(v, 0);
 }
 
@@ -150,14 +172,19 @@ bool PNodeReporter::OnNewMail(MOOSMSG_LIST& mail) {
     else m_reporter.onRiderMail(key, msg.GetString());
     m_platform_report.onMail(key, msg.GetAsString());
 
-    if (strBegins(key, "NAV_")) {
+    if (!m_alt_prefix.empty() && strBegins(key, m_alt_prefix)) {
+      if (msg.IsDouble()) m_alt_reporter.onNav(key.substr(m_alt_prefix.size()), msg.GetDouble(), now);
+    } else if (strBegins(key, "NAV_")) {
       if (msg.IsDouble()) m_reporter.onNav(key.substr(4), msg.GetDouble(), now);
     } else if (key == "IVPHELM_STATE") {
       m_reporter.onHelmState(msg.GetString(), now);
+      m_alt_reporter.onHelmState(msg.GetString(), now);
     } else if (key == "IVPHELM_SUMMARY") {
       m_reporter.onHelmSummary(msg.GetString());
+      m_alt_reporter.onHelmSummary(msg.GetString());
     } else if (key == "IVPHELM_ALLSTOP") {
       m_reporter.onAllStop(msg.GetString());
+      m_alt_reporter.onAllStop(msg.GetString());
     } else if (key == "LOAD_WARNING") {
       m_reporter.onLoadWarning(msg.GetAsString());
     } else if (key == "MISSION_HASH") {
@@ -184,6 +211,11 @@ bool PNodeReporter::Iterate() {
       if (rec->x && rec->y)
         if (auto mh = m_odometer.onPosition(*rec->x, *rec->y)) Notify("PNR_MHASH", *mh);
     }
+    if (!m_alt_prefix.empty())
+      if (auto alt = m_alt_reporter.makeReport(now)) {
+        Notify(m_node_report_var, m_json_only ? alt->getJSON() : alt->getSpec());
+        if (!m_json_var.empty()) Notify(m_json_var, alt->getJSON());
+      }
     if (auto plat = m_platform_report.makeReport(m_reporter.config().name, now))
       Notify(m_plat_report_var, *plat);
   }

@@ -29,6 +29,11 @@ class PNodeReporter : public AppCastingMOOSApp {
   void registerVariables();
 
   NodeReporter m_reporter;
+  // The alternate navigation solution (guide 52.2.7), reported under its own name.
+  NodeReporter m_alt_reporter;
+  std::string m_alt_prefix;        // e.g. NAV_GT_ ("" = off)
+  std::string m_alt_name = "_GT";  // leading '_': appended to the vehicle name
+  std::string m_alt_group;         // "" = the main report's group
   PlatformReport m_platform_report;
   MissionHashOdometer m_odometer;
   std::string m_node_report_var = "NODE_REPORT_LOCAL";

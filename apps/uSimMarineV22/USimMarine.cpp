@@ -116,7 +116,8 @@ void USimMarine::declareParams() {
           if (!setBooleanOnString(m_paused, v)) return why = "expected true/false", false;
           return true;
         });
-  t.add("dual_state", "bool", "false", "accepted for compatibility; has no effect here",
+  t.add("dual_state", "bool", "false",
+        "also post the state as ground truth, <prefix>GT_X... (for pNodeReporter alt_nav)",
         [this](const std::string& v, std::string& why) {
           if (!setBooleanOnString(m_dual_state, v)) return why = "expected true/false", false;
           return true;
@@ -288,29 +289,35 @@ bool USimMarine::Iterate() {
 }
 
 void USimMarine::postState() {
-  const VehicleState& s = m_model.state();
-  Notify(m_prefix + "X", s.x);
-  Notify(m_prefix + "Y", s.y);
-  Notify(m_prefix + "HEADING", s.heading);
-  Notify(m_prefix + "SPEED", s.speed);
-  Notify(m_prefix + "DEPTH", s.depth);
-  Notify(m_prefix + "YAW", headingToRadians(s.heading));
-  Notify(m_prefix + "HEADING_OVER_GROUND", m_model.headingOverGround());
-  Notify(m_prefix + "SPEED_OVER_GROUND", m_model.speedOverGround());
-  if (m_geo_ok) {
-    double lat = 0;
-    double lon = 0;
-    if (m_geodesy.UTM2LatLong(s.x, s.y, lat, lon)) {
-      Notify(m_prefix + "LAT", lat);
-      Notify(m_prefix + "LONG", lon);
-    }
-  }
-  if (m_water_depth > 0) Notify(m_prefix + "ALTITUDE", m_water_depth - s.depth);
+  postState(m_prefix);
+  // The simulated navigation is perfect, so ground truth and the solution coincide.
+  if (m_dual_state) postState(m_prefix + "GT_");
   const std::string drift = m_drift.summary();
   if (drift != m_last_drift_summary) {
     Notify(m_prefix + "DRIFT_SUMMARY", drift);
     m_last_drift_summary = drift;
   }
+}
+
+void USimMarine::postState(const std::string& prefix) {
+  const VehicleState& s = m_model.state();
+  Notify(prefix + "X", s.x);
+  Notify(prefix + "Y", s.y);
+  Notify(prefix + "HEADING", s.heading);
+  Notify(prefix + "SPEED", s.speed);
+  Notify(prefix + "DEPTH", s.depth);
+  Notify(prefix + "YAW", headingToRadians(s.heading));
+  Notify(prefix + "HEADING_OVER_GROUND", m_model.headingOverGround());
+  Notify(prefix + "SPEED_OVER_GROUND", m_model.speedOverGround());
+  if (m_geo_ok) {
+    double lat = 0;
+    double lon = 0;
+    if (m_geodesy.UTM2LatLong(s.x, s.y, lat, lon)) {
+      Notify(prefix + "LAT", lat);
+      Notify(prefix + "LONG", lon);
+    }
+  }
+  if (m_water_depth > 0) Notify(prefix + "ALTITUDE", m_water_depth - s.depth);
 }
 
 bool USimMarine::buildReport() {

@@ -32,6 +32,7 @@ class USimMarine : public AppCastingMOOSApp {
   void registerVariables();
   void handleMail(const CMOOSMsg& msg);
   void postState();
+  void postState(const std::string& prefix);
   Wormhole& wormholeFor(const std::string& tag);
 
   MarineSimModel m_model;
