@@ -9,6 +9,10 @@
 
 namespace {
 
+// A value may itself hold ${...} and is expanded again, so `define: A = ${A}` would loop
+// forever (and `define: A = x${A}` grow without end); a line stops expanding here.
+constexpr int kMaxExpansionsPerLine = 64;
+
 // Drops a `//` comment unless it sits inside the first pair of double quotes, which is
 // removed (the original's "verbatim quoting").
 std::string stripComment(const std::string& line) {
@@ -68,9 +72,15 @@ void MissionFile::parse(const std::string& text) {
     }
     std::string line = stripBlankEnds(stripComment(raw));
     // ${NAME}: the file's define: lines first, then the environment.
+    int expansions = 0;
     for (size_t pos; (pos = line.find("${")) != std::string::npos;) {
       size_t end = line.find('}', pos);
       if (end == std::string::npos) break;
+      if (++expansions > kMaxExpansionsPerLine) {
+        problems_.push_back(where(number) + ": ${} expansion does not end (a define: that " +
+                            "refers to itself?)");
+        break;
+      }
       std::string name = line.substr(pos + 2, end - pos - 2);
       std::string value;
       if (auto it = defines.find(name); it != defines.end()) {

@@ -95,3 +95,11 @@ BOOST_AUTO_TEST_CASE(real_alpha_mission_reads) {
   BOOST_CHECK(f->hasBlock("pHelmIvP"));
   BOOST_CHECK(f->global("Community").has_value());
 }
+
+BOOST_AUTO_TEST_CASE(a_define_that_refers_to_itself_is_reported_not_looped_on) {
+  MissionFile f = MissionFile::fromString("define: A = x${A}\nv = ${A}\n", "d.moos");
+  BOOST_REQUIRE_EQUAL(f.problems().size(), 2u);
+  BOOST_CHECK_EQUAL(f.problems()[1],
+                    "d.moos:2: ${} expansion does not end (a define: that refers to itself?)");
+  BOOST_CHECK(f.global("v").has_value());
+}
