@@ -166,6 +166,7 @@ BOOST_AUTO_TEST_CASE(headless_mission_passes_writes_results_and_umayfinish_retur
   BOOST_REQUIRE(std::regex_match(mhash.GetString(),
                                  std::regex(R"(mhash=\d{6}-\d{4}[A-Z]-[A-Z]{4}-[A-Z]{4},utc=.*)")));
   const std::string lshort = mhash.GetString().substr(17, 11);  // "B-MEEK-EROS"
+  BOOST_TEST(waitFor(probe, "MHASH_SHORT", 5).GetString() == lshort.substr(2));
 
   TestProcess eval("pMissionEval", {mission});
   TestProcess poke("pAutoPoke", {mission});
