@@ -1,0 +1,114 @@
+#!/usr/bin/env bash
+#-------------------------------------------------------------------------
+# launch.sh: the Alpha mission, headless, in its own folder, on its own port and
+# community, so several runs can go at once.
+#
+#   ./launch.sh [WARP] [OPTIONS]
+#
+#   WARP                 MOOSTimeWarp (default 1); the only numeric argument
+#   --nogui, -n          accepted for compatibility (this mission never has a viewer)
+#   --dir=PATH           run folder (default: a new temporary folder); the mission files
+#                        are copied there and pLogger writes its ALPHA_* folder there
+#   --port=N             MOOSDB port (default: a free one)
+#   --community=NAME     community name (default: alpha_<pid>)
+#   --max_time=SECS      give up after this much DB_UPTIME (mission seconds, default 1800)
+#   --moos=FILE          another .moos file (default: alpha.moos beside this script)
+#   --bhv=FILE           another .bhv file (default: alpha.bhv beside this script)
+#   --just_make, -j      write the run folder and stop
+#   --help, -h
+#
+# Runs pAntler in the background, waits with uMayFinish for MISSION_EVALUATED (posted by
+# pMissionEval), then stops pAntler (by its pid; pAntler stops its children), and prints
+#   dir=... port=... community=... grade=pass|fail|none finish=...
+# Exit status: 0 when pMissionEval graded the mission pass, 1 on fail, 2 on time-out or
+# when the mission could not run.
+#-------------------------------------------------------------------------
+set -uo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+bin=${MOOSIVP_BIN:-$here/../../build/bin}
+
+warp=1
+dir=""
+port=""
+community="alpha_$$"
+max_time=1800
+moos="$here/alpha.moos"
+bhv="$here/alpha.bhv"
+just_make=false
+
+for arg in "$@"; do
+  case "$arg" in
+    --nogui|-n) ;;
+    --dir=*) dir=${arg#--dir=} ;;
+    --port=*) port=${arg#--port=} ;;
+    --community=*) community=${arg#--community=} ;;
+    --max_time=*) max_time=${arg#--max_time=} ;;
+    --moos=*) moos=${arg#--moos=} ;;
+    --bhv=*) bhv=${arg#--bhv=} ;;
+    --just_make|-j) just_make=true ;;
+    --help|-h) sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *)
+      if [[ "$arg" =~ ^[0-9]+([.][0-9]+)?$ ]]; then warp=$arg
+      else echo "launch.sh: bad argument: $arg (see --help)" >&2; exit 2; fi ;;
+  esac
+done
+
+for p in pAntler MOOSDB uMayFinish; do
+  [ -x "$bin/$p" ] || { echo "launch.sh: $bin/$p is missing (build first)" >&2; exit 2; }
+done
+
+free_port() {
+  python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])' 2>/dev/null && return
+  local p
+  for _ in $(seq 50); do
+    p=$((20000 + RANDOM % 40000))
+    ss -ltn 2>/dev/null | grep -q ":$p\b" || { echo "$p"; return; }
+  done
+  return 1
+}
+[ -n "$port" ] || port=$(free_port) || { echo "launch.sh: no free port" >&2; exit 2; }
+
+[ -n "$dir" ] || dir=$(mktemp -d "${TMPDIR:-/tmp}/alpha.XXXXXX")
+mkdir -p "$dir"
+dir=$(cd "$dir" && pwd)
+cp "$bhv" "$dir/$(basename "$bhv")"
+# Our copy of the mission file, on our port, community and warp.
+sed -E -e "s/^([[:space:]]*)ServerPort[[:space:]]*=.*/\1ServerPort   = $port/" \
+       -e "s/^([[:space:]]*)Community[[:space:]]*=.*/\1Community    = $community/" \
+       -e "s/^([[:space:]]*)MOOSTimeWarp[[:space:]]*=.*/\1MOOSTimeWarp = $warp/" \
+       "$moos" > "$dir/alpha.moos"
+echo "dir=$dir port=$port community=$community warp=$warp"
+$just_make && exit 0
+
+cd "$dir"
+"$bin/pAntler" alpha.moos > antler.log 2>&1 &
+antler_pid=$!
+stop_mission() {
+  [ -n "${antler_pid:-}" ] || return 0
+  kill -TERM "$antler_pid" 2>/dev/null
+  wait "$antler_pid" 2>/dev/null
+  antler_pid=""
+}
+trap 'stop_mission; exit 2' INT TERM
+trap 'stop_mission' EXIT
+
+"$bin/uMayFinish" alpha.moos --max_time="$max_time" > mayfinish.log 2>&1
+finish_rc=$?
+case $finish_rc in
+  0) finish=evaluated ;;
+  1) finish=timed_out ;;
+  *) finish=error_$finish_rc ;;
+esac
+stop_mission
+
+grade=none
+if [ -f results.txt ]; then
+  grade=$(grep -oE 'grade=[a-z]+' results.txt | tail -1 | cut -d= -f2)
+  [ -n "$grade" ] || grade=none
+fi
+echo "dir=$dir port=$port community=$community grade=$grade finish=$finish"
+case $grade in
+  pass) exit 0 ;;
+  fail) exit 1 ;;
+  *) exit 2 ;;
+esac
