@@ -1,6 +1,6 @@
-// uSimMarineV22 + pMarinePIDV22 against a real MOOSDB under time warp: the helm's
-// DESIRED_HEADING/SPEED are poked over the wire and the NAV_* postings must show the
-// vehicle turning onto the heading and moving at the speed.
+// uSimMarineV22 + pMarinePIDV22 + pNodeReporter against a real MOOSDB under time warp: the
+// helm's DESIRED_HEADING/SPEED are poked over the wire and the NAV_* postings must show the
+// vehicle turning onto the heading and moving at the speed, and the node reports follow.
 #define BOOST_TEST_MODULE sim_pid_loop
 #include <boost/test/unit_test.hpp>
 
@@ -32,7 +32,9 @@ std::string missionText(int port, const std::string& sim_name, const std::string
          "  depth_control = false\n  yaw_pid_kp = 0.9\n  yaw_pid_kd = 0.3\n  yaw_pid_ki = 0.3\n"
          "  yaw_pid_integral_limit = 0.07\n  speed_pid_kp = 1.0\n  speed_pid_kd = 0.0\n"
          "  speed_pid_ki = 0.0\n  speed_pid_integral_limit = 0.07\n  maxrudder = 100\n"
-         "  maxthrust = 100\n  speed_factor = 20\n}\n";
+         "  maxthrust = 100\n  speed_factor = 20\n}\n"
+         "ProcessConfig = pNodeReporter\n{\n  AppTick = 4\n  platform_type = kayak\n"
+         "  platform_color = yellow\n  platform_length = 4\n}\n";
 }
 
 struct TempMission {
@@ -44,7 +46,7 @@ struct TempMission {
 // Pokes the helm's decision every `repoke` real seconds and keeps the latest NAV_* values,
 // until `done` holds or `timeout_s` passes.
 bool driveUntil(WireTestClient& helm, double heading, double speed,
-                std::map<std::string, double>& nav,
+                std::map<std::string, double>& nav, std::string& node_report,
                 const std::function<bool(const std::map<std::string, double>&)>& done,
                 double timeout_s) {
   const double end = MOOSLocalTime() + timeout_s;
@@ -56,9 +58,12 @@ bool driveUntil(WireTestClient& helm, double heading, double speed,
       helm.notify("DESIRED_SPEED", speed);
       last_poke = MOOSLocalTime();
     }
-    if (auto packet = helm.receivePacket(0.1))
-      for (const CMOOSMsg& m : *packet)
+    if (auto packet = helm.receivePacket(0.1)) {
+      for (const CMOOSMsg& m : *packet) {
         if (m.IsDouble()) nav[m.GetKey()] = m.GetDouble();
+        else if (m.GetKey() == "NODE_REPORT_LOCAL") node_report = m.GetString();
+      }
+    }
     if (done(nav)) return true;
   }
   return false;
@@ -70,17 +75,19 @@ void runLoop(const std::string& sim_name, const std::string& pid_name) {
   TempMission mission(missionText(db.port(), sim_name, pid_name));
   TestProcess sim(sim_name, {mission.path});
   TestProcess pid(pid_name, {mission.path});
+  TestProcess reporter("pNodeReporter", {mission.path});
 
   WireTestClient helm(db.port());
   helm.handshake("pHelmIvP");
   for (const char* v : {"NAV_X", "NAV_Y", "NAV_HEADING", "NAV_SPEED", "NAV_LAT", "NAV_LONG",
-                        "DESIRED_THRUST", "DESIRED_RUDDER"})
+                        "DESIRED_THRUST", "DESIRED_RUDDER", "NODE_REPORT_LOCAL"})
     helm.registerVar(v);
 
   std::map<std::string, double> nav;
+  std::string report;
   // Head east at 2 m/s from the start pose (heading 180 at (0,-20)).
   const bool east = driveUntil(
-      helm, 90, 2, nav,
+      helm, 90, 2, nav, report,
       [](const std::map<std::string, double>& n) {
         auto get = [&](const char* k) { return n.count(k) ? n.at(k) : NAN; };
         return std::fabs(get("NAV_HEADING") - 90) < 5 && get("NAV_SPEED") > 1.8 &&
@@ -98,13 +105,18 @@ void runLoop(const std::string& sim_name, const std::string& pid_name) {
   // Then north: the vehicle turns (through the short way) and y starts growing.
   const double y0 = nav["NAV_Y"];
   const bool north = driveUntil(
-      helm, 0, 2, nav,
+      helm, 0, 2, nav, report,
       [y0](const std::map<std::string, double>& n) {
         const double h = n.at("NAV_HEADING");
         return (h < 5 || h > 355) && n.at("NAV_Y") > y0 + 5;
       },
       30);
   BOOST_REQUIRE(north);
+  // The node reports describe the same vehicle.
+  BOOST_TEST(report.find("NAME=alpha,") == 0u, report);
+  BOOST_TEST(report.find("TYPE=kayak") != std::string::npos, report);
+  BOOST_TEST(report.find("MODE=DRIVE") != std::string::npos, report);
+  BOOST_TEST(report.find("LAT=43.8") != std::string::npos, report);
 
   // Parking the helm stops the thrust.
   helm.notify("IVPHELM_STATE", "PARK");
