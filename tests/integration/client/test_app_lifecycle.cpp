@@ -34,6 +34,20 @@ struct AppMission {
   std::string path;
 };
 
+// A DB, the test app started on it through its mission file, and a connected probe client.
+struct AppOnDB {
+  explicit AppOnDB(const std::string& block_extra = "")
+      : mission(db.port(), block_extra),
+        app("uClientTestApp", {mission.path}),
+        probe(startClient("probe", db.port())) {
+    BOOST_REQUIRE(probe->WaitUntilConnected(5));
+  }
+  moos::test::MOOSDBProcess db{{}, "Community = lifecycle\n"};
+  AppMission mission;
+  moos::test::TestProcess app;
+  std::unique_ptr<MOOSAsyncCommClient> probe;
+};
+
 const CMOOSMsg* find(const MOOSMSG_LIST& mail, const std::string& key) {
   for (const CMOOSMsg& m : mail)
     if (m.GetKey() == key) return &m;
@@ -50,11 +64,8 @@ size_t position(const std::string& text, const std::string& what) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(lifecycle_order_mail_before_iterate_and_status) {
-  moos::test::MOOSDBProcess db({}, "Community = lifecycle\n");
-  AppMission mission(db.port());
-  moos::test::TestProcess app("uClientTestApp", {mission.path});
-  auto probe = startClient("probe", db.port());
-  BOOST_REQUIRE(probe->WaitUntilConnected(5));
+  AppOnDB on_db;
+  auto& [db, mission, app, probe] = on_db;
   probe->Register("OUT_VAR", 0);
   probe->Register("OUT_STR", 0);
   probe->Register("UCLIENTTESTAPP_STATUS", 0);
@@ -97,11 +108,8 @@ BOOST_AUTO_TEST_CASE(lifecycle_order_mail_before_iterate_and_status) {
 }
 
 BOOST_AUTO_TEST_CASE(appcast_after_appcast_req_matches_the_terminal) {
-  moos::test::MOOSDBProcess db({}, "Community = lifecycle\n");
-  AppMission mission(db.port());
-  moos::test::TestProcess app("uClientTestApp", {mission.path});
-  auto probe = startClient("probe", db.port());
-  BOOST_REQUIRE(probe->WaitUntilConnected(5));
+  AppOnDB on_db;
+  auto& [db, mission, app, probe] = on_db;
   probe->Register("APPCAST", 0);
   BOOST_REQUIRE(app.waitForOutput("EVENT connect", 10, true));
   // The first few appcasts go out unasked (discovery); after them, silence.
@@ -183,11 +191,8 @@ BOOST_AUTO_TEST_CASE(time_warp_and_alias_from_the_command_line) {
 }
 
 BOOST_AUTO_TEST_CASE(a_mail_flood_neither_loses_mail_nor_stops_iterate) {
-  moos::test::MOOSDBProcess db({}, "Community = lifecycle\n");
-  AppMission mission(db.port());
-  moos::test::TestProcess app("uClientTestApp", {mission.path});
-  auto probe = startClient("probe", db.port());
-  BOOST_REQUIRE(probe->WaitUntilConnected(5));
+  AppOnDB on_db;
+  auto& [db, mission, app, probe] = on_db;
   probe->Register("OUT_VAR", 0);
   probe->Register("UCLIENTTESTAPP_ITER_GAP", 0);
   BOOST_REQUIRE(app.waitForOutput("EVENT connect", 10, true));
@@ -220,11 +225,8 @@ BOOST_AUTO_TEST_CASE(a_mail_flood_neither_loses_mail_nor_stops_iterate) {
 }
 
 BOOST_AUTO_TEST_CASE(iterate_mode_1_answers_mail_without_waiting_for_the_tick) {
-  moos::test::MOOSDBProcess db({}, "Community = lifecycle\n");
-  AppMission mission(db.port(), "  IterateMode = 1\n  MaxAppTick = 0\n  AppTick = 0.2\n");
-  moos::test::TestProcess app("uClientTestApp", {mission.path});
-  auto probe = startClient("probe", db.port());
-  BOOST_REQUIRE(probe->WaitUntilConnected(5));
+  AppOnDB on_db("  IterateMode = 1\n  MaxAppTick = 0\n  AppTick = 0.2\n");
+  auto& [db, mission, app, probe] = on_db;
   probe->Register("OUT_VAR", 0);
   BOOST_REQUIRE(app.waitForOutput("EVENT connect", 10, true));
   MOOSMSG_LIST mail;
@@ -253,11 +255,8 @@ BOOST_AUTO_TEST_CASE(iterate_mode_1_answers_mail_without_waiting_for_the_tick) {
 }
 
 BOOST_AUTO_TEST_CASE(sigterm_ends_the_app_cleanly) {
-  moos::test::MOOSDBProcess db({}, "Community = lifecycle\n");
-  AppMission mission(db.port());
-  moos::test::TestProcess app("uClientTestApp", {mission.path});
-  auto probe = startClient("probe", db.port());
-  BOOST_REQUIRE(probe->WaitUntilConnected(5));
+  AppOnDB on_db;
+  auto& [db, mission, app, probe] = on_db;
   probe->Register("BYE", 0);
   BOOST_REQUIRE(app.waitForOutput("EVENT connect", 10, true));
   MOOSMSG_LIST answers;
