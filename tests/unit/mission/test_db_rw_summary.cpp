@@ -25,3 +25,20 @@ BOOST_AUTO_TEST_CASE(garbage_gives_what_it_can) {
   BOOST_REQUIRE(apps.size() == 1u);
   BOOST_TEST(apps[0].app == "justaname");
 }
+
+BOOST_AUTO_TEST_CASE(random_text_never_breaks_it) {
+  const std::string alphabet = "=&:,ab ";
+  unsigned seed = 777;
+  for (int n = 0; n < 20000; ++n) {
+    std::string text;
+    for (int i = 0, len = static_cast<int>(seed % 30); i < len; ++i) {
+      seed = seed * 1103515245u + 12345u;
+      text += alphabet[(seed >> 16) % alphabet.size()];
+    }
+    for (const AppReadWrite& app : parseDBRWSummary(text)) {
+      BOOST_REQUIRE(!app.app.empty());
+      for (const auto* names : {&app.subscribes, &app.publishes})
+        for (const std::string& name : *names) BOOST_REQUIRE(!name.empty());
+    }
+  }
+}
