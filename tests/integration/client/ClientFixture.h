@@ -11,14 +11,19 @@
 
 namespace moos::test {
 
-inline std::unique_ptr<MOOSAsyncCommClient> startClient(const std::string& name, int port) {
-  auto c = std::make_unique<MOOSAsyncCommClient>();
+// What startClient runs with, for a test that changes some of it before Run().
+inline MOOSClientOptions testClientOptions(const std::string& name, int port) {
   MOOSClientOptions o;
   o.host = "127.0.0.1";
   o.port = port;
   o.name = name;
   o.quiet = true;
-  c->Run(o);
+  return o;
+}
+
+inline std::unique_ptr<MOOSAsyncCommClient> startClient(const std::string& name, int port) {
+  auto c = std::make_unique<MOOSAsyncCommClient>();
+  c->Run(testClientOptions(name, port));
   return c;
 }
 

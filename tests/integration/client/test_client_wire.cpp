@@ -207,11 +207,7 @@ BOOST_AUTO_TEST_CASE(consolidation_period_from_the_timing_echo_paces_writes) {
 BOOST_AUTO_TEST_CASE(oversized_posts_are_refused) {
   Server server;
   auto client = std::make_unique<MOOSAsyncCommClient>();
-  MOOSClientOptions o;
-  o.port = server.port();
-  o.host = "127.0.0.1";
-  o.name = "probe";
-  o.quiet = true;
+  MOOSClientOptions o = moos::test::testClientOptions("probe", server.port());
   o.max_packet_bytes = 1 << 20;
   client->Run(o);
   std::string big(2 << 20, 'x');
@@ -241,11 +237,7 @@ BOOST_AUTO_TEST_CASE(reconnect_restores_registrations_before_waiting_mail) {
   std::atomic<int> lost{0};
   auto client = std::make_unique<MOOSAsyncCommClient>();
   client->SetOnDisconnectCallBack([&] { ++lost; });
-  MOOSClientOptions o;
-  o.port = server.port();
-  o.host = "127.0.0.1";
-  o.name = "probe";
-  o.quiet = true;
+  MOOSClientOptions o = moos::test::testClientOptions("probe", server.port());
   o.reconnect_interval_s = 0.2;
   client->Run(o);
   {
@@ -306,11 +298,7 @@ BOOST_AUTO_TEST_CASE(garbage_from_the_server_is_survived) {
   std::atomic<int> lost{0};
   auto client = std::make_unique<MOOSAsyncCommClient>();
   client->SetOnDisconnectCallBack([&] { ++lost; });
-  MOOSClientOptions o;
-  o.port = server.port();
-  o.host = "127.0.0.1";
-  o.name = "probe";
-  o.quiet = true;
+  MOOSClientOptions o = moos::test::testClientOptions("probe", server.port());
   o.reconnect_interval_s = 0.2;
   client->Run(o);
   ServerSide s = server.accept();
