@@ -98,12 +98,7 @@ bool BHV_Waypoint::setParam(std::string param, std::string value) {
     const std::string v = tolower(value);
     return v == "off" || v == "all";
   }
-  if (param == "visual_hints") {
-    // Rendering choices for viewers; each comma-separated item must be a hint=value pair.
-    for (const auto& hint : parseString(value, ','))
-      if (hint.find('=') == std::string::npos) return false;
-    return true;
-  }
+  if (param == "visual_hints") return m_hints.set(value);
   return false;
 }
 
@@ -149,7 +144,10 @@ IvPFunction* BHV_Waypoint::onRunState() {
     m_engine.setPrevPoint(osx, osy);
     m_reached = XYPoint(osx, osy);
     m_first_run = false;
-    postMessage("VIEW_SEGLIST", m_engine.getSegList().get_spec());
+    XYSegList points = m_engine.getSegList();
+    points.set_label(m_us_name + "_" + m_descriptor);
+    m_hints.apply(points);
+    postMessage("VIEW_SEGLIST", points.get_spec());
     if (m_wptflag_on_start) postEventFlags(m_wpt_flags);
   }
 
@@ -233,6 +231,7 @@ void BHV_Waypoint::postViewPoints(bool active, const XYPoint& steer) {
   next.set_type("waypoint");
   next.set_source(m_descriptor);
   next.set_active(active);
+  m_hints.apply(next, "nextpt_");
   postMessage("VIEW_POINT", next.get_spec());
   // The steering point only helps when it is visibly apart from the waypoint.
   XYPoint track = steer.valid() ? steer : next;

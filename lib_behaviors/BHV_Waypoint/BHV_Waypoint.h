@@ -8,6 +8,7 @@
 
 #include "IvPBehavior.h"
 #include "VarDataPair.h"
+#include "VisualHints.h"
 #include "WaypointEngine.h"
 #include "XYPoint.h"
 
@@ -44,6 +45,7 @@ class BHV_Waypoint : public IvPBehavior {
   std::string m_index_var = "WPT_INDEX";
   std::vector<VarDataPair> m_wpt_flags;
   std::vector<VarDataPair> m_cycle_flags;
+  VisualHints m_hints;
 
   bool m_wptflag_on_start = false;
 

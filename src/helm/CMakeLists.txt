@@ -13,9 +13,10 @@ add_library(helm STATIC
   IvPBehavior.cpp
   LifeEvent.cpp
   ModeSet.cpp
-  VarDataPair.cpp)
+  VarDataPair.cpp
+  VisualHints.cpp)
 target_include_directories(helm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(helm PUBLIC logic ivpbuild ivpcore moos_util Boost::headers ${CMAKE_DL_LIBS}
+target_link_libraries(helm PUBLIC logic ivpbuild ivpcore geometry moos_util Boost::headers ${CMAKE_DL_LIBS}
                            PRIVATE project_warnings)
 # Where this build tree puts its own behavior plugins (lib_behaviors/).
 set(MOOSIVP_BEHAVIOR_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/behaviors CACHE INTERNAL "")

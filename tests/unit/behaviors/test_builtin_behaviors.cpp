@@ -25,7 +25,8 @@ struct Helm {
     const char* dirs = std::getenv("IVP_BEHAVIOR_DIRS");
     BOOST_REQUIRE(dirs);
     loadBehaviorDirectory(dirs, registry, report);
-    BOOST_REQUIRE_MESSAGE(report.errors.empty(), report.errors.front());
+    const std::string first_error = report.errors.empty() ? "" : report.errors.front();
+    BOOST_REQUIRE_MESSAGE(report.errors.empty(), first_error);
     HelmOptions o;
     o.domain.addDomain("course", 0, 359, 360);
     o.domain.addDomain("speed", 0, 4, speed_points);
@@ -197,8 +198,9 @@ BOOST_AUTO_TEST_CASE(alpha_mission_flies_survey_then_returns) {
   for (int i = 0; i < 3000 && !completed; ++i) {
     r = h.step();
     for (const auto& p : r.posts) {
-      // The MOOSDB's part: what the helm posts and subscribes to comes back as mail.
-      if (registered.count(p.var)) {
+      // The MOOSDB's part: what the helm posts and subscribes to comes back as mail (but,
+      // as pHelmIvP does, not the helm's own heartbeat).
+      if (registered.count(p.var) && p.var != "IVPHELM_STATE") {
         if (p.is_string) h.mail(p.var, p.sval);
         else h.mail(p.var, p.dval);
       }

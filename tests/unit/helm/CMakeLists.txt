@@ -13,3 +13,4 @@ moos_unit_test(test_helm_engine SOURCES test_helm_engine.cpp LIBS helm LABELS un
 moos_unit_test(test_behavior_loader SOURCES test_behavior_loader.cpp LIBS helm LABELS unit
                ENV "TEST_BEHAVIOR_DIR=${TEST_BEHAVIOR_DIR}")
 add_dependencies(test_behavior_loader BHV_TestPlugin BHV_NoFactory)
+moos_unit_test(test_visual_hints SOURCES test_visual_hints.cpp LIBS helm LABELS unit)
