@@ -1,5 +1,7 @@
 #include "SpecPairs.h"
 
+#include <cmath>
+
 #include "MBUtils.h"
 #include "XYSegList.h"
 
@@ -71,7 +73,7 @@ bool parseVertexList(const std::string& pts, XYSegList& out) {
     if (nums.size() < 2 || nums.size() > 3) return false;
     double v[3] = {0, 0, 0};
     for (size_t i = 0; i < nums.size(); ++i)
-      if (!setDoubleOnString(v[i], nums[i])) return false;
+      if (!setDoubleOnString(v[i], nums[i]) || !std::isfinite(v[i])) return false;
     out.add_vertex(v[0], v[1], v[2]);
   }
   return out.size() > 0;

@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include "MBUtils.h"
 #include "SpecPairs.h"
 #include "XYFormatUtils.h"
@@ -10,7 +12,7 @@ XYPoint string_to_point(const std::string& spec) {
     if (nums.size() < 2 || nums.size() > 3) return XYPoint();
     double v[3] = {0, 0, 0};
     for (size_t i = 0; i < nums.size(); ++i)
-      if (!setDoubleOnString(v[i], nums[i])) return XYPoint();
+      if (!setDoubleOnString(v[i], nums[i]) || !std::isfinite(v[i])) return XYPoint();
     return XYPoint(v[0], v[1], v[2]);
   }
   XYPoint pt;
@@ -32,7 +34,9 @@ XYPoint string_to_point(const std::string& spec) {
       return XYPoint();
     }
   }
-  if (!x_set || !y_set) return XYPoint();
+  // 1e400 parses as a number but is no position.
+  if (!x_set || !y_set || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+    return XYPoint();
   pt.set_vertex(x, y, z);
   return pt;
 }

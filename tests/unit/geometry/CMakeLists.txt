@@ -7,3 +7,5 @@ moos_unit_test(test_xypolygon SOURCES test_xypolygon.cpp LIBS geometry LABELS un
 moos_unit_test(test_xyvector SOURCES test_xyvector.cpp LIBS geometry LABELS unit geometry)
 moos_unit_test(test_xyseglr SOURCES test_xyseglr.cpp LIBS geometry LABELS unit geometry)
 moos_unit_test(test_xycircle_marker SOURCES test_xycircle_marker.cpp LIBS geometry LABELS unit geometry)
+moos_unit_test(test_format_robustness SOURCES test_format_robustness.cpp LIBS geometry
+               LABELS unit geometry)
