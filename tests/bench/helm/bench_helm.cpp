@@ -3,6 +3,8 @@
 // per case.
 #include <cmath>
 #include <ctime>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <string>
 
@@ -19,9 +21,17 @@ double cpuSeconds() {
   return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
 }
 
-// Alpha's shape without waypoints (BHV_Waypoint is not written yet): a mode hierarchy, a
-// heading and a speed preference, a timer, over the Alpha domain.
-std::string alphaLike() {
+// The guide's Alpha behaviors as the fixture has them: two waypoint behaviors (one
+// surveying, with lead and capture line) and a constant speed.
+std::string alphaFixture() {
+  std::ifstream in(std::string(MOOSIVP_SHARED_DIR) + "/fixtures/missions/s1_alpha/alpha.bhv");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A mode hierarchy, a heading and a speed preference, a timer.
+std::string modesAndConstants() {
   return "initialize DEPLOY = true, RETURN = false\n"
          "set MODE = ACTIVE {\n DEPLOY = true\n} INACTIVE\n"
          "set MODE = SURVEYING {\n MODE = ACTIVE\n RETURN != true\n} RETURNING\n"
@@ -49,7 +59,7 @@ std::string twentyRunning() {
 void bench(const std::string& name, const std::string& bhv, const BehaviorRegistry& registry) {
   HelmOptions options;
   options.domain.addDomain("course", 0, 359, 360);
-  options.domain.addDomain("speed", 0, 4, 21);
+  options.domain.addDomain("speed", 0, 4, 41);
   options.start_in_drive = true;
   HelmEngine helm(options, registry);
   BehaviorFile file;
@@ -86,7 +96,8 @@ int main() {
   BehaviorRegistry registry;
   LibraryLoadReport report;
   for (const auto& dir : behaviorSearchPath({})) loadBehaviorDirectory(dir, registry, report);
-  bench("alpha_like", alphaLike(), registry);
+  bench("alpha", alphaFixture(), registry);
+  bench("modes_and_constants", modesAndConstants(), registry);
   bench("twenty_running", twentyRunning(), registry);
   return 0;
 }
