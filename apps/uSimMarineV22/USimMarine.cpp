@@ -122,6 +122,15 @@ void USimMarine::declareParams() {
           if (!setBooleanOnString(m_dual_state, v)) return why = "expected true/false", false;
           return true;
         });
+  // The current-field file format is not documented, so the field cannot be simulated;
+  // the parameters are known so that missions naming them load, with one clear warning.
+  t.add("current_field", m_current_field, "current field file (not supported: format undocumented)");
+  t.add("current_field_active", "bool", "false", "use the current field (not supported)",
+        [](const std::string& v, std::string& why) {
+          bool b = false;
+          if (!setBooleanOnString(b, v)) return why = "expected true/false", false;
+          return true;
+        });
   t.add("wormhole", "tag=T, madrid_poly={..} | weber_poly={..} | connection=from_madrid", "",
         "declare or extend a wormhole", [this](const std::string& v, std::string& why) {
           std::string tag;
@@ -190,6 +199,8 @@ bool USimMarine::OnStartUp() {
   m_params.drift_y = m_drift.y();
   m_model.setParams(m_params);
   m_model.setState(m_start);
+  if (!m_current_field.empty())
+    reportConfigWarning("current_field " + m_current_field + " ignored: current fields are not supported");
   for (const Wormhole& w : m_wormholes)
     if (!w.ready()) reportConfigWarning("wormhole " + w.tag() + " lacks madrid_poly or weber_poly");
 

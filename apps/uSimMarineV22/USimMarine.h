@@ -51,6 +51,7 @@ class USimMarine : public AppCastingMOOSApp {
   double m_water_depth = 0;  // 0 = unknown: no <prefix>ALTITUDE
   bool m_paused = false;
   bool m_dual_state = false;
+  std::string m_current_field;
 
   double m_last_update = -1;
   unsigned int m_reset_count = 0;
