@@ -91,6 +91,7 @@ class IvPBehavior {
   // ---- Utilities for behavior authors (guide §7.5).
   void setComplete();
   // Comma-separated variable names the helm registers for on this behavior's behalf.
+  // `type` is the original's optional tag ("no_warning"); registration does not depend on it.
   void addInfoVars(std::string var_names, std::string type = "");
 
   std::string getBufferStringVal(std::string var, bool& ok) const;
