@@ -69,9 +69,9 @@ bool PMarinePID::OnConnectToServer() {
 }
 
 void PMarinePID::registerVariables() {
-  for (const char* v : {"DESIRED_HEADING", "DESIRED_SPEED", "DESIRED_DEPTH", "NAV_HEADING",
-                        "NAV_SPEED", "NAV_DEPTH", "NAV_PITCH", "IVPHELM_STATE",
-                        "MOOS_MANUAL_OVERRIDE", "MOOS_MANUAL_OVERIDE"})
+  for (const char* v :
+       {"DESIRED_HEADING", "DESIRED_SPEED", "DESIRED_DEPTH", "NAV_HEADING", "NAV_SPEED",
+        "NAV_DEPTH", "NAV_PITCH", "IVPHELM_STATE", "MOOS_MANUAL_OVERRIDE", "MOOS_MANUAL_OVERIDE"})
     Register(v, 0);
 }
 
@@ -89,8 +89,10 @@ bool PMarinePID::OnNewMail(MOOSMSG_LIST& mail) {
     }
     if (key == "MOOS_MANUAL_OVERRIDE" || key == "MOOS_MANUAL_OVERIDE") {
       bool v = false;
-      if (setBooleanOnString(v, msg.GetAsString())) m_override = v;
-      else reportRunWarning("Bad value for " + key + ": " + msg.GetAsString());
+      if (setBooleanOnString(v, msg.GetAsString()))
+        m_override = v;
+      else
+        reportRunWarning("Bad value for " + key + ": " + msg.GetAsString());
       continue;
     }
     if (!msg.IsDouble()) {
@@ -98,13 +100,20 @@ bool PMarinePID::OnNewMail(MOOSMSG_LIST& mail) {
       continue;
     }
     const double v = msg.GetDouble();
-    if (key == "DESIRED_HEADING") m_ctrl.setDesiredHeading(v, t);
-    else if (key == "DESIRED_SPEED") m_ctrl.setDesiredSpeed(v, t);
-    else if (key == "DESIRED_DEPTH") m_ctrl.setDesiredDepth(v, t);
-    else if (key == "NAV_HEADING") m_ctrl.setNavHeading(v, t);
-    else if (key == "NAV_SPEED") m_ctrl.setNavSpeed(v, t);
-    else if (key == "NAV_DEPTH") m_ctrl.setNavDepth(v, t);
-    else if (key == "NAV_PITCH") m_ctrl.setNavPitch(v);
+    if (key == "DESIRED_HEADING")
+      m_ctrl.setDesiredHeading(v, t);
+    else if (key == "DESIRED_SPEED")
+      m_ctrl.setDesiredSpeed(v, t);
+    else if (key == "DESIRED_DEPTH")
+      m_ctrl.setDesiredDepth(v, t);
+    else if (key == "NAV_HEADING")
+      m_ctrl.setNavHeading(v, t);
+    else if (key == "NAV_SPEED")
+      m_ctrl.setNavSpeed(v, t);
+    else if (key == "NAV_DEPTH")
+      m_ctrl.setNavDepth(v, t);
+    else if (key == "NAV_PITCH")
+      m_ctrl.setNavPitch(v);
   }
   updateHelmDriving();
   return true;

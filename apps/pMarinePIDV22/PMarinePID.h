@@ -33,8 +33,8 @@ class PMarinePID : public AppCastingMOOSApp {
   bool m_verbose = false;
   double m_sim_instability = 0;
 
-  bool m_override = false;          // MOOS_MANUAL_OVERRIDE / MOOS_MANUAL_OVERIDE
-  bool m_helm_state_ok = true;      // IVPHELM_STATE is DRIVE (true until one arrives)
+  bool m_override = false;      // MOOS_MANUAL_OVERRIDE / MOOS_MANUAL_OVERIDE
+  bool m_helm_state_ok = true;  // IVPHELM_STATE is DRIVE (true until one arrives)
   std::string m_helm_state = "unknown";
   bool m_was_commanding = false;
   ActuatorCommand m_last_cmd;

@@ -34,7 +34,8 @@ void PNodeReporter::declareParams() {
   t.add("platform_color", c.platform_color, "COLOR field");
   t.add("platform_group", c.group, "GROUP field");
   t.add("group", c.group, "same as platform_group");
-  t.add("platform_length", "double >= 0", "0 (by type)", "LENGTH field (m)", nonNeg(c.platform_length));
+  t.add("platform_length", "double >= 0", "0 (by type)", "LENGTH field (m)",
+        nonNeg(c.platform_length));
   t.add("platform_beam", "double >= 0", "0", "BEAM field (m)", nonNeg(c.platform_beam));
   for (const char* n : {"nohelm_threshold", "nohelm_thresh"})
     t.add(n, "double >= 0", "5", "s without IVPHELM_STATE before MODE=NOHELM-<secs>",
@@ -42,9 +43,10 @@ void PNodeReporter::declareParams() {
   t.add("node_report_output", m_node_report_var, "variable for the node report");
   t.add("plat_report_output", m_plat_report_var, "variable for the platform report");
   t.add("plat_report_summary", m_plat_report_var, "same as plat_report_output");
-  t.add("plat_report_input", "<var>, gap=<secs>, alias=<name>", "", "a platform report component",
-        [this](const std::string& v, std::string& why) { return m_platform_report.addInput(v, why); },
-        true);
+  t.add(
+      "plat_report_input", "<var>, gap=<secs>, alias=<name>", "", "a platform report component",
+      [this](const std::string& v, std::string& why) { return m_platform_report.addInput(v, why); },
+      true);
   for (const char* n : {"crossfill_policy", "cross_fill_policy"})
     t.add(n, "literal|fill-empty|global|fill-latest", "literal", "local vs global positions",
           [&c](const std::string& v, std::string& why) {
@@ -61,7 +63,8 @@ void PNodeReporter::declareParams() {
         nonNeg(c.extrap_pos_thresh));
   t.add("extrap_hdg_thresh", "double >= 0", "1", "degrees of heading change force a report",
         nonNeg(c.extrap_hdg_thresh));
-  t.add("extrap_max_gap", "double >= 0", "5", "s between reports at most", nonNeg(c.extrap_max_gap));
+  t.add("extrap_max_gap", "double >= 0", "5", "s between reports at most",
+        nonNeg(c.extrap_max_gap));
   t.add("blackout_interval", "double >= 0", "0", "s between reports at least",
         nonNeg(c.blackout_interval));
   t.add("blackout_variance", "double >= 0", "0", "uniform [-t,t] added to each blackout",
@@ -80,15 +83,16 @@ void PNodeReporter::declareParams() {
           }
           return true;
         });
-  t.add("platform_aspect", "KEY=VAL", "", "static rider added to every report",
-        [this](const std::string& v, std::string& why) {
-          if (!m_reporter.addAspect(v)) return why = "expected KEY=VAL", false;
-          return true;
-        }, true);
-  t.add("rider", "var=V, rfid=F, policy=always|updated|<N>|updated+<N>, prec=P", "",
-        "dynamic rider", [this](const std::string& v, std::string& why) {
-          return m_reporter.addRider(v, why);
-        }, true);
+  t.add(
+      "platform_aspect", "KEY=VAL", "", "static rider added to every report",
+      [this](const std::string& v, std::string& why) {
+        if (!m_reporter.addAspect(v)) return why = "expected KEY=VAL", false;
+        return true;
+      },
+      true);
+  t.add(
+      "rider", "var=V, rfid=F, policy=always|updated|<N>|updated+<N>, prec=P", "", "dynamic rider",
+      [this](const std::string& v, std::string& why) { return m_reporter.addRider(v, why); }, true);
   t.add("paused", "bool", "false", "start without posting reports", boolean(m_paused));
   t.add("alt_nav_prefix", "string", "", "prefix of an alternate nav solution (e.g. NAV_GT_)",
         [this](const std::string& v, std::string& why) {
@@ -132,8 +136,8 @@ bool PNodeReporter::OnStartUp() {
   if (geo_ok) m_reporter.setGeodesy(geo);
   if (!m_alt_prefix.empty()) {
     NodeReporterConfig alt = m_reporter.config();
-    alt.name = (!m_alt_name.empty() && m_alt_name.front() == '_') ? community + m_alt_name
-                                                                   : m_alt_name;
+    alt.name =
+        (!m_alt_name.empty() && m_alt_name.front() == '_') ? community + m_alt_name : m_alt_name;
     if (!m_alt_group.empty()) alt.group = m_alt_group;
     m_alt_reporter = NodeReporter(alt);
     if (geo_ok) m_alt_reporter.setGeodesy(geo);
@@ -168,12 +172,15 @@ bool PNodeReporter::OnNewMail(MOOSMSG_LIST& mail) {
   for (const CMOOSMsg& msg : mail) {
     const std::string key = msg.GetKey();
     // Riders and platform-report inputs may name any variable, NAV_* included.
-    if (msg.IsDouble()) m_reporter.onRiderMail(key, msg.GetDouble());
-    else m_reporter.onRiderMail(key, msg.GetString());
+    if (msg.IsDouble())
+      m_reporter.onRiderMail(key, msg.GetDouble());
+    else
+      m_reporter.onRiderMail(key, msg.GetString());
     m_platform_report.onMail(key, msg.GetAsString());
 
     if (!m_alt_prefix.empty() && strBegins(key, m_alt_prefix)) {
-      if (msg.IsDouble()) m_alt_reporter.onNav(key.substr(m_alt_prefix.size()), msg.GetDouble(), now);
+      if (msg.IsDouble())
+        m_alt_reporter.onNav(key.substr(m_alt_prefix.size()), msg.GetDouble(), now);
     } else if (strBegins(key, "NAV_")) {
       if (msg.IsDouble()) m_reporter.onNav(key.substr(4), msg.GetDouble(), now);
     } else if (key == "IVPHELM_STATE") {
@@ -192,8 +199,10 @@ bool PNodeReporter::OnNewMail(MOOSMSG_LIST& mail) {
         reportRunWarning("MISSION_HASH without mhash=: " + msg.GetString());
     } else if (key == "PNR_PAUSE") {
       const std::string v = tolower(stripBlankEnds(msg.GetAsString()));
-      if (v == "toggle") m_paused = !m_paused;
-      else if (!setBooleanOnString(m_paused, v)) reportRunWarning("Bad PNR_PAUSE: " + v);
+      if (v == "toggle")
+        m_paused = !m_paused;
+      else if (!setBooleanOnString(m_paused, v))
+        reportRunWarning("Bad PNR_PAUSE: " + v);
     }
   }
   return true;

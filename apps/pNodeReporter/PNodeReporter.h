@@ -38,8 +38,8 @@ class PNodeReporter : public AppCastingMOOSApp {
   MissionHashOdometer m_odometer;
   std::string m_node_report_var = "NODE_REPORT_LOCAL";
   std::string m_plat_report_var = "PLATFORM_REPORT_LOCAL";
-  bool m_json_only = false;   // json_report = true
-  std::string m_json_var;     // json_report = <VAR>: a second, JSON report
+  bool m_json_only = false;  // json_report = true
+  std::string m_json_var;    // json_report = <VAR>: a second, JSON report
   bool m_paused = false;
   double m_nav_grace_period = 10;  // s after start-up before missing nav is a warning
   std::string m_last_report;

@@ -68,32 +68,39 @@ void USimMarine::declareParams() {
         doubleInto(m_params.max_deceleration, 0));
   t.add("max_depth_rate", "double >= 0", "0.5", "m/s at full elevator and speed",
         doubleInto(m_params.max_depth_rate, 0));
-  t.add("max_depth_rate_speed", "double >= 0", "2.0", "speed at which the max depth rate is reached",
+  t.add("max_depth_rate_speed", "double >= 0", "2.0",
+        "speed at which the max depth rate is reached",
         doubleInto(m_params.max_depth_rate_speed, 0));
   t.add("buoyancy_rate", "double", "0.025", "m/s towards the surface",
         doubleInto(m_params.buoyancy_rate));
   t.add("rotate_speed", "double", "0", "external rotation (deg/s)",
         doubleInto(m_params.rotate_speed));
   // The drift forms are repeatable so that, as the guide says, the last one in the block wins.
-  t.add("drift_x", "double", "0", "external drift east (m/s)",
-        [this](const std::string& v, std::string& why) {
-          double d = 0;
-          if (!setDoubleOnString(d, v)) return why = "expected a number", false;
-          m_drift.setX(d);
-          return true;
-        }, true);
-  t.add("drift_y", "double", "0", "external drift north (m/s)",
-        [this](const std::string& v, std::string& why) {
-          double d = 0;
-          if (!setDoubleOnString(d, v)) return why = "expected a number", false;
-          m_drift.setY(d);
-          return true;
-        }, true);
-  t.add("drift_vector", "heading, magnitude", "0,0", "external drift as a vector",
-        [this](const std::string& v, std::string& why) {
-          if (!m_drift.setVectorFromString(v)) return why = "expected heading, magnitude", false;
-          return true;
-        }, true);
+  t.add(
+      "drift_x", "double", "0", "external drift east (m/s)",
+      [this](const std::string& v, std::string& why) {
+        double d = 0;
+        if (!setDoubleOnString(d, v)) return why = "expected a number", false;
+        m_drift.setX(d);
+        return true;
+      },
+      true);
+  t.add(
+      "drift_y", "double", "0", "external drift north (m/s)",
+      [this](const std::string& v, std::string& why) {
+        double d = 0;
+        if (!setDoubleOnString(d, v)) return why = "expected a number", false;
+        m_drift.setY(d);
+        return true;
+      },
+      true);
+  t.add(
+      "drift_vector", "heading, magnitude", "0,0", "external drift as a vector",
+      [this](const std::string& v, std::string& why) {
+        if (!m_drift.setVectorFromString(v)) return why = "expected heading, magnitude", false;
+        return true;
+      },
+      true);
   t.add("thrust_map", "t:s, t:s, ...", "100:5", "thrust to speed map (see guide 54.8)",
         [this](const std::string& v, std::string& why) {
           ThrustMap probe;
@@ -124,30 +131,36 @@ void USimMarine::declareParams() {
         });
   // The current-field file format is not documented, so the field cannot be simulated;
   // the parameters are known so that missions naming them load, with one clear warning.
-  t.add("current_field", m_current_field, "current field file (not supported: format undocumented)");
+  t.add("current_field", m_current_field,
+        "current field file (not supported: format undocumented)");
   t.add("current_field_active", "bool", "false", "use the current field (not supported)",
         [](const std::string& v, std::string& why) {
           bool b = false;
           if (!setBooleanOnString(b, v)) return why = "expected true/false", false;
           return true;
         });
-  t.add("wormhole", "tag=T, madrid_poly={..} | weber_poly={..} | connection=from_madrid", "",
-        "declare or extend a wormhole", [this](const std::string& v, std::string& why) {
-          std::string tag;
-          std::vector<std::pair<std::string, std::string>> parts;
-          for (const std::string& raw : parseStringQ(v, ',')) {
-            std::string rest = stripBlankEnds(raw);
-            if (rest.empty()) continue;
-            const std::string p = tolower(biteStringX(rest, '='));
-            if (p == "tag") tag = rest;
-            else parts.emplace_back(p, rest);
-          }
-          if (tag.empty()) return why = "a wormhole line needs tag=", false;
-          Wormhole& w = wormholeFor(tag);
-          for (const auto& [p, val] : parts)
-            if (!w.setParam(p, val, why)) return false;
-          return true;
-        }, true);
+  t.add(
+      "wormhole", "tag=T, madrid_poly={..} | weber_poly={..} | connection=from_madrid", "",
+      "declare or extend a wormhole",
+      [this](const std::string& v, std::string& why) {
+        std::string tag;
+        std::vector<std::pair<std::string, std::string>> parts;
+        for (const std::string& raw : parseStringQ(v, ',')) {
+          std::string rest = stripBlankEnds(raw);
+          if (rest.empty()) continue;
+          const std::string p = tolower(biteStringX(rest, '='));
+          if (p == "tag")
+            tag = rest;
+          else
+            parts.emplace_back(p, rest);
+        }
+        if (tag.empty()) return why = "a wormhole line needs tag=", false;
+        Wormhole& w = wormholeFor(tag);
+        for (const auto& [p, val] : parts)
+          if (!w.setParam(p, val, why)) return false;
+        return true;
+      },
+      true);
 }
 
 void USimMarine::declareInterface() {
@@ -200,7 +213,8 @@ bool USimMarine::OnStartUp() {
   m_model.setParams(m_params);
   m_model.setState(m_start);
   if (!m_current_field.empty())
-    reportConfigWarning("current_field " + m_current_field + " ignored: current fields are not supported");
+    reportConfigWarning("current_field " + m_current_field +
+                        " ignored: current fields are not supported");
   for (const Wormhole& w : m_wormholes)
     if (!w.ready()) reportConfigWarning("wormhole " + w.tag() + " lacks madrid_poly or weber_poly");
 
@@ -222,9 +236,9 @@ bool USimMarine::OnConnectToServer() {
 void USimMarine::registerVariables() {
   for (const char* v :
        {"DESIRED_THRUST", "DESIRED_RUDDER", "DESIRED_ELEVATOR", "USM_SIM_PAUSED", "USM_RESET",
-        "USM_BUOYANCY_RATE", "BUOYANCY_RATE", "ROTATE_SPEED", "DRIFT_X", "DRIFT_Y",
-        "DRIFT_VECTOR", "DRIFT_VECTOR_ADD", "USM_DRIFT_VECTOR_ADD", "DRIFT_VECTOR_MULT",
-        "USM_DRIFT_VECTOR_MULT", "WATER_DEPTH", "USM_WATER_DEPTH"})
+        "USM_BUOYANCY_RATE", "BUOYANCY_RATE", "ROTATE_SPEED", "DRIFT_X", "DRIFT_Y", "DRIFT_VECTOR",
+        "DRIFT_VECTOR_ADD", "USM_DRIFT_VECTOR_ADD", "DRIFT_VECTOR_MULT", "USM_DRIFT_VECTOR_MULT",
+        "WATER_DEPTH", "USM_WATER_DEPTH"})
     Register(v, 0);
 }
 
@@ -243,9 +257,12 @@ void USimMarine::handleMail(const CMOOSMsg& msg) {
   if (key == "DESIRED_THRUST" || key == "DESIRED_RUDDER" || key == "DESIRED_ELEVATOR") {
     if (!numeric || !std::isfinite(d)) return bad();
     const double v = std::clamp(d, -100.0, 100.0);
-    if (key == "DESIRED_THRUST") m_act.thrust = v;
-    else if (key == "DESIRED_RUDDER") m_act.rudder = v;
-    else m_act.elevator = v;
+    if (key == "DESIRED_THRUST")
+      m_act.thrust = v;
+    else if (key == "DESIRED_RUDDER")
+      m_act.rudder = v;
+    else
+      m_act.elevator = v;
   } else if (key == "USM_SIM_PAUSED") {
     bool p = false;
     if (!setBooleanOnString(p, msg.GetString())) return bad();

@@ -4,12 +4,12 @@
 #include <numbers>
 
 namespace {
-constexpr double kA = 6378137.0;               // WGS-84 semi-major axis
-constexpr double kF = 1.0 / 298.257223563;     // WGS-84 flattening
+constexpr double kA = 6378137.0;            // WGS-84 semi-major axis
+constexpr double kF = 1.0 / 298.257223563;  // WGS-84 flattening
 
 struct Series {
-  double e;          // first eccentricity
-  double rectifying; // A: radius of the rectifying sphere
+  double e;           // first eccentricity
+  double rectifying;  // A: radius of the rectifying sphere
   double alpha[6];
   double beta[6];
 };
@@ -20,8 +20,10 @@ Series makeSeries() {
   Series s{};
   s.e = std::sqrt(kF * (2 - kF));
   s.rectifying = kA / (1 + n) * (1 + n2 / 4 + n4 / 64 + n6 / 256);
-  s.alpha[0] = n / 2 - 2 * n2 / 3 + 5 * n3 / 16 + 41 * n4 / 180 - 127 * n5 / 288 + 7891 * n6 / 37800;
-  s.alpha[1] = 13 * n2 / 48 - 3 * n3 / 5 + 557 * n4 / 1440 + 281 * n5 / 630 - 1983433 * n6 / 1935360;
+  s.alpha[0] =
+      n / 2 - 2 * n2 / 3 + 5 * n3 / 16 + 41 * n4 / 180 - 127 * n5 / 288 + 7891 * n6 / 37800;
+  s.alpha[1] =
+      13 * n2 / 48 - 3 * n3 / 5 + 557 * n4 / 1440 + 281 * n5 / 630 - 1983433 * n6 / 1935360;
   s.alpha[2] = 61 * n3 / 240 - 103 * n4 / 140 + 15061 * n5 / 26880 + 167603 * n6 / 181440;
   s.alpha[3] = 49561 * n4 / 161280 - 179 * n5 / 168 + 6601661 * n6 / 7257600;
   s.alpha[4] = 34729 * n5 / 80640 - 3418889 * n6 / 1995840;
@@ -70,14 +72,15 @@ void tmInverse(const TMProjection& p, double easting, double northing, double& l
     eta_p -= s.beta[j - 1] * std::cos(2 * j * xi) * std::sinh(2 * j * eta);
   }
   const double chi = std::asin(std::sin(xi_p) / std::cosh(eta_p));
-  lon = p.central_meridian_deg * std::numbers::pi / 180.0 + std::atan2(std::sinh(eta_p), std::cos(xi_p));
+  lon = p.central_meridian_deg * std::numbers::pi / 180.0 +
+        std::atan2(std::sinh(eta_p), std::cos(xi_p));
   // Geodetic from conformal latitude by fixed-point iteration; converges in a few steps.
   double phi = chi;
   for (int i = 0; i < 20; ++i) {
     const double es = s.e * std::sin(phi);
-    const double next =
-        2 * std::atan(std::pow((1 + es) / (1 - es), s.e / 2) * std::tan(std::numbers::pi / 4 + chi / 2)) -
-        std::numbers::pi / 2;
+    const double next = 2 * std::atan(std::pow((1 + es) / (1 - es), s.e / 2) *
+                                      std::tan(std::numbers::pi / 4 + chi / 2)) -
+                        std::numbers::pi / 2;
     if (std::fabs(next - phi) < 1e-15) {
       phi = next;
       break;

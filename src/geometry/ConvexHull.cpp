@@ -11,7 +11,8 @@ using BPoint = bg::model::d2::point_xy<double>;
 
 XYPolygon convexHull(const XYSegList& points) {
   bg::model::multi_point<BPoint> mp;
-  for (unsigned int i = 0; i < points.size(); ++i) mp.emplace_back(points.get_vx(i), points.get_vy(i));
+  for (unsigned int i = 0; i < points.size(); ++i)
+    mp.emplace_back(points.get_vx(i), points.get_vy(i));
   bg::model::polygon<BPoint> hull;
   bg::convex_hull(mp, hull);
   XYPolygon out;

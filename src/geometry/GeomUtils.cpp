@@ -98,8 +98,8 @@ bool linesCross(double x1, double y1, double x2, double y2, double x3, double y3
   return true;
 }
 
-bool segmentsIntersect(double x1, double y1, double x2, double y2, double x3, double y3,
-                       double x4, double y4, double& ix, double& iy) {
+bool segmentsIntersect(double x1, double y1, double x2, double y2, double x3, double y3, double x4,
+                       double y4, double& ix, double& iy) {
   if (!segmentsCross(x1, y1, x2, y2, x3, y3, x4, y4)) return false;
   if (linesCross(x1, y1, x2, y2, x3, y3, x4, y4, ix, iy)) return true;
   // Collinear overlap: of the overlap's candidate ends, take the one nearest (x1,y1).
@@ -117,8 +117,8 @@ bool segmentsIntersect(double x1, double y1, double x2, double y2, double x3, do
   return best >= 0;
 }
 
-bool raySegIntersect(double rx, double ry, double ang, double x1, double y1, double x2,
-                     double y2, double& ix, double& iy) {
+bool raySegIntersect(double rx, double ry, double ang, double x1, double y1, double x2, double y2,
+                     double& ix, double& iy) {
   // Parametrise the ray as r + t*u (t >= 0) and the segment as a + s*(b-a), s in [0,1].
   const double ux = std::sin(degToRadians(ang));
   const double uy = std::cos(degToRadians(ang));

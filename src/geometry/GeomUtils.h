@@ -7,8 +7,7 @@ double distPointToPoint(double x1, double y1, double x2, double y2);
 double distPointToSeg(double x1, double y1, double x2, double y2, double px, double py);
 // Distance from (px,py) travelling along heading `ang` until it meets the segment; -1 if
 // the ray misses it.
-double distPointToSeg(double x1, double y1, double x2, double y2, double px, double py,
-                      double ang);
+double distPointToSeg(double x1, double y1, double x2, double y2, double px, double py, double ang);
 // Distance from (px,py) to the infinite line through (x1,y1),(x2,y2).
 double distPointToLine(double x1, double y1, double x2, double y2, double px, double py);
 double distSegToSeg(double x1, double y1, double x2, double y2, double x3, double y3, double x4,
@@ -26,14 +25,14 @@ bool segmentsCross(double x1, double y1, double x2, double y2, double x3, double
                    double y4);
 // Intersection point of two segments; false if they do not meet (for overlapping collinear
 // segments, the overlap's point nearest (x1,y1)).
-bool segmentsIntersect(double x1, double y1, double x2, double y2, double x3, double y3,
-                       double x4, double y4, double& ix, double& iy);
+bool segmentsIntersect(double x1, double y1, double x2, double y2, double x3, double y3, double x4,
+                       double y4, double& ix, double& iy);
 // Intersection of two infinite lines; false if parallel.
 bool linesCross(double x1, double y1, double x2, double y2, double x3, double y3, double x4,
                 double y4, double& ix, double& iy);
 // Where the ray from (rx,ry) along heading `ang` first meets the segment; false if never.
-bool raySegIntersect(double rx, double ry, double ang, double x1, double y1, double x2,
-                     double y2, double& ix, double& iy);
+bool raySegIntersect(double rx, double ry, double ang, double x1, double y1, double x2, double y2,
+                     double& ix, double& iy);
 
 // The point `dist` metres from (cx,cy) along heading `ang`.
 void projectPoint(double ang, double dist, double cx, double cy, double& rx, double& ry);

@@ -12,7 +12,8 @@ XYSegList buildLawnmower(const LawnmowerSpec& s) {
   // lines spaced lane_width apart across the width, starting at the west edge.
   const double across = s.rows_north_south ? s.width : s.height;
   const double along = s.rows_north_south ? s.height : s.width;
-  const unsigned int lanes = static_cast<unsigned int>(std::floor(across / s.lane_width + 1e-9)) + 1;
+  const unsigned int lanes =
+      static_cast<unsigned int>(std::floor(across / s.lane_width + 1e-9)) + 1;
   if (lanes > 100000) return out;  // a lane width far too small for the area: refuse, do not hang
 
   // Four candidate patterns, one per corner; keep the one starting nearest (startx,starty).

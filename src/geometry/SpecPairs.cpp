@@ -8,7 +8,8 @@
 namespace {
 std::string stripBraces(const std::string& s) {
   std::string t = stripBlankEnds(s);
-  if (t.size() >= 2 && t.front() == '{' && t.back() == '}') t = stripBlankEnds(t.substr(1, t.size() - 2));
+  if (t.size() >= 2 && t.front() == '{' && t.back() == '}')
+    t = stripBlankEnds(t.substr(1, t.size() - 2));
   return t;
 }
 }  // namespace

@@ -13,7 +13,10 @@ class XYCircle : public XYObject {
   void set(double x, double y, double radius);
   void set_x(double x) { m_x = x; }
   void set_y(double y) { m_y = y; }
-  void set_radius(double r) { m_rad = (r < 0) ? 0 : r; m_valid = true; }
+  void set_radius(double r) {
+    m_rad = (r < 0) ? 0 : r;
+    m_valid = true;
+  }
   // Number of vertices a renderer should draw the circle with (drawing hint).
   void set_draw_vertices(unsigned int n) { m_draw_vertices = n; }
 

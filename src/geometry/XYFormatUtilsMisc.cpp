@@ -9,14 +9,18 @@ XYCircle string_to_circle(const std::string& spec) {
   XYCircle c;
   for (const SpecPair& p : splitSpecPairs(spec)) {
     bool ok = true;
-    if (p.param == "x") ok = xs = setDoubleOnString(x, p.value);
-    else if (p.param == "y") ok = ys = setDoubleOnString(y, p.value);
-    else if (p.param == "radius" || p.param == "rad") ok = rs = setNonNegDoubleOnString(rad, p.value);
+    if (p.param == "x")
+      ok = xs = setDoubleOnString(x, p.value);
+    else if (p.param == "y")
+      ok = ys = setDoubleOnString(y, p.value);
+    else if (p.param == "radius" || p.param == "rad")
+      ok = rs = setNonNegDoubleOnString(rad, p.value);
     else if (p.param == "pts") {
       unsigned int n = 0;
       ok = setUIntOnString(n, p.value);
       c.set_draw_vertices(n);
-    } else ok = c.set_param(p.param, p.value);
+    } else
+      ok = c.set_param(p.param, p.value);
     if (!ok) return XYCircle();
   }
   if (!xs || !ys || !rs) return XYCircle();
@@ -30,24 +34,34 @@ XYVector string_to_vector(const std::string& spec) {
   XYVector v;
   for (const SpecPair& p : splitSpecPairs(spec)) {
     bool ok = true;
-    if (p.param == "x") ok = xs = setDoubleOnString(x, p.value);
-    else if (p.param == "y") ok = ys = setDoubleOnString(y, p.value);
-    else if (p.param == "ang") ok = angs = setDoubleOnString(ang, p.value);
-    else if (p.param == "mag") ok = mags = setDoubleOnString(mag, p.value);
-    else if (p.param == "xdot") ok = xds = setDoubleOnString(xdot, p.value);
-    else if (p.param == "ydot") ok = yds = setDoubleOnString(ydot, p.value);
+    if (p.param == "x")
+      ok = xs = setDoubleOnString(x, p.value);
+    else if (p.param == "y")
+      ok = ys = setDoubleOnString(y, p.value);
+    else if (p.param == "ang")
+      ok = angs = setDoubleOnString(ang, p.value);
+    else if (p.param == "mag")
+      ok = mags = setDoubleOnString(mag, p.value);
+    else if (p.param == "xdot")
+      ok = xds = setDoubleOnString(xdot, p.value);
+    else if (p.param == "ydot")
+      ok = yds = setDoubleOnString(ydot, p.value);
     else if (p.param == "head_size") {
       double h = 0;
       ok = setNonNegDoubleOnString(h, p.value);
       v.set_head_size(h);
-    } else ok = v.set_param(p.param, p.value);
+    } else
+      ok = v.set_param(p.param, p.value);
     if (!ok) return XYVector();
   }
   if (!xs || !ys) return XYVector();
   v.set_position(x, y);
-  if (angs && mags) v.set_vector(ang, mag);
-  else if (xds && yds) v.set_vector_xy(xdot, ydot);
-  else return XYVector();
+  if (angs && mags)
+    v.set_vector(ang, mag);
+  else if (xds && yds)
+    v.set_vector_xy(xdot, ydot);
+  else
+    return XYVector();
   return v;
 }
 
@@ -58,7 +72,8 @@ XYSeglr string_to_seglr(const std::string& spec) {
   for (const SpecPair& p : splitSpecPairs(spec)) {
     bool ok = true;
     double d = 0;
-    if (p.param == "pts") ok = parseVertexList(p.value, pts);
+    if (p.param == "pts")
+      ok = parseVertexList(p.value, pts);
     else if (p.param == "ray") {
       ok = ray_set = setDoubleOnString(d, p.value);
       s.set_ray_angle(d);
@@ -68,7 +83,8 @@ XYSeglr string_to_seglr(const std::string& spec) {
     } else if (p.param == "head_size") {
       ok = setNonNegDoubleOnString(d, p.value);
       s.set_head_size(d);
-    } else ok = s.set_param(p.param, p.value);
+    } else
+      ok = s.set_param(p.param, p.value);
     if (!ok) return XYSeglr();
   }
   if (!ray_set || pts.size() == 0) return XYSeglr();
@@ -103,7 +119,8 @@ XYMarker string_to_marker(const std::string& spec) {
       m.set_color(p.value);
     } else if (p.param == "secondary_color") {
       m.set_secondary_color(p.value);
-    } else ok = m.set_param(p.param, p.value);
+    } else
+      ok = m.set_param(p.param, p.value);
     if (!ok) return XYMarker();
   }
   if (!m.valid()) return XYMarker();

@@ -12,24 +12,38 @@ XYSegList lawnmowerFromPairs(const std::vector<SpecPair>& pairs) {
   for (const SpecPair& p : pairs) {
     bool ok = true;
     if (p.param == "format") continue;
-    if (p.param == "x") ok = setDoubleOnString(lm.x, p.value);
-    else if (p.param == "y") ok = setDoubleOnString(lm.y, p.value);
-    else if (p.param == "width") ok = setPosDoubleOnString(lm.width, p.value);
-    else if (p.param == "height") ok = setPosDoubleOnString(lm.height, p.value);
-    else if (p.param == "lane_width") ok = setPosDoubleOnString(lm.lane_width, p.value);
-    else if (p.param == "startx") ok = setDoubleOnString(lm.startx, p.value);
-    else if (p.param == "starty") ok = setDoubleOnString(lm.starty, p.value);
-    else if (p.param == "degs") ok = setDoubleOnString(lm.degs, p.value);
-    else if (p.param == "rads") ok = rads_given = setDoubleOnString(rads, p.value);
+    if (p.param == "x")
+      ok = setDoubleOnString(lm.x, p.value);
+    else if (p.param == "y")
+      ok = setDoubleOnString(lm.y, p.value);
+    else if (p.param == "width")
+      ok = setPosDoubleOnString(lm.width, p.value);
+    else if (p.param == "height")
+      ok = setPosDoubleOnString(lm.height, p.value);
+    else if (p.param == "lane_width")
+      ok = setPosDoubleOnString(lm.lane_width, p.value);
+    else if (p.param == "startx")
+      ok = setDoubleOnString(lm.startx, p.value);
+    else if (p.param == "starty")
+      ok = setDoubleOnString(lm.starty, p.value);
+    else if (p.param == "degs")
+      ok = setDoubleOnString(lm.degs, p.value);
+    else if (p.param == "rads")
+      ok = rads_given = setDoubleOnString(rads, p.value);
     else if (p.param == "rows") {
       const std::string v = tolower(p.value);
-      if (v == "north-south" || v == "ns") lm.rows_north_south = true;
-      else if (v == "east-west" || v == "ew") lm.rows_north_south = false;
-      else ok = false;
+      if (v == "north-south" || v == "ns")
+        lm.rows_north_south = true;
+      else if (v == "east-west" || v == "ew")
+        lm.rows_north_south = false;
+      else
+        ok = false;
     }
     // vname is what pMarineViewer's mouse context adds (guide 18.7); it names no property.
-    else if (p.param == "vname") continue;
-    else ok = props.set_param(p.param, p.value);
+    else if (p.param == "vname")
+      continue;
+    else
+      ok = props.set_param(p.param, p.value);
     if (!ok) return XYSegList();
   }
   // Both given: the guide says rads wins.
@@ -46,7 +60,8 @@ XYSegList string_to_seglist(const std::string& spec) {
   if (s.empty()) return out;
   // "60,-40:60,-160:..." with no names at all.
   if (s.find('=') == std::string::npos && s.find('{') == std::string::npos) {
-    std::vector<SpecPair> pairs = legacyColonSpecPairs(s.find(':') != std::string::npos ? s : s + ":");
+    std::vector<SpecPair> pairs =
+        legacyColonSpecPairs(s.find(':') != std::string::npos ? s : s + ":");
     XYObject props;
     for (const SpecPair& p : pairs) {
       if (p.param == "pts") {

@@ -4,7 +4,8 @@
 
 std::string XYMarker::get_spec(int precision) const {
   std::string s = "type=" + m_type;
-  if (m_xy_set) s += ",x=" + doubleToStringX(m_x, precision) + ",y=" + doubleToStringX(m_y, precision);
+  if (m_xy_set)
+    s += ",x=" + doubleToStringX(m_x, precision) + ",y=" + doubleToStringX(m_y, precision);
   if (m_latlon_set) s += ",lat=" + doubleToStringX(m_lat, 8) + ",lon=" + doubleToStringX(m_lon, 8);
   s += ",width=" + doubleToStringX(m_width, precision);
   if (m_scale != 1) s += ",scale=" + doubleToStringX(m_scale, precision);

@@ -8,10 +8,22 @@
 
 class XYMarker : public XYObject {
  public:
-  void set_vx(double x) { m_x = x; m_xy_set = true; }
-  void set_vy(double y) { m_y = y; m_xy_set = true; }
-  void set_lat(double lat) { m_lat = lat; m_latlon_set = true; }
-  void set_lon(double lon) { m_lon = lon; m_latlon_set = true; }
+  void set_vx(double x) {
+    m_x = x;
+    m_xy_set = true;
+  }
+  void set_vy(double y) {
+    m_y = y;
+    m_xy_set = true;
+  }
+  void set_lat(double lat) {
+    m_lat = lat;
+    m_latlon_set = true;
+  }
+  void set_lon(double lon) {
+    m_lon = lon;
+    m_latlon_set = true;
+  }
   void set_width(double w) { m_width = (w < 0) ? 0 : w; }
   void set_scale(double s) { m_scale = (s < 0) ? 0 : s; }
   void set_color(const std::string& c) { m_color = c; }

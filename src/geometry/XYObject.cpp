@@ -12,15 +12,24 @@ bool XYObject::set_param(const std::string& param, const std::string& value) {
   const std::string p = tolower(stripBlankEnds(param));
   const std::string v = stripBlankEnds(value);
   double d = 0;
-  if (p == "label") m_label = v;
-  else if (p == "msg") m_msg = v;
-  else if (p == "type") m_type = v;
-  else if (p == "source") m_source = v;
-  else if (p == "vertex_color") m_vertex_color = v;
-  else if (p == "edge_color") m_edge_color = v;
-  else if (p == "label_color") m_label_color = v;
-  else if (p == "fill_color") m_fill_color = v;
-  else if (p == "active") return setBooleanOnString(m_active, v);
+  if (p == "label")
+    m_label = v;
+  else if (p == "msg")
+    m_msg = v;
+  else if (p == "type")
+    m_type = v;
+  else if (p == "source")
+    m_source = v;
+  else if (p == "vertex_color")
+    m_vertex_color = v;
+  else if (p == "edge_color")
+    m_edge_color = v;
+  else if (p == "label_color")
+    m_label_color = v;
+  else if (p == "fill_color")
+    m_fill_color = v;
+  else if (p == "active")
+    return setBooleanOnString(m_active, v);
   else if (p == "time") {
     if (!setDoubleOnString(d, v)) return false;
     set_time(d);

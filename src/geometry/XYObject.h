@@ -12,7 +12,10 @@ class XYObject {
   void set_msg(const std::string& s) { m_msg = s; }
   void set_type(const std::string& s) { m_type = s; }
   void set_source(const std::string& s) { m_source = s; }
-  void set_time(double t) { m_time = t; m_time_set = true; }
+  void set_time(double t) {
+    m_time = t;
+    m_time_set = true;
+  }
   void set_active(bool v) { m_active = v; }
   void set_vertex_size(double v);
   void set_edge_size(double v);

@@ -11,8 +11,14 @@ class XYPoint : public XYObject {
   XYPoint(double x, double y, double z = 0) : m_x(x), m_y(y), m_z(z), m_valid(true) {}
 
   void set_vertex(double x, double y, double z = 0);
-  void set_vx(double x) { m_x = x; m_valid = true; }
-  void set_vy(double y) { m_y = y; m_valid = true; }
+  void set_vx(double x) {
+    m_x = x;
+    m_valid = true;
+  }
+  void set_vy(double y) {
+    m_y = y;
+    m_valid = true;
+  }
   void set_vz(double z) { m_z = z; }
   void shift_x(double d) { m_x += d; }
   void shift_y(double d) { m_y += d; }

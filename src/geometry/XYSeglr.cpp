@@ -25,7 +25,8 @@ double XYSeglr::get_ray_base_y() const {
 }
 
 std::string XYSeglr::get_spec(int precision) const {
-  std::string s = m_seglist.get_spec_pts(precision) + ",ray=" + doubleToStringX(m_ray_angle, precision);
+  std::string s =
+      m_seglist.get_spec_pts(precision) + ",ray=" + doubleToStringX(m_ray_angle, precision);
   if (m_ray_len != 10) s += ",ray_len=" + doubleToStringX(m_ray_len, precision);
   if (m_head_size != 3) s += ",head_size=" + doubleToStringX(m_head_size, precision);
   return s + get_spec_common();

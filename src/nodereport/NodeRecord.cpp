@@ -59,28 +59,47 @@ bool applyField(NodeRecord& r, const std::string& key_in, const std::string& val
     target = d;
     return true;
   };
-  if (key == "NAME") r.name = value;
-  else if (key == "X") return number(r.x);
-  else if (key == "Y") return number(r.y);
-  else if (key == "LAT") return number(r.lat);
-  else if (key == "LON" || key == "LONG") return number(r.lon);
-  else if (key == "SPD") return number(r.speed);
-  else if (key == "HDG") return number(r.heading);
-  else if (key == "DEP") return number(r.depth);
-  else if (key == "YAW") return number(r.yaw);
-  else if (key == "TIME" || key == "UTC_TIME") return number(r.time);
-  else if (key == "LENGTH") return number(r.length);
-  else if (key == "BEAM") return number(r.beam);
-  else if (key == "TYPE") r.type = value;
-  else if (key == "COLOR") r.color = value;
-  else if (key == "GROUP") r.group = value;
-  else if (key == "MODE") r.mode = value;
-  else if (key == "ALLSTOP") r.allstop = value;
-  else if (key == "LOAD_WARNING") r.load_warning = value;
+  if (key == "NAME")
+    r.name = value;
+  else if (key == "X")
+    return number(r.x);
+  else if (key == "Y")
+    return number(r.y);
+  else if (key == "LAT")
+    return number(r.lat);
+  else if (key == "LON" || key == "LONG")
+    return number(r.lon);
+  else if (key == "SPD")
+    return number(r.speed);
+  else if (key == "HDG")
+    return number(r.heading);
+  else if (key == "DEP")
+    return number(r.depth);
+  else if (key == "YAW")
+    return number(r.yaw);
+  else if (key == "TIME" || key == "UTC_TIME")
+    return number(r.time);
+  else if (key == "LENGTH")
+    return number(r.length);
+  else if (key == "BEAM")
+    return number(r.beam);
+  else if (key == "TYPE")
+    r.type = value;
+  else if (key == "COLOR")
+    r.color = value;
+  else if (key == "GROUP")
+    r.group = value;
+  else if (key == "MODE")
+    r.mode = value;
+  else if (key == "ALLSTOP")
+    r.allstop = value;
+  else if (key == "LOAD_WARNING")
+    r.load_warning = value;
   else if (key == "INDEX") {
     if (!setDoubleOnString(d, value) || d < 0) return false;
     r.index = static_cast<unsigned long>(d);
-  } else r.extras.emplace_back(key_in, value);
+  } else
+    r.extras.emplace_back(key_in, value);
   return true;
 }
 }  // namespace

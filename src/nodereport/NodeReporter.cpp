@@ -99,8 +99,7 @@ std::string NodeReporter::helmMode(double now) const {
 }
 
 void NodeReporter::resolvePositions(std::optional<double>& x, std::optional<double>& y,
-                                    std::optional<double>& lat,
-                                    std::optional<double>& lon) const {
+                                    std::optional<double>& lat, std::optional<double>& lon) const {
   auto get = [this](const char* k) -> const Timed* {
     auto it = m_nav.find(k);
     return (it == m_nav.end()) ? nullptr : &it->second;
@@ -147,8 +146,10 @@ void NodeReporter::resolvePositions(std::optional<double>& x, std::optional<doub
     case CrossFillPolicy::FillLatest: {
       const double t_xy = have_xy ? std::min(tx->time, ty->time) : -1;
       const double t_ll = have_ll ? std::min(tlat->time, tlon->time) : -1;
-      if (have_ll && t_ll > t_xy) xyFromLL();
-      else if (have_xy && t_xy > t_ll) llFromXY();
+      if (have_ll && t_ll > t_xy)
+        xyFromLL();
+      else if (have_xy && t_xy > t_ll)
+        llFromXY();
       break;
     }
   }
@@ -178,8 +179,8 @@ NodeRecord NodeReporter::build(double now) {
   r.allstop = m_allstop;
   r.load_warning = m_load_warning;
   r.time = now;
-  const double len =
-      (m_cfg.platform_length > 0) ? m_cfg.platform_length : defaultPlatformLength(m_cfg.platform_type);
+  const double len = (m_cfg.platform_length > 0) ? m_cfg.platform_length
+                                                 : defaultPlatformLength(m_cfg.platform_type);
   r.length = len;
   if (m_cfg.platform_beam > 0) r.beam = m_cfg.platform_beam;
   r.extras = m_aspects;
@@ -195,7 +196,8 @@ bool NodeReporter::due(double now, const NodeRecord& rec) {
   if (!m_cfg.extrap_enabled) return true;
   if (gap > m_cfg.extrap_max_gap) return true;
   const NodeRecord& last = *m_last_report;
-  if (rec.heading && last.heading && angleDiff(*rec.heading, *last.heading) > m_cfg.extrap_hdg_thresh)
+  if (rec.heading && last.heading &&
+      angleDiff(*rec.heading, *last.heading) > m_cfg.extrap_hdg_thresh)
     return true;
   if (rec.x && rec.y && last.x && last.y) {
     // Where the last report says we would be now, sailing on at its heading and speed.
@@ -221,7 +223,8 @@ std::optional<NodeRecord> NodeReporter::makeReport(double now) {
   m_last_report_time = now;
   m_blackout_current = m_cfg.blackout_interval;
   if (m_cfg.blackout_variance > 0) {
-    std::uniform_real_distribution<double> spread(-m_cfg.blackout_variance, m_cfg.blackout_variance);
+    std::uniform_real_distribution<double> spread(-m_cfg.blackout_variance,
+                                                  m_cfg.blackout_variance);
     m_blackout_current = std::max(0.0, m_cfg.blackout_interval + spread(m_rng));
   }
   return draft;

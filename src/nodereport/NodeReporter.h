@@ -16,13 +16,13 @@
 enum class CrossFillPolicy { Literal, FillEmpty, Global, FillLatest };
 
 struct NodeReporterConfig {
-  std::string name;                 // the community
+  std::string name;  // the community
   std::string platform_type = "unknown";
   std::string platform_color;
   std::string group;
-  double platform_length = 0;       // 0: from the type's default when it has one
+  double platform_length = 0;  // 0: from the type's default when it has one
   double platform_beam = 0;
-  double nohelm_threshold = 5;      // s without IVPHELM_STATE before MODE=NOHELM-SECS
+  double nohelm_threshold = 5;  // s without IVPHELM_STATE before MODE=NOHELM-SECS
   CrossFillPolicy crossfill = CrossFillPolicy::Literal;
   bool coord_policy_global = false;  // report lat/lon only
   bool extrap_enabled = false;

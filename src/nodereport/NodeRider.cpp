@@ -8,8 +8,10 @@ std::optional<NodeRider> NodeRider::fromSpec(const std::string& spec, std::strin
     std::string rest = stripBlankEnds(raw);
     if (rest.empty()) continue;
     const std::string p = tolower(biteStringX(rest, '='));
-    if (p == "var") r.m_var = rest;
-    else if (p == "rfid") r.m_rfid = rest;
+    if (p == "var")
+      r.m_var = rest;
+    else if (p == "rfid")
+      r.m_rfid = rest;
     else if (p == "prec") {
       if (!setIntOnString(r.m_prec, rest) || r.m_prec < 0) {
         why = "prec must be a non-negative integer";

@@ -26,7 +26,7 @@ class NodeRider {
   bool m_on_update = false;  // include whenever the value changed
   double m_period = -1;      // include at least this often (s); < 0: no periodic inclusion
   bool m_always = true;
-  int m_prec = -1;           // digits after the decimal point; -1: as received
+  int m_prec = -1;  // digits after the decimal point; -1: as received
   std::string m_value;
   bool m_has_value = false;
   bool m_updated = false;

@@ -62,7 +62,8 @@ const char* MarinePIDController::idleReason(double now) const {
   if (!m_helm_driving) return "helm not driving";
   if (!m_des_heading || !m_des_speed) return "no desired heading/speed yet";
   if (!m_nav_heading || !m_nav_speed) return "no navigation yet";
-  if (m_cfg.helm_stale_time > 0 && now - m_des_time > m_cfg.helm_stale_time) return "helm input stale";
+  if (m_cfg.helm_stale_time > 0 && now - m_des_time > m_cfg.helm_stale_time)
+    return "helm input stale";
   if (m_cfg.nav_stale_time > 0 && now - m_nav_time > m_cfg.nav_stale_time) return "nav input stale";
   return "";
 }

@@ -8,15 +8,15 @@
 #include "ScalarPID.h"
 
 struct MarinePIDConfig {
-  PIDGains yaw;          // heading error (deg) -> rudder
-  PIDGains speed;        // speed error (m/s) -> thrust
-  PIDGains z_to_pitch;   // depth error (m) -> pitch (deg, positive = nose down)
-  PIDGains pitch;        // pitch error (deg) -> elevator
+  PIDGains yaw;         // heading error (deg) -> rudder
+  PIDGains speed;       // speed error (m/s) -> thrust
+  PIDGains z_to_pitch;  // depth error (m) -> pitch (deg, positive = nose down)
+  PIDGains pitch;       // pitch error (deg) -> elevator
   double max_rudder = 100;
   double max_thrust = 100;
-  double max_pitch = 15;      // deg
+  double max_pitch = 15;  // deg
   double max_elevator = 13;
-  double speed_factor = 0;    // non-zero: thrust = desired speed * speed_factor, no speed PID
+  double speed_factor = 0;  // non-zero: thrust = desired speed * speed_factor, no speed PID
   bool depth_control = true;
   // MOOS seconds without helm (DESIRED_*) or nav (NAV_*) updates before commanding stops;
   // 0 disables the check.

@@ -31,8 +31,8 @@ double MarineSimModel::nextHeading(double dt, const Actuators& act) const {
   return angle360(m_state.heading + delta);
 }
 
-void MarineSimModel::nextPosition(double dt, const VehicleState& prev, double speed,
-                                  double heading, double& x, double& y) const {
+void MarineSimModel::nextPosition(double dt, const VehicleState& prev, double speed, double heading,
+                                  double& x, double& y) const {
   const double v = (speed + prev.speed) / 2;
   const double s = std::sin(degToRadians(prev.heading)) + std::sin(degToRadians(heading));
   const double c = std::cos(degToRadians(prev.heading)) + std::cos(degToRadians(heading));

@@ -7,16 +7,16 @@
 #include "VehicleState.h"
 
 struct MarineSimParams {
-  double turn_rate = 70;           // [0,100]
-  double turn_loss = 0.85;         // [0,1] speed lost at full rudder
-  double max_acceleration = 0.5;   // m/s^2; 0 = unlimited
-  double max_deceleration = 0.5;   // m/s^2; 0 = unlimited
-  double max_depth_rate = 0.5;     // m/s
+  double turn_rate = 70;              // [0,100]
+  double turn_loss = 0.85;            // [0,1] speed lost at full rudder
+  double max_acceleration = 0.5;      // m/s^2; 0 = unlimited
+  double max_deceleration = 0.5;      // m/s^2; 0 = unlimited
+  double max_depth_rate = 0.5;        // m/s
   double max_depth_rate_speed = 2.0;  // m/s
-  double buoyancy_rate = 0.025;    // m/s towards the surface
-  double rotate_speed = 0;         // deg/s external rotation
-  double drift_x = 0;              // m/s
-  double drift_y = 0;              // m/s
+  double buoyancy_rate = 0.025;       // m/s towards the surface
+  double rotate_speed = 0;            // deg/s external rotation
+  double drift_x = 0;                 // m/s
+  double drift_y = 0;                 // m/s
 };
 
 struct Actuators {
@@ -43,8 +43,8 @@ class MarineSimModel {
   double nextSpeed(double dt, const Actuators& act) const;
   double nextHeading(double dt, const Actuators& act) const;
   // Position and depth after speed and heading changed from `prev` to (speed, heading).
-  void nextPosition(double dt, const VehicleState& prev, double speed, double heading,
-                    double& x, double& y) const;
+  void nextPosition(double dt, const VehicleState& prev, double speed, double heading, double& x,
+                    double& y) const;
   double nextDepth(double dt, const VehicleState& prev, double speed, const Actuators& act) const;
 
   // Velocity over ground (water speed plus drift) as compass heading and speed.

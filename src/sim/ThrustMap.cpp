@@ -85,7 +85,8 @@ double ThrustMap::getThrustValue(double speed) const {
     for (auto it = std::next(prev); it != m.end(); prev = it, ++it) {
       if (it->second >= speed) {
         if (it->second == prev->second) return prev->first;
-        return prev->first + (speed - prev->second) / (it->second - prev->second) * (it->first - prev->first);
+        return prev->first +
+               (speed - prev->second) / (it->second - prev->second) * (it->first - prev->first);
       }
     }
   } else {
@@ -93,7 +94,8 @@ double ThrustMap::getThrustValue(double speed) const {
     for (auto it = std::next(prev); it != m.rend(); prev = it, ++it) {
       if (it->second <= speed) {
         if (it->second == prev->second) return prev->first;
-        return prev->first + (speed - prev->second) / (it->second - prev->second) * (it->first - prev->first);
+        return prev->first +
+               (speed - prev->second) / (it->second - prev->second) * (it->first - prev->first);
       }
     }
   }

@@ -3,7 +3,6 @@
 // vehicle turning onto the heading and moving at the speed, and the node reports follow.
 #define BOOST_TEST_MODULE sim_pid_loop
 #include <boost/test/unit_test.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -25,10 +24,14 @@ std::string missionText(int port, const std::string& sim_name, const std::string
   return "ServerHost = 127.0.0.1\nServerPort = " + std::to_string(port) +
          "\nCommunity = alpha\nMOOSTimeWarp = " + std::to_string(kWarp) +
          "\nTERM_REPORTING = false\nLatOrigin = 43.825300\nLongOrigin = -70.330400\n"
-         "ProcessConfig = " + sim_name + "\n{\n  AppTick = 4\n  CommsTick = 4\n"
+         "ProcessConfig = " +
+         sim_name +
+         "\n{\n  AppTick = 4\n  CommsTick = 4\n"
          "  start_pos = x=0, y=-20, heading=180, speed=0\n  prefix = NAV\n  turn_rate = 95\n"
          "  thrust_map = 0:0, 20:1, 40:2, 60:3, 80:4, 100:5\n  turn_spd_loss = 0.4\n}\n"
-         "ProcessConfig = " + pid_name + "\n{\n  AppTick = 20\n  CommsTick = 20\n"
+         "ProcessConfig = " +
+         pid_name +
+         "\n{\n  AppTick = 20\n  CommsTick = 20\n"
          "  depth_control = false\n  yaw_pid_kp = 0.9\n  yaw_pid_kd = 0.3\n  yaw_pid_ki = 0.3\n"
          "  yaw_pid_integral_limit = 0.07\n  speed_pid_kp = 1.0\n  speed_pid_kd = 0.0\n"
          "  speed_pid_ki = 0.0\n  speed_pid_integral_limit = 0.07\n  maxrudder = 100\n"
@@ -60,8 +63,10 @@ bool driveUntil(WireTestClient& helm, double heading, double speed,
     }
     if (auto packet = helm.receivePacket(0.1)) {
       for (const CMOOSMsg& m : *packet) {
-        if (m.IsDouble()) nav[m.GetKey()] = m.GetDouble();
-        else if (m.GetKey() == "NODE_REPORT_LOCAL") node_report = m.GetString();
+        if (m.IsDouble())
+          nav[m.GetKey()] = m.GetDouble();
+        else if (m.GetKey() == "NODE_REPORT_LOCAL")
+          node_report = m.GetString();
       }
     }
     if (done(nav)) return true;
@@ -132,6 +137,10 @@ void runLoop(const std::string& sim_name, const std::string& pid_name) {
 
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(v22_names_turn_and_move_the_vehicle) { runLoop("uSimMarineV22", "pMarinePIDV22"); }
+BOOST_AUTO_TEST_CASE(v22_names_turn_and_move_the_vehicle) {
+  runLoop("uSimMarineV22", "pMarinePIDV22");
+}
 
-BOOST_AUTO_TEST_CASE(legacy_names_turn_and_move_the_vehicle) { runLoop("uSimMarine", "pMarinePID"); }
+BOOST_AUTO_TEST_CASE(legacy_names_turn_and_move_the_vehicle) {
+  runLoop("uSimMarine", "pMarinePID");
+}

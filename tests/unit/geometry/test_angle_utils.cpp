@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE angle_utils
 #include <boost/test/unit_test.hpp>
-
 #include <cmath>
 
 #include "AngleUtils.h"

@@ -2,7 +2,6 @@
 // geometry-like cousins: they must return (invalid or valid) objects, never crash or hang.
 #define BOOST_TEST_MODULE format_robustness
 #include <boost/test/unit_test.hpp>
-
 #include <random>
 
 #include "XYFormatUtils.h"
@@ -41,9 +40,15 @@ BOOST_AUTO_TEST_CASE(mutated_guide_examples) {
       for (int e = 0; e < edits && !s.empty(); ++e) {
         const size_t at = rng() % s.size();
         switch (rng() % 3) {
-          case 0: s.erase(at, 1); break;
-          case 1: s.insert(at, 1, kAlphabet[rng() % (sizeof(kAlphabet) - 1)]); break;
-          default: s[at] = kAlphabet[rng() % (sizeof(kAlphabet) - 1)]; break;
+          case 0:
+            s.erase(at, 1);
+            break;
+          case 1:
+            s.insert(at, 1, kAlphabet[rng() % (sizeof(kAlphabet) - 1)]);
+            break;
+          default:
+            s[at] = kAlphabet[rng() % (sizeof(kAlphabet) - 1)];
+            break;
         }
       }
       parseAll(s);

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE xypolygon
 #include <boost/test/unit_test.hpp>
-
 #include <cmath>
 
 #include "GeomUtils.h"

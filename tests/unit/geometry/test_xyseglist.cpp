@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE xyseglist
 #include <boost/test/unit_test.hpp>
-
 #include <cmath>
 
 #include "GeomUtils.h"
@@ -20,8 +19,7 @@ BOOST_AUTO_TEST_CASE(guide_standard_form_round_trips) {
 }
 
 BOOST_AUTO_TEST_CASE(guide_z_form_round_trips) {
-  const std::string spec =
-      "pts={60,-40,2:60,-160,2:150,-160,2:180,-100,2:150,-40,2},label=foxtrot";
+  const std::string spec = "pts={60,-40,2:60,-160,2:150,-160,2:180,-100,2:150,-40,2},label=foxtrot";
   XYSegList s = string_to_seglist(spec);
   BOOST_TEST(s.size() == 5u);
   BOOST_TEST(s.get_vz(4) == 2.0);

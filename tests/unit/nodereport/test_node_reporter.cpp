@@ -100,7 +100,7 @@ BOOST_AUTO_TEST_CASE(blackout_interval) {
   BOOST_TEST(r.makeReport(2.0).has_value());
   r.config().blackout_variance = 1;
   r.makeReport(10);
-  BOOST_TEST(!r.makeReport(10.9));  // at least 2 - 1
+  BOOST_TEST(!r.makeReport(10.9));             // at least 2 - 1
   BOOST_TEST(r.makeReport(13.1).has_value());  // at most 2 + 1
 }
 

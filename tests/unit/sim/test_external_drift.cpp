@@ -34,8 +34,10 @@ BOOST_AUTO_TEST_CASE(gust_script_nets_zero) {
 BOOST_AUTO_TEST_CASE(wormhole_moves_on_entry_only) {
   Wormhole w("one");
   std::string why;
-  BOOST_TEST(w.setParam("madrid_poly", "format=ellipse,x=80,y=-180,degs=0,major=160,minor=20,pts=20", why));
-  BOOST_TEST(w.setParam("weber_poly", "format=ellipse,x=80,y=0,degs=0,major=160,minor=20,pts=20", why));
+  BOOST_TEST(w.setParam("madrid_poly",
+                        "format=ellipse,x=80,y=-180,degs=0,major=160,minor=20,pts=20", why));
+  BOOST_TEST(
+      w.setParam("weber_poly", "format=ellipse,x=80,y=0,degs=0,major=160,minor=20,pts=20", why));
   BOOST_TEST(w.setParam("connection", "from_madrid", why));
   BOOST_TEST(!w.setParam("connection", "both", why));
   BOOST_TEST(!w.setParam("madrid_poly", "junk", why));

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE marine_sim_model
 #include <boost/test/unit_test.hpp>
-
 #include <cmath>
 
 #include "MarineSimModel.h"

@@ -3,7 +3,6 @@
 // unchanged).
 #define BOOST_TEST_MODULE alpha_blocks
 #include <boost/test/unit_test.hpp>
-
 #include <cstdlib>
 
 #include "InProcessComms.h"

@@ -63,8 +63,9 @@ BOOST_AUTO_TEST_CASE(commands_while_driving_then_rests_when_parked) {
 }
 
 BOOST_AUTO_TEST_CASE(bad_mail_and_config_do_not_crash) {
-  const char* bad = "ProcessConfig = pMarinePID\n{\n  maxrudder = 300\n  yaw_pid_kp = fast\n"
-                    "  no_such = 1\n}\n";
+  const char* bad =
+      "ProcessConfig = pMarinePID\n{\n  maxrudder = 300\n  yaw_pid_kp = fast\n"
+      "  no_such = 1\n}\n";
   PMarinePID app;
   InProcessComms comms("pMarinePID", "alpha");
   BOOST_REQUIRE(app.StartUp("pMarinePID", MissionFile::fromString(bad, "b.moos"), comms));

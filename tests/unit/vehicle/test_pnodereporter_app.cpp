@@ -65,8 +65,9 @@ BOOST_AUTO_TEST_CASE(alpha_node_reports) {
   const std::string spec = comms.PostedTo("NODE_REPORT_LOCAL").back().GetString();
   BOOST_TEST(spec.find("ID=439,ETMP=145.32") != std::string::npos);
   BOOST_TEST(comms.PostedTo("NODE_REPORT_JSON").back().GetString().front() == '{');
-  BOOST_TEST(comms.PostedTo("PLATFORM_REPORT_LOCAL").back().GetString().find(
-                 "platform=alpha,utc_time=") == 0u);
+  BOOST_TEST(
+      comms.PostedTo("PLATFORM_REPORT_LOCAL").back().GetString().find("platform=alpha,utc_time=") ==
+      0u);
 
   comms.Deliver("IVPHELM_STATE", "PARK");
   app.Step();

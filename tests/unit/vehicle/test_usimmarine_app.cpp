@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE usimmarine_app
 #include <boost/test/unit_test.hpp>
-
 #include <chrono>
 #include <thread>
 
@@ -45,7 +44,8 @@ BOOST_AUTO_TEST_CASE(alpha_configuration_moves_the_vehicle) {
   BOOST_TEST(last(comms, "NAV_X") == 0.0);
   BOOST_TEST(last(comms, "NAV_Y") == -20.0);
   BOOST_TEST(last(comms, "NAV_HEADING") == 180.0);
-  BOOST_TEST(last(comms, "NAV_LAT") == 43.825300 - 20 / 111100.0, boost::test_tools::tolerance(1e-6));
+  BOOST_TEST(last(comms, "NAV_LAT") == 43.825300 - 20 / 111100.0,
+             boost::test_tools::tolerance(1e-6));
   BOOST_TEST(comms.Subscriptions().has("DESIRED_THRUST"));
   // drift_vector came last in the block, so it replaced drift_x.
   BOOST_TEST(app.model().params().drift_x == 0.0);
