@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "AlogClipper.h"
+#include "AlogNumber.h"
 #include "AlogReader.h"
 #include "OutputBuffer.h"
 #include "ToolCommandLine.h"
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
       force = true;
     } else if (arg == "-q" || arg == "--quiet") {
       quiet = true;
-    } else if (times.size() < 2 && parseNumberArg(arg, time)) {
+    } else if (times.size() < 2 && parseAlogNumber(arg, time)) {
       times.push_back(time);
     } else if (takeAlogFiles(arg, in_file, out_file)) {
     } else {

@@ -1,9 +1,9 @@
 #include "AlogEntry.h"
 
-#include <charconv>
-#include <cmath>
 #include <cstdint>
 #include <cstring>
+
+#include "AlogNumber.h"
 
 namespace {
 
@@ -57,47 +57,6 @@ uint64_t zeroBytes(uint64_t v) { return (v - kOnes) & ~v & kHighs; }
   return i;
 }
 
-// Time columns look like "-12.34567". For such text (at most 15 digits), integer digits
-// over a power of ten is one correctly rounded IEEE division, so the result equals what
-// from_chars gives, several times faster: this is the hottest path of every tool.
-[[gnu::always_inline]] inline bool parsePlainDecimal(std::string_view s, double& out) {
-  static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                      1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
-  size_t i = 0;
-  const bool negative = !s.empty() && s[0] == '-';
-  if (negative) ++i;
-  uint64_t digits = 0;
-  int count = 0, decimals = -1;
-  for (; i < s.size(); ++i) {
-    const char c = s[i];
-    if (c >= '0' && c <= '9') {
-      digits = digits * 10 + static_cast<uint64_t>(c - '0');
-      if (++count > 15) return false;
-      if (decimals >= 0) ++decimals;
-    } else if (c == '.' && decimals < 0) {
-      decimals = 0;
-    } else {
-      return false;
-    }
-  }
-  if (count == 0) return false;
-  double v = static_cast<double>(digits);
-  if (decimals > 0) v /= kPow10[decimals];
-  out = negative ? -v : v;
-  return true;
-}
-
-bool parseDouble(std::string_view s, double& out) {
-  if (s.empty()) return false;
-  if (parsePlainDecimal(s, out)) return true;
-  const char* first = s.data();
-  // from_chars rejects a leading '+', which strtod-based readers accept.
-  if (*first == '+') ++first;
-  auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), out);
-  // "nan" and "inf" parse, but are no time or value a MOOS app posts.
-  return ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(out);
-}
-
 }  // namespace
 
 AlogLineKind parseAlogLine(std::string_view line, AlogEntry& entry) {
@@ -118,7 +77,7 @@ AlogLineKind parseAlogLine(std::string_view line, AlogEntry& entry) {
   entry.var = line.substr(v0, v1 - v0);
   entry.src = line.substr(s0, s1 - s0);
   entry.value = line.substr(d0);
-  if (!parseDouble(entry.time, entry.timestamp)) return AlogLineKind::Malformed;
+  if (!parseAlogNumber(entry.time, entry.timestamp)) return AlogLineKind::Malformed;
   return AlogLineKind::Entry;
 }
 
@@ -134,7 +93,7 @@ bool hasNumericValue(const AlogEntry& entry) {
 }
 
 bool numericValue(const AlogEntry& entry, double& value) {
-  return parseDouble(trimmedValue(entry), value);
+  return parseAlogNumber(trimmedValue(entry), value);
 }
 
 std::string_view sourceApp(std::string_view src) { return src.substr(0, src.find(':')); }

@@ -4,8 +4,9 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <charconv>
 #include <cstring>
+
+#include "AlogNumber.h"
 
 namespace {
 // Blocks large enough that read(2) overhead vanishes; three of them bound the memory.
@@ -180,7 +181,6 @@ std::optional<double> parseLogStartLine(std::string_view line) {
   size_t j = i;
   while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r') ++j;
   double value = 0;
-  auto [ptr, ec] = std::from_chars(line.data() + i, line.data() + j, value);
-  if (ec != std::errc() || ptr != line.data() + j) return std::nullopt;
+  if (!parseAlogNumber(line.substr(i, j - i), value)) return std::nullopt;
   return value;
 }

@@ -1,10 +1,10 @@
 #include "IterGapAnalyzer.h"
 
 #include <algorithm>
-#include <charconv>
 #include <ostream>
 
 #include "AlogEntry.h"
+#include "AlogNumber.h"
 #include "NumberFormat.h"
 
 namespace {
@@ -42,8 +42,7 @@ void IterGapAnalyzer::add(const AlogEntry& entry) {
   if (!gap && suffix != kLenSuffix) return;
   const std::string_view text = trimmedValue(entry);
   double value = 0;
-  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || ptr != text.data() + text.size()) return;
+  if (!parseAlogNumber(text, value)) return;
   const std::string app(var.substr(0, var.size() - kGapSuffix.size()));
   if (gap) {
     addSample(gaps_[app], value, kGapThresholds);

@@ -2,11 +2,10 @@
 
 #include <sys/stat.h>
 
-#include <charconv>
-#include <cmath>
 #include <iostream>
 #include <limits>
 
+#include "AlogNumber.h"
 #include "AlogReader.h"
 #include "OutputBuffer.h"
 
@@ -51,16 +50,6 @@ bool takeAlogFiles(std::string_view arg, std::string& in_file, std::string& out_
   return true;
 }
 
-bool parseNumberArg(std::string_view arg, double& value) {
-  if (arg.empty()) return false;
-  const char* first = arg.data() + (arg.front() == '+' ? 1 : 0);
-  double parsed = 0;
-  auto [ptr, ec] = std::from_chars(first, arg.data() + arg.size(), parsed);
-  if (ec != std::errc() || ptr != arg.data() + arg.size() || !std::isfinite(parsed)) return false;
-  value = parsed;
-  return true;
-}
-
 bool optionValue(std::string_view arg, std::string_view name, std::string& value) {
   if (arg.size() <= name.size() || arg.substr(0, name.size()) != name || arg[name.size()] != '=') {
     return false;
@@ -72,7 +61,7 @@ bool optionValue(std::string_view arg, std::string_view name, std::string& value
 bool numberOption(std::string_view arg, std::string_view name, double min, double& value) {
   std::string text;
   double parsed = 0;
-  if (!optionValue(arg, name, text) || !parseNumberArg(text, parsed) || parsed < min) return false;
+  if (!optionValue(arg, name, text) || !parseAlogNumber(text, parsed) || parsed < min) return false;
   value = parsed;
   return true;
 }

@@ -25,14 +25,11 @@ bool isAlogFileName(std::string_view arg);
 // the output. True if `arg` was taken as one of them.
 bool takeAlogFiles(std::string_view arg, std::string& in_file, std::string& out_file);
 
-// "12", "-3.5", "+2": true and `value` set when `arg` is a finite number, the way the tools
-// take times and windows.
-bool parseNumberArg(std::string_view arg, double& value);
-
 // For options written "--name=value": true and `value` set when `arg` has that prefix.
 bool optionValue(std::string_view arg, std::string_view name, std::string& value);
 
-// For "--name=N": true and `value` set when N is a number no smaller than `min`.
+// For "--name=N": true and `value` set when N is a number (parseAlogNumber) no smaller
+// than `min`.
 bool numberOption(std::string_view arg, std::string_view name, double min, double& value);
 
 // For "--name=N" giving a count: as numberOption, the fraction dropped; a count too large

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <ostream>
 #include <vector>
 
+#include "AlogNumber.h"
 #include "NumberFormat.h"
 
 namespace {
@@ -23,12 +23,6 @@ std::string_view nextToken(std::string_view& s) {
   return token;
 }
 
-bool toDouble(std::string_view s, double& out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return !s.empty() && ec == std::errc() && ptr == s.data() + s.size();
-}
-
 }  // namespace
 
 bool XYAverager::addLine(std::string_view line) {
@@ -36,7 +30,7 @@ bool XYAverager::addLine(std::string_view line) {
   if (xs.empty()) return true;
   const std::string_view ys = nextToken(line);
   double x = 0, y = 0;
-  if (!toDouble(xs, x) || !toDouble(ys, y) || !nextToken(line).empty()) return false;
+  if (!parseAlogNumber(xs, x) || !parseAlogNumber(ys, y) || !nextToken(line).empty()) return false;
   Stats& s = by_x_[x];
   if (s.n == 0) {
     s.x_text = xs;

@@ -14,20 +14,6 @@ BOOST_AUTO_TEST_CASE(first_alog_name_is_the_input_second_the_output) {
   BOOST_TEST(out == "b.alog");
 }
 
-BOOST_AUTO_TEST_CASE(number_args_are_finite_numbers) {
-  double v = 0;
-  BOOST_TEST(parseNumberArg("+2", v));
-  BOOST_TEST(v == 2);
-  BOOST_TEST(parseNumberArg("-3.5", v));
-  BOOST_TEST(v == -3.5);
-  BOOST_TEST(parseNumberArg("1e-320", v));  // std::stod would throw on this one
-  BOOST_TEST(!parseNumberArg("", v));
-  BOOST_TEST(!parseNumberArg("12s", v));
-  BOOST_TEST(!parseNumberArg("inf", v));
-  BOOST_TEST(!parseNumberArg("nan", v));
-  BOOST_TEST(!parseNumberArg("1e400", v));
-}
-
 BOOST_AUTO_TEST_CASE(number_options_keep_their_minimum) {
   double v = 7;
   BOOST_TEST(numberOption("--pare_window=10", "--pare_window", 0, v));
