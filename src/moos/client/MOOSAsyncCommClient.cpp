@@ -54,7 +54,7 @@ class MOOSAsyncCommClient::Impl {
   bool waitConnected(double timeout_s);
 
   bool post(CMOOSMsg& msg, bool keep_id = false);
-  bool subscribe(CMOOSMsg msg, bool recorded);
+  bool subscribe(CMOOSMsg msg, bool recorded);  // caller holds mutex_
   bool fetch(MOOSMSG_LIST& mail);
   bool hasMail() const {
     std::lock_guard<std::mutex> lock(mutex_);
