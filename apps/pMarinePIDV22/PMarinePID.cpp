@@ -1,5 +1,7 @@
 #include "PMarinePID.h"
 
+#include <algorithm>
+
 #include "MBUtils.h"
 #include "MOOSTime.h"
 
@@ -57,7 +59,13 @@ void PMarinePID::declareInterface() {
 
 bool PMarinePID::OnStartUp() {
   AppCastingMOOSApp::OnStartUp();
-  m_ctrl.setConfig(m_cfg);
+  // Under a high time warp a few real milliseconds of scheduling jitter are many MOOS
+  // seconds; never call inputs stale before half a real second without them.
+  const double floor = 0.5 * GetMOOSTimeWarp();
+  MarinePIDConfig cfg = m_cfg;
+  if (cfg.helm_stale_time > 0) cfg.helm_stale_time = std::max(cfg.helm_stale_time, floor);
+  if (cfg.nav_stale_time > 0) cfg.nav_stale_time = std::max(cfg.nav_stale_time, floor);
+  m_ctrl.setConfig(cfg);
   registerVariables();
   return true;
 }
