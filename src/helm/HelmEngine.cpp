@@ -373,6 +373,28 @@ void HelmEngine::driveIteration(HelmIterationResult& out, double utc_time) {
   summary.emplace_back("completed_bhvs", completed.empty() ? "none" : completed);
   out.posts.push_back(VarDataPair::make("IVPHELM_SUMMARY", m_summary.journal(summary)));
 
+  // Per-state behavior lists and the mode, posted on change, as aloghelm reads them.
+  out.posts.push_back(VarDataPair::make("IVPHELM_ITER", static_cast<double>(m_iteration)));
+  const std::pair<const char*, BehaviorState> groups[] = {
+      {"IVPHELM_BHV_ACTIVE", BehaviorState::Active},
+      {"IVPHELM_BHV_RUNNING", BehaviorState::Running},
+      {"IVPHELM_BHV_IDLE", BehaviorState::Idle}};
+  for (const auto& [var, state] : groups) {
+    std::string names;
+    for (const auto& slot : m_slots)
+      if (slot->bhv->getRunState() == state && !slot->failed)
+        names += (names.empty() ? "" : ",") + slot->bhv->getDescriptor();
+    postOnce(out, var, names);
+  }
+  std::string done;
+  for (const auto& name : m_completed) done += (done.empty() ? "" : ",") + name;
+  postOnce(out, "IVPHELM_BHV_COMPLETED", done);
+  const auto mode_vars = m_modes.getModeVars();
+  if (!mode_vars.empty()) {
+    bool ok = false;
+    postOnce(out, "IVPHELM_MODE", m_buffer.sQuery(mode_vars.front(), ok));
+  }
+
   std::string statevars;
   for (const auto& v : getRegistrations()) {
     if (v.rfind("MOOS_MANUAL", 0) == 0 || v == "HELM_MAP_CLEAR" || v == "HELM_VERBOSE" ||

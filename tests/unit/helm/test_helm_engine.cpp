@@ -392,8 +392,13 @@ BOOST_AUTO_TEST_CASE(modes_posted_and_used_by_conditions) {
   r = f.step();
   BOOST_CHECK(posted(r, "MODE", "ACTIVE:RETURNING"));
   BOOST_CHECK(posted(r, "DESIRED_SPEED", "1"));
+  BOOST_CHECK(posted(r, "IVPHELM_MODE", "ACTIVE:RETURNING"));
+  BOOST_CHECK(posted(r, "IVPHELM_BHV_ACTIVE", "ret"));
+  BOOST_CHECK(posted(r, "IVPHELM_BHV_IDLE", "survey"));
+  BOOST_CHECK(posted(r, "IVPHELM_ITER", "3"));
   r = f.step();
   BOOST_CHECK(postsOf(r, "MODE").empty());  // unchanged
+  BOOST_CHECK(postsOf(r, "IVPHELM_BHV_ACTIVE").empty());
   // The helm never registers for its mode variables.
   const auto regs = f.helm->getRegistrations();
   BOOST_CHECK(std::find(regs.begin(), regs.end(), "MODE") == regs.end());
