@@ -37,8 +37,8 @@ void HelmIvP::declareParams() {
     m_behavior_dirs.push_back(stripBlankEnds(v));
     return true;
   };
-  t.add("behavior_dir", "directory", "", "a directory of behavior libraries (repeatable)",
-        add_dir, true);
+  t.add("behavior_dir", "directory", "", "a directory of behavior libraries (repeatable)", add_dir,
+        true);
   t.add("ivp_behavior_dir", "directory", "", "same as behavior_dir", add_dir, true);
   t.add(
       "domain", "name:low:high:points[:optional]", "",
@@ -47,17 +47,16 @@ void HelmIvP::declareParams() {
         return addHelmDomainLine(m_options.domain, v, why);
       },
       true);
-  t.add(
-      "ok_skew", "seconds or any", "60", "mail more skewed than this is ignored",
-      [this](const std::string& v, std::string& why) {
-        if (tolower(stripBlankEnds(v)) == "any") {
-          m_ok_skew = -1;
-          return true;
-        }
-        if (setNonNegDoubleOnString(m_ok_skew, v)) return true;
-        why = "expected a non-negative number of seconds or 'any'";
-        return false;
-      });
+  t.add("ok_skew", "seconds or any", "60", "mail more skewed than this is ignored",
+        [this](const std::string& v, std::string& why) {
+          if (tolower(stripBlankEnds(v)) == "any") {
+            m_ok_skew = -1;
+            return true;
+          }
+          if (setNonNegDoubleOnString(m_ok_skew, v)) return true;
+          why = "expected a non-negative number of seconds or 'any'";
+          return false;
+        });
   t.add("start_in_drive", m_options.start_in_drive, "start in DRIVE rather than PARK");
   t.add("allow_park", m_options.allow_park, "false: once in DRIVE the helm cannot be parked");
   t.add("park_on_allstop", m_options.park_on_allstop, "park on an all-stop event");
@@ -69,38 +68,35 @@ void HelmIvP::declareParams() {
       "apps to see in DB_CLIENTS before behaviors' start-up mail is released (repeatable)",
       [this](const std::string& v, std::string&) {
         for (const auto& app : parseString(v, ','))
-          if (!stripBlankEnds(app).empty())
-            m_options.hold_on_apps.push_back(stripBlankEnds(app));
+          if (!stripBlankEnds(app).empty()) m_options.hold_on_apps.push_back(stripBlankEnds(app));
         return true;
       },
       true);
-  t.add(
-      "standby", "seconds", "off",
-      "be a standby helm: take over after this long without another helm's IVPHELM_STATE",
-      [this](const std::string& v, std::string& why) {
-        if (setPosDoubleOnString(m_options.standby, v)) return true;
-        why = "expected a positive number of seconds";
-        return false;
-      });
-  t.add(
-      "verbose", "verbose|terse|quiet", "terse", "terminal output per iteration",
-      [this](const std::string& v, std::string& why) {
-        const std::string mode = tolower(stripBlankEnds(v));
-        if (mode == "true") {
-          m_verbose = "verbose";
-          return true;
-        }
-        if (mode == "false") {
-          m_verbose = "terse";
-          return true;
-        }
-        if (mode != "verbose" && mode != "terse" && mode != "quiet") {
-          why = "expected verbose, terse or quiet";
+  t.add("standby", "seconds", "off",
+        "be a standby helm: take over after this long without another helm's IVPHELM_STATE",
+        [this](const std::string& v, std::string& why) {
+          if (setPosDoubleOnString(m_options.standby, v)) return true;
+          why = "expected a positive number of seconds";
           return false;
-        }
-        m_verbose = mode;
-        return true;
-      });
+        });
+  t.add("verbose", "verbose|terse|quiet", "terse", "terminal output per iteration",
+        [this](const std::string& v, std::string& why) {
+          const std::string mode = tolower(stripBlankEnds(v));
+          if (mode == "true") {
+            m_verbose = "verbose";
+            return true;
+          }
+          if (mode == "false") {
+            m_verbose = "terse";
+            return true;
+          }
+          if (mode != "verbose" && mode != "terse" && mode != "quiet") {
+            why = "expected verbose, terse or quiet";
+            return false;
+          }
+          m_verbose = mode;
+          return true;
+        });
 }
 
 void HelmIvP::declareInterface() {

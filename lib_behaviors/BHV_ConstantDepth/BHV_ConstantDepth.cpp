@@ -7,8 +7,7 @@ class BHV_ConstantDepth : public ConstantValueBehavior {
  public:
   explicit BHV_ConstantDepth(IvPDomain domain)
       : ConstantValueBehavior(domain, ConstantValueSpec{"depth", "depth", "NAV_DEPTH",
-                                                        "depth_mismatch_var", 3, 100, 50,
-                                                        false}) {
+                                                        "depth_mismatch_var", 3, 100, 50, false}) {
     IvPBehavior::setParam("name", "const_depth");
   }
 };

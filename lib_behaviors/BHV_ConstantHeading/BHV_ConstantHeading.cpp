@@ -6,8 +6,7 @@
 
 BHV_ConstantHeading::BHV_ConstantHeading(IvPDomain domain)
     : ConstantValueBehavior(domain, ConstantValueSpec{"course", "heading", "NAV_HEADING",
-                                                      "heading_mismatch_var", 10, 170, 25,
-                                                      true}) {
+                                                      "heading_mismatch_var", 10, 170, 25, true}) {
   IvPBehavior::setParam("name", "const_hdg");
 }
 

@@ -7,8 +7,7 @@ class BHV_ConstantSpeed : public ConstantValueBehavior {
  public:
   explicit BHV_ConstantSpeed(IvPDomain domain)
       : ConstantValueBehavior(domain, ConstantValueSpec{"speed", "speed", "NAV_SPEED",
-                                                        "speed_mismatch_var", 0, 0.2, 0,
-                                                        false}) {
+                                                        "speed_mismatch_var", 0, 0.2, 0, false}) {
     IvPBehavior::setParam("name", "const_spd");
   }
 };

@@ -7,8 +7,8 @@
 #include "BuildUtils.h"
 #include "GeomUtils.h"
 #include "MBUtils.h"
-#include "TrackLine.h"
 #include "OF_Coupler.h"
+#include "TrackLine.h"
 #include "XYFormatUtils.h"
 #include "ZAIC_PEAK.h"
 
@@ -44,10 +44,14 @@ bool BHV_Waypoint::setParam(std::string param, std::string value) {
   }
   if (param == "capture_line") {
     const std::string v = tolower(value);
-    if (v == "true") m_engine.setCaptureLine(WaypointEngine::CaptureLine::On);
-    else if (v == "false") m_engine.setCaptureLine(WaypointEngine::CaptureLine::Off);
-    else if (v == "absolute") m_engine.setCaptureLine(WaypointEngine::CaptureLine::Absolute);
-    else return false;
+    if (v == "true")
+      m_engine.setCaptureLine(WaypointEngine::CaptureLine::On);
+    else if (v == "false")
+      m_engine.setCaptureLine(WaypointEngine::CaptureLine::Off);
+    else if (v == "absolute")
+      m_engine.setCaptureLine(WaypointEngine::CaptureLine::Absolute);
+    else
+      return false;
     return true;
   }
   if (param == "lead") return setDoubleOnString(m_lead, value);
@@ -175,8 +179,8 @@ IvPFunction* BHV_Waypoint::onRunState() {
   }
 
   const XYPoint next = m_engine.getPoint();
-  const bool track = m_lead > 0 && (m_engine.getCurrIndex() > 0 || m_engine.getCycles() > 0 ||
-                                    m_lead_to_start);
+  const bool track =
+      m_lead > 0 && (m_engine.getCurrIndex() > 0 || m_engine.getCycles() > 0 || m_lead_to_start);
   const XYPoint steer =
       track ? trackLinePoint(m_engine.getPrevPoint(), next, osx, osy, m_lead, m_lead_damper) : next;
   postStatus(osx, osy);
@@ -191,13 +195,12 @@ void BHV_Waypoint::postStatus(double osx, double osy) {
   const double dist = distPointToPoint(osx, osy, next.x(), next.y());
   const double speed = cruiseSpeed();
   const std::string eta = speed > 0 ? doubleToString(dist / speed, 0) : "inf";
-  postMessage(suffixed(m_status_var),
-              "vname=" + m_us_name + ",behavior-name=" + m_descriptor +
-                  ",index=" + uintToString(m_engine.getCurrIndex()) +
-                  ",hits=" + uintToString(m_engine.getCaptureHits()) + "/" +
-                  uintToString(m_engine.getTotalHits()) +
-                  ",cycles=" + uintToString(m_engine.getCycles()) +
-                  ",dist=" + doubleToString(dist, 0) + ",eta=" + eta);
+  postMessage(suffixed(m_status_var), "vname=" + m_us_name + ",behavior-name=" + m_descriptor +
+                                          ",index=" + uintToString(m_engine.getCurrIndex()) +
+                                          ",hits=" + uintToString(m_engine.getCaptureHits()) + "/" +
+                                          uintToString(m_engine.getTotalHits()) +
+                                          ",cycles=" + uintToString(m_engine.getCycles()) +
+                                          ",dist=" + doubleToString(dist, 0) + ",eta=" + eta);
   postMessage(suffixed(m_index_var), static_cast<double>(m_engine.getCurrIndex()));
 }
 
@@ -214,9 +217,9 @@ void BHV_Waypoint::postEventFlags(const std::vector<VarDataPair>& flags) {
 std::string BHV_Waypoint::expandMacros(std::string text) const {
   const XYPoint next = m_engine.empty() ? XYPoint(0, 0) : m_engine.getPoint();
   const std::pair<const char*, double> macros[] = {
-      {"OSX", m_osx},  {"OSY", m_osy},  {"NX", next.x()}, {"NY", next.y()},
-      {"PX", m_reached.x()}, {"PY", m_reached.y()}, {"X", m_osx}, {"Y", m_osy},
-      {"SPEED", cruiseSpeed()}};
+      {"OSX", m_osx},   {"OSY", m_osy},        {"NX", next.x()},
+      {"NY", next.y()}, {"PX", m_reached.x()}, {"PY", m_reached.y()},
+      {"X", m_osx},     {"Y", m_osy},          {"SPEED", cruiseSpeed()}};
   for (const auto& [name, v] : macros) {
     const std::string value = doubleToStringX(v, 2);
     text = findReplace(text, std::string("$[") + name + "]", value);

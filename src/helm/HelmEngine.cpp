@@ -75,9 +75,10 @@ void HelmEngine::configure(const BehaviorFile& file) {
   if (!m_problems.empty()) m_state = HelmState::Malconfig;
 }
 
-std::unique_ptr<HelmEngine::Slot> HelmEngine::makeBehavior(
-    const std::string& type, const std::vector<BehaviorParam>& params, const SourceLine& at,
-    std::string& error) {
+std::unique_ptr<HelmEngine::Slot> HelmEngine::makeBehavior(const std::string& type,
+                                                           const std::vector<BehaviorParam>& params,
+                                                           const SourceLine& at,
+                                                           std::string& error) {
   CreatedBehavior created = m_registry.create(type, m_options.domain);
   if (!created.behavior) {
     error = at.where() + ": " + created.error;
@@ -120,8 +121,7 @@ void HelmEngine::buildBehavior(const BehaviorSpec& spec) {
   }
   const std::string origin = m_registry.origin(spec.type);
   m_config_report.push_back(std::string("    InitializeBehavior: found ") +
-                            (origin == "static" ? "static" : "dynamic") + " behavior " +
-                            spec.type);
+                            (origin == "static" ? "static" : "dynamic") + " behavior " + spec.type);
   IvPBehavior& bhv = *slot->bhv;
   if (bhv.getTemplating() != "disallowed") {
     m_templates.push_back(
@@ -168,8 +168,8 @@ void HelmEngine::noteMail(const std::string& var, const std::string& value, doub
   const bool is_override =
       std::find(std::begin(kOverrideVars), std::end(kOverrideVars), var) !=
           std::end(kOverrideVars) ||
-      std::find(m_options.other_override_vars.begin(), m_options.other_override_vars.end(),
-                var) != m_options.other_override_vars.end();
+      std::find(m_options.other_override_vars.begin(), m_options.other_override_vars.end(), var) !=
+          m_options.other_override_vars.end();
   if (is_override) {
     const double t = msg_time < 0 ? m_buffer.getCurrTime() : msg_time;
     const std::string v = tolower(stripBlankEnds(value));
@@ -273,8 +273,8 @@ bool HelmEngine::standbyIteration(HelmIterationResult& out) {
 }
 
 bool HelmEngine::checkDisabled(HelmIterationResult& out) {
-  if (m_took_over || m_options.standby > 0 || m_other_state.empty() ||
-      m_other_state == "STANDBY" || m_other_state == "DISABLED")
+  if (m_took_over || m_options.standby > 0 || m_other_state.empty() || m_other_state == "STANDBY" ||
+      m_other_state == "DISABLED")
     return false;
   // Another helm drives this vehicle: stop once, then fall silent for good.
   postAllStop(out);
@@ -289,8 +289,7 @@ void HelmEngine::applyOverride(HelmIterationResult& out) {
   if (m_override_request == "false" && m_state == HelmState::Park) {
     m_state = HelmState::Drive;
     m_allstop.clear();
-  } else if (m_override_request == "true" && m_state == HelmState::Drive &&
-             m_options.allow_park) {
+  } else if (m_override_request == "true" && m_state == HelmState::Drive && m_options.allow_park) {
     // Going to PARK posts one last zero to every decision variable.
     postAllStop(out);
     m_state = HelmState::Park;
@@ -456,11 +455,11 @@ void HelmEngine::spawnFromUpdates(HelmIterationResult& out) {
       const auto names = getBehaviorNames();
       if (name.empty() || std::find(names.begin(), names.end(), name) != names.end()) continue;
       std::string error;
-      auto slot = makeBehavior(tmpl.type, params, SourceLine{"updates " + tmpl.update_var, 0},
-                               error);
+      auto slot =
+          makeBehavior(tmpl.type, params, SourceLine{"updates " + tmpl.update_var, 0}, error);
       if (!slot) {
-        postLifeEvent(out, LifeEvent{m_buffer.getCurrTime(), m_iteration, "", tmpl.type,
-                                     "abort", update});
+        postLifeEvent(
+            out, LifeEvent{m_buffer.getCurrTime(), m_iteration, "", tmpl.type, "abort", update});
         continue;
       }
       IvPBehavior& bhv = *slot->bhv;
@@ -546,9 +545,8 @@ void HelmEngine::failBehavior(Slot& slot, const std::string& what, HelmIteration
 
 void HelmEngine::postDecisions(HelmIterationResult& out, const std::vector<IvPFunction*>& ipfs,
                                double& solve_time) {
-  const bool error = std::any_of(m_slots.begin(), m_slots.end(), [](const auto& s) {
-    return s->failed || !s->bhv->stateOK();
-  });
+  const bool error = std::any_of(m_slots.begin(), m_slots.end(),
+                                 [](const auto& s) { return s->failed || !s->bhv->stateOK(); });
   if (error) return setAllStop("BehaviorError", out);
   if (ipfs.empty()) return setAllStop("NothingToDo", out);
 
@@ -645,7 +643,8 @@ std::string HelmEngine::summaryList(BehaviorState state) const {
   for (const auto& slot : m_slots) {
     const IvPBehavior& bhv = *slot->bhv;
     if (bhv.getRunState() != state || slot->failed) continue;
-    std::string entry = bhv.getDescriptor() + "$" + doubleToString(now - bhv.getStateTimeEntered(), 1);
+    std::string entry =
+        bhv.getDescriptor() + "$" + doubleToString(now - bhv.getStateTimeEntered(), 1);
     if (state == BehaviorState::Active) {
       entry += "$" + doubleToString(bhv.getPriorityWt(), 2) + "$" + intToString(slot->pieces) +
                "$" + doubleToString(slot->create_time, 2) + "$" + intToString(bhv.goodUpdates()) +

@@ -31,8 +31,8 @@ struct BehaviorOutcome {
 struct HelmIterationResult {
   std::vector<VarDataPair> posts;  // in posting order
   HelmState state = HelmState::Park;
-  bool decided = false;       // DESIRED_* from a solve (not all-stop, not parked)
-  std::string allstop;        // "clear" or the reason
+  bool decided = false;                    // DESIRED_* from a solve (not all-stop, not parked)
+  std::string allstop;                     // "clear" or the reason
   std::map<std::string, double> decision;  // domain variable -> value when decided
   std::vector<BehaviorOutcome> behaviors;
   unsigned long iteration = 0;
@@ -78,8 +78,8 @@ class HelmEngine {
 
   void buildBehavior(const BehaviorSpec& spec);
   std::unique_ptr<Slot> makeBehavior(const std::string& type,
-                                     const std::vector<BehaviorParam>& params,
-                                     const SourceLine& at, std::string& error);
+                                     const std::vector<BehaviorParam>& params, const SourceLine& at,
+                                     std::string& error);
   void checkNames();
   void driveIteration(HelmIterationResult& out, double utc_time);
   void startHelm(HelmIterationResult& out);

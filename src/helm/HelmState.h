@@ -10,11 +10,16 @@ enum class HelmState { Drive, Park, Malconfig, Standby, Disabled };
 // The posted value; a standby helm that took over drives as "DRIVE+" / "PARK+".
 inline std::string helmStateName(HelmState state, bool took_over = false) {
   switch (state) {
-    case HelmState::Drive: return took_over ? "DRIVE+" : "DRIVE";
-    case HelmState::Park: return took_over ? "PARK+" : "PARK";
-    case HelmState::Malconfig: return "MALCONFIG";
-    case HelmState::Standby: return "STANDBY";
-    case HelmState::Disabled: return "DISABLED";
+    case HelmState::Drive:
+      return took_over ? "DRIVE+" : "DRIVE";
+    case HelmState::Park:
+      return took_over ? "PARK+" : "PARK";
+    case HelmState::Malconfig:
+      return "MALCONFIG";
+    case HelmState::Standby:
+      return "STANDBY";
+    case HelmState::Disabled:
+      return "DISABLED";
   }
   return "MALCONFIG";
 }

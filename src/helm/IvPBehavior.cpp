@@ -8,11 +8,16 @@
 
 std::string behaviorStateName(BehaviorState state) {
   switch (state) {
-    case BehaviorState::Unset: return "unset";
-    case BehaviorState::Idle: return "idle";
-    case BehaviorState::Running: return "running";
-    case BehaviorState::Active: return "active";
-    case BehaviorState::Complete: return "complete";
+    case BehaviorState::Unset:
+      return "unset";
+    case BehaviorState::Idle:
+      return "idle";
+    case BehaviorState::Running:
+      return "running";
+    case BehaviorState::Active:
+      return "active";
+    case BehaviorState::Complete:
+      return "complete";
   }
   return "unset";
 }
@@ -189,8 +194,7 @@ bool IvPBehavior::isRunnable() {
 
 bool IvPBehavior::durationTimedOut(double now) {
   if (m_duration_started) {
-    const bool was_running =
-        m_state == BehaviorState::Running || m_state == BehaviorState::Active;
+    const bool was_running = m_state == BehaviorState::Running || m_state == BehaviorState::Active;
     if (m_duration_idle_decay || was_running) m_duration_elapsed += now - m_duration_last_time;
     m_duration_last_time = now;
   }
@@ -218,8 +222,7 @@ void IvPBehavior::postDurationStatus(double now) {
   if (m_duration_status_var.empty() || m_duration < 0) return;
   const double remaining = std::max(0.0, m_duration - m_duration_elapsed);
   // Whole seconds while plenty remain keep the duplication filter effective.
-  const double shown =
-      remaining >= 10 ? std::round(remaining) : std::round(remaining * 100) / 100;
+  const double shown = remaining >= 10 ? std::round(remaining) : std::round(remaining * 100) / 100;
   postMessage(m_duration_status_var, shown);
 }
 
@@ -285,8 +288,7 @@ std::vector<std::string> IvPBehavior::getInfoVars() const {
 }
 
 void IvPBehavior::addInfoVars(std::string var_names, std::string type) {
-  for (const auto& name : parseString(var_names, ','))
-    addUnique(m_info_vars, stripBlankEnds(name));
+  for (const auto& name : parseString(var_names, ',')) addUnique(m_info_vars, stripBlankEnds(name));
 }
 
 std::string IvPBehavior::getBufferStringVal(std::string var, bool& ok) const {
@@ -351,9 +353,7 @@ void IvPBehavior::postRepeatableMessage(std::string var, double value) {
   postMessage(var, value, "repeatable");
 }
 
-void IvPBehavior::postWMessage(std::string message) {
-  postMessage("BHV_WARNING", message);
-}
+void IvPBehavior::postWMessage(std::string message) { postMessage("BHV_WARNING", message); }
 
 void IvPBehavior::postEMessage(std::string message) {
   m_state_ok = false;

@@ -29,8 +29,7 @@ void addUnique(std::vector<std::string>& names, const std::string& name) {
 
 }  // namespace
 
-void ModeSet::build(const std::vector<ModeDeclaration>& decls,
-                    std::vector<FileProblem>& problems) {
+void ModeSet::build(const std::vector<ModeDeclaration>& decls, std::vector<FileProblem>& problems) {
   m_entries.clear();
   for (const auto& decl : decls) {
     Entry entry{decl, {}};
@@ -38,8 +37,8 @@ void ModeSet::build(const std::vector<ModeDeclaration>& decls,
     for (const auto& line : decl.conditions) {
       auto parsed = LogicCondition::parse(line.text);
       if (!parsed.ok()) {
-        problems.push_back(FileProblem{line.at, "bad mode condition '" + line.text + "': " +
-                                                    parsed.error.describe()});
+        problems.push_back(FileProblem{
+            line.at, "bad mode condition '" + line.text + "': " + parsed.error.describe()});
         ok = false;
         continue;
       }

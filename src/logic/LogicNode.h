@@ -9,7 +9,7 @@
 struct LogicNode {
   enum class Kind { Relation, And, Or, Not };
   Kind kind = Kind::Relation;
-  Relation relation;                                // Kind::Relation only
+  Relation relation;                                 // Kind::Relation only
   std::vector<std::unique_ptr<LogicNode>> children;  // two for And/Or, one for Not
 
   bool evaluate(const LogicVariables& vars) const;

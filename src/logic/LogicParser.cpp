@@ -117,9 +117,9 @@ std::unique_ptr<LogicNode> LogicParser::parseGroup() {
     inner = parseRelation(end);
   }
   if (m_pos >= m_text.size() || m_text[m_pos] != ')') {
-    fail(m_pos, m_pos >= m_text.size() ? "expected ')' to close the '(' at column " +
-                                             std::to_string(open + 1)
-                                       : "expected ')'");
+    fail(m_pos, m_pos >= m_text.size()
+                    ? "expected ')' to close the '(' at column " + std::to_string(open + 1)
+                    : "expected ')'");
   }
   ++m_pos;
   return inner;
@@ -140,9 +140,8 @@ std::unique_ptr<LogicNode> LogicParser::parseRelation(size_t end) {
 
   skipWhite(m_pos, end);
   static const std::pair<const char*, RelationOp> kOps[] = {
-      {"==", RelationOp::ModeMatch}, {"!=", RelationOp::NotEqual},
-      {"<=", RelationOp::LessEqual}, {">=", RelationOp::GreaterEqual},
-      {"=", RelationOp::Equal},      {"<", RelationOp::Less},
+      {"==", RelationOp::ModeMatch},    {"!=", RelationOp::NotEqual}, {"<=", RelationOp::LessEqual},
+      {">=", RelationOp::GreaterEqual}, {"=", RelationOp::Equal},     {"<", RelationOp::Less},
       {">", RelationOp::Greater}};
   bool have_op = false;
   for (const auto& [text, op] : kOps) {
@@ -154,7 +153,8 @@ std::unique_ptr<LogicNode> LogicParser::parseRelation(size_t end) {
       break;
     }
   }
-  if (!have_op) fail(m_pos, "expected a relation (=, ==, !=, <, <=, >, >=) after '" + rel.var + "'");
+  if (!have_op)
+    fail(m_pos, "expected a relation (=, ==, !=, <, <=, >, >=) after '" + rel.var + "'");
 
   skipWhite(m_pos, end);
   size_t value_end = end;
@@ -165,8 +165,7 @@ std::unique_ptr<LogicNode> LogicParser::parseRelation(size_t end) {
   m_pos = end;
 
   if (value.front() == '"') {
-    if (value.size() < 2 || value.back() != '"' ||
-        value.find('"', 1) != value.size() - 1) {
+    if (value.size() < 2 || value.back() != '"' || value.find('"', 1) != value.size() - 1) {
       fail(value_pos, "unterminated or malformed quoted value");
     }
     rel.literal = LogicValue(value.substr(1, value.size() - 2));

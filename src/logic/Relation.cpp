@@ -5,13 +5,20 @@
 
 std::string relationOpText(RelationOp op) {
   switch (op) {
-    case RelationOp::Equal: return "=";
-    case RelationOp::ModeMatch: return "==";
-    case RelationOp::NotEqual: return "!=";
-    case RelationOp::Less: return "<";
-    case RelationOp::LessEqual: return "<=";
-    case RelationOp::Greater: return ">";
-    case RelationOp::GreaterEqual: return ">=";
+    case RelationOp::Equal:
+      return "=";
+    case RelationOp::ModeMatch:
+      return "==";
+    case RelationOp::NotEqual:
+      return "!=";
+    case RelationOp::Less:
+      return "<";
+    case RelationOp::LessEqual:
+      return "<=";
+    case RelationOp::Greater:
+      return ">";
+    case RelationOp::GreaterEqual:
+      return ">=";
   }
   return "?";
 }
@@ -22,12 +29,18 @@ template <typename T>
 bool compare(RelationOp op, const T& a, const T& b) {
   switch (op) {
     case RelationOp::Equal:
-    case RelationOp::ModeMatch: return a == b;
-    case RelationOp::NotEqual: return a != b;
-    case RelationOp::Less: return a < b;
-    case RelationOp::LessEqual: return a <= b;
-    case RelationOp::Greater: return a > b;
-    case RelationOp::GreaterEqual: return a >= b;
+    case RelationOp::ModeMatch:
+      return a == b;
+    case RelationOp::NotEqual:
+      return a != b;
+    case RelationOp::Less:
+      return a < b;
+    case RelationOp::LessEqual:
+      return a <= b;
+    case RelationOp::Greater:
+      return a > b;
+    case RelationOp::GreaterEqual:
+      return a >= b;
   }
   return false;
 }

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
-#include <sstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "BehaviorFileReader.h"
@@ -47,10 +47,12 @@ std::string twentyRunning() {
   std::string bhv;
   for (int i = 0; i < 10; ++i) {
     bhv += "Behavior = BHV_ConstantHeading\n{\n name = h" + std::to_string(i) +
-           "\n heading = " + std::to_string(20 * i) + "\n duration = no-time-limit\n"
+           "\n heading = " + std::to_string(20 * i) +
+           "\n duration = no-time-limit\n"
            " condition = (DEPLOY = true) and (NAV_SPEED >= 0)\n}\n";
     bhv += "Behavior = BHV_ConstantSpeed\n{\n name = s" + std::to_string(i) +
-           "\n speed = " + doubleToStringX(0.3 * i, 1) + "\n duration = no-time-limit\n"
+           "\n speed = " + doubleToStringX(0.3 * i, 1) +
+           "\n duration = no-time-limit\n"
            " condition = DEPLOY = true\n}\n";
   }
   return bhv;

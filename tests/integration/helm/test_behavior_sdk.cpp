@@ -1,8 +1,7 @@
 #define BOOST_TEST_MODULE behavior_sdk
-#include <boost/test/unit_test.hpp>
-
 #include <unistd.h>
 
+#include <boost/test/unit_test.hpp>
 #include <cstdlib>
 #include <filesystem>
 
@@ -57,7 +56,8 @@ void checkCruiseLoads(const fs::path& dir) {
   BOOST_REQUIRE(r.decided);
   BOOST_CHECK_CLOSE(r.decision["speed"], 2.4, 1e-9);
   bool viewed = false;
-  for (const auto& p : r.posts) viewed |= p.var == "VIEW_POINT" && p.sval.find("x=3") != std::string::npos;
+  for (const auto& p : r.posts)
+    viewed |= p.var == "VIEW_POINT" && p.sval.find("x=3") != std::string::npos;
   BOOST_CHECK(viewed);
 }
 
@@ -69,16 +69,14 @@ BOOST_AUTO_TEST_CASE(builds_against_the_build_tree_and_the_installed_sdk) {
   ScratchDir scratch;
 
   const fs::path from_tree = scratch.path / "from_tree";
-  BOOST_REQUIRE_EQUAL(run("cmake -S " + example + " -B " + from_tree.string() +
-                          " -DIvPHelm_DIR=" + build),
-                      0);
+  BOOST_REQUIRE_EQUAL(
+      run("cmake -S " + example + " -B " + from_tree.string() + " -DIvPHelm_DIR=" + build), 0);
   BOOST_REQUIRE_EQUAL(run("cmake --build " + from_tree.string()), 0);
   checkCruiseLoads(from_tree);
 
   const fs::path prefix = scratch.path / "prefix";
-  BOOST_REQUIRE_EQUAL(run("cmake --install " + build + " --component ivphelm_sdk --prefix " +
-                          prefix.string()),
-                      0);
+  BOOST_REQUIRE_EQUAL(
+      run("cmake --install " + build + " --component ivphelm_sdk --prefix " + prefix.string()), 0);
   BOOST_CHECK(fs::exists(prefix / "include/ivphelm/IvPBehavior.h"));
   const fs::path from_install = scratch.path / "from_install";
   BOOST_REQUIRE_EQUAL(run("cmake -S " + example + " -B " + from_install.string() +

@@ -1,14 +1,13 @@
 #define BOOST_TEST_MODULE phelmivp
-#include <boost/test/unit_test.hpp>
-
 #include <algorithm>
+#include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
-#include <sstream>
 #include <memory>
+#include <sstream>
 
 #include "MOOSDBProcess.h"
 #include "TestProcess.h"
@@ -51,8 +50,8 @@ struct HelmRun {
                           helm->output() + helm->errorOutput());
     client = std::make_unique<WireTestClient>(db.port());
     BOOST_REQUIRE_EQUAL(client->handshake("tester").GetMsgType(), 'W');
-    for (const char* var : {"IVPHELM_STATE", "DESIRED_SPEED", "DESIRED_HEADING",
-                            "IVPHELM_ALLSTOP", "MODE", "DEPLOY"})
+    for (const char* var :
+         {"IVPHELM_STATE", "DESIRED_SPEED", "DESIRED_HEADING", "IVPHELM_ALLSTOP", "MODE", "DEPLOY"})
       client->registerVar(var);
   }
   ~HelmRun() {
@@ -74,7 +73,9 @@ struct HelmRun {
   }
   bool waitFor(const std::string& key, const std::string& value, double timeout = 10) {
     return waitFor(
-        [&](const CMOOSMsg& m) { return m.GetKey() == key && m.IsString() && m.GetString() == value; },
+        [&](const CMOOSMsg& m) {
+          return m.GetKey() == key && m.IsString() && m.GetString() == value;
+        },
         timeout);
   }
   bool waitFor(const std::string& key, double value, double timeout = 10) {

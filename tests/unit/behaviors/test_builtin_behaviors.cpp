@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE builtin_behaviors
 #include <boost/test/unit_test.hpp>
-
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -102,7 +101,8 @@ BOOST_AUTO_TEST_CASE(constant_depth) {
   Helm h(
       "Behavior = BHV_ConstantDepth\n{\n name = dep\n depth = 15\n duration = no-time-limit\n}\n"
       "Behavior = BHV_ConstantSpeed\n{\n name = spd\n speed = 1\n duration = no-time-limit\n}\n"
-      "Behavior = BHV_ConstantHeading\n{\n name = hdg\n heading = 45\n duration = no-time-limit\n}\n");
+      "Behavior = BHV_ConstantHeading\n{\n name = hdg\n heading = 45\n duration = "
+      "no-time-limit\n}\n");
   auto r = h.step();
   BOOST_REQUIRE(r.decided);
   BOOST_CHECK_CLOSE(r.decision["depth"], 15, 1e-9);
@@ -201,8 +201,10 @@ BOOST_AUTO_TEST_CASE(alpha_mission_flies_survey_then_returns) {
       // The MOOSDB's part: what the helm posts and subscribes to comes back as mail (but,
       // as pHelmIvP does, not the helm's own heartbeat).
       if (registered.count(p.var) && p.var != "IVPHELM_STATE") {
-        if (p.is_string) h.mail(p.var, p.sval);
-        else h.mail(p.var, p.dval);
+        if (p.is_string)
+          h.mail(p.var, p.sval);
+        else
+          h.mail(p.var, p.dval);
       }
       if (p.var == "WPT_STAT") stat.push_back(p.sval);
       if (p.var == "INFO") info.push_back(p.sval);
@@ -218,8 +220,10 @@ BOOST_AUTO_TEST_CASE(alpha_mission_flies_survey_then_returns) {
     if (!r.decided) continue;
     const double speed = r.decision["speed"];
     heading = r.decision["course"];
-    if (!returned) survey_speed = speed;
-    else if (i > survey_end + 1) return_speed = speed;
+    if (!returned)
+      survey_speed = speed;
+    else if (i > survey_end + 1)
+      return_speed = speed;
     x += speed * std::sin(heading * M_PI / 180);
     y += speed * std::cos(heading * M_PI / 180);
     navMail();
@@ -228,7 +232,7 @@ BOOST_AUTO_TEST_CASE(alpha_mission_flies_survey_then_returns) {
   BOOST_CHECK(completed);
   BOOST_CHECK_CLOSE(survey_speed, 1.2, 1e-9);  // use_alt_speed = true, speed_alt = 1.2
   BOOST_CHECK_CLOSE(return_speed, 2.0, 1e-9);
-  BOOST_CHECK(std::hypot(x - 0, y + 20) < 8);   // home within the slip radius
+  BOOST_CHECK(std::hypot(x - 0, y + 20) < 8);  // home within the slip radius
   BOOST_CHECK(contains(stat, "vname=alpha,behavior-name=waypt_survey,index=0,hits=0/0,"));
   BOOST_CHECK(contains(stat, "behavior-name=waypt_survey,completed"));
   BOOST_CHECK(contains(stat, "behavior-name=waypt_return,completed"));

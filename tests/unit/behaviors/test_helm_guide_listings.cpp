@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE helm_guide_listings
 #include <boost/test/unit_test.hpp>
-
 #include <cctype>
 #include <cstdlib>
 #include <fstream>
@@ -61,7 +60,8 @@ std::vector<std::string> configure(const BehaviorFile& file) {
   return helm.getConfigProblems();
 }
 
-std::string mode(const BehaviorFile& file, const std::vector<std::pair<std::string, std::string>>& vals) {
+std::string mode(const BehaviorFile& file,
+                 const std::vector<std::pair<std::string, std::string>>& vals) {
   ModeSet modes;
   std::vector<FileProblem> problems;
   modes.build(file.modes, problems);
@@ -94,9 +94,11 @@ BOOST_AUTO_TEST_CASE(bravo_listing_6_1_and_its_modes) {
 BOOST_AUTO_TEST_CASE(charlie_mode_excerpt) {
   const auto f = parse(guideListing(5548, 5567));
   BOOST_REQUIRE_EQUAL(f.modes.size(), 3u);
-  BOOST_CHECK_EQUAL(mode(f, {{"DEPLOY", "true"}, {"LOITER", "true"}, {"RETURN", "false"},
-                             {"STATION_KEEP", "false"}}),
-                    "ACTIVE:LOITERING");
+  BOOST_CHECK_EQUAL(
+      mode(
+          f,
+          {{"DEPLOY", "true"}, {"LOITER", "true"}, {"RETURN", "false"}, {"STATION_KEEP", "false"}}),
+      "ACTIVE:LOITERING");
   BOOST_CHECK_EQUAL(mode(f, {{"DEPLOY", "true"}, {"STATION_KEEP", "true"}}),
                     "ACTIVE:STATION-KEEPING");
 }

@@ -49,7 +49,7 @@ BOOST_AUTO_TEST_CASE(capture_line_modes) {
   auto e = engineFor("0,10:0,20");
   e.setCaptureLine(WaypointEngine::CaptureLine::Absolute);
   e.setPrevPoint(0, 0);
-  BOOST_CHECK(e.setNextWaypoint(0, 9.9) == Status::InTransit);  // radii disabled
+  BOOST_CHECK(e.setNextWaypoint(0, 9.9) == Status::InTransit);   // radii disabled
   BOOST_CHECK(e.setNextWaypoint(40, 10.5) == Status::Advanced);  // past the line, far off
   auto f = engineFor("0,10");
   f.setCaptureLine(WaypointEngine::CaptureLine::On);

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <boost/test/unit_test.hpp>
-
 #include <memory>
 
 #include "BehaviorFileReader.h"
@@ -55,8 +54,7 @@ inline std::vector<std::string> postsOf(const HelmIterationResult& r, const std:
   return out;
 }
 
-inline bool posted(const HelmIterationResult& r, const std::string& var,
-                   const std::string& value) {
+inline bool posted(const HelmIterationResult& r, const std::string& var, const std::string& value) {
   for (const auto& v : postsOf(r, var))
     if (v == value) return true;
   return false;

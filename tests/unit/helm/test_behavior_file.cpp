@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE behavior_file
 #include <boost/test/unit_test.hpp>
-
 #include <cstdlib>
 
 #include "BehaviorFileReader.h"

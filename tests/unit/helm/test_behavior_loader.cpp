@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE behavior_loader
 #include <boost/test/unit_test.hpp>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -77,8 +76,8 @@ BOOST_AUTO_TEST_CASE(plugin_drives_the_helm_and_a_throwing_plugin_is_caught) {
   {
     HelmEngine helm(options, registry);
     BehaviorFile file;
-    BehaviorFileReader(file).readText(
-        "Behavior = BHV_TestPlugin\n{\n name = p\n speed = 1.4\n}\n", "p.bhv");
+    BehaviorFileReader(file).readText("Behavior = BHV_TestPlugin\n{\n name = p\n speed = 1.4\n}\n",
+                                      "p.bhv");
     helm.configure(file);
     BOOST_REQUIRE(helm.getConfigProblems().empty());
     BOOST_CHECK_EQUAL(helm.getConfigReport()[0],
@@ -90,14 +89,15 @@ BOOST_AUTO_TEST_CASE(plugin_drives_the_helm_and_a_throwing_plugin_is_caught) {
   {
     HelmEngine helm(options, registry);
     BehaviorFile file;
-    BehaviorFileReader(file).readText(
-        "Behavior = BHV_TestPlugin\n{\n name = p\n throw = true\n}\n", "p.bhv");
+    BehaviorFileReader(file).readText("Behavior = BHV_TestPlugin\n{\n name = p\n throw = true\n}\n",
+                                      "p.bhv");
     helm.configure(file);
     auto r = helm.iterate(1);
     BOOST_CHECK(!r.decided);
     BOOST_CHECK_EQUAL(r.allstop, "BehaviorError");
     bool error = false;
-    for (const auto& p : r.posts) error |= p.var == "BHV_ERROR" && p.sval == "p threw: plugin failure";
+    for (const auto& p : r.posts)
+      error |= p.var == "BHV_ERROR" && p.sval == "p threw: plugin failure";
     BOOST_CHECK(error);
     r = helm.iterate(2);
     BOOST_CHECK_EQUAL(r.allstop, "BehaviorError");

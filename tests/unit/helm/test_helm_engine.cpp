@@ -379,8 +379,8 @@ BOOST_AUTO_TEST_CASE(modes_posted_and_used_by_conditions) {
       o);
   auto r = f.step();
   BOOST_CHECK(posted(r, "MODE", "INACTIVE"));
-  BOOST_CHECK(posted(r, "IVPHELM_MODESET",
-                     "---,ACTIVE#---,INACTIVE#ACTIVE,SURVEYING#ACTIVE,RETURNING"));
+  BOOST_CHECK(
+      posted(r, "IVPHELM_MODESET", "---,ACTIVE#---,INACTIVE#ACTIVE,SURVEYING#ACTIVE,RETURNING"));
   BOOST_CHECK(posted(r, "IVPHELM_STATEVARS", "DEPLOY,RETURN"));
   f.mail("DEPLOY", "true");
   r = f.step();
@@ -422,7 +422,8 @@ BOOST_AUTO_TEST_CASE(summary_is_journaled) {
 }
 
 BOOST_AUTO_TEST_CASE(deferred_initialize) {
-  HelmFixture f("initialize_ A = 1\ninitialize_ B = x\nBehavior = BHV_TestSpeed\n{\n name = s\n}\n");
+  HelmFixture f(
+      "initialize_ A = 1\ninitialize_ B = x\nBehavior = BHV_TestSpeed\n{\n name = s\n}\n");
   f.step();
   f.mail("A", 7.0);
   auto r = f.step();
@@ -508,11 +509,28 @@ BOOST_AUTO_TEST_CASE(standby_takes_over_parked_under_manual_override) {
 
 // Random .bhv text and mail never crash the reader or the engine.
 BOOST_AUTO_TEST_CASE(garbage_never_crashes) {
-  const std::vector<std::string> pieces = {
-      "Behavior = BHV_TestSpeed", "{", "}", "name = x", "condition = (A = 1", "set MODE = M {",
-      "} E", "initialize A = 1", "updates = U", "templating = spawn", "duration = 1e999",
-      "pwt = 1e999", "speed = -3", "= =", "((((", "endflag = A", "MODE = M", "\x01\xff",
-      "post_mapping = A,SILENT", "nostarve = A, 0.5", "perpetual = true", "runs = 1"};
+  const std::vector<std::string> pieces = {"Behavior = BHV_TestSpeed",
+                                           "{",
+                                           "}",
+                                           "name = x",
+                                           "condition = (A = 1",
+                                           "set MODE = M {",
+                                           "} E",
+                                           "initialize A = 1",
+                                           "updates = U",
+                                           "templating = spawn",
+                                           "duration = 1e999",
+                                           "pwt = 1e999",
+                                           "speed = -3",
+                                           "= =",
+                                           "((((",
+                                           "endflag = A",
+                                           "MODE = M",
+                                           "\x01\xff",
+                                           "post_mapping = A,SILENT",
+                                           "nostarve = A, 0.5",
+                                           "perpetual = true",
+                                           "runs = 1"};
   unsigned int seed = 12345;
   auto next = [&seed] { return seed = seed * 1103515245u + 12345u; };
   for (int round = 0; round < 300; ++round) {

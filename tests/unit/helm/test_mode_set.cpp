@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE mode_set
 #include <boost/test/unit_test.hpp>
-
 #include <cstdlib>
 
 #include "BehaviorFileReader.h"
@@ -40,7 +39,8 @@ BOOST_AUTO_TEST_CASE(bravo) {
   BOOST_CHECK_EQUAL(mode(modes, v), "ACTIVE:SURVEYING");
   v.set("RETURN", "true");
   BOOST_CHECK_EQUAL(mode(modes, v), "ACTIVE:RETURNING");
-  BOOST_CHECK_EQUAL(modes.getModeSetSpec(), "---,ACTIVE#---,INACTIVE#ACTIVE,SURVEYING#ACTIVE,RETURNING");
+  BOOST_CHECK_EQUAL(modes.getModeSetSpec(),
+                    "---,ACTIVE#---,INACTIVE#ACTIVE,SURVEYING#ACTIVE,RETURNING");
   BOOST_CHECK((modes.getConditionVars() == std::vector<std::string>{"DEPLOY", "RETURN"}));
   BOOST_CHECK((modes.getModeVars() == std::vector<std::string>{"MODE"}));
 }

@@ -22,8 +22,7 @@ class BHV_TestPlugin : public IvPBehavior {
     if (i < 0) return nullptr;
     IvPDomain sub;
     const auto u = static_cast<unsigned int>(i);
-    sub.addDomain("speed", m_domain.getVarLow(u), m_domain.getVarHigh(u),
-                  m_domain.getVarPoints(u));
+    sub.addDomain("speed", m_domain.getVarLow(u), m_domain.getVarHigh(u), m_domain.getVarPoints(u));
     PDMap* map = new PDMap(sub);
     const int target = static_cast<int>(sub.getDiscreteVal(0, m_speed));
     for (unsigned int k = 0; k < sub.getVarPoints(0); ++k) {
