@@ -14,7 +14,7 @@ void CollisionTally::Kind::add(double cpa) {
 }
 
 std::string CollisionTally::Kind::average() const {
-  return fixedDecimals(count ? sum / static_cast<double>(count) : 0.0, 2);
+  return doubleToString(count ? sum / static_cast<double>(count) : 0.0, 2);
 }
 
 void CollisionTally::add(const AlogEntry& entry, std::string& event_line) {
@@ -30,8 +30,8 @@ void CollisionTally::add(const AlogEntry& entry, std::string& event_line) {
   if (!setDoubleOnString(cpa, value) && !tokParse(value, "cpa", ',', '=', cpa)) return;
   kind->add(cpa);
   if (kind != &encounters_) {
-    event_line = fixedDecimals(entry.timestamp, 3) + "," + std::string(entry.var) + "," +
-                 fixedDecimals(cpa, 2);
+    event_line = doubleToString(entry.timestamp, 3) + "," + std::string(entry.var) + "," +
+                 doubleToString(cpa, 2);
   }
 }
 
@@ -42,7 +42,7 @@ void CollisionTally::printReport(std::ostream& os, uint64_t total_lines) const {
   os << "Encounters: " << encounters_.count << " (avg " << encounters_.average() << " m)\n";
   os << "Near Misses: " << near_misses_.count << " (avg " << near_misses_.average() << " m)\n";
   os << "Collisions: " << collisions_.count << " (avg " << collisions_.average() << " m)\n";
-  if (collisions_.count) os << "Collision Worst: " << fixedDecimals(collisions_.worst, 2) << "\n";
+  if (collisions_.count) os << "Collision Worst: " << doubleToString(collisions_.worst, 2) << "\n";
 }
 
 void CollisionTally::printTerse(std::ostream& os) const {

@@ -54,7 +54,7 @@ HelmReporter::HelmReporter(HelmReportOptions options, std::ostream& os)
 
 void HelmReporter::printInterleaved(const AlogEntry& entry) {
   flushBehaviors();
-  os_ << fixedDecimals(entry.timestamp, 3) << "      " << entry.var << "      " << entry.src << " "
+  os_ << doubleToString(entry.timestamp, 3) << "      " << entry.var << "      " << entry.src << " "
       << trimmedValue(entry) << "\n";
 }
 
@@ -62,7 +62,7 @@ void HelmReporter::noteMode(double time, const std::string& mode) {
   if (mode == mode_) return;
   flushBehaviors();
   mode_ = mode;
-  os_ << kModeRule << "\n" << fixedDecimals(time, 3) << " Mode: " << mode << "\n";
+  os_ << kModeRule << "\n" << doubleToString(time, 3) << " Mode: " << mode << "\n";
 }
 
 void HelmReporter::flushBehaviors() {
@@ -70,7 +70,7 @@ void HelmReporter::flushBehaviors() {
   pending_ = false;
   if (groups_ == printed_) return;
   os_ << kBhvRule << "\n";
-  const std::string stamp = fixedDecimals(pending_time_, 3) + " (" + iteration_ + ") ";
+  const std::string stamp = doubleToString(pending_time_, 3) + " (" + iteration_ + ") ";
   for (size_t g = 0; g < groups_.size(); ++g) {
     if (g == Completed && groups_[g].empty()) continue;
     os_ << stamp << kGroupNames[g];

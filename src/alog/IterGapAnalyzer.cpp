@@ -5,6 +5,7 @@
 
 #include "AlogEntry.h"
 #include "AlogNumber.h"
+#include "MBUtils.h"
 #include "NumberFormat.h"
 
 namespace {
@@ -62,10 +63,10 @@ void IterGapAnalyzer::printTable(std::ostream& os, const char* what,
   for (const auto& label : labels) os << pad(label, 9, false);
   os << "\n" << std::string(width + 16 + 9 * labels.size(), '-') << "\n";
   for (const auto& [app, s] : table) {
-    os << pad(app, width, true) << pad(fixedDecimals(s.max, 2), 8, false)
-       << pad(fixedDecimals(s.sum / static_cast<double>(s.count), 2), 8, false);
+    os << pad(app, width, true) << pad(doubleToString(s.max, 2), 8, false)
+       << pad(doubleToString(s.sum / static_cast<double>(s.count), 2), 8, false);
     for (uint64_t n : s.over) {
-      os << pad(fixedDecimals(static_cast<double>(n) / static_cast<double>(s.count), 3), 9, false);
+      os << pad(doubleToString(static_cast<double>(n) / static_cast<double>(s.count), 3), 9, false);
     }
     os << "\n";
   }
@@ -82,6 +83,6 @@ void IterGapAnalyzer::print(std::ostream& os) const {
     return table.empty() ? 0.0 : sum / static_cast<double>(table.size());
   };
   os << "\nMission Summary\n" << std::string(32, '-') << "\n";
-  os << "Collective APP_GAP: " << fixedDecimals(collective(gaps_), 2) << "\n";
-  os << "Collective APP_LEN: " << fixedDecimals(collective(lens_), 2) << "\n";
+  os << "Collective APP_GAP: " << doubleToString(collective(gaps_), 2) << "\n";
+  os << "Collective APP_LEN: " << doubleToString(collective(lens_), 2) << "\n";
 }

@@ -86,5 +86,5 @@ void MissionHashReport::print(std::ostream& os, const std::string& file, uint64_
   os << "Full List of MHashes noted:\n";
   // The original labels each hash's odometry "secs"; kept for scripts that parse it.
   for (const auto& h : hashes_)
-    os << "[" << h.mhash << "]: " << fixedDecimals(h.odometry, 2) << " secs\n";
+    os << "[" << h.mhash << "]: " << doubleToString(h.odometry, 2) << " secs\n";
 }

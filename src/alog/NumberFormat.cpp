@@ -1,6 +1,6 @@
 #include "NumberFormat.h"
 
-#include <cstdio>
+#include "MBUtils.h"
 
 std::string withCommas(uint64_t value) {
   std::string digits = std::to_string(value);
@@ -13,12 +13,6 @@ std::string withCommas(uint64_t value) {
   return out;
 }
 
-std::string fixedDecimals(double value, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", decimals, value);
-  return buf;
-}
-
 std::string percentOf(double part, double whole) {
-  return fixedDecimals(whole > 0 ? 100.0 * part / whole : 0.0, 2);
+  return doubleToString(whole > 0 ? 100.0 * part / whole : 0.0, 2);
 }

@@ -1,4 +1,4 @@
-// Number renderings shared by the tools' reports.
+// Number renderings shared by the tools' reports (fixed decimals: doubleToString in MBUtils).
 #pragma once
 
 #include <cstdint>
@@ -6,9 +6,6 @@
 
 // 1234567 -> "1,234,567".
 std::string withCommas(uint64_t value);
-
-// Fixed-point with `decimals` digits ("%.2f").
-std::string fixedDecimals(double value, int decimals);
 
 // 100 * part / whole with two decimals; "0.00" when whole is 0.
 std::string percentOf(double part, double whole);

@@ -5,6 +5,7 @@
 #include <ostream>
 #include <string_view>
 
+#include "MBUtils.h"
 #include "NumberFormat.h"
 
 namespace {
@@ -117,8 +118,8 @@ void printScanReport(std::ostream& os, const AlogScanner& scanner, const ScanRep
   }
   const double span = stop - start;
   const double rate = span > 0 ? static_cast<double>(total_chars) / span : 0;
-  const std::string rate_line = "Data Rate (chars/sec): " + fixedDecimals(rate, 2) + "  (" +
-                                fixedDecimals(rate / 1000, 2) + "K/sec)\n";
+  const std::string rate_line = "Data Rate (chars/sec): " + doubleToString(rate, 2) + "  (" +
+                                doubleToString(rate / 1000, 2) + "K/sec)\n";
   if (o.rate_only) {
     os << rate_line;
     return;
@@ -136,13 +137,13 @@ void printScanReport(std::ostream& os, const AlogScanner& scanner, const ScanRep
       os << it->second;
     }
     os << padRight(v->var, name_width) << padLeft(std::to_string(v->lines), 6)
-       << padLeft(withCommas(v->chars), 11) << padLeft(fixedDecimals(v->start, 2), 8)
-       << padLeft(fixedDecimals(v->stop, 2), 8) << "  " << joinSources(*v) << "\n";
+       << padLeft(withCommas(v->chars), 11) << padLeft(doubleToString(v->start, 2), 8)
+       << padLeft(doubleToString(v->stop, 2), 8) << "  " << joinSources(*v) << "\n";
     if (o.colors) os << kReset;
   }
   os << "--------------------------------------------------\n";
   os << "Total variables: " << scanner.vars().size() << "\n";
-  os << "Start/Stop Time: " << fixedDecimals(start, 2) << " / " << fixedDecimals(stop, 2) << "\n";
+  os << "Start/Stop Time: " << doubleToString(start, 2) << " / " << doubleToString(stop, 2) << "\n";
   if (o.app_stats) printAppStats(os, scanner, total_lines, total_chars);
   os << rate_line;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "AlogNumber.h"
+#include "MBUtils.h"
 #include "NumberFormat.h"
 
 namespace {
@@ -57,7 +58,7 @@ void XYAverager::print(std::ostream& os, bool padded) const {
   for (const auto& [x, s] : by_x_) {
     const double stdev = std::sqrt(s.m2 / static_cast<double>(s.n));
     rows.push_back(
-        {s.x_text, fixedDecimals(s.mean, 6), s.min_text, s.max_text, fixedDecimals(stdev, 6)});
+        {s.x_text, doubleToString(s.mean, 6), s.min_text, s.max_text, doubleToString(stdev, 6)});
   }
   std::array<size_t, 5> width{};
   for (const auto& r : rows) {

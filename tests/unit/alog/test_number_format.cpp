@@ -11,8 +11,7 @@ BOOST_AUTO_TEST_CASE(commas) {
   BOOST_TEST(withCommas(2157323) == "2,157,323");
 }
 
-BOOST_AUTO_TEST_CASE(percent_and_fixed) {
+BOOST_AUTO_TEST_CASE(percent) {
   BOOST_TEST(percentOf(1, 0) == "0.00");
   BOOST_TEST(percentOf(1916, 64522) == "2.97");
-  BOOST_TEST(fixedDecimals(-9.306, 2) == "-9.31");
 }
