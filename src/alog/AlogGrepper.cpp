@@ -91,7 +91,9 @@ void AlogGrepper::run(AlogReader& reader, OutputBuffer& out, AlogReader* second_
   const bool copy_header = options_.columns.empty() && options_.pick == GrepPick::All;
   if (options_.sort && second_pass && options_.pick == GrepPick::All) {
     SortHooks hooks;
-    hooks.render = [this](const AlogEntry& entry, std::string& text) { return select(entry, text); };
+    hooks.render = [this](const AlogEntry& entry, std::string& text) {
+      return select(entry, text);
+    };
     hooks.restart = [this] { restart(); };
     hooks.copy_header = copy_header;
     AlogSorter(SortOptions{}).sort(reader, *second_pass, out, hooks);
