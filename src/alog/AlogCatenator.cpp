@@ -84,10 +84,9 @@ bool AlogCatenator::write(OutputBuffer& out, std::ostream* progress, std::string
       }
       if (entry.timestamp < 0) continue;
       // New time column, the rest of the line exactly as logged.
-      std::string time = formatAlogTime(entry.timestamp + shift);
-      if (time.size() < 15) time.append(15 - time.size(), ' ');
       std::string& buf = out.pending();
-      buf.append(time).push_back(' ');
+      appendAlogTimeColumn(buf, entry.timestamp + shift);
+      buf.push_back(' ');
       buf.append(entry.line.substr(static_cast<size_t>(entry.var.data() - entry.line.data())));
       buf.push_back('\n');
       out.maybeFlush();

@@ -18,9 +18,11 @@ void appendFixed(std::string& out, double value, int precision, size_t width) {
 
 }  // namespace
 
+void appendAlogTimeColumn(std::string& out, double time) { appendFixed(out, time, 5, 15); }
+
 void appendAlogEntryPrefix(std::string& out, double time, std::string_view var,
                            std::string_view src) {
-  appendFixed(out, time, 5, 15);
+  appendAlogTimeColumn(out, time);
   out.push_back(' ');
   appendPadded(out, var, 20);
   out.push_back(' ');

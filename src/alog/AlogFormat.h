@@ -32,3 +32,6 @@ void appendAlogEntryPrefix(std::string& out, double time, std::string_view var,
 
 // A time column value: fixed point, 5 decimals ("12.34568", "-0.01230").
 std::string formatAlogTime(double time);
+
+// Appends the time column as pLogger writes it: formatAlogTime's text padded to 15.
+void appendAlogTimeColumn(std::string& out, double time);

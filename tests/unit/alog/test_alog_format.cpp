@@ -43,4 +43,10 @@ BOOST_AUTO_TEST_CASE(header_block) {
 BOOST_AUTO_TEST_CASE(time_column) {
   BOOST_TEST(formatAlogTime(12.345678) == "12.34568");
   BOOST_TEST(formatAlogTime(-0.0123) == "-0.01230");
+  std::string column;
+  appendAlogTimeColumn(column, 12.345678);
+  BOOST_TEST(column == "12.34568       ");
+  column.clear();
+  appendAlogTimeColumn(column, 17972247333.252861);  // wider than 15: not cut
+  BOOST_TEST(column == "17972247333.25286");
 }
