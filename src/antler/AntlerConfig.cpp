@@ -1,6 +1,8 @@
 #include "AntlerConfig.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <limits>
 
 #include "MBUtils.h"
 
@@ -24,8 +26,11 @@ std::optional<AntlerConfig> AntlerConfig::fromMission(const MissionFile& mission
   };
 
   if (auto v = mission.blockValue(kBlock, "MSBetweenLaunches")) {
-    // atoi semantics, as the original reads integers; negative pauses make no sense.
-    config.ms_between_launches = std::max(0, std::atoi(v->c_str()));
+    // atoi's reading, as the original's; strtol because atoi is undefined past int's range.
+    // Negative pauses make no sense.
+    const long ms = std::strtol(v->c_str(), nullptr, 10);
+    config.ms_between_launches =
+        static_cast<int>(std::clamp<long>(ms, 0, std::numeric_limits<int>::max()));
     if (!isNumber(*v))
       problem(lineOf("MSBetweenLaunches"),
               "MSBetweenLaunches expects milliseconds, not \"" + *v + "\"");

@@ -1,5 +1,6 @@
 #define BOOST_TEST_MODULE antler_config
 #include <boost/test/unit_test.hpp>
+#include <limits>
 #include <random>
 
 #include "AntlerConfig.h"
@@ -84,6 +85,15 @@ BOOST_AUTO_TEST_CASE(systempath_and_bad_values) {
                     "b.moos:4: MSBetweenLaunches expects milliseconds, not \"soon\"");
   BOOST_CHECK_EQUAL(c->problems[1], "b.moos:5: GentleKill expects true or false, not \"perhaps\"");
   BOOST_CHECK_EQUAL(c->problems[2], "b.moos:6: TermGracePeriod expects seconds, not \"-1\"");
+}
+
+BOOST_AUTO_TEST_CASE(a_pause_beyond_an_int_is_the_longest_int) {
+  MissionFile m = MissionFile::fromString(
+      "ProcessConfig = ANTLER\n{\n  MSBetweenLaunches = 99999999999999999999\n  Run = A\n}\n",
+      "c.moos");
+  std::optional<AntlerConfig> c = AntlerConfig::fromMission(m);
+  BOOST_REQUIRE(c);
+  BOOST_CHECK_EQUAL(c->ms_between_launches, std::numeric_limits<int>::max());
 }
 
 BOOST_AUTO_TEST_CASE(real_fixture_mission) {
