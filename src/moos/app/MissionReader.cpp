@@ -36,7 +36,9 @@ bool MissionReader::GetConfigurationParam(const std::string& name, std::string& 
 bool MissionReader::GetConfigurationParam(const std::string& name, double& value) const {
   std::string s;
   // As the original: the value must start with a digit or '-' (essentials §1.3).
-  if (!GetConfigurationParam(name, s) || s.empty() || !(isdigit(s[0]) || s[0] == '-')) return false;
+  if (!GetConfigurationParam(name, s) || s.empty() ||
+      !(std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-'))
+    return false;
   value = std::atof(s.c_str());
   return true;
 }
