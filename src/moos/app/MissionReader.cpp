@@ -1,7 +1,9 @@
 #include "MissionReader.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <limits>
 
 #include "MBUtils.h"
 
@@ -46,7 +48,10 @@ bool MissionReader::GetConfigurationParam(const std::string& name, double& value
 bool MissionReader::GetConfigurationParam(const std::string& name, int& value) const {
   std::string s;
   if (!GetConfigurationParam(name, s)) return false;
-  value = std::atoi(s.c_str());
+  // atoi's reading, as the original's, through strtol: atoi is undefined past int's range.
+  const long v = std::strtol(s.c_str(), nullptr, 10);
+  value = static_cast<int>(
+      std::clamp<long>(v, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
   return true;
 }
 

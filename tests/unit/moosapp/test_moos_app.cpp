@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -164,6 +165,18 @@ BOOST_AUTO_TEST_CASE(numbers_too_large_for_an_int_are_not_cast) {
       AppCommandLine::parse(std::vector<std::string>{"uTest", "--moos_port=99999999999999999999"}));
   BOOST_REQUIRE(other.StartUp("uTest", MissionFile::fromString(kMission, "t.moos"), other_comms));
   BOOST_CHECK_EQUAL(other.GetServerPort(), 0);
+}
+
+BOOST_AUTO_TEST_CASE(an_int_parameter_past_int_range_is_clamped) {
+  TestApp app;
+  InProcessComms comms("uTest");
+  BOOST_REQUIRE(app.StartUp(
+      "uTest",
+      MissionFile::fromString("ProcessConfig = uTest\n{\n  big = 99999999999999\n}\n", "t.moos"),
+      comms));
+  int big = 0;
+  BOOST_CHECK(app.reader().GetConfigurationParam("big", big));
+  BOOST_CHECK_EQUAL(big, std::numeric_limits<int>::max());
 }
 
 BOOST_AUTO_TEST_CASE(commands_are_routed_to_OnCommandMsg) {
