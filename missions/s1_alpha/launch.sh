@@ -26,6 +26,7 @@
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 bin=${MOOSIVP_BIN:-$here/../../build/bin}
+bin=$(cd "$bin" 2>/dev/null && pwd || echo "$bin")
 
 warp=1
 dir=""

@@ -1,0 +1,30 @@
+# The Alpha mission end to end (missions/s1_alpha/launch.sh, and pAntler on the real fixture
+# files), one CTest test per case so they run in parallel, each in its own folder, port and
+# community. They need every program the mission launches.
+set(ALPHA_MISSION_PROGRAMS MOOSDB pAntler pLogger uSimMarineV22 pMarinePIDV22 pHelmIvP
+    pMissionHash pMissionEval pAutoPoke uMayFinish uPokeDB aloggrep)
+foreach(p pNodeReporter BHV_Waypoint)
+  if(TARGET ${p})
+    list(APPEND ALPHA_MISSION_PROGRAMS ${p})
+  endif()
+endforeach()
+
+add_executable(test_alpha_mission test_alpha_mission.cpp)
+target_link_libraries(test_alpha_mission PRIVATE moos_test_support Boost::unit_test_framework
+                      project_warnings)
+target_compile_definitions(test_alpha_mission PRIVATE BOOST_TEST_DYN_LINK)
+set_target_properties(test_alpha_mission PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${CMAKE_BINARY_DIR}/tests)
+add_dependencies(test_alpha_mission ${ALPHA_MISSION_PROGRAMS})
+
+function(alpha_mission_test name case timeout)
+  add_test(NAME ${name} COMMAND test_alpha_mission --run_test=${case} --color_output=no
+           --log_level=warning)
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS "mission"
+    ENVIRONMENT "MOOSIVP_BIN=${CMAKE_BINARY_DIR}/bin;MOOSIVP_SOURCE=${CMAKE_SOURCE_DIR};MOOSIVP_SHARED=${CMAKE_SOURCE_DIR}/../shared")
+endfunction()
+
+alpha_mission_test(mission_alpha_warp20 alpha_warp20 300)
+alpha_mission_test(mission_alpha_warp100 alpha_warp100 180)
+alpha_mission_test(mission_alpha_return_mid_survey alpha_return_mid_survey 400)
+alpha_mission_test(mission_alpha_fixture_files alpha_fixture_files 300)

@@ -1,0 +1,376 @@
+// The Alpha mission end to end (guide ch. 3), headless, as a user runs it: every test runs
+// missions/s1_alpha/launch.sh (or pAntler on the real fixture files) in its own temporary
+// folder, on its own free port and community, so several run at once; nothing global is
+// killed, only the processes a test started (by their process group). The verdict comes
+// from the .alog, read with aloggrep: the waypoints hit in order within the capture or slip
+// radius, the vehicle back home within the return behavior's radius, the helm in DRIVE and
+// no BHV_ERROR.
+#define BOOST_TEST_MODULE alpha_mission
+#include <boost/test/unit_test.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "MOOSTime.h"
+#include "TestProcess.h"
+#include "WireTestClient.h"
+
+namespace fs = std::filesystem;
+using moos::test::TestProcess;
+using moos::test::WireTestClient;
+
+namespace {
+
+struct Entry {
+  double time = 0;
+  std::string var;
+  std::string val;
+};
+
+struct Point {
+  double x = 0, y = 0;
+};
+
+std::string env(const char* name) {
+  const char* v = std::getenv(name);
+  return v ? v : "";
+}
+
+std::string sourceDir() { return env("MOOSIVP_SOURCE"); }
+
+// A fresh folder under the system's temporary directory, removed at the end of the test.
+struct TempDir {
+  TempDir() {
+    std::string tmpl = (fs::temp_directory_path() / "alpha_test.XXXXXX").string();
+    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
+    path = tmpl;
+  }
+  ~TempDir() {
+    if (std::getenv("KEEP_MISSION_DIRS") == nullptr) {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  }
+  std::string path;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string findAlog(const std::string& dir) {
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.path().extension() == ".alog") return e.path().string();
+  return "";
+}
+
+// The log's entries for `vars`, sorted by time, read with our aloggrep.
+std::vector<Entry> readLog(const std::string& alog, const std::vector<std::string>& vars) {
+  std::vector<std::string> args{alog};
+  args.insert(args.end(), vars.begin(), vars.end());
+  args.insert(args.end(), {"-s", "-q", "--format=time:var:val"});
+  TestProcess grep("aloggrep", args);
+  BOOST_REQUIRE(grep.waitExit(60).has_value());
+  std::vector<Entry> out;
+  std::istringstream in(grep.output());
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    Entry e;
+    if (!(ls >> e.time >> e.var)) continue;
+    std::getline(ls, e.val);
+    const auto b = e.val.find_first_not_of(" \t");
+    const auto t = e.val.find_last_not_of(" \t");
+    e.val = b == std::string::npos ? "" : e.val.substr(b, t - b + 1);
+    out.push_back(e);
+  }
+  return out;
+}
+
+Point parsePoint(const std::string& s) {
+  Point p;
+  const auto comma = s.find(',');
+  BOOST_REQUIRE_MESSAGE(comma != std::string::npos, "not a point: " << s);
+  p.x = std::stod(s.substr(0, comma));
+  p.y = std::stod(s.substr(comma + 1));
+  return p;
+}
+
+double dist(Point a, Point b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+const std::vector<std::string> kSurvey = {"60,-40", "60,-160", "150,-160", "180,-100",
+                                          "150,-40"};
+
+std::vector<std::string> twice(const std::vector<std::string>& pts) {
+  std::vector<std::string> v = pts;
+  v.insert(v.end(), pts.begin(), pts.end());
+  return v;
+}
+
+// Our mission: WPT_HIT (the point) then WPT_HIT_POS (the vehicle) per arrival;
+// RETURN_HOME_POS per arrival home. Checks the order, the radii, home, DRIVE, no error.
+void checkOurMission(const std::vector<Entry>& log, const std::vector<std::string>& expected,
+                     size_t expected_homecomings) {
+  std::vector<std::string> hits;
+  std::string last_hit;
+  size_t homecomings = 0;
+  std::string helm_state, result;
+  for (const Entry& e : log) {
+    if (e.var == "WPT_HIT") {
+      last_hit = e.val;
+      hits.push_back(e.val);
+    } else if (e.var == "WPT_HIT_POS") {
+      BOOST_REQUIRE(!last_hit.empty());
+      const double d = dist(parsePoint(last_hit), parsePoint(e.val));
+      BOOST_TEST_MESSAGE("hit " << hits.size() << ": " << last_hit << " at " << e.val);
+      BOOST_CHECK_MESSAGE(d <= 10.0 + 1e-6, "hit " << hits.size() << " (" << last_hit
+                                                  << ") " << d << " m away (slip radius 10)");
+    } else if (e.var == "RETURN_HOME_POS") {
+      ++homecomings;
+      const double d = dist(Point{0, 0}, parsePoint(e.val));
+      BOOST_CHECK_MESSAGE(d <= 8.0 + 1e-6, "home at " << e.val << ", " << d << " m from (0,0)");
+    } else if (e.var == "IVPHELM_STATE") {
+      helm_state = e.val;
+    } else if (e.var == "MISSION_RESULT") {
+      result = e.val;
+    } else if (e.var == "BHV_ERROR") {
+      BOOST_ERROR("BHV_ERROR: " << e.val);
+    }
+  }
+  BOOST_TEST(hits == expected, boost::test_tools::per_element());
+  BOOST_TEST(homecomings == expected_homecomings);
+  BOOST_TEST(helm_state == "DRIVE");
+  BOOST_TEST(result == "pass");
+}
+
+const std::vector<std::string> kOurVars = {"WPT_HIT",       "WPT_HIT_POS",    "RETURN_HOME_POS",
+                                           "IVPHELM_STATE", "MISSION_RESULT", "BHV_ERROR",
+                                           "RETURN",        "DEPLOY"};
+
+std::string launchScript() { return sourceDir() + "/missions/s1_alpha/launch.sh"; }
+
+// Runs launch.sh WARP in `dir` to its end; returns its output.
+std::string runLaunch(const std::string& dir, const std::string& warp, double timeout_s) {
+  TestProcess launch("/bin/bash", {launchScript(), warp, "--nogui", "--dir=" + dir,
+                                   "--max_time=1500"});
+  auto status = launch.waitExit(timeout_s);
+  BOOST_REQUIRE_MESSAGE(status.has_value(), "launch.sh " << warp << " did not end in "
+                                                         << timeout_s << " s");
+  const std::string out = launch.output();
+  BOOST_TEST_MESSAGE(out);
+  BOOST_CHECK_MESSAGE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0,
+                      "launch.sh " << warp << ": " << out << launch.errorOutput());
+  return out;
+}
+
+void runOurAlpha(const std::string& warp, double timeout_s) {
+  TempDir dir;
+  const double start = MOOSLocalTime();
+  runLaunch(dir.path, warp, timeout_s);
+  BOOST_TEST_MESSAGE("warp " << warp << ": " << MOOSLocalTime() - start << " s wall");
+  const std::string alog = findAlog(dir.path);
+  BOOST_REQUIRE_MESSAGE(!alog.empty(), "no .alog in " << dir.path);
+  BOOST_TEST(slurp(dir.path + "/results.txt").find("grade=pass") != std::string::npos);
+  checkOurMission(readLog(alog, kOurVars), twice(kSurvey), 1);
+}
+
+int portOf(const std::string& launch_output) {
+  std::smatch m;
+  static const std::regex re("port=([0-9]+)");
+  BOOST_REQUIRE(std::regex_search(launch_output, m, re));
+  return std::stoi(m[1]);
+}
+
+// Collects mail until `done` holds for one message or time runs out; true if it held.
+bool waitFor(WireTestClient& c, const std::function<bool(const CMOOSMsg&)>& done,
+             double timeout_s) {
+  const double end = MOOSLocalTime() + timeout_s;
+  double last_beat = 0;
+  while (MOOSLocalTime() < end) {
+    // A client that stays silent is dropped by the DB, as a real client's comms tick keeps
+    // it alive.
+    if (MOOSLocalTime() - last_beat > 0.2) {
+      c.timing();
+      last_beat = MOOSLocalTime();
+    }
+    auto packet = c.receivePacket(0.1);
+    if (!packet) {
+      if (c.closed()) {
+        BOOST_TEST_MESSAGE("the MOOSDB closed the test's connection");
+        return false;
+      }
+      continue;
+    }
+    for (const CMOOSMsg& m : *packet)
+      if (done(m)) return true;
+  }
+  return false;
+}
+
+// Connects a wire client to the DB on `port`, retrying while it starts.
+std::unique_ptr<WireTestClient> connectTo(int port, const std::string& name) {
+  const double end = MOOSLocalTime() + 20;
+  while (MOOSLocalTime() < end) {
+    try {
+      auto c = std::make_unique<WireTestClient>(port);
+      CMOOSMsg w = c->handshake(name);
+      if (w.GetKey() != "POISON") return c;
+    } catch (const std::exception&) {
+    }
+    usleep(100000);
+  }
+  BOOST_FAIL("could not connect to the MOOSDB on port " << port);
+  return nullptr;
+}
+
+// Pokes through uPokeDB with the mission file, as a user would: its time stamps follow the
+// mission's warp (a client stamping unwarped time would be ignored as stale).
+void poke(const std::string& mission_file, const std::vector<std::string>& pairs) {
+  std::vector<std::string> args{mission_file};
+  args.insert(args.end(), pairs.begin(), pairs.end());
+  TestProcess p("uPokeDB", args);
+  auto status = p.waitExit(20);
+  BOOST_REQUIRE_MESSAGE(status && WIFEXITED(*status) && WEXITSTATUS(*status) == 0,
+                        "uPokeDB failed: " << p.output() << p.errorOutput());
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(alpha_warp20) { runOurAlpha("20", 240); }
+
+BOOST_AUTO_TEST_CASE(alpha_warp100) { runOurAlpha("100", 120); }
+
+// RETURN poked after the second waypoint: the vehicle goes home at once (no further
+// waypoint before it is home); DEPLOY again resumes the survey where it stopped, which then
+// completes and brings the vehicle home a second time.
+BOOST_AUTO_TEST_CASE(alpha_return_mid_survey) {
+  TempDir dir;
+  TestProcess launch("/bin/bash", {launchScript(), "20", "--nogui", "--dir=" + dir.path,
+                                   "--max_time=1500"});
+  BOOST_REQUIRE(launch.waitForOutput("port=", 10));
+  const int port = portOf(launch.output());
+  auto c = connectTo(port, "alpha_test_commander");
+  c->registerVar("WPT_INDEX");
+  c->registerVar("ARRIVED_HOME");
+  BOOST_REQUIRE_MESSAGE(waitFor(*c, [](const CMOOSMsg& m) {
+    return m.GetKey() == "WPT_INDEX" && m.IsDouble() && m.GetDouble() == 2;
+  }, 120), "the survey never reached its third leg");
+  poke(dir.path + "/alpha.moos", {"RETURN=true"});
+  BOOST_REQUIRE_MESSAGE(waitFor(*c, [](const CMOOSMsg& m) {
+    return m.GetKey() == "ARRIVED_HOME" && m.GetString() == "true";
+  }, 120), "the vehicle did not come home after RETURN");
+  // The grade waits for the next arrival home; DEPLOY again resumes.
+  poke(dir.path + "/alpha.moos", {"ARRIVED_HOME=false", "DEPLOY=true"});
+  c.reset();
+  auto status = launch.waitExit(240);
+  BOOST_REQUIRE_MESSAGE(status.has_value(), "the resumed mission did not end");
+  BOOST_CHECK_MESSAGE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0, launch.output());
+
+  const std::string alog = findAlog(dir.path);
+  BOOST_REQUIRE(!alog.empty());
+  const auto log = readLog(alog, kOurVars);
+  checkOurMission(log, twice(kSurvey), 2);
+  // Between the RETURN poke and the first arrival home: no waypoint of the survey.
+  bool returning = false, home = false;
+  size_t hits_before = 0;
+  for (const Entry& e : log) {
+    if (!home && e.var == "WPT_HIT") {
+      BOOST_CHECK_MESSAGE(!returning, "waypoint " << e.val << " hit while returning");
+      ++hits_before;
+    }
+    if (e.var == "RETURN" && e.val == "true" && !home) returning = true;
+    if (e.var == "RETURN_HOME_POS" && !home) home = true;
+  }
+  BOOST_TEST(returning);
+  BOOST_TEST(hits_before == 2u);
+}
+
+// The real Alpha files from ../shared/fixtures, the viewer's Run line removed, nothing else
+// changed: pAntler overloads the port, community and warp on its own copy. The vehicle is
+// deployed as the fixture log was (uPokeDB once the helm reports PARK); the end is the return
+// behavior's endflag MISSION = complete.
+BOOST_AUTO_TEST_CASE(alpha_fixture_files) {
+  TempDir dir;
+  const std::string fixture = env("MOOSIVP_SHARED") + "/fixtures/missions/s1_alpha";
+  {
+    std::ifstream in(fixture + "/alpha.moos");
+    BOOST_REQUIRE(in.good());
+    std::ofstream out(dir.path + "/alpha.moos");
+    std::string line;
+    while (std::getline(in, line))
+      if (line.find("pMarineViewer") == std::string::npos ||
+          line.find("Run") == std::string::npos)
+        out << line << "\n";
+  }
+  fs::copy_file(fixture + "/alpha.bhv", dir.path + "/alpha.bhv");
+
+  int port = 0;
+  {
+    TestProcess py("/usr/bin/env",
+                   {"python3", "-c",
+                    "import socket; s=socket.socket(); s.bind(('127.0.0.1',0)); "
+                    "print(s.getsockname()[1])"});
+    BOOST_REQUIRE(py.waitExit(10).has_value());
+    port = std::stoi(py.output());
+  }
+  const std::string community = "alpha_fixture_" + std::to_string(getpid());
+  TestProcess antler("/bin/sh",
+                     {"-c", "cd '" + dir.path + "' && exec '" + moos::test::binaryPath("pAntler") +
+                                "' alpha.moos --MOOSTimeWarp=20 --ServerPort=" +
+                                std::to_string(port) + " --Community=" + community});
+  auto c = connectTo(port, "alpha_test_commander");
+  c->registerVar("IVPHELM_STATE");
+  c->registerVar("MISSION");
+  BOOST_REQUIRE_MESSAGE(waitFor(*c, [](const CMOOSMsg& m) {
+    return m.GetKey() == "IVPHELM_STATE" && m.GetString() == "PARK";
+  }, 30), "the helm never reported PARK");
+  poke(dir.path + "/alpha.moos++", {"DEPLOY=true", "MOOS_MANUAL_OVERRIDE=false", "RETURN=false"});
+  const bool complete = waitFor(*c, [](const CMOOSMsg& m) {
+    return m.GetKey() == "MISSION" && m.GetString() == "complete";
+  }, 200);
+  c.reset();
+  antler.stop(15, 15);
+  BOOST_REQUIRE_MESSAGE(complete, "MISSION = complete never came");
+
+  const std::string alog = findAlog(dir.path);
+  BOOST_REQUIRE(!alog.empty());
+  // The fixture's survey posts PREV = $(PX),$(PY) at each waypoint (and once at the start,
+  // wptflag_on_start), and the return behavior heads for (0,-20).
+  std::vector<std::string> reached;
+  Point last_nav{1e9, 1e9};
+  std::string helm_state;
+  bool have_x = false;
+  double nav_x = 0;
+  for (const Entry& e : readLog(alog, {"PREV", "NAV_X", "NAV_Y", "IVPHELM_STATE", "BHV_ERROR",
+                                       "MISSION"})) {
+    if (e.var == "PREV") reached.push_back(e.val);
+    else if (e.var == "NAV_X") nav_x = std::stod(e.val), have_x = true;
+    else if (e.var == "NAV_Y" && have_x) last_nav = Point{nav_x, std::stod(e.val)};
+    else if (e.var == "IVPHELM_STATE") helm_state = e.val;
+    else if (e.var == "BHV_ERROR") BOOST_ERROR("BHV_ERROR: " << e.val);
+    else if (e.var == "MISSION") break;  // the state at completion
+  }
+  // Drop the start-up post (the vehicle's own start, before any waypoint was reached).
+  std::vector<std::string> hits;
+  for (const std::string& r : reached)
+    if (std::find(kSurvey.begin(), kSurvey.end(), r) != kSurvey.end()) hits.push_back(r);
+  BOOST_TEST(hits == kSurvey, boost::test_tools::per_element());
+  BOOST_TEST(helm_state == "DRIVE");
+  BOOST_CHECK_MESSAGE(dist(last_nav, Point{0, -20}) <= 8.0,
+                      "home at " << last_nav.x << "," << last_nav.y);
+}
