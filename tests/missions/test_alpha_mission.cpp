@@ -66,6 +66,15 @@ struct TempDir {
   std::string path;
 };
 
+// Stops a launcher on every way out of a test, giving it time to stop its own children
+// (pAntler signals each app and waits for it) before anything is SIGKILLed.
+struct StopGuard {
+  TestProcess& process;
+  ~StopGuard() {
+    if (process.running()) process.stop(15, 20);
+  }
+};
+
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
   std::stringstream ss;
@@ -168,6 +177,7 @@ std::string launchScript() { return sourceDir() + "/missions/s1_alpha/launch.sh"
 std::string runLaunch(const std::string& dir, const std::string& warp, double timeout_s) {
   TestProcess launch("/bin/bash", {launchScript(), warp, "--nogui", "--dir=" + dir,
                                    "--max_time=1500"});
+  StopGuard guard{launch};
   auto status = launch.waitExit(timeout_s);
   BOOST_REQUIRE_MESSAGE(status.has_value(), "launch.sh " << warp << " did not end in "
                                                          << timeout_s << " s");
@@ -262,6 +272,7 @@ BOOST_AUTO_TEST_CASE(alpha_return_mid_survey) {
   TempDir dir;
   TestProcess launch("/bin/bash", {launchScript(), "20", "--nogui", "--dir=" + dir.path,
                                    "--max_time=1500"});
+  StopGuard guard{launch};
   BOOST_REQUIRE(launch.waitForOutput("port=", 10));
   const int port = portOf(launch.output());
   auto c = connectTo(port, "alpha_test_commander");
@@ -333,6 +344,7 @@ BOOST_AUTO_TEST_CASE(alpha_fixture_files) {
                      {"-c", "cd '" + dir.path + "' && exec '" + moos::test::binaryPath("pAntler") +
                                 "' alpha.moos --MOOSTimeWarp=20 --ServerPort=" +
                                 std::to_string(port) + " --Community=" + community});
+  StopGuard guard{antler};
   auto c = connectTo(port, "alpha_test_commander");
   c->registerVar("IVPHELM_STATE");
   c->registerVar("MISSION");
