@@ -11,7 +11,8 @@
 #                        are copied there and pLogger writes its ALPHA_* folder there
 #   --port=N             MOOSDB port (default: a free one)
 #   --community=NAME     community name (default: alpha_<pid>)
-#   --max_time=SECS      give up after this much DB_UPTIME (mission seconds, default 1800)
+#   --max_time=SECS      give up after this much DB_UPTIME (MOOS seconds; default
+#                        1200 + 30 x WARP, room for the start-up at high warps)
 #   --moos=FILE          another .moos file (default: alpha.moos beside this script)
 #   --bhv=FILE           another .bhv file (default: alpha.bhv beside this script)
 #   --just_make, -j      write the run folder and stop
@@ -32,7 +33,7 @@ warp=1
 dir=""
 port=""
 community="alpha_$$"
-max_time=1800
+max_time=""
 moos="$here/alpha.moos"
 bhv="$here/alpha.bhv"
 just_make=false
@@ -67,6 +68,7 @@ free_port() {
   done
   return 1
 }
+[ -n "$max_time" ] || max_time=$(awk -v w="$warp" 'BEGIN { printf "%d", 1200 + 30 * w }')
 [ -n "$port" ] || port=$(free_port) || { echo "launch.sh: no free port" >&2; exit 2; }
 
 [ -n "$dir" ] || dir=$(mktemp -d "${TMPDIR:-/tmp}/alpha.XXXXXX")
