@@ -26,5 +26,6 @@ endfunction()
 
 alpha_mission_test(mission_alpha_warp20 alpha_warp20 300)
 alpha_mission_test(mission_alpha_warp100 alpha_warp100 180)
+alpha_mission_test(mission_alpha_warp1_short alpha_warp1_short 450)
 alpha_mission_test(mission_alpha_return_mid_survey alpha_return_mid_survey 400)
 alpha_mission_test(mission_alpha_fixture_files alpha_fixture_files 300)

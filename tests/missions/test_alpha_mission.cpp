@@ -174,9 +174,11 @@ const std::vector<std::string> kOurVars = {"WPT_HIT",       "WPT_HIT_POS",    "R
 std::string launchScript() { return sourceDir() + "/missions/s1_alpha/launch.sh"; }
 
 // Runs launch.sh WARP in `dir` to its end; returns its output.
-std::string runLaunch(const std::string& dir, const std::string& warp, double timeout_s) {
-  TestProcess launch("/bin/bash", {launchScript(), warp, "--nogui", "--dir=" + dir,
-                                   "--max_time=1500"});
+std::string runLaunch(const std::string& dir, const std::string& warp, double timeout_s,
+                      const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args{launchScript(), warp, "--nogui", "--dir=" + dir};
+  args.insert(args.end(), extra.begin(), extra.end());
+  TestProcess launch("/bin/bash", args);
   StopGuard guard{launch};
   auto status = launch.waitExit(timeout_s);
   BOOST_REQUIRE_MESSAGE(status.has_value(), "launch.sh " << warp << " did not end in "
@@ -264,6 +266,18 @@ void poke(const std::string& mission_file, const std::vector<std::string>& pairs
 BOOST_AUTO_TEST_CASE(alpha_warp20) { runOurAlpha("20", 240); }
 
 BOOST_AUTO_TEST_CASE(alpha_warp100) { runOurAlpha("100", 120); }
+
+// Real time (warp 1), shortened: tests/missions/alpha_short flies the survey's first two
+// waypoints once, then home, graded the same way.
+BOOST_AUTO_TEST_CASE(alpha_warp1_short) {
+  TempDir dir;
+  const std::string short_dir = sourceDir() + "/tests/missions/alpha_short";
+  runLaunch(dir.path, "1", 400,
+            {"--moos=" + short_dir + "/alpha.moos", "--bhv=" + short_dir + "/alpha.bhv"});
+  const std::string alog = findAlog(dir.path);
+  BOOST_REQUIRE_MESSAGE(!alog.empty(), "no .alog in " << dir.path);
+  checkOurMission(readLog(alog, kOurVars), {kSurvey[0], kSurvey[1]}, 1);
+}
 
 // RETURN poked after the second waypoint: the vehicle goes home at once (no further
 // waypoint before it is home); DEPLOY again resumes the survey where it stopped, which then
