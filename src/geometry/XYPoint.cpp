@@ -23,3 +23,15 @@ std::string XYPoint::get_spec(int precision) const {
   if (m_z != 0) s += ",z=" + doubleToStringX(m_z, precision);
   return s + get_spec_common();
 }
+
+std::string XYPoint::get_spec(const std::string& params) const {
+  XYPoint copy = *this;
+  std::string extra;
+  for (const std::string& pair : parseString(params, ',')) {
+    std::string value = pair;
+    std::string param = biteStringX(value, '=');
+    if (param.empty()) continue;
+    if (!copy.set_param(param, value)) extra += "," + param + "=" + value;
+  }
+  return copy.get_spec() + extra;
+}

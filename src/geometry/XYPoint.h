@@ -37,6 +37,10 @@ class XYPoint : public XYObject {
 
   // The one serialization format: "x=60,y=-40[,z=12]" then the common properties.
   std::string get_spec(int precision = 2) const;
+  // The same with extra "param=value,..." pairs applied to a copy first (guide Listing
+  // 13.4: get_spec("active=false")); pairs that are not common properties are appended.
+  std::string get_spec(const std::string& params) const;
+  std::string get_spec(const char* params) const { return get_spec(std::string(params)); }
 
  private:
   double m_x = 0;

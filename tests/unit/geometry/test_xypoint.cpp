@@ -63,3 +63,19 @@ BOOST_AUTO_TEST_CASE(bad_input_is_invalid_not_fatal) {
                         "x=1,y=2,vertex_size=-1", "{{{", ",,,", "x==,y=="})
     BOOST_TEST(!string_to_point(s).valid(), s);
 }
+
+BOOST_AUTO_TEST_CASE(get_spec_with_extra_params) {
+  // Guide Listing 13.4: the SimpleWaypoint behavior posts its point with get_spec("active=..").
+  XYPoint p(60, -40);
+  p.set_label("alder's next waypoint");
+  p.set_type("waypoint");
+  p.set_source("transit");
+  BOOST_TEST(p.get_spec("active=true") ==
+             "x=60,y=-40,label=alder's next waypoint,type=waypoint,source=transit");
+  BOOST_TEST(p.get_spec("active=false") ==
+             "x=60,y=-40,label=alder's next waypoint,type=waypoint,source=transit,active=false");
+  BOOST_TEST(p.active());  // the point itself is untouched
+  BOOST_TEST(p.get_spec("label=b, foo=3") == "x=60,y=-40,label=b,type=waypoint,source=transit,foo=3");
+  BOOST_TEST(p.get_spec(3) == "x=60,y=-40,label=alder's next waypoint,type=waypoint,source=transit");
+  BOOST_TEST(p.get_spec() == p.get_spec(std::string()));
+}
