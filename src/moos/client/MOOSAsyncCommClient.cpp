@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <boost/asio.hpp>
 #include <chrono>
 #include <condition_variable>
@@ -128,6 +129,7 @@ class MOOSAsyncCommClient::Impl {
   double paced_until_real_ = 0;  // no packet before this (real time) unless a TIMING is due
   bool db_async_ = true;
   std::string last_failure_;  // the last connection failure reported
+  double next_retry_s_ = -1;  // delay before the next connection attempt; < 0: the first
   SkewEstimator skew_;
 };
 
@@ -138,6 +140,7 @@ bool MOOSAsyncCommClient::Impl::start(const MOOSClientOptions& options) {
   running_ = true;
   stopping_ = false;
   io_.restart();  // a client may be run again after Close()
+  next_retry_s_ = -1;  // the comms thread is not running: no race
   work_.emplace(io_.get_executor());
   asio::post(io_, [this] { connect(); });
   thread_ = std::thread([this] { io_.run(); });
@@ -328,7 +331,12 @@ void MOOSAsyncCommClient::Impl::connect() {
 }
 
 void MOOSAsyncCommClient::Impl::scheduleRetry() {
-  retry_timer_.expires_after(seconds(opt_.reconnect_interval_s));
+  // Backoff: reconnect_initial_s, doubling, capped at reconnect_interval_s.
+  const double cap = std::max(0.0, opt_.reconnect_interval_s);
+  if (next_retry_s_ < 0) next_retry_s_ = std::min(cap, std::max(0.0, opt_.reconnect_initial_s));
+  const double delay = next_retry_s_;
+  next_retry_s_ = std::min(cap, std::max(delay * 2, 0.001));
+  retry_timer_.expires_after(seconds(delay));
   retry_timer_.async_wait([this](const boost::system::error_code& ec) {
     if (!ec) connect();
   });
@@ -439,6 +447,7 @@ bool MOOSAsyncCommClient::Impl::handleWelcome(const std::vector<CMOOSMsg>& msgs)
     fail(gen, "");
     return false;
   }
+  next_retry_s_ = -1;  // connected: a later loss retries quickly again
   db_async_ = MOOSStrCmp(w.m_sVal, "asynchronous");
   std::string host = tokStringParse(w.m_sSrcAux, "hostname", ',', '=');
   bool same_host = !host.empty() && host == localHostName();

@@ -1,8 +1,8 @@
 // The asynchronous (V10) client of a MOOSDB over TCP (spec §4.1, §6.1, §6.3, §8.2, §9).
 // One comms thread runs the connection: banner and handshake, a TIMING heartbeat at the front
 // of a packet at least every second, the whole outbox written as one packet, pushed mail read
-// into a bounded inbox, skew estimation, and reconnection (every ~1 s) after the DB goes
-// away. Unlike the reference client it keeps its subscriptions across a reconnect and
+// into a bounded inbox, skew estimation, and reconnection after the DB goes away (or is not
+// up yet): the first retry after 50 ms, the delay doubling up to ~1 s. Unlike the reference client it keeps its subscriptions across a reconnect and
 // re-sends them itself, and it never drops mail: a full inbox pauses reading (TCP back-
 // pressure) and a full outbox makes Post wait while connected.
 #pragma once
@@ -17,7 +17,12 @@ struct MOOSClientOptions {
   std::string host = "localhost";
   int port = 9000;
   std::string name;                   // the client name sent in the handshake
-  double reconnect_interval_s = 1.0;  // real seconds between connection attempts
+  // Real seconds between connection attempts: the first retry after a failed attempt waits
+  // reconnect_initial_s, each further one twice as long, up to reconnect_interval_s. An app
+  // started just before its MOOSDB listens thus connects within ~50 ms, not a second later.
+  // A welcome from the DB starts the sequence again.
+  double reconnect_interval_s = 1.0;
+  double reconnect_initial_s = 0.05;
   double handshake_timeout_s = 5.0;   // real seconds to wait for the welcome
   // Skew correction against the DB clock; switched off by itself when the DB runs on this
   // host (the welcome's skew then only measures the DB's pre-handshake pause).
