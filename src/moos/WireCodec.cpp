@@ -1,5 +1,6 @@
 #include "WireCodec.h"
 
+#include <algorithm>
 #include <bit>
 #include <cctype>
 #include <cstring>
@@ -53,6 +54,14 @@ struct Reader {
     return true;
   }
 };
+
+// Every field of a message after its length, up to (not including) the value string.
+bool readFieldsBeforeValue(Reader& r, CMOOSMsg& m) {
+  return r.get(m.m_nID) && r.get(m.m_cMsgType) && r.get(m.m_cDataType) &&
+         r.getString(m.m_sSrc) && r.getString(m.m_sSrcAux) &&
+         r.getString(m.m_sOriginatingCommunity) && r.getString(m.m_sKey) &&
+         r.get(m.m_dfTime) && r.get(m.m_dfVal) && r.get(m.m_dfVal2);
+}
 
 }  // namespace
 
@@ -139,17 +148,27 @@ bool decodeMessage(std::string_view& in, CMOOSMsg& m, std::string& why) {
     return false;
   }
   Reader r{outer.p, in.data() + len};
-  bool ok = r.get(m.m_nID) && r.get(m.m_cMsgType) && r.get(m.m_cDataType) &&
-            r.getString(m.m_sSrc) && r.getString(m.m_sSrcAux) &&
-            r.getString(m.m_sOriginatingCommunity) && r.getString(m.m_sKey) &&
-            r.get(m.m_dfTime) && r.get(m.m_dfVal) && r.get(m.m_dfVal2) && r.getString(m.m_sVal);
-  if (!ok) {
+  if (!readFieldsBeforeValue(r, m) || !r.getString(m.m_sVal)) {
     why = "message fields overrun its length of " + std::to_string(len);
     return false;
   }
   // A reader advances by msg_len (spec §3.2), so trailing bytes inside a message are skipped.
   in.remove_prefix(static_cast<size_t>(len));
   return true;
+}
+
+bool frameSingleValue(std::string_view buffered, uint32_t total, CMOOSMsg& head,
+                      size_t& value_at) {
+  Reader r{buffered.data(), buffered.data() + std::min<size_t>(buffered.size(), total)};
+  int32_t packet_len, count, msg_len, value_len;
+  char compressed;
+  if (!r.get(packet_len) || !r.get(count) || !r.get(compressed) || !r.get(msg_len)) return false;
+  if (static_cast<uint32_t>(packet_len) != total || count != 1 || compressed != 0 ||
+      msg_len < 0 || static_cast<size_t>(msg_len) != total - kPacketHeaderSize)
+    return false;
+  if (!readFieldsBeforeValue(r, head) || !r.get(value_len) || value_len < 0) return false;
+  value_at = static_cast<size_t>(r.p - buffered.data());
+  return value_at + static_cast<size_t>(value_len) == total;
 }
 
 bool decodePacket(std::string_view packet, std::vector<CMOOSMsg>& out, std::string& why) {

@@ -65,6 +65,14 @@ FrameStatus framePacket(std::string_view buffered, size_t max_packet, uint32_t& 
 // inconsistency; `out` then holds the messages decoded before the damage.
 bool decodePacket(std::string_view packet, std::vector<CMOOSMsg>& out, std::string& why);
 
+// For a server that receives a large value straight into its own buffer instead of copying
+// it out of the packet: true when `buffered`, the start of a packet of `total` bytes, holds a
+// packet of exactly one uncompressed message whose value ends the packet, and every byte
+// before the value. `head` then has every field but the value, which occupies bytes
+// [value_at, total) of the packet. False otherwise (or not yet): decode the whole packet.
+bool frameSingleValue(std::string_view buffered, uint32_t total, CMOOSMsg& head,
+                      size_t& value_at);
+
 // Decodes one message from the front of `in` and advances `in` past it (by its msg_len).
 bool decodeMessage(std::string_view& in, CMOOSMsg& msg, std::string& why);
 

@@ -242,11 +242,17 @@ std::shared_ptr<const std::string> DBCore::shareValue(std::string& value) {
       });
 }
 
+// The recycled buffer keeps its old bytes: whoever fills it next (decoding, or a read
+// straight into it) overwrites them, and not clearing it spares a memset of the whole value.
 void DBCore::recycleInto(std::string& value) {
   if (value_pool_->free.empty()) return;
   value = std::move(value_pool_->free.back());
   value_pool_->free.pop_back();
-  value.clear();
+}
+
+void DBCore::prepareValueBuffer(std::string& slot, size_t n) {
+  if (slot.capacity() < n) recycleInto(slot);
+  slot.resize(n);
 }
 
 void DBCore::refreshFilterMatches(DBVariable& v, const std::string& writer) {

@@ -67,6 +67,9 @@ class DBCore {
   void takeReady(ClientId id, std::string& out);
   // Values at least this long are held once, by reference, however many subscribers get them.
   static constexpr size_t kShareValuesFrom = 64u << 10;
+  // Makes `slot` an `n`-byte buffer (contents unspecified) for a value the server receives
+  // straight from the socket, recycling the buffer of an earlier large value when it can.
+  void prepareValueBuffer(std::string& slot, size_t n);
   // Clients that went over their queue bound since the last call, with the reason.
   void takeCutOff(std::vector<std::pair<ClientId, std::string>>& out);
 

@@ -28,6 +28,7 @@ constexpr double kSweepSeconds = 0.1;           // time-out checks
 constexpr double kClosingGraceSeconds = 2.0;    // how long a POISONed peer may linger
 constexpr size_t kIdleBufferKeep = 256u << 10;  // read buffer kept between big packets
 constexpr double kStallSeconds = 0.25;          // no write progress this long = not reading
+constexpr uint32_t kDirectReadFrom = DBCore::kShareValuesFrom;  // see startDirectRead
 
 double secondsSince(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -230,9 +231,19 @@ class Connection : public std::enable_shared_from_this<Connection> {
     }
     // Storage grown for a big packet goes back once it is consumed (no read is pending now),
     // so idle clients do not each hold their largest packet's worth of memory.
+    auto self = shared_from_this();
+    if (direct_) {
+      std::string& value = direct_msg_.m_sVal;
+      socket_.async_read_some(asio::buffer(value.data() + direct_filled_,
+                                           value.size() - direct_filled_),
+                              [self](const boost::system::error_code& ec, size_t n) {
+                                self->onDirectRead(ec, n);
+                                self->server_.flushAll();
+                              });
+      return;
+    }
     in_.shrinkIfIdle(kIdleBufferKeep);
     in_.reserve(kReadChunk, want_);
-    auto self = shared_from_this();
     socket_.async_read_some(asio::buffer(in_.tail(), in_.freeSpace()),
                             [self](const boost::system::error_code& ec, size_t n) {
                               self->onRead(ec, n);
@@ -254,6 +265,38 @@ class Connection : public std::enable_shared_from_this<Connection> {
     else
       consume();
     if (!closed_) read();
+  }
+
+  void onDirectRead(const boost::system::error_code& ec, size_t n) {
+    if (closed_) return;
+    if (ec) {
+      close(ec == asio::error::eof ? "peer closed the connection" : "read failed: " + ec.message());
+      return;
+    }
+    last_heard_ = Clock::now();
+    direct_filled_ += n;
+    if (direct_filled_ == direct_msg_.m_sVal.size()) {
+      direct_ = false;
+      server_.core().handlePacket(id_, std::span<CMOOSMsg>(&direct_msg_, 1),
+                                  server_.core().now());
+    }
+    read();
+  }
+
+  // A large packet of one message whose value ends it (the usual shape of a big binary
+  // NOTIFY) has its value read straight into the buffer the store keeps, instead of into
+  // the input buffer and then copied out by decoding: one pass over the bytes fewer.
+  // Called once the packet's size is known but not all of it is in; anything else is left
+  // to the ordinary path, which decodes strictly once the packet is complete.
+  void startDirectRead(std::string_view pending, uint32_t total) {
+    size_t value_at = 0;
+    if (!wire::frameSingleValue(pending, total, direct_msg_, value_at)) return;
+    server_.core().prepareValueBuffer(direct_msg_.m_sVal, total - value_at);
+    direct_filled_ = pending.size() - value_at;  // less than the value: the packet is not in
+    std::memcpy(direct_msg_.m_sVal.data(), pending.data() + value_at, direct_filled_);
+    in_.consume(pending.size());
+    want_ = 0;
+    direct_ = true;
   }
 
   // Handles every complete unit (banner, packet) in the buffer.
@@ -279,6 +322,8 @@ class Connection : public std::enable_shared_from_this<Connection> {
           return;
         case wire::FrameStatus::NeedMore:
           want_ = total;  // room for the whole packet on the next read
+          if (stage_ == Stage::Serving && total >= kDirectReadFrom)
+            startDirectRead(pending, total);
           return;
         case wire::FrameStatus::Complete:
           break;
@@ -341,6 +386,9 @@ class Connection : public std::enable_shared_from_this<Connection> {
   Clock::time_point last_heard_;
   InputBuffer in_;
   size_t want_ = 0;  // size of the packet being received, once its prefix is in
+  bool direct_ = false;     // receiving the value of direct_msg_ straight into it
+  CMOOSMsg direct_msg_;     // that packet's message, value buffer sized to the value
+  size_t direct_filled_ = 0;  // bytes of the value received so far
   double batch_time_ = 0;  // DB time of the read being consumed
   PacketDecoder decoder_;
   OutboundBatch out_;    // being written

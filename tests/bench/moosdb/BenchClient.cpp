@@ -5,6 +5,7 @@
 #include <netinet/tcp.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -21,6 +22,10 @@ int32_t readInt(const char* p) {
   std::memcpy(&v, p, 4);
   return v;  // the benchmark runs on little-endian hosts only (checked in main)
 }
+
+// A blocking receive returns after this long without data, so receive() can send its
+// heartbeat and check its deadline.
+constexpr double kReceiveSlice = 0.1;
 
 double readDouble(const char* p) {
   double v;
@@ -71,6 +76,8 @@ BenchClient::BenchClient(const std::string& host, int port) : buf_(256u << 10) {
     throw std::runtime_error("cannot connect to " + host + ":" + std::to_string(port));
   int one = 1;
   setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof(one));
+  const timeval slice{0, static_cast<suseconds_t>(kReceiveSlice * 1e6)};
+  setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &slice, sizeof(slice));
 }
 
 BenchClient::~BenchClient() {
@@ -170,13 +177,17 @@ bool BenchClient::receive(const std::function<bool(const MsgView&)>& on, double 
     const double now = monotonicSeconds();
     if (now - last_timing_ > 1.0) timing();
     if (now > deadline) return false;
-    pollfd pfd{fd_, POLLIN, 0};
-    const int wait_ms = static_cast<int>(std::min(deadline - now, 0.5) * 1000) + 1;
-    const int r = ::poll(&pfd, 1, wait_ms);
-    if (r < 0 && errno == EINTR) continue;
-    if (r == 0) continue;
+    // A plain blocking receive while the wait may be long: one system call per arrival,
+    // which is a visible share of a round trip. Near the deadline, poll for the rest.
+    const double left = deadline - now;
+    if (left < kReceiveSlice) {
+      pollfd pfd{fd_, POLLIN, 0};
+      const int r = ::poll(&pfd, 1, static_cast<int>(left * 1000) + 1);
+      if (r < 0 && errno == EINTR) continue;
+      if (r == 0) continue;
+    }
     const ssize_t n = ::recv(fd_, buf_.data() + tail_, buf_.size() - tail_, 0);
-    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK)) continue;
     if (n <= 0) return false;
     tail_ += static_cast<size_t>(n);
     deadline = monotonicSeconds() + timeout_s;  // the time-out is for silence, not in total

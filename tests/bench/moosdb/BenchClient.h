@@ -34,6 +34,9 @@ class BenchClient {
   bool awaitWelcome(double timeout_s);
 
   const std::string& name() const { return name_; }
+  // The name put in the source field of what it sends, for a link without a handshake (the
+  // byte relay); handshake() sets it too.
+  void setName(const std::string& name) { name_ = name; }
   void sendAll(std::string_view bytes);
   void registerVar(const std::string& key);
   void timing();

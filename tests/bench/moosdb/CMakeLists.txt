@@ -1,5 +1,5 @@
 # Wire-protocol benchmark of a MOOSDB (ours by default, any with --host/--port).
-add_executable(moosdb_bench moosdb_bench.cpp BenchClient.cpp)
+add_executable(moosdb_bench moosdb_bench.cpp BenchClient.cpp ByteRelay.cpp)
 target_link_libraries(moosdb_bench PRIVATE moos_test_support moos_wire Threads::Threads
                                            project_warnings)
 add_dependencies(moosdb_bench MOOSDB)

@@ -1,6 +1,8 @@
 // moosdb_bench: throughput and latency of a MOOSDB over the wire protocol, so the same run
 // compares ours with the original. Prints one key=value line per result. Every count is
-// taken at the receivers, which also check that no message is lost or reordered.
+// taken at the receivers, which also check that no message is lost or reordered. The
+// 1 MiB and ping-pong cases also run through a byte relay (ByteRelay.h) in the same
+// invocation and print the DB's figure relative to it, since loads here vary by 2x.
 //
 //   moosdb_bench                       starts our MOOSDB ($MOOSIVP_BIN) on a free port
 //   moosdb_bench --host=H --port=P     measures a running MOOSDB
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "BenchClient.h"
+#include "ByteRelay.h"
 #include "MOOSDBProcess.h"
 #include "WireCodec.h"
 
@@ -52,8 +55,7 @@ std::string uniqueName(const std::string& base) {
 
 // Receives `expected` messages of `key` whose dval runs 0, 1, 2, ... in order; returns the
 // monotonic time of the last one, or nothing on loss, reordering or silence.
-std::optional<double> receiveSequence(BenchClient& c, const std::string& key, long expected,
-                                      size_t* bytes = nullptr) {
+std::optional<double> receiveSequence(BenchClient& c, const std::string& key, long expected) {
   long next = 0;
   bool bad = false;
   double last = 0;
@@ -64,7 +66,6 @@ std::optional<double> receiveSequence(BenchClient& c, const std::string& key, lo
           bad = true;
           return false;
         }
-        if (bytes) *bytes += m.sval.size();
         ++next;
         if (next == expected) {
           last = monotonicSeconds();
@@ -77,18 +78,10 @@ std::optional<double> receiveSequence(BenchClient& c, const std::string& key, lo
   return last;
 }
 
-// 1 -> 1 publication of `total` messages, `per_packet` per packet; returns msgs/s.
-double oneToOne(const Settings& s, long total, int per_packet, const std::string& payload,
-                char data_type, size_t* bytes_out = nullptr) {
-  BenchClient pub(s.host, s.port), sub(s.host, s.port);
-  if (!pub.handshake(uniqueName("bench_pub")) || !sub.handshake(uniqueName("bench_sub")))
-    return failure("handshake"), 0;
-  const std::string key = uniqueName("BENCH");
-  sub.registerVar(key);
-  // The DB answers nothing to a REGISTER of an unwritten variable; a TIMING round trip
-  // proves it has been processed.
-  sub.timing();
-  sub.drain(0.2);
+// Publication of `total` messages of `key` from pub to sub, `per_packet` per packet, over
+// a link already set up (DB subscription or byte relay); returns msgs/s.
+double stream(BenchClient& pub, BenchClient& sub, const std::string& key, long total,
+              int per_packet, const std::string& payload, char data_type) {
   // One chunk of packets is encoded once; each send patches the values (sequence numbers)
   // in place, so the publisher costs one send() per chunk and no encoding.
   const int packets_per_chunk = per_packet == 1 ? (payload.size() > 4096 ? 1 : 64) : 4;
@@ -109,9 +102,8 @@ double oneToOne(const Settings& s, long total, int per_packet, const std::string
   }
   const long per_chunk = static_cast<long>(value_at.size());
   total = (total + per_chunk - 1) / per_chunk * per_chunk;
-  size_t bytes = 0;
   std::optional<double> end;
-  std::thread rx([&] { end = receiveSequence(sub, key, total, &bytes); });
+  std::thread rx([&] { end = receiveSequence(sub, key, total); });
   const double start = monotonicSeconds();
   double last_timing = start;
   for (long sent = 0; sent < total; sent += per_chunk) {
@@ -129,8 +121,30 @@ double oneToOne(const Settings& s, long total, int per_packet, const std::string
   rx.join();
   if (!end)
     return failure("loss or reordering in 1->1 (" + std::to_string(per_packet) + "/packet)"), 0;
-  if (bytes_out) *bytes_out = bytes;
   return static_cast<double>(total) / (*end - start);
+}
+
+// 1 -> 1 through the DB; returns msgs/s.
+double oneToOne(const Settings& s, long total, int per_packet, const std::string& payload,
+                char data_type) {
+  BenchClient pub(s.host, s.port), sub(s.host, s.port);
+  if (!pub.handshake(uniqueName("bench_pub")) || !sub.handshake(uniqueName("bench_sub")))
+    return failure("handshake"), 0;
+  const std::string key = uniqueName("BENCH");
+  sub.registerVar(key);
+  // The DB answers nothing to a REGISTER of an unwritten variable; a TIMING round trip
+  // proves it has been processed.
+  sub.timing();
+  sub.drain(0.2);
+  return stream(pub, sub, key, total, per_packet, payload, data_type);
+}
+
+// The same bytes through the byte relay (the baseline); returns msgs/s.
+double oneToOneRelayed(long total, int per_packet, const std::string& payload, char data_type) {
+  ByteRelay relay;
+  BenchClient pub("127.0.0.1", relay.port()), sub("127.0.0.1", relay.port());
+  pub.setName(uniqueName("bench_pub"));
+  return stream(pub, sub, uniqueName("BENCH"), total, per_packet, payload, data_type);
 }
 
 // n publishers, each its own variable, and n subscribers to all of them; returns the
@@ -204,18 +218,10 @@ struct Latency {
   double p50_us = 0, p99_us = 0;
 };
 
-// Ping-pong through the DB: one-way latency = round trip / 2.
-Latency pingPong(const Settings& s, int iterations) {
-  BenchClient a(s.host, s.port), b(s.host, s.port);
-  if (!a.handshake(uniqueName("ping")) || !b.handshake(uniqueName("pong")))
-    return failure("handshake"), Latency{};
-  const std::string ping = uniqueName("PING"), pong = uniqueName("PONG");
-  a.registerVar(pong);
-  b.registerVar(ping);
-  a.timing();
-  b.timing();
-  a.drain(0.2);
-  b.drain(0.2);
+// Ping-pong over a link already set up (b gets a's `ping`, a gets b's `pong`): one-way
+// latency = round trip / 2.
+Latency pingPongOver(BenchClient& a, BenchClient& b, const std::string& ping,
+                     const std::string& pong, int iterations) {
   const std::string payload(64, 'p');
   std::atomic<bool> ok{true};
   std::thread echo([&] {
@@ -262,6 +268,30 @@ Latency pingPong(const Settings& s, int iterations) {
   if (!ok || samples.empty()) return failure("ping-pong lost a message"), Latency{};
   std::sort(samples.begin(), samples.end());
   return {samples[samples.size() / 2], samples[samples.size() * 99 / 100]};
+}
+
+// Ping-pong through the DB.
+Latency pingPong(const Settings& s, int iterations) {
+  BenchClient a(s.host, s.port), b(s.host, s.port);
+  if (!a.handshake(uniqueName("ping")) || !b.handshake(uniqueName("pong")))
+    return failure("handshake"), Latency{};
+  const std::string ping = uniqueName("PING"), pong = uniqueName("PONG");
+  a.registerVar(pong);
+  b.registerVar(ping);
+  a.timing();
+  b.timing();
+  a.drain(0.2);
+  b.drain(0.2);
+  return pingPongOver(a, b, ping, pong, iterations);
+}
+
+// The same exchange through the byte relay (the baseline).
+Latency pingPongRelayed(int iterations) {
+  ByteRelay relay;
+  BenchClient a("127.0.0.1", relay.port()), b("127.0.0.1", relay.port());
+  a.setName(uniqueName("ping"));
+  b.setName(uniqueName("pong"));
+  return pingPongOver(a, b, uniqueName("PING"), uniqueName("PONG"), iterations);
 }
 
 // Connected clients that do nothing but keep their connection alive.
@@ -388,16 +418,28 @@ int main(int argc, char** argv) {
     result("one_to_one_64B_batch64_msgs_per_s", oneToOne(s, scaled(8000000), 64, payload64, 'S'));
   if (run("fan_in")) result("fan_in_10x10_msgs_per_s", fanIn(s, 10, scaled(100000)));
   if (run("binary")) {
-    size_t bytes = 0;
+    // DB and relay take turns, twice, and the best of each counts: the machine's load
+    // changes from second to second, and a turn each way evens that out.
     const std::string mib(1 << 20, 'b');
-    const double per_s = oneToOne(s, scaled(3000), 1, mib, 'B', &bytes);
-    result("binary_1MiB_MB_per_s", per_s * static_cast<double>(mib.size()) / 1e6);
+    const double mb = static_cast<double>(mib.size()) / 1e6;
+    double db_best = 0, relay_best = 0;
+    for (int turn = 0; turn < 2; ++turn) {
+      db_best = std::max(db_best, oneToOne(s, scaled(1500), 1, mib, 'B') * mb);
+      relay_best = std::max(relay_best, oneToOneRelayed(scaled(1500), 1, mib, 'B') * mb);
+    }
+    result("binary_1MiB_MB_per_s", db_best);
+    result("binary_1MiB_relay_MB_per_s", relay_best);
+    result("binary_1MiB_db_vs_relay", db_best / relay_best);
   }
   const int iters = static_cast<int>(scaled(20000));
   if (run("pingpong")) {
     Latency plain = pingPong(s, iters);
+    Latency relayed = pingPongRelayed(iters);
     result("pingpong_64B_p50_us", plain.p50_us);
     result("pingpong_64B_p99_us", plain.p99_us);
+    result("pingpong_relay_p50_us", relayed.p50_us);
+    result("pingpong_relay_p99_us", relayed.p99_us);
+    result("pingpong_p50_db_vs_relay", plain.p50_us / relayed.p50_us);
   }
   if (run("idle")) {
     IdleClients idle(s, 100);

@@ -131,8 +131,25 @@ BOOST_AUTO_TEST_CASE(truncated_packets) {
         moos::wire::encodePacket(std::vector<CMOOSMsg>{bad.makeNotify("HEALTH", 99.0)});
     bad.sendRaw(p.substr(0, p.size() - 5));
   }
+  {
+    // Most of a 1 MiB binary NOTIFY, whose value the DB reads straight into its store's
+    // buffer, then gone: nothing of it may be stored or forwarded.
+    WireTestClient bad(db.port());
+    bad.handshake("trunc2");
+    const std::string p = moos::wire::encodePacket(
+        std::vector<CMOOSMsg>{bad.makeNotify("HALF", std::string(1 << 20, 'h'), 'B')});
+    bad.sendRaw(p.substr(0, p.size() - 1000));
+  }
   BOOST_TEST(db.process().waitForOutput("\"trunc1\" (127.0.0.1", 5));
+  BOOST_TEST(db.process().waitForOutput("\"trunc2\" (127.0.0.1", 5));
   BOOST_TEST(ok.served(1));
+  WireTestClient late(db.port());
+  late.handshake("late");
+  late.serverRequest("ALL");  // lists every variable, DB_CLIENTS last
+  const auto all = late.collect([](const CMOOSMsg& m) { return m.GetKey() == "DB_CLIENTS"; }, 5);
+  BOOST_REQUIRE(!all.empty());
+  for (const CMOOSMsg& m : all)
+    if (m.GetKey() == "HALF") BOOST_TEST(m.GetString().empty());
   // A partial packet left hanging is a silent client: dropped at the time-out, not earlier.
   WireTestClient hang(db.port());
   hang.handshake("hang");

@@ -5,6 +5,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -190,4 +191,56 @@ BOOST_AUTO_TEST_CASE(damaged_packets_are_refused_with_a_reason) {
   bad = good;
   bad[23] = 0x7f;  // a string length past the message end
   BOOST_CHECK(!decodePacket(bad, out, why));
+}
+
+BOOST_AUTO_TEST_CASE(single_value_frame_found_once_every_byte_before_the_value_is_in) {
+  CMOOSMsg m(MOOS_NOTIFY, "IMAGE", std::string(1000, '\x5a'), 3.5);
+  m.m_cDataType = MOOS_BINARY_STRING;
+  m.m_sSrc = "camera";
+  m.m_sSrcAux = "lens";
+  m.m_nID = 11;
+  m.m_dfVal2 = -2;
+  const std::string p = encodePacket(std::vector<CMOOSMsg>{m});
+  const auto total = static_cast<uint32_t>(p.size());
+  const size_t value_at = p.size() - m.m_sVal.size();
+  for (size_t cut = 0; cut <= p.size(); ++cut) {
+    CMOOSMsg head;
+    size_t at = 0;
+    const bool found = frameSingleValue(std::string_view(p).substr(0, cut), total, head, at);
+    BOOST_TEST_CONTEXT("cut at " << cut) {
+      BOOST_TEST(found == (cut >= value_at));
+      if (!found) continue;
+      BOOST_TEST(at == value_at);
+      head.m_sVal = m.m_sVal;
+      BOOST_CHECK(head == m);
+      BOOST_TEST(head.m_nID == 11);
+      BOOST_TEST(head.m_sSrcAux == "lens");
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(single_value_frame_refuses_other_shapes) {
+  CMOOSMsg m(MOOS_NOTIFY, "X", std::string(100, 'v'), 1.0);
+  CMOOSMsg head;
+  size_t at = 0;
+  // Two messages: the value does not end the packet.
+  const std::string two = encodePacket(std::vector<CMOOSMsg>{m, m});
+  BOOST_TEST(!frameSingleValue(two, static_cast<uint32_t>(two.size()), head, at));
+  // Bytes after the value inside the message (legal, skipped by decoders).
+  std::string trailing = encodePacket(std::vector<CMOOSMsg>{m});
+  trailing += "tail";
+  const int32_t plen = static_cast<int32_t>(trailing.size()), mlen = plen - 9;
+  std::memcpy(trailing.data(), &plen, 4);
+  std::memcpy(trailing.data() + 9, &mlen, 4);
+  std::vector<CMOOSMsg> out;
+  std::string why;
+  BOOST_REQUIRE(decodePacket(trailing, out, why));
+  BOOST_TEST(!frameSingleValue(trailing, static_cast<uint32_t>(trailing.size()), head, at));
+  // A total that disagrees with the length prefix, and a compressed packet.
+  const std::string one = encodePacket(std::vector<CMOOSMsg>{m});
+  BOOST_TEST(!frameSingleValue(one, static_cast<uint32_t>(one.size() + 1), head, at));
+  std::string compressed = one;
+  compressed[8] = 1;
+  BOOST_TEST(!frameSingleValue(compressed, static_cast<uint32_t>(one.size()), head, at));
+  BOOST_TEST(frameSingleValue(one, static_cast<uint32_t>(one.size()), head, at));
 }
