@@ -3,17 +3,14 @@
 #include <cstdio>
 #include <ctime>
 
-namespace {
+#include "TextPadding.h"
 
-void appendPadded(std::string& out, std::string_view text, size_t width) {
-  out.append(text);
-  if (text.size() < width) out.append(width - text.size(), ' ');
-}
+namespace {
 
 void appendFixed(std::string& out, double value, int precision, size_t width) {
   char buf[64];
   const int n = std::snprintf(buf, sizeof(buf), "%.*f", precision, value);
-  appendPadded(out, std::string_view(buf, n > 0 ? static_cast<size_t>(n) : 0), width);
+  appendPadRight(out, std::string_view(buf, n > 0 ? static_cast<size_t>(n) : 0), width);
 }
 
 }  // namespace
@@ -24,9 +21,9 @@ void appendAlogEntryPrefix(std::string& out, double time, std::string_view var,
                            std::string_view src) {
   appendAlogTimeColumn(out, time);
   out.push_back(' ');
-  appendPadded(out, var, 20);
+  appendPadRight(out, var, 20);
   out.push_back(' ');
-  appendPadded(out, src, 15);
+  appendPadRight(out, src, 15);
   out.push_back(' ');
 }
 

@@ -7,6 +7,7 @@
 #include "AlogNumber.h"
 #include "MBUtils.h"
 #include "NumberFormat.h"
+#include "TextPadding.h"
 
 namespace {
 
@@ -17,11 +18,6 @@ const std::vector<std::string> kGapLabels = {">1.25", ">1.50", ">2.0"};
 const std::vector<std::string> kLenLabels = {">0.25", ">0.50", ">0.75", ">1.0"};
 constexpr std::string_view kGapSuffix = "_ITER_GAP";
 constexpr std::string_view kLenSuffix = "_ITER_LEN";
-
-std::string pad(std::string s, size_t width, bool left) {
-  if (s.size() >= width) return s;
-  return left ? s + std::string(width - s.size(), ' ') : std::string(width - s.size(), ' ') + s;
-}
 
 }  // namespace
 
@@ -57,16 +53,16 @@ void IterGapAnalyzer::printTable(std::ostream& os, const char* what,
                                  const std::vector<std::string>& labels) {
   size_t width = 10;
   for (const auto& [app, s] : table) width = std::max(width, app.size() + 2);
-  os << pad("", width, true) << pad(what, 8, false) << pad(what, 8, false);
-  for (size_t i = 0; i < labels.size(); ++i) os << pad("PCT", 9, false);
-  os << "\n" << pad("AppName", width, true) << pad("MAX", 8, false) << pad("AVG", 8, false);
-  for (const auto& label : labels) os << pad(label, 9, false);
+  os << padRight("", width) << padLeft(what, 8) << padLeft(what, 8);
+  for (size_t i = 0; i < labels.size(); ++i) os << padLeft("PCT", 9);
+  os << "\n" << padRight("AppName", width) << padLeft("MAX", 8) << padLeft("AVG", 8);
+  for (const auto& label : labels) os << padLeft(label, 9);
   os << "\n" << std::string(width + 16 + 9 * labels.size(), '-') << "\n";
   for (const auto& [app, s] : table) {
-    os << pad(app, width, true) << pad(doubleToString(s.max, 2), 8, false)
-       << pad(doubleToString(s.sum / static_cast<double>(s.count), 2), 8, false);
+    os << padRight(app, width) << padLeft(doubleToString(s.max, 2), 8)
+       << padLeft(doubleToString(s.sum / static_cast<double>(s.count), 2), 8);
     for (uint64_t n : s.over) {
-      os << pad(doubleToString(static_cast<double>(n) / static_cast<double>(s.count), 3), 9, false);
+      os << padLeft(doubleToString(static_cast<double>(n) / static_cast<double>(s.count), 3), 9);
     }
     os << "\n";
   }

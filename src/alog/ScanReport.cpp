@@ -7,6 +7,7 @@
 
 #include "MBUtils.h"
 #include "NumberFormat.h"
+#include "TextPadding.h"
 
 namespace {
 
@@ -14,19 +15,6 @@ constexpr std::string_view kReset = "\033[0m";
 // The few terminal colors the original cycles through before falling back to default.
 constexpr std::string_view kPalette[] = {"\033[31m", "\033[34m", "\033[35m",
                                          "\033[36m", "\033[32m", "\033[33m"};
-
-std::string padRight(std::string_view s, size_t width) {
-  std::string out(s);
-  if (out.size() < width) out.append(width - out.size(), ' ');
-  return out;
-}
-
-std::string padLeft(std::string_view s, size_t width) {
-  std::string out;
-  if (s.size() < width) out.assign(width - s.size(), ' ');
-  out.append(s);
-  return out;
-}
 
 std::string joinSources(const VarScanStats& v) {
   std::string out;

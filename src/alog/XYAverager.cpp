@@ -9,6 +9,7 @@
 #include "AlogNumber.h"
 #include "MBUtils.h"
 #include "NumberFormat.h"
+#include "TextPadding.h"
 
 namespace {
 
@@ -67,8 +68,7 @@ void XYAverager::print(std::ostream& os, bool padded) const {
   for (const auto& r : rows) {
     for (size_t c = 0; c < r.size(); ++c) {
       if (c > 0) os << ' ';
-      os << r[c];
-      if (padded && c + 1 < r.size()) os << std::string(width[c] - r[c].size(), ' ');
+      os << (padded && c + 1 < r.size() ? padRight(r[c], width[c]) : r[c]);
     }
     os << "\n";
   }
