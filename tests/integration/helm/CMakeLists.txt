@@ -6,12 +6,13 @@ add_dependencies(test_phelmivp MOOSDB pHelmIvP behaviors)
 
 # A behavior project outside this tree, configured and built against the SDK package from
 # the build tree and from an install prefix, then loaded by name.
-moos_unit_test(test_behavior_sdk SOURCES test_behavior_sdk.cpp LIBS helm
+moos_unit_test(test_behavior_sdk SOURCES test_behavior_sdk.cpp LIBS helm moos_test_support
                LABELS "integration;helm" TIMEOUT 300 ENV "MOOSIVP_BUILD=${CMAKE_BINARY_DIR}")
 add_dependencies(test_behavior_sdk ivphelm_sdk)
 
 # The guide's SimpleWaypoint example (ch. 13, simple_waypoint/) built out of tree against
 # the build tree's SDK and run by a helm on alder.bhv with scripted navigation.
 moos_unit_test(test_simple_waypoint_sdk SOURCES test_simple_waypoint_sdk.cpp LIBS helm
+               moos_test_support
                LABELS "integration;helm" TIMEOUT 120 ENV "MOOSIVP_BUILD=${CMAKE_BINARY_DIR}")
 add_dependencies(test_simple_waypoint_sdk ivphelm_sdk)

@@ -1,38 +1,17 @@
 #define BOOST_TEST_MODULE behavior_sdk
-#include <unistd.h>
-
 #include <boost/test/unit_test.hpp>
-#include <cstdlib>
 #include <filesystem>
 
 #include "BehaviorFileReader.h"
 #include "BehaviorLibraryLoader.h"
 #include "HelmEngine.h"
+#include "OutOfTreeBuild.h"
 
 namespace fs = std::filesystem;
+using moos::test::requiredEnv;
+using moos::test::runQuietly;
 
 namespace {
-
-std::string env(const char* name) {
-  const char* v = std::getenv(name);
-  BOOST_REQUIRE_MESSAGE(v, name);
-  return v;
-}
-
-// A scratch folder removed when the test ends.
-struct ScratchDir {
-  fs::path path = fs::temp_directory_path() / ("ivphelm_sdk_" + std::to_string(::getpid()));
-  ScratchDir() { fs::create_directories(path); }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-int run(const std::string& command) {
-  BOOST_TEST_MESSAGE(command);
-  return std::system((command + " > /dev/null 2>&1").c_str());
-}
 
 // Loads the behavior just built in `dir` and drives a helm with it.
 void checkCruiseLoads(const fs::path& dir) {
@@ -64,24 +43,17 @@ void checkCruiseLoads(const fs::path& dir) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(builds_against_the_build_tree_and_the_installed_sdk) {
-  const std::string build = env("MOOSIVP_BUILD");
-  const std::string example = env("MOOSIVP_SOURCE") + "/tests/integration/helm/sdk_example";
-  ScratchDir scratch;
+  const std::string build = requiredEnv("MOOSIVP_BUILD");
+  const std::string example = requiredEnv("MOOSIVP_SOURCE") + "/tests/integration/helm/sdk_example";
+  moos::test::OutOfTreeBuild scratch("ivphelm_sdk_");
 
-  const fs::path from_tree = scratch.path / "from_tree";
-  BOOST_REQUIRE_EQUAL(
-      run("cmake -S " + example + " -B " + from_tree.string() + " -DIvPHelm_DIR=" + build), 0);
-  BOOST_REQUIRE_EQUAL(run("cmake --build " + from_tree.string()), 0);
-  checkCruiseLoads(from_tree);
+  checkCruiseLoads(scratch.build(example, "from_tree", "-DIvPHelm_DIR=" + build));
 
-  const fs::path prefix = scratch.path / "prefix";
-  BOOST_REQUIRE_EQUAL(
-      run("cmake --install " + build + " --component ivphelm_sdk --prefix " + prefix.string()), 0);
-  BOOST_CHECK(fs::exists(prefix / "include/ivphelm/IvPBehavior.h"));
-  const fs::path from_install = scratch.path / "from_install";
-  BOOST_REQUIRE_EQUAL(run("cmake -S " + example + " -B " + from_install.string() +
-                          " -DCMAKE_PREFIX_PATH=" + prefix.string()),
+  const fs::path prefix = scratch.path() / "prefix";
+  BOOST_REQUIRE_EQUAL(runQuietly("cmake --install " + build + " --component ivphelm_sdk --prefix " +
+                                 prefix.string()),
                       0);
-  BOOST_REQUIRE_EQUAL(run("cmake --build " + from_install.string()), 0);
-  checkCruiseLoads(from_install);
+  BOOST_CHECK(fs::exists(prefix / "include/ivphelm/IvPBehavior.h"));
+  checkCruiseLoads(
+      scratch.build(example, "from_install", "-DCMAKE_PREFIX_PATH=" + prefix.string()));
 }

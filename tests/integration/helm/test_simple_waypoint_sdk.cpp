@@ -2,11 +2,8 @@
 // of tree against the build tree's SDK package, loaded by name and driven by a helm on the
 // guide's alder.bhv (Listing 13.8) with scripted navigation mail.
 #define BOOST_TEST_MODULE simple_waypoint_sdk
-#include <unistd.h>
-
 #include <boost/test/unit_test.hpp>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -15,30 +12,12 @@
 #include "BehaviorFileReader.h"
 #include "BehaviorLibraryLoader.h"
 #include "HelmEngine.h"
+#include "OutOfTreeBuild.h"
 
 namespace fs = std::filesystem;
+using moos::test::requiredEnv;
 
 namespace {
-
-std::string env(const char* name) {
-  const char* v = std::getenv(name);
-  BOOST_REQUIRE_MESSAGE(v, name);
-  return v;
-}
-
-struct ScratchDir {
-  fs::path path = fs::temp_directory_path() / ("simple_wpt_sdk_" + std::to_string(::getpid()));
-  ScratchDir() { fs::create_directories(path); }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-int run(const std::string& command) {
-  BOOST_TEST_MESSAGE(command);
-  return std::system((command + " > /dev/null 2>&1").c_str());
-}
 
 const VarDataPair* lastPost(const HelmIterationResult& r, const std::string& var) {
   const VarDataPair* found = nullptr;
@@ -62,21 +41,17 @@ void sendNav(HelmEngine& helm, double x, double y, double hdg, double spd) {
 
 struct Fixture {
   static fs::path built;  // folder holding libBHV_SimpleWaypoint.so, built once
-  static std::unique_ptr<ScratchDir> scratch;
+  static std::unique_ptr<moos::test::OutOfTreeBuild> scratch;
 
   BehaviorRegistry registry;
   std::unique_ptr<HelmEngine> helm;
 
   Fixture() {
     if (built.empty()) {
-      scratch = std::make_unique<ScratchDir>();
-      const std::string example =
-          env("MOOSIVP_SOURCE") + "/tests/integration/helm/simple_waypoint";
-      const fs::path dir = scratch->path / "build";
-      BOOST_REQUIRE_EQUAL(run("cmake -S " + example + " -B " + dir.string() +
-                              " -DIvPHelm_DIR=" + env("MOOSIVP_BUILD")),
-                          0);
-      BOOST_REQUIRE_EQUAL(run("cmake --build " + dir.string()), 0);
+      scratch = std::make_unique<moos::test::OutOfTreeBuild>("simple_wpt_sdk_");
+      const fs::path dir =
+          scratch->build(requiredEnv("MOOSIVP_SOURCE") + "/tests/integration/helm/simple_waypoint",
+                         "build", "-DIvPHelm_DIR=" + requiredEnv("MOOSIVP_BUILD"));
       BOOST_REQUIRE(fs::exists(dir / "libBHV_SimpleWaypoint.so"));
       built = dir;
     }
@@ -99,7 +74,7 @@ struct Fixture {
   }
 };
 fs::path Fixture::built;
-std::unique_ptr<ScratchDir> Fixture::scratch;
+std::unique_ptr<moos::test::OutOfTreeBuild> Fixture::scratch;
 
 struct Cleanup {
   ~Cleanup() { Fixture::scratch.reset(); }
@@ -146,7 +121,8 @@ BOOST_FIXTURE_TEST_CASE(one_point_heads_for_it_and_completes, Fixture) {
 }
 
 BOOST_FIXTURE_TEST_CASE(alder_mission_transit_with_zaic_then_return_with_reflector, Fixture) {
-  std::ifstream in(env("MOOSIVP_SOURCE") + "/tests/integration/helm/simple_waypoint/alder.bhv");
+  std::ifstream in(requiredEnv("MOOSIVP_SOURCE") +
+                   "/tests/integration/helm/simple_waypoint/alder.bhv");
   std::stringstream text;
   text << in.rdbuf();
   BOOST_REQUIRE(!text.str().empty());
