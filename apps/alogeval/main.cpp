@@ -2,10 +2,11 @@
 #include <algorithm>
 #include <fstream>
 #include <iostream>
+#include <ostream>
 #include <string>
 
 #include "AlogReader.h"
-#include "LogicTestSequence.h"
+#include "LogicSequence.h"
 #include "ToolCommandLine.h"
 
 namespace {
@@ -45,6 +46,44 @@ bool endsWith(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+void printConditions(std::ostream& os, const char* label, const std::vector<LogicCondition>& cs) {
+  os << label << " Conditions: ";
+  if (cs.empty()) os << "(none)";
+  for (size_t i = 0; i < cs.size(); ++i)
+    os << (i ? ", " : "") << "(" << i + 1 << ") " << cs[i].text();
+  os << "\n";
+}
+
+// The test structure and where it stands (--show_seq).
+void printSequence(std::ostream& os, const LogicSequence& sequence) {
+  auto yes = [](bool b) { return b ? "true" : "false"; };
+  const auto& aspects = sequence.aspects();
+  os << "BEGIN ALogEvaluator LogicTestSequence ======\n";
+  os << "LogicTestSequence: Total Aspects:" << aspects.size() << "\n";
+  os << "Enabled: true\nEvaluated: " << yes(sequence.evaluated())
+     << "\nSatisfied: " << yes(sequence.satisfied()) << "\nStatus: " << gradeText(sequence.grade())
+     << "\n";
+  for (size_t i = 0; i < aspects.size(); ++i) {
+    const LogicSequence::Aspect& a = aspects[i];
+    os << "++++++ aspect[" << i << "] ++++++\n";
+    printConditions(os, "Lead", a.lead);
+    printConditions(os, "Pass", a.pass);
+    printConditions(os, "Fail", a.fail);
+    os << "Enabled(true), Evaluated(" << yes(a.grade != MissionGrade::Pending) << "), Satisfied("
+       << yes(a.grade == MissionGrade::Pass) << "), Status(" << gradeText(a.grade) << ")\n";
+  }
+  os << "END ALogEvaluator LogicTestSequence ======\n";
+}
+
+// How many aspects are graded (they are, in order): the index --verbose reports, one past
+// the failed aspect once one has failed.
+size_t gradedAspects(const LogicSequence& sequence) {
+  const auto& aspects = sequence.aspects();
+  return static_cast<size_t>(std::count_if(
+      aspects.begin(), aspects.end(),
+      [](const LogicSequence::Aspect& a) { return a.grade != MissionGrade::Pending; }));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -77,13 +116,13 @@ int main(int argc, char** argv) {
     std::cerr << "alogeval: cannot open criteria file " << test_file << "\n";
     return 4;
   }
-  LogicTestSequence sequence;
+  LogicSequence sequence;
   std::string error;
   if (!sequence.parse(criteria, error)) {
     std::cerr << "alogeval: " << test_file << ": " << error << "\n";
     return 5;
   }
-  if (show_seq) sequence.print(std::cout);
+  if (show_seq) printSequence(std::cout, sequence);
 
   const std::vector<std::string> vars = sequence.variables();
   LogicValueMap values;
@@ -102,7 +141,7 @@ int main(int argc, char** argv) {
     if (verbose) {
       std::cout << "  " << entry.time << "    " << var << "  " << value << "  ["
                 << (sequence.evaluated() ? "true" : "false") << ","
-                << (sequence.satisfied() ? "true" : "false") << "] (" << sequence.currentIndex()
+                << (sequence.satisfied() ? "true" : "false") << "] (" << gradedAspects(sequence)
                 << ")\n";
     }
   }
@@ -110,7 +149,7 @@ int main(int argc, char** argv) {
     if (sequence.evaluated()) std::cout << "EVALUATION COMPLETE\n";
     std::cout << "END  ALogEvaluator: Handling ALog File\n";
   }
-  if (show_seq) sequence.print(std::cout);
+  if (show_seq) printSequence(std::cout, sequence);
   if (verbose || show_seq)
     std::cout << "Result: pass=" << (sequence.satisfied() ? "true" : "false") << "\n";
   if (reportInputDamage(kTool, reader)) return 5;

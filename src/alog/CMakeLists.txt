@@ -7,7 +7,6 @@ add_library(alog STATIC
   HelmReporter.cpp
   IterGapAnalyzer.cpp
   KlogFileCache.cpp
-  LogicTestSequence.cpp
   MissionHashReport.cpp
   AlogFormat.cpp
   AlogGrepper.cpp

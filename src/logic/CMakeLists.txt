@@ -1,9 +1,10 @@
 # The logic-condition language (users guide ch. 22): parsing and evaluation against any
-# source of variable values.
+# source of variable values, and the lead/pass/fail sequences pMissionEval and alogeval grade.
 add_library(logic STATIC
   LogicCondition.cpp
   LogicNode.cpp
   LogicParser.cpp
+  LogicSequence.cpp
   LogicValue.cpp
   LogicVariables.cpp
   ModeMatch.cpp

@@ -2,7 +2,6 @@
 # pMissionHash and uMayFinish share, kept free of MOOS so they are unit-tested directly.
 add_library(mission_control STATIC
   DBRWSummary.cpp
-  LogicSequence.cpp
   MacroExpander.cpp
   MissionFlag.cpp
   MissionHash.cpp

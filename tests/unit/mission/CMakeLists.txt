@@ -1,7 +1,6 @@
 # Headless mission control (src/mission and the pAutoPoke, uMayFinish, pMissionEval and
 # pMissionHash app classes through InProcessComms): no MOOSDB.
-foreach(unit mission_flag macro_expander logic_sequence result_report mission_hash
-             db_rw_summary)
+foreach(unit mission_flag macro_expander result_report mission_hash db_rw_summary)
   moos_unit_test(test_${unit} SOURCES test_${unit}.cpp LIBS mission_control
                  LABELS unit mission)
 endforeach()

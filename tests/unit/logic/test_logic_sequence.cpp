@@ -1,5 +1,8 @@
+// LogicSequence as pMissionEval builds it (add(), from its configuration) and as alogeval
+// does (parse(), from a criteria file).
 #define BOOST_TEST_MODULE logic_sequence
 #include <boost/test/unit_test.hpp>
+#include <sstream>
 
 #include "LogicSequence.h"
 
@@ -8,6 +11,14 @@ LogicCondition cond(const std::string& text) {
   auto parsed = LogicCondition::parse(text);
   BOOST_REQUIRE_MESSAGE(parsed.ok(), text + ": " + parsed.error.describe());
   return *parsed.condition;
+}
+
+LogicSequence parsed(const std::string& text) {
+  std::istringstream in(text);
+  LogicSequence s;
+  std::string error;
+  BOOST_REQUIRE_MESSAGE(s.parse(in, error), error);
+  return s;
 }
 }  // namespace
 
@@ -120,4 +131,50 @@ BOOST_AUTO_TEST_CASE(empty_sequence_never_settles) {
   BOOST_TEST(!seq.update(v));
   BOOST_TEST((seq.grade() == MissionGrade::Pending));
   BOOST_TEST(seq.aspectStatus(5) == "");
+}
+
+// alogeval's criteria files: the guide's Alpha end-flag criteria, two aspects in file order.
+BOOST_AUTO_TEST_CASE(parsed_aspects_pass_in_sequence) {
+  LogicSequence s = parsed(
+      "lead_condition = WC_FLAG = 3\npass_condition = EFLAG = 0\n"
+      "lead_condition = WC_FLAG = 4\npass_condition = EFLAG = 0\n");
+  BOOST_TEST(s.variables() == (std::vector<std::string>{"WC_FLAG", "EFLAG"}));
+  LogicValueMap v;
+  v.set("EFLAG", 0.0);
+  v.set("WC_FLAG", 1.0);
+  s.update(v);
+  BOOST_TEST(s.currentIndex() == 0u);
+  v.set("WC_FLAG", 3.0);
+  s.update(v);
+  BOOST_TEST(s.currentIndex() == 1u);
+  BOOST_TEST(!s.evaluated());
+  v.set("WC_FLAG", 4.0);
+  s.update(v);
+  BOOST_TEST(s.evaluated());
+  BOOST_TEST(s.satisfied());
+}
+
+BOOST_AUTO_TEST_CASE(unpublished_variables_fail_pass_conditions) {
+  LogicSequence s = parsed("lead_condition = GO = true\npass_condition = EFLAG != 1\n");
+  LogicValueMap v;
+  v.set("GO", "true");
+  s.update(v);
+  BOOST_TEST(s.evaluated());
+  BOOST_TEST(!s.satisfied());
+}
+
+BOOST_AUTO_TEST_CASE(parsed_fail_conditions_and_errors) {
+  LogicSequence s = parsed("pass_condition = A = 1\nfail_condition = B = 1\n");
+  LogicValueMap v;
+  v.set("A", 1.0);
+  v.set("B", 1.0);
+  s.update(v);
+  BOOST_TEST((s.grade() == MissionGrade::Fail));
+  std::istringstream bad("lead_condition = (A = 1\n");
+  LogicSequence t;
+  std::string error;
+  BOOST_TEST(!t.parse(bad, error));
+  BOOST_TEST(error.find("line 1") == 0u);
+  std::istringstream unknown("bogus = 1\n");
+  BOOST_TEST(!t.parse(unknown, error));
 }

@@ -1,6 +1,9 @@
 #include "LogicSequence.h"
 
 #include <algorithm>
+#include <istream>
+
+#include "MBUtils.h"
 
 namespace {
 
@@ -39,6 +42,41 @@ void LogicSequence::add(ConditionKind kind, const LogicCondition& condition) {
   (lead ? a.lead : kind == ConditionKind::Pass ? a.pass : a.fail).push_back(condition);
   last_was_lead_ = lead;
   if (status_ == "no_conditions") status_ = "unevaluated";
+}
+
+bool LogicSequence::parse(std::istream& in, std::string& error) {
+  *this = LogicSequence();
+  size_t line_number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++line_number;
+    const size_t comment = line.find("//");
+    if (comment != std::string::npos) line.resize(comment);
+    line = stripBlankEnds(line);
+    if (line.empty()) continue;
+    const size_t eq = line.find('=');
+    const std::string key =
+        eq == std::string::npos ? line : tolower(stripBlankEnds(line.substr(0, eq)));
+    const std::string text = eq == std::string::npos ? "" : stripBlankEnds(line.substr(eq + 1));
+    if (key != "lead_condition" && key != "pass_condition" && key != "fail_condition") {
+      error = "line " + std::to_string(line_number) + ": expected lead_condition, " +
+              "pass_condition or fail_condition, found: " + line;
+      return false;
+    }
+    LogicParseResult parsed = LogicCondition::parse(text);
+    if (!parsed.ok()) {
+      error = "line " + std::to_string(line_number) + ": " + parsed.error.describe();
+      return false;
+    }
+    add(key == "lead_condition"   ? ConditionKind::Lead
+        : key == "pass_condition" ? ConditionKind::Pass
+                                  : ConditionKind::Fail,
+        *parsed.condition);
+  }
+  if (aspects_.empty()) {
+    error = "no conditions found";
+    return false;
+  }
+  return true;
 }
 
 std::vector<std::string> LogicSequence::variables() const {
