@@ -4,9 +4,12 @@
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <stdexcept>
 #include <vector>
 
@@ -26,58 +29,54 @@ bool sendAll(int fd, const char* p, size_t n) {
   return true;
 }
 
+// The relay process: forwards between the first two connections until either closes.
+[[noreturn]] void relay(int listener, std::vector<char>& buf) {
+  int side[2] = {-1, -1};
+  for (int& fd : side) {
+    fd = ::accept4(listener, nullptr, nullptr, SOCK_CLOEXEC);
+    if (fd < 0) ::_exit(1);
+    const int one = 1;
+    ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+  }
+  for (;;) {
+    pollfd p[2] = {{side[0], POLLIN, 0}, {side[1], POLLIN, 0}};
+    if (::poll(p, 2, -1) < 0) {
+      if (errno == EINTR) continue;
+      ::_exit(1);
+    }
+    for (int i = 0; i < 2; ++i) {
+      if (!p[i].revents) continue;
+      const ssize_t n = ::recv(side[i], buf.data(), buf.size(), 0);
+      if (n <= 0 || !sendAll(side[1 - i], buf.data(), static_cast<size_t>(n))) ::_exit(0);
+    }
+  }
+}
+
 }  // namespace
 
 ByteRelay::ByteRelay() {
-  listener_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  const int listener = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   sockaddr_in addr{};
   addr.sin_family = AF_INET;
   addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   socklen_t len = sizeof addr;
-  if (listener_ < 0 || ::bind(listener_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 ||
-      ::listen(listener_, 4) != 0 ||
-      ::getsockname(listener_, reinterpret_cast<sockaddr*>(&addr), &len) != 0 ||
-      ::pipe(wake_) != 0)
+  if (listener < 0 || ::bind(listener, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 ||
+      ::listen(listener, 4) != 0 ||
+      ::getsockname(listener, reinterpret_cast<sockaddr*>(&addr), &len) != 0)
     throw std::runtime_error("byte relay: cannot listen on loopback");
   port_ = ntohs(addr.sin_port);
-  thread_ = std::thread([this] { run(); });
+  // Allocated before the fork: the child of a threaded process must not allocate.
+  std::vector<char> buf(kChunk);
+  child_ = ::fork();
+  if (child_ == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the benchmark
+    relay(listener, buf);
+  }
+  ::close(listener);
+  if (child_ < 0) throw std::runtime_error("byte relay: cannot fork");
 }
 
 ByteRelay::~ByteRelay() {
-  const char stop = 1;
-  [[maybe_unused]] const ssize_t n = ::write(wake_[1], &stop, 1);
-  thread_.join();
-  ::close(listener_);
-  ::close(wake_[0]);
-  ::close(wake_[1]);
-}
-
-void ByteRelay::run() {
-  int side[2] = {-1, -1};
-  auto finish = [&] {
-    for (int fd : side)
-      if (fd >= 0) ::close(fd);
-  };
-  for (int& fd : side) {
-    pollfd p[2] = {{listener_, POLLIN, 0}, {wake_[0], POLLIN, 0}};
-    if (::poll(p, 2, -1) < 0 || (p[1].revents & POLLIN)) return finish();
-    fd = ::accept4(listener_, nullptr, nullptr, SOCK_CLOEXEC);
-    if (fd < 0) return finish();
-    const int one = 1;
-    ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-  }
-  std::vector<char> buf(kChunk);
-  for (;;) {
-    pollfd p[3] = {{side[0], POLLIN, 0}, {side[1], POLLIN, 0}, {wake_[0], POLLIN, 0}};
-    if (::poll(p, 3, -1) < 0) {
-      if (errno == EINTR) continue;
-      return finish();
-    }
-    if (p[2].revents) return finish();
-    for (int i = 0; i < 2; ++i) {
-      if (!p[i].revents) continue;
-      const ssize_t n = ::recv(side[i], buf.data(), buf.size(), 0);
-      if (n <= 0 || !sendAll(side[1 - i], buf.data(), static_cast<size_t>(n))) return finish();
-    }
-  }
+  ::kill(child_, SIGKILL);
+  ::waitpid(child_, nullptr, 0);
 }

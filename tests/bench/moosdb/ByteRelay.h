@@ -2,15 +2,16 @@
 // first two clients that connect to it, in both directions, without parsing anything. A
 // DB does at least this much work per message (one receive, one send, one wake-up per
 // hop), so "DB figure / relay figure" in the same run says how close the DB comes to what
-// the machine's TCP stack allows, whatever the machine's load at the time.
+// the machine's TCP stack allows, whatever the machine's load at the time. It runs in a
+// process of its own, as a DB does: switching between processes costs more than between
+// threads of one (in this VM, a relay thread inside the benchmark is a third faster).
 #pragma once
 
-#include <atomic>
-#include <thread>
+#include <sys/types.h>
 
 class ByteRelay {
  public:
-  ByteRelay();  // listens on a free loopback port; throws if it cannot
+  ByteRelay();  // listens on a free loopback port and forks the relay; throws if it cannot
   ~ByteRelay();
   ByteRelay(const ByteRelay&) = delete;
   ByteRelay& operator=(const ByteRelay&) = delete;
@@ -18,10 +19,6 @@ class ByteRelay {
   int port() const { return port_; }
 
  private:
-  void run();
-
-  int listener_ = -1;
   int port_ = 0;
-  int wake_[2] = {-1, -1};  // a pipe that tells run() to stop
-  std::thread thread_;
+  pid_t child_ = -1;
 };
