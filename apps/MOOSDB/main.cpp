@@ -37,6 +37,8 @@ Options:
                               off (default 32M; suffixes K, M, G)
   --max_message_size=<bytes>  largest packet accepted from a client (default 64M)
   --listen_host=<address>     address to listen on (default 0.0.0.0)
+  --busy_poll_us=<us>         after handling traffic, keep polling this long before sleeping
+                              (default 0): lower latency at the cost of CPU while busy
   -h, --help                  this text
   -v, --version               version
 Accepted and ignored (original options with no effect here): --moos_suicide_disable,
@@ -62,7 +64,7 @@ int main(int argc, char** argv) {
   moos::db::DBServerOptions options;
   double warp = 1.0;
   std::string port_arg, community_arg, warp_arg, timeout_arg, response_arg, queue_arg, message_arg,
-      host_arg;
+      host_arg, busy_arg;
   bool mission_given = false;
   bool run_name_given = false;
 
@@ -82,7 +84,8 @@ int main(int argc, char** argv) {
                optionValue(arg, "--response", response_arg) ||
                optionValue(arg, "--max_client_queue", queue_arg) ||
                optionValue(arg, "--max_message_size", message_arg) ||
-               optionValue(arg, "--listen_host", host_arg)) {
+               optionValue(arg, "--listen_host", host_arg) ||
+               optionValue(arg, "--busy_poll_us", busy_arg)) {
       continue;
     } else if (arg == "--moos_suicide_disable" || arg == "--moos_no_colour" ||
                arg == "--moos_quiet" || arg == "-s" || arg == "--single_threaded") {
@@ -137,6 +140,12 @@ int main(int argc, char** argv) {
     options.max_message_size = *n;
   }
   if (!host_arg.empty()) options.host = host_arg;
+  if (!busy_arg.empty()) {
+    double us = 0;
+    if (!setNonNegDoubleOnString(us, busy_arg) || us > 1e6)
+      return fail("bad --busy_poll_us value \"" + busy_arg + "\" (0 to 1000000)");
+    options.busy_poll_seconds = us / 1e6;
+  }
 
   SetMOOSTimeWarp(warp);
   char host[256] = {};

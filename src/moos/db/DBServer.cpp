@@ -79,6 +79,7 @@ class DBServer::Impl {
     return o;
   }
   void accept();
+  void runBusyPolling();
   void scheduleSweep();
   void scheduleStatus();
   void shutdown();
@@ -538,6 +539,22 @@ void DBServer::Impl::shutdown() {
   io_.stop();
 }
 
+// Polls without sleeping for busy_poll_seconds after each burst of work, so a reply that
+// comes back within that window finds the loop awake instead of paying a wake-up.
+void DBServer::Impl::runBusyPolling() {
+  const auto window = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(options_.busy_poll_seconds));
+  auto last_work = Clock::now();
+  while (!io_.stopped()) {
+    if (io_.poll() > 0) {
+      last_work = Clock::now();
+    } else if (Clock::now() - last_work > window) {
+      io_.run_one();
+      last_work = Clock::now();
+    }
+  }
+}
+
 void DBServer::Impl::run() {
   signals_.async_wait([this](const boost::system::error_code& ec, int signo) {
     if (ec) return;
@@ -552,7 +569,10 @@ void DBServer::Impl::run() {
   // sweep times it out.
   for (;;) {
     try {
-      io_.run();
+      if (options_.busy_poll_seconds > 0)
+        runBusyPolling();
+      else
+        io_.run();
       return;
     } catch (const std::exception& e) {
       log(std::string("internal error in a handler: ") + e.what() + "; continuing");

@@ -18,6 +18,9 @@ struct DBServerOptions {
   double handshake_timeout = 5.0;       // real seconds for banner + handshake packet
   size_t max_message_size = 64u << 20;  // bytes; larger packets close the connection
   double status_period = 2.0;           // MOOS (warped) seconds between DB_* refreshes
+  // Real seconds the loop keeps polling, awake, after handling something (0 = sleep at
+  // once): lower latency for a core's worth of CPU while traffic is steady.
+  double busy_poll_seconds = 0;
   DBCoreOptions core;
 };
 

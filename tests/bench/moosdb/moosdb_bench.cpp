@@ -395,7 +395,8 @@ int main(int argc, char** argv) {
     else if (a == "-h" || a == "--help") {
       std::cout << "usage: moosdb_bench [--host=127.0.0.1] [--port=N] [--quick] [--only=CASE]\n"
                    "Without --port it starts $MOOSIVP_BIN/MOOSDB on a free port.\n"
-                   "Cases: connect, one_to_one, batch64, fan_in, binary, pingpong, idle, stalled\n";
+                   "Cases: connect, one_to_one, batch64, fan_in, binary, pingpong, busy_poll, idle,\n"
+                   "stalled (busy_poll only when the benchmark starts our DB itself)\n";
       return 0;
     } else {
       std::cerr << "moosdb_bench: unknown argument " << a << "\n";
@@ -440,6 +441,15 @@ int main(int argc, char** argv) {
     result("pingpong_relay_p50_us", relayed.p50_us);
     result("pingpong_relay_p99_us", relayed.p99_us);
     result("pingpong_p50_db_vs_relay", plain.p50_us / relayed.p50_us);
+  }
+  if (run("busy_poll") && db) {
+    // Our DB's opt-in latency mode (docs/moosdb.md), on a second DB of ours.
+    moos::test::MOOSDBProcess busy({"--busy_poll_us=50"});
+    Settings b = s;
+    b.port = busy.port();
+    Latency polled = pingPong(b, iters);
+    result("pingpong_busy_poll50_p50_us", polled.p50_us);
+    result("pingpong_busy_poll50_p99_us", polled.p99_us);
   }
   if (run("idle")) {
     IdleClients idle(s, 100);

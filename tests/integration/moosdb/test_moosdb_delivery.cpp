@@ -4,6 +4,12 @@
 #define BOOST_TEST_MODULE moosdb_delivery
 #include <boost/test/unit_test.hpp>
 
+#include <fstream>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+#include <sys/wait.h>
+#include "TestProcess.h"
 #include "MOOSDBProcess.h"
 #include "WireTestClient.h"
 
@@ -258,4 +264,48 @@ BOOST_AUTO_TEST_CASE(no_loss_no_reordering) {
       only(sub.collect([&](const CMOOSMsg& m) { return m.GetDouble() == n - 1; }, 20), "SEQ");
   BOOST_REQUIRE_EQUAL(got.size(), static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) BOOST_REQUIRE_EQUAL(got[i].GetDouble(), i);
+}
+
+namespace {
+// User + system CPU seconds a process has used (/proc/<pid>/stat fields 14 and 15).
+double cpuSeconds(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::istringstream fields(stat.substr(stat.rfind(')') + 2));
+  std::string f;
+  for (int i = 3; i <= 13; ++i) fields >> f;
+  double utime = 0, stime = 0;
+  fields >> utime >> stime;
+  return (utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+}  // namespace
+
+// --busy_poll_us keeps the loop awake only while traffic flows: delivery is the same, and
+// an idle DB goes back to sleep instead of burning a core.
+BOOST_AUTO_TEST_CASE(busy_polling_delivers_and_sleeps_when_idle) {
+  MOOSDBProcess db({"--busy_poll_us=500"});
+  WireTestClient sub(db.port()), pub(db.port());
+  sub.handshake("sub");
+  pub.handshake("pub");
+  sub.registerVar("BP");
+  sync(sub);
+  for (int i = 0; i < 200; ++i) pub.notify("BP", static_cast<double>(i));
+  const auto got =
+      only(sub.collect([](const CMOOSMsg& m) { return m.GetKey() == "BP" && m.GetDouble() == 199; },
+                       5),
+           "BP");
+  BOOST_REQUIRE_EQUAL(got.size(), 200u);
+  for (size_t i = 0; i < got.size(); ++i) BOOST_TEST(got[i].GetDouble() == static_cast<double>(i));
+  // Over a second without traffic, a DB that kept polling would use about a second of CPU.
+  const double before = cpuSeconds(db.process().pid());
+  std::this_thread::sleep_for(std::chrono::seconds(1));  // the interval measured, not a wait
+  BOOST_TEST(cpuSeconds(db.process().pid()) - before < 0.2);
+}
+
+BOOST_AUTO_TEST_CASE(bad_busy_poll_value_refused) {
+  moos::test::TestProcess bad("MOOSDB", {"--moos_port=0", "--busy_poll_us=soon"});
+  const auto status = bad.waitExit(10);
+  BOOST_REQUIRE(status);
+  BOOST_TEST(WEXITSTATUS(*status) != 0);
+  BOOST_TEST(bad.errorOutput().find("bad --busy_poll_us value") != std::string::npos);
 }
