@@ -1,6 +1,8 @@
 // libFuzzer target for the V10 codec and the DB's pooled decoder: any bytes must be
 // refused or decoded without crashing, both decoders must agree, and whatever decodes must
-// survive an encode/decode round trip unchanged.
+// survive an encode/decode round trip unchanged. The DB's direct-read framing
+// (frameSingleValue) must only claim packets that decode to the head it found, at every
+// cut of the packet.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -30,6 +32,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const bool ok = moos::wire::decodePacket(packet, strict, why);
   moos::db::PacketDecoder pooled;
   check(pooled.decode(packet, why) == ok);
+  for (size_t cut : {packet.size(), packet.size() / 2, packet.size() - 1}) {
+    CMOOSMsg head;
+    size_t value_at = 0;
+    if (!moos::wire::frameSingleValue(packet.substr(0, cut), total, head, value_at)) continue;
+    // Claimed: the value ends the packet and the rest of the packet is a valid message
+    // whenever the value bytes are (any bytes are a valid value).
+    check(value_at <= cut && value_at <= packet.size());
+    head.m_sVal.assign(packet.substr(value_at));
+    check(ok && strict.size() == 1);
+    check(moos::wire::encodePacket(std::vector<CMOOSMsg>{head}) ==
+          moos::wire::encodePacket(strict));
+  }
   if (!ok) return 0;
   // Messages are compared through their encodings: a NaN double must compare equal to itself.
   auto view = pooled.messages();
