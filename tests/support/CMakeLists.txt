@@ -4,3 +4,5 @@ add_library(moos_test_support STATIC TestProcess.cpp MOOSDBProcess.cpp WireTestC
                                      OutOfTreeBuild.cpp)
 target_include_directories(moos_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(moos_test_support PUBLIC moos_wire moos_util PRIVATE project_warnings)
+# The original MOOSDB's recorded behaviour served to one client (wire vectors).
+target_sources(moos_test_support PRIVATE RecordedMOOSDB.cpp)

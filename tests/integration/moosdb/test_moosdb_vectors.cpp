@@ -6,49 +6,19 @@
 // the filter) is named where it applies.
 #define BOOST_TEST_MODULE moosdb_vectors
 #include <boost/test/unit_test.hpp>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "MOOSDBProcess.h"
+#include "RecordedMOOSDB.h"
 #include "WireCodec.h"
 #include "WireTestClient.h"
 
+using moos::test::loadWireVector;
 using moos::test::MOOSDBProcess;
 using moos::test::WireTestClient;
-namespace fs = std::filesystem;
+using moos::test::WireVectorChunk;
 
 namespace {
-
-struct Chunk {
-  bool from_client = false;
-  int number = 0;
-  std::string bytes;
-};
-
-std::vector<Chunk> loadVector(const std::string& file) {
-  const char* shared = std::getenv("MOOSIVP_SHARED");
-  const fs::path path =
-      fs::path(shared ? shared : "../shared") / "spec" / "moos-wire-vectors" / file;
-  std::ifstream in(path);
-  BOOST_REQUIRE_MESSAGE(in, "cannot read " << path);
-  std::vector<Chunk> chunks;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("@ ", 0) == 0) {
-      Chunk c;
-      c.from_client = line.find("C->S") != std::string::npos;
-      c.number = std::atoi(line.c_str() + line.find("chunk=") + 6);
-      chunks.push_back(c);
-    } else if (!line.empty() && line[0] != '#' && !chunks.empty()) {
-      std::istringstream hex(line);
-      std::string byte;
-      while (hex >> byte) chunks.back().bytes += static_cast<char>(std::stoi(byte, nullptr, 16));
-    }
-  }
-  return chunks;
-}
 
 bool describesTheDB(const CMOOSMsg& m) { return m.GetKey().rfind("DB_", 0) == 0; }
 
@@ -80,7 +50,7 @@ void replay(const std::string& file,
             const std::function<void(int, std::vector<std::string>&)>& adjust = {}) {
   MOOSDBProcess db({"--moos_community=wiretest"});
   WireTestClient c(db.port());
-  for (const Chunk& chunk : loadVector(file)) {
+  for (const WireVectorChunk& chunk : loadWireVector(file)) {
     if (chunk.from_client) {
       c.sendRaw(chunk.bytes);
       continue;
@@ -114,7 +84,7 @@ void replayStream(const std::string& file) {
     for (const CMOOSMsg& m : msgs)
       if (m.GetMsgType() != MOOS_TIMING && !describesTheDB(m)) into.push_back(describe(m));
   };
-  for (const Chunk& chunk : loadVector(file)) {
+  for (const WireVectorChunk& chunk : loadWireVector(file)) {
     if (chunk.from_client) {
       c.sendRaw(chunk.bytes);
     } else {
@@ -158,8 +128,8 @@ BOOST_AUTO_TEST_CASE(sync_server_requests_and_command) {
 BOOST_AUTO_TEST_CASE(duplicate_name) {
   MOOSDBProcess db({"--moos_community=wiretest"});
   WireTestClient first(db.port()), second(db.port());
-  const auto a = loadVector("11-duplicate-name-first.hex");
-  const auto b = loadVector("12-duplicate-name-poisoned.hex");
+  const auto a = loadWireVector("11-duplicate-name-first.hex");
+  const auto b = loadWireVector("12-duplicate-name-poisoned.hex");
   first.sendRaw(a[0].bytes + a[1].bytes);
   BOOST_REQUIRE(first.receivePacket(5));
   second.sendRaw(b[0].bytes + b[1].bytes);
