@@ -5,3 +5,7 @@ foreach(t test_moosdb_delivery test_moosdb_clients test_moosdb_bad_peers test_mo
                  TIMEOUT 120)
   add_dependencies(${t} MOOSDB)
 endforeach()
+# Our client programs against the original MOOSDB as recorded in the wire vectors.
+moos_unit_test(test_clients_vs_recorded_db SOURCES test_clients_vs_recorded_db.cpp
+               LIBS moos_test_support LABELS "integration;moosdb" TIMEOUT 120)
+add_dependencies(test_clients_vs_recorded_db uXMS uPokeDB uClientTestApp)
