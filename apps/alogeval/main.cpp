@@ -1,12 +1,9 @@
 // alogeval: apply pMissionEval-style test criteria to a finished mission's .alog file.
-#include <algorithm>
 #include <fstream>
 #include <iostream>
-#include <ostream>
 #include <string>
 
-#include "AlogReader.h"
-#include "LogicSequence.h"
+#include "AlogEvaluation.h"
 #include "ToolCommandLine.h"
 
 namespace {
@@ -44,44 +41,6 @@ constexpr ToolInfo kTool{"alogeval", kUsage};
 bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() &&
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-void printConditions(std::ostream& os, const char* label, const std::vector<LogicCondition>& cs) {
-  os << label << " Conditions: ";
-  if (cs.empty()) os << "(none)";
-  for (size_t i = 0; i < cs.size(); ++i)
-    os << (i ? ", " : "") << "(" << i + 1 << ") " << cs[i].text();
-  os << "\n";
-}
-
-// The test structure and where it stands (--show_seq).
-void printSequence(std::ostream& os, const LogicSequence& sequence) {
-  auto yes = [](bool b) { return b ? "true" : "false"; };
-  const auto& aspects = sequence.aspects();
-  os << "BEGIN ALogEvaluator LogicTestSequence ======\n";
-  os << "LogicTestSequence: Total Aspects:" << aspects.size() << "\n";
-  os << "Enabled: true\nEvaluated: " << yes(sequence.evaluated())
-     << "\nSatisfied: " << yes(sequence.satisfied()) << "\nStatus: " << gradeText(sequence.grade())
-     << "\n";
-  for (size_t i = 0; i < aspects.size(); ++i) {
-    const LogicSequence::Aspect& a = aspects[i];
-    os << "++++++ aspect[" << i << "] ++++++\n";
-    printConditions(os, "Lead", a.lead);
-    printConditions(os, "Pass", a.pass);
-    printConditions(os, "Fail", a.fail);
-    os << "Enabled(true), Evaluated(" << yes(a.grade != MissionGrade::Pending) << "), Satisfied("
-       << yes(a.grade == MissionGrade::Pass) << "), Status(" << gradeText(a.grade) << ")\n";
-  }
-  os << "END ALogEvaluator LogicTestSequence ======\n";
-}
-
-// How many aspects are graded (they are, in order): the index --verbose reports, one past
-// the failed aspect once one has failed.
-size_t gradedAspects(const LogicSequence& sequence) {
-  const auto& aspects = sequence.aspects();
-  return static_cast<size_t>(std::count_if(
-      aspects.begin(), aspects.end(),
-      [](const LogicSequence::Aspect& a) { return a.grade != MissionGrade::Pending; }));
 }
 
 }  // namespace
@@ -122,34 +81,9 @@ int main(int argc, char** argv) {
     std::cerr << "alogeval: " << test_file << ": " << error << "\n";
     return 5;
   }
-  if (show_seq) printSequence(std::cout, sequence);
-
-  const std::vector<std::string> vars = sequence.variables();
-  LogicValueMap values;
-  if (verbose) std::cout << "BEGIN ALogEvaluator: Handling ALog File:\n";
-  AlogEntry entry;
-  while (!sequence.evaluated() && reader.nextEntry(entry)) {
-    const std::string var(entry.var);
-    if (std::find(vars.begin(), vars.end(), var) == vars.end()) continue;
-    const std::string value(trimmedValue(entry));
-    if (double number = 0; numericValue(entry, number)) {
-      values.set(var, number);
-    } else {
-      values.set(var, value);
-    }
-    sequence.update(values);
-    if (verbose) {
-      std::cout << "  " << entry.time << "    " << var << "  " << value << "  ["
-                << (sequence.evaluated() ? "true" : "false") << ","
-                << (sequence.satisfied() ? "true" : "false") << "] (" << gradedAspects(sequence)
-                << ")\n";
-    }
-  }
-  if (verbose) {
-    if (sequence.evaluated()) std::cout << "EVALUATION COMPLETE\n";
-    std::cout << "END  ALogEvaluator: Handling ALog File\n";
-  }
-  if (show_seq) printSequence(std::cout, sequence);
+  if (show_seq) printSequenceReport(std::cout, sequence);
+  evaluateAlog(reader, sequence, verbose ? &std::cout : nullptr);
+  if (show_seq) printSequenceReport(std::cout, sequence);
   if (verbose || show_seq)
     std::cout << "Result: pass=" << (sequence.satisfied() ? "true" : "false") << "\n";
   if (reportInputDamage(kTool, reader)) return 5;

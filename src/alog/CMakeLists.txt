@@ -1,6 +1,7 @@
 add_library(alog STATIC
   AlogCatenator.cpp
   AlogClipper.cpp
+  AlogEvaluation.cpp
   CollisionTally.cpp
   AlogEntry.cpp
   FilterReport.cpp
