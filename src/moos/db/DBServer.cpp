@@ -230,33 +230,38 @@ class Connection : public std::enable_shared_from_this<Connection> {
       server_.pauseReading(shared_from_this());
       return;
     }
-    // Storage grown for a big packet goes back once it is consumed (no read is pending now),
-    // so idle clients do not each hold their largest packet's worth of memory.
+    // The replies go out before the next read is started: Asio tries that read at once, and
+    // the system call (which finds nothing, as a rule) would delay them.
     auto self = shared_from_this();
+    auto then = [self](bool more) {
+      self->server_.flushAll();
+      if (more) self->read();
+    };
     if (direct_) {
       std::string& value = direct_msg_.m_sVal;
-      socket_.async_read_some(asio::buffer(value.data() + direct_filled_,
-                                           value.size() - direct_filled_),
-                              [self](const boost::system::error_code& ec, size_t n) {
-                                self->onDirectRead(ec, n);
-                                self->server_.flushAll();
-                              });
+      socket_.async_read_some(
+          asio::buffer(value.data() + direct_filled_, value.size() - direct_filled_),
+          [self, then](const boost::system::error_code& ec, size_t n) {
+            then(self->onDirectRead(ec, n));
+          });
       return;
     }
+    // Storage grown for a big packet goes back once it is consumed (no read is pending now),
+    // so idle clients do not each hold their largest packet's worth of memory.
     in_.shrinkIfIdle(kIdleBufferKeep);
     in_.reserve(kReadChunk, want_);
     socket_.async_read_some(asio::buffer(in_.tail(), in_.freeSpace()),
-                            [self](const boost::system::error_code& ec, size_t n) {
-                              self->onRead(ec, n);
-                              self->server_.flushAll();
+                            [self, then](const boost::system::error_code& ec, size_t n) {
+                              then(self->onRead(ec, n));
                             });
   }
 
-  void onRead(const boost::system::error_code& ec, size_t n) {
-    if (closed_) return;
+  // Each returns whether to read on.
+  bool onRead(const boost::system::error_code& ec, size_t n) {
+    if (closed_) return false;
     if (ec) {
       close(ec == asio::error::eof ? "peer closed the connection" : "read failed: " + ec.message());
-      return;
+      return false;
     }
     in_.filled(n);
     last_heard_ = Clock::now();
@@ -265,14 +270,14 @@ class Connection : public std::enable_shared_from_this<Connection> {
       in_.clear();  // a refused peer's bytes are read only to notice its EOF
     else
       consume();
-    if (!closed_) read();
+    return !closed_;
   }
 
-  void onDirectRead(const boost::system::error_code& ec, size_t n) {
-    if (closed_) return;
+  bool onDirectRead(const boost::system::error_code& ec, size_t n) {
+    if (closed_) return false;
     if (ec) {
       close(ec == asio::error::eof ? "peer closed the connection" : "read failed: " + ec.message());
-      return;
+      return false;
     }
     last_heard_ = Clock::now();
     direct_filled_ += n;
@@ -281,7 +286,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
       server_.core().handlePacket(id_, std::span<CMOOSMsg>(&direct_msg_, 1),
                                   server_.core().now());
     }
-    read();
+    return true;
   }
 
   // A large packet of one message whose value ends it (the usual shape of a big binary
