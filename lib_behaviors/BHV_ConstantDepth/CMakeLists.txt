@@ -1,0 +1,1 @@
+moos_behavior(BHV_ConstantDepth BHV_ConstantDepth.cpp)

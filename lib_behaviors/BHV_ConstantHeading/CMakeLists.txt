@@ -1,0 +1,1 @@
+moos_behavior(BHV_ConstantHeading BHV_ConstantHeading.cpp)

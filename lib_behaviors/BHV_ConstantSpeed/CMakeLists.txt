@@ -1,0 +1,1 @@
+moos_behavior(BHV_ConstantSpeed BHV_ConstantSpeed.cpp)

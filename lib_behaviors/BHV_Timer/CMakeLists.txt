@@ -1,0 +1,1 @@
+moos_behavior(BHV_Timer BHV_Timer.cpp)
