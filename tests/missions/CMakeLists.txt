@@ -9,10 +9,15 @@ foreach(p pNodeReporter BHV_Waypoint)
   endif()
 endforeach()
 
+# What every mission test shares (MissionHarness.h).
+add_library(mission_harness STATIC MissionHarness.cpp)
+target_include_directories(mission_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mission_harness PUBLIC moos_test_support Boost::unit_test_framework
+                      PRIVATE project_warnings)
+target_compile_definitions(mission_harness PUBLIC BOOST_TEST_DYN_LINK)
+
 add_executable(test_alpha_mission test_alpha_mission.cpp)
-target_link_libraries(test_alpha_mission PRIVATE moos_test_support Boost::unit_test_framework
-                      project_warnings)
-target_compile_definitions(test_alpha_mission PRIVATE BOOST_TEST_DYN_LINK)
+target_link_libraries(test_alpha_mission PRIVATE mission_harness project_warnings)
 set_target_properties(test_alpha_mission PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${CMAKE_BINARY_DIR}/tests)
 add_dependencies(test_alpha_mission ${ALPHA_MISSION_PROGRAMS})

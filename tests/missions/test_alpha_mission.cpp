@@ -24,92 +24,17 @@
 #include <vector>
 
 #include "MOOSTime.h"
-#include "TestProcess.h"
-#include "WireTestClient.h"
+#include "MissionHarness.h"
 
-namespace fs = std::filesystem;
 using moos::test::TestProcess;
 using moos::test::WireTestClient;
+using namespace mission_test;
 
 namespace {
-
-struct Entry {
-  double time = 0;
-  std::string var;
-  std::string val;
-};
 
 struct Point {
   double x = 0, y = 0;
 };
-
-std::string env(const char* name) {
-  const char* v = std::getenv(name);
-  return v ? v : "";
-}
-
-std::string sourceDir() { return env("MOOSIVP_SOURCE"); }
-
-// A fresh folder under the system's temporary directory, removed at the end of the test.
-struct TempDir {
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "alpha_test.XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path = tmpl;
-  }
-  ~TempDir() {
-    if (std::getenv("KEEP_MISSION_DIRS") == nullptr) {
-      std::error_code ec;
-      fs::remove_all(path, ec);
-    }
-  }
-  std::string path;
-};
-
-// Stops a launcher on every way out of a test, giving it time to stop its own children
-// (pAntler signals each app and waits for it) before anything is SIGKILLed.
-struct StopGuard {
-  TestProcess& process;
-  ~StopGuard() {
-    if (process.running()) process.stop(15, 20);
-  }
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string findAlog(const std::string& dir) {
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.path().extension() == ".alog") return e.path().string();
-  return "";
-}
-
-// The log's entries for `vars`, sorted by time, read with our aloggrep.
-std::vector<Entry> readLog(const std::string& alog, const std::vector<std::string>& vars) {
-  std::vector<std::string> args{alog};
-  args.insert(args.end(), vars.begin(), vars.end());
-  args.insert(args.end(), {"-s", "-q", "--format=time:var:val"});
-  TestProcess grep("aloggrep", args);
-  BOOST_REQUIRE(grep.waitExit(60).has_value());
-  std::vector<Entry> out;
-  std::istringstream in(grep.output());
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream ls(line);
-    Entry e;
-    if (!(ls >> e.time >> e.var)) continue;
-    std::getline(ls, e.val);
-    const auto b = e.val.find_first_not_of(" \t");
-    const auto t = e.val.find_last_not_of(" \t");
-    e.val = b == std::string::npos ? "" : e.val.substr(b, t - b + 1);
-    out.push_back(e);
-  }
-  return out;
-}
 
 Point parsePoint(const std::string& s) {
   Point p;
@@ -133,13 +58,13 @@ std::vector<std::string> twice(const std::vector<std::string>& pts) {
 
 // Our mission: WPT_HIT (the point) then WPT_HIT_POS (the vehicle) per arrival;
 // RETURN_HOME_POS per arrival home. Checks the order, the radii, home, DRIVE, no error.
-void checkOurMission(const std::vector<Entry>& log, const std::vector<std::string>& expected,
+void checkOurMission(const std::vector<LogEntry>& log, const std::vector<std::string>& expected,
                      size_t expected_homecomings) {
   std::vector<std::string> hits;
   std::string last_hit;
   size_t homecomings = 0;
   std::string helm_state, result;
-  for (const Entry& e : log) {
+  for (const LogEntry& e : log) {
     if (e.var == "WPT_HIT") {
       last_hit = e.val;
       hits.push_back(e.val);
@@ -208,59 +133,6 @@ int portOf(const std::string& launch_output) {
   return std::stoi(m[1]);
 }
 
-// Collects mail until `done` holds for one message or time runs out; true if it held.
-bool waitFor(WireTestClient& c, const std::function<bool(const CMOOSMsg&)>& done,
-             double timeout_s) {
-  const double end = MOOSLocalTime() + timeout_s;
-  double last_beat = 0;
-  while (MOOSLocalTime() < end) {
-    // A client that stays silent is dropped by the DB, as a real client's comms tick keeps
-    // it alive.
-    if (MOOSLocalTime() - last_beat > 0.2) {
-      c.timing();
-      last_beat = MOOSLocalTime();
-    }
-    auto packet = c.receivePacket(0.1);
-    if (!packet) {
-      if (c.closed()) {
-        BOOST_TEST_MESSAGE("the MOOSDB closed the test's connection");
-        return false;
-      }
-      continue;
-    }
-    for (const CMOOSMsg& m : *packet)
-      if (done(m)) return true;
-  }
-  return false;
-}
-
-// Connects a wire client to the DB on `port`, retrying while it starts.
-std::unique_ptr<WireTestClient> connectTo(int port, const std::string& name) {
-  const double end = MOOSLocalTime() + 20;
-  while (MOOSLocalTime() < end) {
-    try {
-      auto c = std::make_unique<WireTestClient>(port);
-      CMOOSMsg w = c->handshake(name);
-      if (w.GetKey() != "POISON") return c;
-    } catch (const std::exception&) {
-    }
-    usleep(100000);
-  }
-  BOOST_FAIL("could not connect to the MOOSDB on port " << port);
-  return nullptr;
-}
-
-// Pokes through uPokeDB with the mission file, as a user would: its time stamps follow the
-// mission's warp (a client stamping unwarped time would be ignored as stale).
-void poke(const std::string& mission_file, const std::vector<std::string>& pairs) {
-  std::vector<std::string> args{mission_file};
-  args.insert(args.end(), pairs.begin(), pairs.end());
-  TestProcess p("uPokeDB", args);
-  auto status = p.waitExit(20);
-  BOOST_REQUIRE_MESSAGE(status && WIFEXITED(*status) && WEXITSTATUS(*status) == 0,
-                        "uPokeDB failed: " << p.output() << p.errorOutput());
-}
-
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(alpha_warp20) { runOurAlpha("20", 240); }
@@ -313,7 +185,7 @@ BOOST_AUTO_TEST_CASE(alpha_return_mid_survey) {
   // Between the RETURN poke and the first arrival home: no waypoint of the survey.
   bool returning = false, home = false;
   size_t hits_before = 0;
-  for (const Entry& e : log) {
+  for (const LogEntry& e : log) {
     if (!home && e.var == "WPT_HIT") {
       BOOST_CHECK_MESSAGE(!returning, "waypoint " << e.val << " hit while returning");
       ++hits_before;
@@ -331,34 +203,11 @@ BOOST_AUTO_TEST_CASE(alpha_return_mid_survey) {
 // behavior's endflag MISSION = complete.
 BOOST_AUTO_TEST_CASE(alpha_fixture_files) {
   TempDir dir;
-  const std::string fixture = env("MOOSIVP_SHARED") + "/fixtures/missions/s1_alpha";
-  {
-    std::ifstream in(fixture + "/alpha.moos");
-    BOOST_REQUIRE(in.good());
-    std::ofstream out(dir.path + "/alpha.moos");
-    std::string line;
-    while (std::getline(in, line))
-      if (line.find("pMarineViewer") == std::string::npos ||
-          line.find("Run") == std::string::npos)
-        out << line << "\n";
-  }
-  fs::copy_file(fixture + "/alpha.bhv", dir.path + "/alpha.bhv");
-
-  int port = 0;
-  {
-    TestProcess py("/usr/bin/env",
-                   {"python3", "-c",
-                    "import socket; s=socket.socket(); s.bind(('127.0.0.1',0)); "
-                    "print(s.getsockname()[1])"});
-    BOOST_REQUIRE(py.waitExit(10).has_value());
-    port = std::stoi(py.output());
-  }
+  const std::string moos_file = copyFixtureMission("s1_alpha", dir.path, {"pMarineViewer"});
+  const int port = freePort();
   const std::string community = "alpha_fixture_" + std::to_string(getpid());
-  TestProcess antler("/bin/sh",
-                     {"-c", "cd '" + dir.path + "' && exec '" + moos::test::binaryPath("pAntler") +
-                                "' alpha.moos --MOOSTimeWarp=20 --ServerPort=" +
-                                std::to_string(port) + " --Community=" + community});
-  StopGuard guard{antler};
+  auto antler = startAntler(dir.path, moos_file, "20", port, community);
+  StopGuard guard{*antler};
   auto c = connectTo(port, "alpha_test_commander");
   c->registerVar("IVPHELM_STATE");
   c->registerVar("MISSION");
@@ -370,7 +219,7 @@ BOOST_AUTO_TEST_CASE(alpha_fixture_files) {
     return m.GetKey() == "MISSION" && m.GetString() == "complete";
   }, 200);
   c.reset();
-  antler.stop(15, 15);
+  antler->stop(15, 15);
   BOOST_REQUIRE_MESSAGE(complete, "MISSION = complete never came");
 
   const std::string alog = findAlog(dir.path);
@@ -382,7 +231,7 @@ BOOST_AUTO_TEST_CASE(alpha_fixture_files) {
   std::string helm_state;
   bool have_x = false;
   double nav_x = 0;
-  for (const Entry& e : readLog(alog, {"PREV", "NAV_X", "NAV_Y", "IVPHELM_STATE", "BHV_ERROR",
+  for (const LogEntry& e : readLog(alog, {"PREV", "NAV_X", "NAV_Y", "IVPHELM_STATE", "BHV_ERROR",
                                        "MISSION"})) {
     if (e.var == "PREV") reached.push_back(e.val);
     else if (e.var == "NAV_X") nav_x = std::stod(e.val), have_x = true;

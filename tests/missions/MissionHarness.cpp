@@ -1,0 +1,183 @@
+#include "MissionHarness.h"
+
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <boost/test/unit_test.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "MOOSTime.h"
+
+namespace fs = std::filesystem;
+using moos::test::TestProcess;
+using moos::test::WireTestClient;
+
+namespace mission_test {
+
+std::string env(const char* name) {
+  const char* v = std::getenv(name);
+  return v ? v : "";
+}
+
+std::string sourceDir() { return env("MOOSIVP_SOURCE"); }
+
+std::string fixtureDir(const std::string& mission) {
+  return env("MOOSIVP_SHARED") + "/fixtures/missions/" + mission;
+}
+
+TempDir::TempDir() {
+  std::string tmpl = (fs::temp_directory_path() / "mission_test.XXXXXX").string();
+  if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
+  path = tmpl;
+}
+
+TempDir::~TempDir() {
+  if (std::getenv("KEEP_MISSION_DIRS") == nullptr) {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+}
+
+StopGuard::~StopGuard() {
+  if (process.running()) process.stop(15, 20);
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int freePort() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof addr;
+  const bool ok = fd >= 0 && ::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0 &&
+                  ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) == 0;
+  if (fd >= 0) ::close(fd);
+  BOOST_REQUIRE_MESSAGE(ok, "no free port");
+  return ntohs(addr.sin_port);
+}
+
+std::string copyFixtureMission(const std::string& mission, const std::string& dir,
+                               const std::vector<std::string>& left_out) {
+  std::string moos_name;
+  for (const auto& e : fs::directory_iterator(fixtureDir(mission))) {
+    const fs::path to = fs::path(dir) / e.path().filename();
+    if (e.path().extension() != ".moos") {
+      fs::copy_file(e.path(), to);
+      continue;
+    }
+    moos_name = e.path().filename().string();
+    std::ifstream in(e.path());
+    std::ofstream out(to);
+    std::string line;
+    while (std::getline(in, line)) {
+      bool drop = false;
+      for (const std::string& program : left_out)
+        drop = drop || (line.find("Run") != std::string::npos &&
+                        line.find(program) != std::string::npos);
+      if (!drop) out << line << "\n";
+    }
+  }
+  BOOST_REQUIRE_MESSAGE(!moos_name.empty(), "no .moos file in fixture " << mission);
+  return moos_name;
+}
+
+std::unique_ptr<TestProcess> startAntler(const std::string& dir, const std::string& moos_file,
+                                         const std::string& warp, int port,
+                                         const std::string& community) {
+  return std::make_unique<TestProcess>(
+      "/bin/sh", std::vector<std::string>{
+                     "-c", "cd '" + dir + "' && exec '" + moos::test::binaryPath("pAntler") +
+                               "' " + moos_file + " --MOOSTimeWarp=" + warp +
+                               " --ServerPort=" + std::to_string(port) +
+                               " --Community=" + community});
+}
+
+std::unique_ptr<WireTestClient> connectTo(int port, const std::string& name) {
+  const double end = MOOSLocalTime() + 20;
+  while (MOOSLocalTime() < end) {
+    try {
+      auto c = std::make_unique<WireTestClient>(port);
+      CMOOSMsg w = c->handshake(name);
+      if (w.GetKey() != "POISON") return c;
+    } catch (const std::exception&) {
+    }
+    usleep(100000);  // the DB is starting: nothing to wait on but time
+  }
+  BOOST_FAIL("could not connect to the MOOSDB on port " << port);
+  return nullptr;
+}
+
+bool waitFor(WireTestClient& c, const std::function<bool(const CMOOSMsg&)>& done,
+             double timeout_s) {
+  const double end = MOOSLocalTime() + timeout_s;
+  double last_beat = 0;
+  while (MOOSLocalTime() < end) {
+    // A client that stays silent is dropped by the DB, as a real client's comms tick keeps
+    // it alive.
+    if (MOOSLocalTime() - last_beat > 0.2) {
+      c.timing();
+      last_beat = MOOSLocalTime();
+    }
+    auto packet = c.receivePacket(0.1);
+    if (!packet) {
+      if (c.closed()) {
+        BOOST_TEST_MESSAGE("the MOOSDB closed the test's connection");
+        return false;
+      }
+      continue;
+    }
+    for (const CMOOSMsg& m : *packet)
+      if (done(m)) return true;
+  }
+  return false;
+}
+
+void poke(const std::string& mission_file, const std::vector<std::string>& pairs) {
+  std::vector<std::string> args{mission_file};
+  args.insert(args.end(), pairs.begin(), pairs.end());
+  TestProcess p("uPokeDB", args);
+  auto status = p.waitExit(20);
+  BOOST_REQUIRE_MESSAGE(status && WIFEXITED(*status) && WEXITSTATUS(*status) == 0,
+                        "uPokeDB failed: " << p.output() << p.errorOutput());
+}
+
+std::string findAlog(const std::string& dir) {
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.path().extension() == ".alog") return e.path().string();
+  return "";
+}
+
+std::vector<LogEntry> readLog(const std::string& alog, const std::vector<std::string>& vars) {
+  std::vector<std::string> args{alog};
+  args.insert(args.end(), vars.begin(), vars.end());
+  args.insert(args.end(), {"-s", "-q", "--format=time:var:val"});
+  TestProcess grep("aloggrep", args);
+  BOOST_REQUIRE(grep.waitExit(60).has_value());
+  std::vector<LogEntry> out;
+  std::istringstream in(grep.output());
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    LogEntry e;
+    if (!(ls >> e.time >> e.var)) continue;
+    std::getline(ls, e.val);
+    const auto b = e.val.find_first_not_of(" \t");
+    const auto t = e.val.find_last_not_of(" \t");
+    e.val = b == std::string::npos ? "" : e.val.substr(b, t - b + 1);
+    out.push_back(e);
+  }
+  return out;
+}
+
+}  // namespace mission_test

@@ -1,0 +1,71 @@
+// What the mission tests share: a scratch folder per run, a launcher stopped on every way
+// out, a free port, the real fixture missions copied with their viewer left out, a wire
+// client that waits for a condition on the DB, pokes through uPokeDB, and the run's .alog
+// read back with our aloggrep.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "MOOSMsg.h"
+#include "TestProcess.h"
+#include "WireTestClient.h"
+
+namespace mission_test {
+
+std::string env(const char* name);  // "" when unset
+std::string sourceDir();           // $MOOSIVP_SOURCE
+std::string fixtureDir(const std::string& mission);  // $MOOSIVP_SHARED/fixtures/missions/<m>
+
+// A fresh folder under the system's temporary directory, removed at the end of the test
+// (kept when KEEP_MISSION_DIRS is set, for a look at a failed run).
+struct TempDir {
+  TempDir();
+  ~TempDir();
+  std::string path;
+};
+
+// Stops a launcher on every way out of a test, giving it time to stop its own children
+// (pAntler signals each app and waits for it) before anything is SIGKILLed.
+struct StopGuard {
+  moos::test::TestProcess& process;
+  ~StopGuard();
+};
+
+std::string slurp(const std::string& path);
+// A TCP port nobody listens on now (the kernel's pick, released again).
+int freePort();
+
+// Copies the fixture mission's files into `dir`: every file of the folder, the .moos
+// without the Run lines of `left_out` (GUI apps). Returns the .moos file's name.
+std::string copyFixtureMission(const std::string& mission, const std::string& dir,
+                               const std::vector<std::string>& left_out);
+
+// pAntler on `moos_file` in `dir` at `warp`, on `port` and `community` (its overloads).
+std::unique_ptr<moos::test::TestProcess> startAntler(const std::string& dir,
+                                                     const std::string& moos_file,
+                                                     const std::string& warp, int port,
+                                                     const std::string& community);
+
+// Connects a wire client to the DB on `port`, retrying while it starts.
+std::unique_ptr<moos::test::WireTestClient> connectTo(int port, const std::string& name);
+// Collects mail (keeping the connection alive) until `done` holds for one message or time
+// runs out; true if it held.
+bool waitFor(moos::test::WireTestClient& c, const std::function<bool(const CMOOSMsg&)>& done,
+             double timeout_s);
+// Pokes through uPokeDB with the mission file, as a user would: its time stamps follow the
+// mission's warp (a client stamping unwarped time would be ignored as stale).
+void poke(const std::string& mission_file, const std::vector<std::string>& pairs);
+
+struct LogEntry {
+  double time = 0;
+  std::string var;
+  std::string val;
+};
+std::string findAlog(const std::string& dir);
+// The log's entries for `vars`, sorted by time, read with our aloggrep.
+std::vector<LogEntry> readLog(const std::string& alog, const std::vector<std::string>& vars);
+
+}  // namespace mission_test
