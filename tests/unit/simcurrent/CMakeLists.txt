@@ -1,0 +1,5 @@
+# uSimCurrent: the current field file and lookup, and the app through InProcessComms.
+moos_unit_test(test_current_field SOURCES test_current_field.cpp LIBS current_field
+               LABELS unit simcurrent)
+moos_unit_test(test_usimcurrent_app SOURCES test_usimcurrent_app.cpp LIBS usimcurrent_app
+               LABELS unit simcurrent)
