@@ -1,0 +1,6 @@
+# The uTimerScript engine with a fake clock (src/timerscript), and the app class through
+# InProcessComms (apps/uTimerScript): no MOOSDB.
+moos_unit_test(test_timerscript_parts SOURCES test_timerscript_parts.cpp LIBS timerscript
+               LABELS unit timerscript)
+moos_unit_test(test_timerscript_engine SOURCES test_timerscript_engine.cpp LIBS timerscript
+               LABELS unit timerscript)
