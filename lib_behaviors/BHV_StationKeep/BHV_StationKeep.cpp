@@ -1,0 +1,162 @@
+#include "BHV_StationKeep.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "AngleUtils.h"
+#include "BuildUtils.h"
+#include "GeomUtils.h"
+#include "MBUtils.h"
+#include "OF_Coupler.h"
+#include "ShapePatterns.h"
+#include "XYFormatUtils.h"
+#include "ZAIC_PEAK.h"
+
+namespace {
+// Vertices of the rendered circles: round enough to read as circles in a viewer.
+constexpr unsigned int kCircleVertices = 36;
+// Width over which the speed preference falls from its summit to nothing.
+constexpr double kSpeedBaseWidth = 1.0;
+}  // namespace
+
+BHV_StationKeep::BHV_StationKeep(IvPDomain domain) : IvPBehavior(domain) {
+  IvPBehavior::setParam("name", "station-keep");
+  m_domain = subDomain(m_domain, "course,speed");
+  addInfoVars("NAV_X, NAV_Y");
+  // Listing 35.15's defaults; the user's visual_hints come later and win.
+  m_hints.set("vertex_size=1, edge_color=light_blue, edge_size=1, label_color=white");
+  m_hints.set("vertex_color=red");
+}
+
+bool BHV_StationKeep::setParam(std::string param, std::string value) {
+  param = tolower(stripBlankEnds(param));
+  value = stripBlankEnds(value);
+  if (param == "station_pt") {
+    if (tolower(value) == "present_position") {
+      m_station.requestPresentPosition();
+      return true;
+    }
+    const XYPoint pt = string_to_point(value);
+    if (!pt.valid()) return false;
+    m_station.setFixed(pt.x(), pt.y());
+    return true;
+  }
+  if (param == "center_activate") {
+    bool v = false;
+    if (!setBooleanOnString(v, value)) return false;
+    m_station.setCenterActivate(v);
+    return true;
+  }
+  if (param == "inner_radius") return setNonNegDoubleOnString(m_speed.inner_radius, value);
+  if (param == "outer_radius") return setNonNegDoubleOnString(m_speed.outer_radius, value);
+  if (param == "outer_speed") return setNonNegDoubleOnString(m_speed.outer_speed, value);
+  if (param == "transit_speed") return setNonNegDoubleOnString(m_speed.transit_speed, value);
+  if (param == "swing_time") {
+    double secs = 0;
+    if (!setDoubleOnString(secs, value) || !std::isfinite(secs)) return false;
+    m_station.setSwingTime(secs);
+    return true;
+  }
+  if (param == "hibernation_radius") {
+    double r = 0;
+    if (!setDoubleOnString(r, value) || !std::isfinite(r)) return false;
+    m_hibernation_radius = r;
+    return true;
+  }
+  if (param == "visual_hints") return m_hints.set(value);
+  return false;
+}
+
+IvPFunction* BHV_StationKeep::onRunState() {
+  const double now = getBufferCurrTime();
+  if (!m_activated) {
+    m_station.activate();
+    m_passive.reset();
+    m_activated = true;
+  }
+  bool okx = false;
+  bool oky = false;
+  const double osx = getBufferDoubleVal("NAV_X", okx);
+  const double osy = getBufferDoubleVal("NAV_Y", oky);
+  if (!okx || !oky) {
+    postWMessage("No ownship X/Y info in info_buffer.");
+    return nullptr;
+  }
+  const auto station = m_station.update(now, osx, osy);
+  if (!station) {
+    postWMessage("STATION_POINT_NOT_SET");
+    return nullptr;
+  }
+  m_speed.reconcile();
+  std::tie(m_sx, m_sy) = *station;
+  const double range = distPointToPoint(osx, osy, m_sx, m_sy);
+
+  double speed = m_speed.desiredSpeed(range);
+  if (passive()) {
+    // A hibernation radius inside the inner one would seek while already on station.
+    const double hib = std::max(m_hibernation_radius, m_speed.inner_radius);
+    const auto mode = m_passive.update(now, range, m_speed.inner_radius, hib);
+    postMessage("PSKEEP_MODE", PassiveStationKeep::modeName(mode));
+    if (mode == PassiveStationKeep::Mode::Hibernating) speed = 0;
+  }
+  postCircles(true);
+  IvPFunction* ipf = buildFunction(osx, osy, m_sx, m_sy, speed);
+  if (!ipf) postWMessage("Problem Creating the IvP Function");
+  return ipf;
+}
+
+IvPFunction* BHV_StationKeep::buildFunction(double osx, double osy, double sx, double sy,
+                                            double speed) {
+  ZAIC_PEAK spd(subDomain(m_domain, "speed"), "speed");
+  spd.setParams(speed, 0, kSpeedBaseWidth, 0, 0, 100);
+  ZAIC_PEAK crs(subDomain(m_domain, "course"), "course");
+  crs.setValueWrap(true);
+  if (speed > 0) {
+    crs.setParams(relAng(osx, osy, sx, sy), 0, 180, 0, 0, 100);
+  } else {
+    // On station, or drifting in passive mode: no heading is preferred (a surfaced UUV
+    // may not hold one), so every course rates the same.
+    crs.setParams(0, 180, 0, 0, 0, 100);
+  }
+  IvPFunction* spd_ipf = spd.extractIvPFunction();
+  IvPFunction* crs_ipf = crs.extractIvPFunction();
+  if (!spd_ipf || !crs_ipf) {
+    delete spd_ipf;
+    delete crs_ipf;
+    postWMessage("ZAIC problems: " + spd.getWarnings() + crs.getWarnings());
+    return nullptr;
+  }
+  OF_Coupler coupler;
+  return coupler.couple(crs_ipf, spd_ipf, 50, 50);
+}
+
+void BHV_StationKeep::postCircle(const std::string& tag, double radius, bool active) {
+  XYPolygon circle = buildRadialPoly(m_sx, m_sy, radius, kCircleVertices);
+  if (circle.size() == 0) return;
+  circle.set_label(m_us_name + "_" + m_descriptor + "_" + tag);
+  circle.set_source(m_descriptor);
+  m_hints.apply(circle);
+  circle.set_active(active);
+  postMessage("VIEW_POLYGON", circle.get_spec(), tag);
+}
+
+void BHV_StationKeep::postCircles(bool active) {
+  postCircle("inner", m_speed.inner_radius, active);
+  postCircle("outer", m_speed.outer_radius, active);
+  if (passive()) postCircle("hibernation", m_hibernation_radius, active);
+  m_circles_shown = active;
+}
+
+void BHV_StationKeep::onIdleState() {
+  // The next run is a new activation: a center-activated point is taken afresh.
+  m_activated = false;
+  if (m_circles_shown) postCircles(false);
+}
+
+void BHV_StationKeep::onCompleteState() {
+  if (m_circles_shown) postCircles(false);
+}
+
+extern "C" IvPBehavior* createBehavior(std::string name, IvPDomain domain) {
+  return new BHV_StationKeep(domain);
+}

@@ -1,0 +1,212 @@
+// BHV_StationKeep loaded as a plugin into a helm engine: the decisions and posts a user
+// sees for the guide's ch. 35 configurations and the Charlie mission's block.
+#define BOOST_TEST_MODULE stationkeep_behavior
+#include <boost/test/unit_test.hpp>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <utility>
+
+#include "BehaviorFileReader.h"
+#include "BehaviorLibraryLoader.h"
+#include "HelmEngine.h"
+
+namespace {
+
+// A helm in DRIVE over course x speed (0.1 m/s steps), fed one ownship position per step.
+class StationHelm {
+ public:
+  explicit StationHelm(const std::string& bhv) {
+    LibraryLoadReport report;
+    const char* dirs = std::getenv("IVP_BEHAVIOR_DIRS");
+    BOOST_REQUIRE(dirs);
+    loadBehaviorDirectory(dirs, m_registry, report);
+    HelmOptions o;
+    o.domain.addDomain("course", 0, 359, 360);
+    o.domain.addDomain("speed", 0, 4, 41);
+    o.start_in_drive = true;
+    o.ownship = "charlie";
+    m_engine = std::make_unique<HelmEngine>(o, m_registry);
+    BehaviorFile file;
+    BehaviorFileReader(file).readText(bhv, "sk.bhv");
+    m_engine->configure(file);
+  }
+  HelmEngine& engine() { return *m_engine; }
+  void mail(const std::string& var, const std::string& v) {
+    m_engine->setCurrTime(m_now);
+    m_engine->handleMail(var, v);
+  }
+  // Advances the clock by `dt` seconds with ownship at (x, y) and runs one iteration.
+  HelmIterationResult stepAt(double x, double y, double dt = 1) {
+    m_now += dt;
+    m_engine->setCurrTime(m_now);
+    m_engine->handleMail("NAV_X", x);
+    m_engine->handleMail("NAV_Y", y);
+    return m_engine->iterate(m_now);
+  }
+
+ private:
+  BehaviorRegistry m_registry;
+  std::unique_ptr<HelmEngine> m_engine;
+  double m_now = 0;
+};
+
+std::string lastPost(const HelmIterationResult& r, const std::string& var,
+                     const std::string& contains = "") {
+  std::string last;
+  for (const auto& p : r.posts)
+    if (p.var == var && p.valueText().find(contains) != std::string::npos) last = p.valueText();
+  return last;
+}
+
+const char* kFixedBlock =
+    "Behavior = BHV_StationKeep\n{\n name = sk\n station_pt = 0,0\n"
+    " updates = STATION_UPDATES\n}\n";
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(speed_falls_linearly_inside_the_outer_radius) {
+  StationHelm h(kFixedBlock);
+  BOOST_REQUIRE(h.engine().getConfigProblems().empty());
+  // 9.5 m south of the point with the defaults (4, 15, 1.2): 0.6 m/s, heading north.
+  auto r = h.stepAt(0, -9.5);
+  BOOST_REQUIRE(r.decided);
+  BOOST_CHECK_CLOSE(r.decision["speed"], 0.6, 1e-6);
+  BOOST_CHECK_EQUAL(r.decision["course"], 0);
+  // The two circles, centred on the station point, with Listing 35.15's colors.
+  const std::string inner = lastPost(r, "VIEW_POLYGON", "_inner");
+  BOOST_CHECK(inner.find("label=charlie_sk_inner") != std::string::npos);
+  BOOST_CHECK(inner.find("edge_color=light_blue") != std::string::npos);
+  BOOST_CHECK(inner.find("vertex_color=red") != std::string::npos);
+  BOOST_CHECK(inner.find("pts={4,0:") != std::string::npos);  // radius 4 east of (0,0)
+  BOOST_CHECK(lastPost(r, "VIEW_POLYGON", "_outer").find("pts={15,0:") != std::string::npos);
+  // Beyond the outer radius, east of the point: transit speed 2.5, heading west.
+  r = h.stepAt(40, 0);
+  BOOST_REQUIRE(r.decided);
+  BOOST_CHECK_CLOSE(r.decision["speed"], 2.5, 1e-6);
+  BOOST_CHECK_EQUAL(r.decision["course"], 270);
+  // Inside the inner radius: zero speed.
+  r = h.stepAt(1, 2);
+  BOOST_REQUIRE(r.decided);
+  BOOST_CHECK_EQUAL(r.decision["speed"], 0);
+  BOOST_CHECK(lastPost(r, "PSKEEP_MODE").empty());  // not in the passive mode
+}
+
+BOOST_AUTO_TEST_CASE(updates_move_the_station_point_and_switch_center_activate) {
+  StationHelm h(kFixedBlock);
+  h.stepAt(0, -9.5);
+  h.mail("STATION_UPDATES", "station_pt=45,-150 # center_activate=false");
+  auto r = h.stepAt(45, -100);  // 50 m north of the new point
+  BOOST_REQUIRE(r.decided);
+  BOOST_CHECK_EQUAL(r.decision["course"], 180);
+  BOOST_CHECK_CLOSE(r.decision["speed"], 2.5, 1e-6);
+  // Switching center_activate on keeps station where the vehicle is now.
+  h.mail("STATION_UPDATES", "center_activate=true");
+  r = h.stepAt(45, -100);
+  BOOST_REQUIRE(r.decided);
+  BOOST_CHECK_EQUAL(r.decision["speed"], 0);
+  r = h.stepAt(45, -80);
+  BOOST_CHECK_EQUAL(r.decision["course"], 180);
+}
+
+BOOST_AUTO_TEST_CASE(no_station_point_warns_and_stays_inactive) {
+  StationHelm h("Behavior = BHV_StationKeep\n{\n name = sk\n}\n");
+  BOOST_REQUIRE(h.engine().getConfigProblems().empty());
+  const auto r = h.stepAt(0, 0);
+  BOOST_CHECK(!r.decided);
+  BOOST_CHECK(lastPost(r, "BHV_WARNING").find("STATION_POINT_NOT_SET") != std::string::npos);
+  BOOST_CHECK(lastPost(r, "VIEW_POLYGON").empty());
+}
+
+BOOST_AUTO_TEST_CASE(passive_mode_hibernates_and_reseeks) {
+  StationHelm h(
+      "Behavior = BHV_StationKeep\n{\n name = sk\n station_pt = 0,0\n hibernation_radius = 25\n"
+      " visual_hints = edge_color = khaki\n}\n");
+  BOOST_REQUIRE(h.engine().getConfigProblems().empty());
+  auto r = h.stepAt(0, -30);
+  BOOST_CHECK_EQUAL(lastPost(r, "PSKEEP_MODE"), "SEEKING_STATION");
+  BOOST_CHECK_CLOSE(r.decision["speed"], 2.5, 1e-6);
+  BOOST_CHECK(lastPost(r, "VIEW_POLYGON", "_hibernation").find("pts={25,0:") != std::string::npos);
+  BOOST_CHECK(lastPost(r, "VIEW_POLYGON", "_outer").find("edge_color=khaki") != std::string::npos);
+  r = h.stepAt(0, -3);  // inside the inner radius
+  BOOST_CHECK_EQUAL(lastPost(r, "PSKEEP_MODE"), "HIBERNATING");
+  // Drifting out to 20 m (between outer and hibernation radius): still hibernating, speed 0
+  // where the normal mode would transit back at 2.5.
+  r = h.stepAt(0, -20);
+  BOOST_CHECK(lastPost(r, "PSKEEP_MODE").empty());  // unchanged, filtered as a repeat
+  BOOST_REQUIRE(r.decided);
+  BOOST_CHECK_EQUAL(r.decision["speed"], 0);
+  r = h.stepAt(0, -26);
+  BOOST_CHECK_EQUAL(lastPost(r, "PSKEEP_MODE"), "SEEKING_STATION");
+  BOOST_CHECK_CLOSE(r.decision["speed"], 2.5, 1e-6);
+  BOOST_CHECK_EQUAL(r.decision["course"], 0);
+}
+
+BOOST_AUTO_TEST_CASE(inconsistent_settings_are_reconciled_not_rejected) {
+  StationHelm h(
+      "Behavior = BHV_StationKeep\n{\n name = sk\n station_pt = 0,0\n inner_radius = 20\n"
+      " outer_radius = 10\n outer_speed = 3\n transit_speed = 2\n}\n");
+  BOOST_REQUIRE(h.engine().getConfigProblems().empty());
+  auto r = h.stepAt(0, -21);
+  BOOST_CHECK_CLOSE(r.decision["speed"], 3, 1e-6);  // transit raised to outer_speed
+  BOOST_CHECK(lastPost(r, "VIEW_POLYGON", "_outer").find("pts={20,0:") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(bad_values_are_config_errors_naming_the_parameter) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"station_pt = here", "sk.bhv:4: station_pt = here"},
+      {"inner_radius = -3", "sk.bhv:4: inner_radius = -3"},
+      {"center_activate = maybe", "sk.bhv:4: center_activate = maybe"},
+      {"visual_hints = edge_color", "sk.bhv:4: visual_hints = edge_color"}};
+  for (const auto& [line, problem] : cases) {
+    StationHelm h(std::string("Behavior = BHV_StationKeep\n{\n name = sk\n ") + line + "\n}\n");
+    const auto& problems = h.engine().getConfigProblems();
+    BOOST_REQUIRE_EQUAL(problems.size(), 1u);
+    BOOST_CHECK_EQUAL(problems[0], problem);
+  }
+}
+
+// The StationKeep block of the Charlie mission, as the fixture has it, under its mode.
+BOOST_AUTO_TEST_CASE(charlie_block_center_activates_with_swing_time) {
+  const char* shared = std::getenv("MOOSIVP_SHARED");
+  std::ifstream in(std::string(shared ? shared : "../shared") +
+                   "/fixtures/missions/s3_charlie/charlie.bhv");
+  BOOST_REQUIRE(in);
+  std::string line, block;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (line.find("BHV_StationKeep") != std::string::npos) inside = true;
+    if (inside) block += line + "\n";
+    if (inside && line.find('}') != std::string::npos) break;
+  }
+  BOOST_REQUIRE(block.find("swing_time = 10") != std::string::npos);
+  StationHelm h(block);
+  BOOST_REQUIRE_MESSAGE(h.engine().getConfigProblems().empty(),
+                        h.engine().getConfigProblems().front());
+  auto r = h.stepAt(100, 100);
+  BOOST_CHECK(!r.decided);  // MODE is not STATION-KEEPING: idle
+  h.mail("MODE", "STATION-KEEPING");
+  r = h.stepAt(100, 100);
+  BOOST_REQUIRE(r.decided);
+  BOOST_CHECK_EQUAL(r.decision["speed"], 0);
+  // Still coasting north during the 10 s swing: the point follows, no turn back.
+  for (double y = 102; y <= 118; y += 2) {
+    r = h.stepAt(100, y);
+    BOOST_CHECK_EQUAL(r.decision["speed"], 0);
+  }
+  // Swing over (activated at t=2, now t=12): the point stays at (100,118). 8 m north of
+  // it with inner 5, outer 10, outer_speed 1.0: 0.6 m/s back south.
+  r = h.stepAt(100, 120);
+  r = h.stepAt(100, 126);
+  BOOST_REQUIRE(r.decided);
+  BOOST_CHECK_EQUAL(r.decision["course"], 180);
+  BOOST_CHECK_CLOSE(r.decision["speed"], 0.6, 1e-6);
+  // Leaving the mode erases the circles; re-entering takes the present position again.
+  h.mail("MODE", "LOITERING");
+  r = h.stepAt(100, 126);
+  BOOST_CHECK(lastPost(r, "VIEW_POLYGON", "_outer").find("active=false") != std::string::npos);
+  h.mail("MODE", "STATION-KEEPING");
+  r = h.stepAt(300, 300);
+  BOOST_CHECK_EQUAL(r.decision["speed"], 0);
+  BOOST_CHECK(lastPost(r, "VIEW_POLYGON", "_outer").find("pts={310,300:") != std::string::npos);
+}
