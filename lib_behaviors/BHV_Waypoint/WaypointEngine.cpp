@@ -25,6 +25,12 @@ void WaypointEngine::reset() {
   m_closest = -1;
 }
 
+void WaypointEngine::setCurrIndex(unsigned int i) {
+  if (i >= m_points.size()) return;
+  m_index = i;
+  m_closest = -1;
+}
+
 bool WaypointEngine::reached(double osx, double osy, double dist) {
   if (m_capture_line != CaptureLine::Absolute) {
     if (dist < m_capture_radius) {

@@ -26,6 +26,9 @@ class WaypointEngine {
   void setPrevPoint(double x, double y) { m_prev = XYPoint(x, y); }
   // Back to the first point with no cycles or hits, keeping the list and settings.
   void reset();
+  // Makes point `i` (in visiting order) the current one, as if just starting toward it;
+  // out of range is ignored. Loiter uses it to enter its polygon at the best vertex.
+  void setCurrIndex(unsigned int i);
 
   // One position report: records the closest approach to the current point and decides
   // whether it was reached. Advanced/Cycled/Completed mean it was, and the new current

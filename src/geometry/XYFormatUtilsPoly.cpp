@@ -75,6 +75,15 @@ XYPolygon parsePoly(const std::string& spec, bool require_convex) {
   const std::string s = stripBlankEnds(spec);
   if (s.empty()) return XYPolygon();
   if (isLegacyColonSpec(s)) return polyFromPairs(legacyColonSpecPairs(s), require_convex);
+  // The older "radial:: x=..,y=.." / "ellipse:: .." form (guide Listing 26.12, Delta's
+  // loiter polygon) names the format before a double colon.
+  const std::string::size_type dc = s.find("::");
+  if (dc != std::string::npos) {
+    const std::string format = tolower(stripBlankEnds(s.substr(0, dc)));
+    if (format == "radial" || format == "ellipse")
+      return polyFromPairs(splitSpecPairs("format=" + format + "," + s.substr(dc + 2)),
+                           require_convex);
+  }
   return polyFromPairs(splitSpecPairs(s), require_convex);
 }
 }  // namespace

@@ -1,0 +1,233 @@
+#include "BHV_Loiter.h"
+
+#include <cmath>
+
+#include "AngleUtils.h"
+#include "BuildUtils.h"
+#include "MBUtils.h"
+#include "OF_Coupler.h"
+#include "XYFormatUtils.h"
+#include "ZAIC_PEAK.h"
+
+namespace {
+double round1(double v) { return std::round(v * 10) / 10; }
+}  // namespace
+
+BHV_Loiter::BHV_Loiter(IvPDomain domain) : IvPBehavior(domain) {
+  IvPBehavior::setParam("name", "loiter");
+  m_domain = subDomain(m_domain, "course,speed");
+  addInfoVars("NAV_X, NAV_Y, NAV_HEADING, NAV_SPEED");
+  // The guide's defaults (§26.3.12, Listing 26.12); configured hints are added after
+  // these, and a later hint of the same name wins.
+  m_hints.set(
+      "vertex_size=1, edge_size=1, vertex_color=dodger_blue, edge_color=white,"
+      " nextpt_color=yellow, nextpt_lcolor=aqua, nextpt_vertex_size=5");
+}
+
+bool BHV_Loiter::setParam(std::string param, std::string value) {
+  param = tolower(stripBlankEnds(param));
+  value = stripBlankEnds(value);
+  if (param == "polygon") return setPolygon(value);
+  if (param == "clockwise") return setClockwise(value);
+  if (param == "speed") {
+    double speed = 0;
+    if (!setNonNegDoubleOnString(speed, value) || !std::isfinite(speed)) return false;
+    m_speed = speed;
+    return true;
+  }
+  if (param == "speed_alt") return setDoubleOnString(m_speed_alt, value);
+  if (param == "use_alt_speed") return setBooleanOnString(m_use_alt_speed, value);
+  if (param == "capture_radius" || param == "radius" || param == "slip_radius" ||
+      param == "nm_radius" || param == "acquire_dist") {
+    double d = 0;
+    if (!setNonNegDoubleOnString(d, value)) return false;
+    if (param == "acquire_dist")
+      m_engine.setAcquireDist(d);
+    else if (param == "capture_radius" || param == "radius")
+      m_engine.setCaptureRadius(d);
+    else
+      m_engine.setSlipRadius(d);
+    return true;
+  }
+  if (param == "spiral_factor") {
+    double f = 0;
+    if (!setDoubleOnString(f, value)) return false;
+    m_engine.setSpiralFactor(f);
+    return true;
+  }
+  if (param == "center_activate") return setBooleanOnString(m_center_activate, value);
+  if (param == "center_assign") {
+    const XYPoint pt = string_to_point(value);
+    if (!pt.valid()) return false;
+    assignCenter(pt.x(), pt.y());
+    return true;
+  }
+  if (param == "xcenter_assign" || param == "ycenter_assign") {
+    double v = 0;
+    if (!setDoubleOnString(v, value)) return false;
+    if (param == "xcenter_assign")
+      assignCenter(v, std::nullopt);
+    else
+      assignCenter(std::nullopt, v);
+    return true;
+  }
+  if (param == "post_suffix") {
+    if (strContainsWhite(value)) return false;
+    m_post_suffix = (value.empty() || value[0] == '_') ? value : "_" + value;
+    return true;
+  }
+  if (param == "visual_hints") return m_hints.set(value);
+  return false;
+}
+
+bool BHV_Loiter::setPolygon(const std::string& value) {
+  // string_to_poly only returns convex polygons; the orbit logic relies on that.
+  const XYPolygon poly = string_to_poly(value);
+  if (poly.size() < 3) return false;
+  m_engine.setPolygon(poly);
+  if (m_pending_cx || m_pending_cy) assignCenter(m_pending_cx, m_pending_cy);
+  m_pending_cx.reset();
+  m_pending_cy.reset();
+  return true;
+}
+
+bool BHV_Loiter::setClockwise(const std::string& value) {
+  const std::string v = tolower(value);
+  if (v == "best") {
+    m_clockwise_best = true;
+    return true;
+  }
+  bool clockwise = true;
+  if (!setBooleanOnString(clockwise, v)) return false;
+  m_clockwise_best = false;
+  m_engine.setClockwise(clockwise);
+  return true;
+}
+
+void BHV_Loiter::assignCenter(std::optional<double> x, std::optional<double> y) {
+  if (m_engine.empty()) {
+    if (x) m_pending_cx = x;
+    if (y) m_pending_cy = y;
+    return;
+  }
+  const XYPolygon& poly = m_engine.getPolygon();
+  m_engine.setCenter(x.value_or(poly.get_centroid_x()), y.value_or(poly.get_centroid_y()));
+}
+
+void BHV_Loiter::activate(double osx, double osy) {
+  if (m_center_activate) m_engine.setCenter(osx, osy);
+  if (m_clockwise_best) {
+    // Without a heading the direction stays as it was (clockwise unless set otherwise).
+    bool okh = false;
+    const double heading = getBufferDoubleVal("NAV_HEADING", okh);
+    if (okh)
+      m_engine.setClockwise(LoiterEngine::bestClockwise(m_engine.getPolygon(), osx, osy, heading));
+  }
+  m_engine.resetAcquire();
+}
+
+double BHV_Loiter::cruiseSpeed() const {
+  return (m_use_alt_speed && m_speed_alt >= 0) ? m_speed_alt : m_speed;
+}
+
+IvPFunction* BHV_Loiter::onRunState() {
+  bool okx = false;
+  bool oky = false;
+  const double osx = getBufferDoubleVal("NAV_X", okx);
+  const double osy = getBufferDoubleVal("NAV_Y", oky);
+  if (!okx || !oky) {
+    postWMessage("No ownship X/Y info in info_buffer.");
+    return nullptr;
+  }
+  if (m_engine.empty()) {
+    postWMessage("No loiter polygon given.");
+    return nullptr;
+  }
+  if (m_idle) {
+    activate(osx, osy);
+    m_idle = false;
+  }
+  m_engine.update(osx, osy);
+  postStatus(osx, osy);
+  postViewPolygon();
+  postViewPoint(true);
+  IvPFunction* ipf = buildFunction(osx, osy);
+  if (!ipf) postWMessage("Problem Creating the IvP Function");
+  return ipf;
+}
+
+void BHV_Loiter::postStatus(double osx, double osy) {
+  const unsigned int index = m_engine.getCurrVertex();
+  const bool acquire = m_engine.inAcquireMode();
+  postMessage(suffixed("LOITER_REPORT"),
+              "index=" + uintToString(index) +
+                  ",capture_hits=" + uintToString(m_engine.getCaptureHits()) +
+                  ",nonmono_hits=" + uintToString(m_engine.getNonmonoHits()) +
+                  ",acquire_mode=" + (acquire ? "true" : "false"));
+  postMessage(suffixed("LOITER_INDEX"), static_cast<double>(index));
+  postMessage(suffixed("LOITER_ACQUIRE"), acquire ? 1.0 : 0.0);
+  postMessage(suffixed("LOITER_MODE"), m_engine.getMode());
+  const double dist = m_engine.getDistToPoly();
+  postMessage(suffixed("LOITER_DIST_TO_POLY"), round1(dist));
+  // "At present speed and trajectory": along the present heading to the boundary. With no
+  // heading, no speed, or a heading that misses the polygon there is no ETA to post.
+  if (dist == 0) {
+    postMessage(suffixed("LOITER_ETA_TO_POLY"), 0.0);
+    return;
+  }
+  bool okh = false;
+  bool oks = false;
+  const double heading = getBufferDoubleVal("NAV_HEADING", okh);
+  const double speed = getBufferDoubleVal("NAV_SPEED", oks);
+  if (!okh || !oks || speed <= 0) return;
+  const double along = m_engine.getPolygon().dist_to_poly(osx, osy, heading);
+  if (along >= 0) postMessage(suffixed("LOITER_ETA_TO_POLY"), round1(along / speed));
+}
+
+void BHV_Loiter::postViewPolygon() {
+  XYPolygon poly = m_engine.getPolygon();
+  if (poly.get_label().empty()) poly.set_label(m_us_name + "_" + m_descriptor);
+  m_hints.apply(poly);
+  postMessage("VIEW_POLYGON", poly.get_spec());
+}
+
+void BHV_Loiter::postViewPoint(bool active) {
+  XYPoint next = m_engine.empty() ? XYPoint(0, 0) : m_engine.getTarget();
+  next.set_label(m_us_name + "'s nextpt");
+  next.set_type("loiter");
+  next.set_source(m_descriptor);
+  next.set_active(active);
+  m_hints.apply(next, "nextpt_");
+  postMessage("VIEW_POINT", next.get_spec());
+}
+
+void BHV_Loiter::onIdleState() {
+  if (!m_idle && !m_engine.empty()) postViewPoint(false);
+  m_idle = true;
+}
+
+void BHV_Loiter::onCompleteState() { postViewPoint(false); }
+
+IvPFunction* BHV_Loiter::buildFunction(double osx, double osy) {
+  const XYPoint next = m_engine.getTarget();
+  const double speed = cruiseSpeed();
+  ZAIC_PEAK spd(subDomain(m_domain, "speed"), "speed");
+  spd.setParams(speed, speed / 2, 1.6, 20, 0, 100);
+  ZAIC_PEAK crs(subDomain(m_domain, "course"), "course");
+  crs.setParams(relAng(osx, osy, next.x(), next.y()), 0, 180, 50, 0, 100);
+  crs.setValueWrap(true);
+  IvPFunction* spd_ipf = spd.extractIvPFunction();
+  IvPFunction* crs_ipf = crs.extractIvPFunction();
+  if (!spd_ipf || !crs_ipf) {
+    delete spd_ipf;
+    delete crs_ipf;
+    postWMessage("ZAIC problems: " + spd.getWarnings() + crs.getWarnings());
+    return nullptr;
+  }
+  OF_Coupler coupler;
+  return coupler.couple(crs_ipf, spd_ipf, 50, 50);
+}
+
+extern "C" IvPBehavior* createBehavior(std::string name, IvPDomain domain) {
+  return new BHV_Loiter(domain);
+}

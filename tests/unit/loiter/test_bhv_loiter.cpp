@@ -1,0 +1,255 @@
+#define BOOST_TEST_MODULE bhv_loiter
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <regex>
+#include <sstream>
+
+#include "AngleUtils.h"
+#include "BehaviorFileReader.h"
+#include "BehaviorLibraryLoader.h"
+#include "HelmEngine.h"
+#include "XYFormatUtils.h"
+
+namespace {
+
+// A helm in DRIVE over course x speed with this build's behavior plugins, flying a vehicle
+// that turns and speeds up instantly to what the helm decides.
+struct LoiterHelm {
+  BehaviorRegistry registry;
+  std::unique_ptr<HelmEngine> engine;
+  double now = 0;
+  double x = 0, y = 0, heading = 0;
+  HelmIterationResult last;
+  std::map<std::string, std::string> latest;  // the helm posts only changes
+
+  explicit LoiterHelm(const std::string& bhv) {
+    LibraryLoadReport report;
+    const char* dirs = std::getenv("IVP_BEHAVIOR_DIRS");
+    BOOST_REQUIRE(dirs);
+    loadBehaviorDirectory(dirs, registry, report);
+    BOOST_REQUIRE(report.errors.empty());
+    HelmOptions o;
+    o.domain.addDomain("course", 0, 359, 360);
+    o.domain.addDomain("speed", 0, 4, 41);
+    o.start_in_drive = true;
+    o.ownship = "charlie";
+    engine = std::make_unique<HelmEngine>(o, registry);
+    BehaviorFile file;
+    BehaviorFileReader(file).readText(bhv, "b.bhv");
+    engine->configure(file);
+  }
+  void mail(const std::string& var, const std::string& v) {
+    engine->setCurrTime(now);
+    engine->handleMail(var, v);
+  }
+  void mail(const std::string& var, double v) {
+    engine->setCurrTime(now);
+    engine->handleMail(var, v);
+  }
+  // One helm iteration at the present pose, then one second of travel.
+  HelmIterationResult& step() {
+    mail("NAV_X", x);
+    mail("NAV_Y", y);
+    mail("NAV_HEADING", heading);
+    last = engine->iterate(++now);
+    for (const auto& p : last.posts) latest[p.var] = p.valueText();
+    if (last.decided) {
+      heading = last.decision["course"];
+      const double speed = last.decision["speed"];
+      mail("NAV_SPEED", speed);
+      x += speed * std::sin(degToRadians(heading));
+      y += speed * std::cos(degToRadians(heading));
+    }
+    return last;
+  }
+  std::string post(const std::string& var) const {
+    std::string value;
+    for (const auto& p : last.posts)
+      if (p.var == var) value = p.valueText();
+    return value;
+  }
+};
+
+std::string fixtureText(const std::string& rel) {
+  const char* shared = std::getenv("MOOSIVP_SHARED");
+  std::ifstream in(std::string(shared ? shared : "../shared") + "/fixtures/missions/" + rel);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The mission file's BHV_Loiter block, verbatim.
+std::string loiterBlock(const std::string& rel) {
+  const std::string text = fixtureText(rel);
+  const auto start = text.find("Behavior = BHV_Loiter");
+  BOOST_REQUIRE(start != std::string::npos);
+  const auto end = text.find('}', start);
+  BOOST_REQUIRE(end != std::string::npos);
+  return text.substr(start, end - start + 1) + "\n";
+}
+
+// Bearing from the polygon centre to the vertex the behavior reports heading for.
+double vertexBearing(const XYPolygon& poly, const std::string& index) {
+  const unsigned int i = std::stoul(index);
+  return relAng(poly.get_centroid_x(), poly.get_centroid_y(), poly.get_vx(i), poly.get_vy(i));
+}
+
+// Flies `iterations` steps and returns the successive vertex bearings LOITER_INDEX names
+// once stable.
+std::vector<double> stableVertexBearings(LoiterHelm& h, const XYPolygon& poly, int iterations) {
+  std::vector<double> out;
+  std::string prev;
+  for (int i = 0; i < iterations; ++i) {
+    h.step();
+    const std::string index = h.latest["LOITER_INDEX"];
+    if (index != prev && h.latest["LOITER_ACQUIRE"] == "0")
+      out.push_back(vertexBearing(poly, index));
+    prev = index;
+  }
+  return out;
+}
+
+void checkTurns(const std::vector<double>& bearings, double step) {
+  BOOST_REQUIRE_GE(bearings.size(), 4u);
+  for (size_t i = 1; i < bearings.size(); ++i)
+    BOOST_CHECK_CLOSE(angle180(bearings[i] - bearings[i - 1]), step, 1);
+}
+
+}  // namespace
+
+// Charlie's block as shipped: counter-clockwise at 1.3 m/s around the radial hexagon.
+BOOST_AUTO_TEST_CASE(charlie_block_loiters_counter_clockwise) {
+  LoiterHelm h(loiterBlock("s3_charlie/charlie.bhv"));
+  BOOST_REQUIRE(h.engine->getConfigProblems().empty());
+  h.step();
+  BOOST_CHECK(!h.last.decided);  // MODE is not LOITERING yet
+  h.mail("MODE", "LOITERING");
+  h.step();
+  BOOST_REQUIRE(h.last.decided);
+  BOOST_CHECK_CLOSE(h.last.decision["speed"], 1.3, 1e-6);
+  BOOST_CHECK_EQUAL(h.post("LOITER_MODE"), "acquiring_external");
+  BOOST_CHECK_EQUAL(h.post("LOITER_ACQUIRE"), "1");
+  BOOST_CHECK(std::regex_match(
+      h.post("LOITER_REPORT"),
+      std::regex("index=[0-5],capture_hits=0,nonmono_hits=0,acquire_mode=true")));
+  // The course points at the vertex the behavior names.
+  const XYPolygon poly = string_to_poly("format=radial, x=0, y=-75, radius=40, pts=6, snap=1");
+  const unsigned int i = std::stoul(h.post("LOITER_INDEX"));
+  const double to_vertex = relAng(0, 0, poly.get_vx(i), poly.get_vy(i));
+  BOOST_CHECK_LE(std::fabs(angle180(h.last.decision["course"] - to_vertex)), 1.0);
+  // Rendering: the polygon with Charlie's hints, the next point in yellow.
+  const std::string view = h.post("VIEW_POLYGON");
+  BOOST_CHECK(view.find("label=LOITER_POLYGON") != std::string::npos);
+  BOOST_CHECK(view.find("edge_color=white") != std::string::npos);
+  BOOST_CHECK(view.find("vertex_color=invisible") != std::string::npos);
+  BOOST_CHECK(h.post("VIEW_POINT").find("vertex_color=yellow") != std::string::npos);
+
+  checkTurns(stableVertexBearings(h, poly, 600), -60);
+  BOOST_CHECK_EQUAL(h.latest["LOITER_MODE"], "stable");
+  BOOST_CHECK(std::regex_match(
+      h.latest["LOITER_REPORT"],
+      std::regex("index=[0-5],capture_hits=[0-9]+,nonmono_hits=[0-9]+,acquire_mode=false")));
+  BOOST_CHECK_EQUAL(h.latest["LOITER_DIST_TO_POLY"], "0");
+
+  // UP_LOITER = clockwise=true, as Charlie's button does.
+  h.mail("UP_LOITER", "clockwise=true");
+  checkTurns(stableVertexBearings(h, poly, 600), 60);
+
+  // Leaving the mode erases the next point.
+  h.mail("MODE", "RETURNING");
+  h.step();
+  BOOST_CHECK(h.post("VIEW_POINT").find("active=false") != std::string::npos);
+}
+
+// Delta's block as shipped: the old "radial::" polygon and clockwise=best.
+BOOST_AUTO_TEST_CASE(delta_block_picks_the_direction_it_is_heading) {
+  for (const double start_heading : {90.0, 270.0}) {
+    LoiterHelm h(loiterBlock("s4_delta/delta.bhv"));
+    BOOST_REQUIRE(h.engine->getConfigProblems().empty());
+    h.mail("MODE", "LOITERING");
+    // South of the polygon (centre 20,-80): heading east sweeps counter-clockwise.
+    h.x = 20;
+    h.y = -160;
+    h.heading = start_heading;
+    h.step();
+    BOOST_REQUIRE(h.last.decided);
+    BOOST_CHECK(h.post("VIEW_POLYGON").find("label=DUDLEY_LOITER") != std::string::npos);
+    const XYPolygon poly = string_to_poly("format=radial, x=20, y=-80, radius=20, pts=8, snap=1");
+    checkTurns(stableVertexBearings(h, poly, 400), start_heading == 90 ? -45 : 45);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(post_suffix_center_updates_and_alt_speed) {
+  LoiterHelm h(
+      "Behavior = BHV_Loiter\n{\n name = loiter\n updates = NEW_CONFIG\n speed = 2\n"
+      " speed_alt = 1\n post_suffix = HENRY\n"
+      " polygon = format=radial, x=0, y=-75, radius=40, pts=6, snap=1, label=Lima\n}\n");
+  BOOST_REQUIRE(h.engine->getConfigProblems().empty());
+  h.step();
+  BOOST_CHECK(!h.post("LOITER_INDEX_HENRY").empty());
+  BOOST_CHECK(!h.post("LOITER_REPORT_HENRY").empty());
+  BOOST_CHECK(!h.post("LOITER_ACQUIRE_HENRY").empty());
+  BOOST_CHECK(!h.post("LOITER_DIST_TO_POLY_HENRY").empty());
+  BOOST_CHECK(h.post("LOITER_INDEX").empty());
+  BOOST_CHECK_CLOSE(h.last.decision["speed"], 2, 1e-6);
+  BOOST_CHECK(h.post("VIEW_POLYGON").find("label=Lima") != std::string::npos);
+  // Guide defaults of the hints.
+  BOOST_CHECK(h.post("VIEW_POLYGON").find("vertex_color=dodger_blue") != std::string::npos);
+
+  h.mail("NEW_CONFIG", "use_alt_speed=true");
+  h.step();
+  BOOST_CHECK_CLOSE(h.last.decision["speed"], 1, 1e-6);
+  h.mail("NEW_CONFIG", "use_alt_speed=false");
+  h.step();
+  BOOST_CHECK_CLOSE(h.last.decision["speed"], 2, 1e-6);
+
+  // §26.3.2: center_assign and ycenter_assign move the polygon 75 m north.
+  h.mail("NEW_CONFIG", "center_assign = 0,0");
+  h.step();
+  XYPolygon moved = string_to_poly(h.post("VIEW_POLYGON"));
+  BOOST_CHECK_SMALL(moved.get_centroid_y(), 1e-3);
+  h.mail("NEW_CONFIG", "ycenter_assign = -75");
+  h.step();
+  moved = string_to_poly(h.post("VIEW_POLYGON"));
+  BOOST_CHECK_CLOSE(moved.get_centroid_y(), -75, 1e-3);
+  h.mail("NEW_CONFIG", "xcenter_assign = 30");
+  h.step();
+  moved = string_to_poly(h.post("VIEW_POLYGON"));
+  BOOST_CHECK_CLOSE(moved.get_centroid_x(), 30, 1e-3);
+  BOOST_CHECK_CLOSE(moved.get_centroid_y(), -75, 1e-3);
+  BOOST_CHECK_EQUAL(h.latest["LOITER_ACQUIRE_HENRY"], "1");
+}
+
+BOOST_AUTO_TEST_CASE(center_activate_centres_on_the_vehicle) {
+  LoiterHelm h(
+      "Behavior = BHV_Loiter\n{\n name = loiter\n condition = LOITER = true\n"
+      " center_activate = true\n speed = 1\n"
+      " polygon = format=radial, x=0, y=0, radius=20, pts=8\n}\n");
+  BOOST_REQUIRE(h.engine->getConfigProblems().empty());
+  h.x = 100;
+  h.y = -50;
+  h.mail("LOITER", "true");
+  h.step();
+  const XYPolygon poly = string_to_poly(h.post("VIEW_POLYGON"));
+  BOOST_CHECK_CLOSE(poly.get_centroid_x(), 100, 1e-3);
+  BOOST_CHECK_CLOSE(poly.get_centroid_y(), -50, 1e-3);
+  BOOST_CHECK_EQUAL(h.post("LOITER_MODE"), "acquiring_internal");
+}
+
+BOOST_AUTO_TEST_CASE(bad_configuration_names_the_line) {
+  const std::pair<const char*, const char*> bad[] = {
+      {"polygon = 0,0:10,10:0,10:10,0", "b.bhv:3: polygon = 0,0:10,10:0,10:10,0"},  // crossed
+      {"clockwise = sometimes", "b.bhv:3: clockwise = sometimes"},
+      {"acquire_dist = -1", "b.bhv:3: acquire_dist = -1"},
+      {"center_assign = here", "b.bhv:3: center_assign = here"},
+  };
+  for (const auto& [line, problem] : bad) {
+    LoiterHelm h(std::string("Behavior = BHV_Loiter\n{\n ") + line + "\n}\n");
+    BOOST_REQUIRE_EQUAL(h.engine->getConfigProblems().size(), 1u);
+    BOOST_CHECK_EQUAL(h.engine->getConfigProblems()[0], problem);
+  }
+}
