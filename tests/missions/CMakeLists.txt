@@ -34,3 +34,17 @@ alpha_mission_test(mission_alpha_warp100 alpha_warp100 180)
 alpha_mission_test(mission_alpha_warp1_short alpha_warp1_short 450)
 alpha_mission_test(mission_alpha_return_mid_survey alpha_return_mid_survey 400)
 alpha_mission_test(mission_alpha_fixture_files alpha_fixture_files 300)
+
+# The other fixture missions (Bravo, Charlie, Delta), one CTest test each.
+add_executable(test_fixture_missions test_fixture_missions.cpp)
+target_link_libraries(test_fixture_missions PRIVATE mission_harness project_warnings)
+set_target_properties(test_fixture_missions PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${CMAKE_BINARY_DIR}/tests)
+add_dependencies(test_fixture_missions ${ALPHA_MISSION_PROGRAMS} uSimMarine pMarinePID)
+function(fixture_mission_test name timeout)
+  add_test(NAME mission_${name} COMMAND test_fixture_missions --run_test=${name}
+           --color_output=no --log_level=warning)
+  set_tests_properties(mission_${name} PROPERTIES TIMEOUT ${timeout} LABELS "mission"
+    ENVIRONMENT "MOOSIVP_BIN=${CMAKE_BINARY_DIR}/bin;MOOSIVP_SOURCE=${CMAKE_SOURCE_DIR};MOOSIVP_SHARED=${CMAKE_SOURCE_DIR}/../shared")
+endfunction()
+fixture_mission_test(bravo 240)
