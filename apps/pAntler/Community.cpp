@@ -69,7 +69,7 @@ int Community::run() {
   signals_.async_wait([this](const boost::system::error_code& ec, int) {
     if (!ec) stopAll();
   });
-  boost::asio::post(io_, [this] { launchNext(); });
+  scheduleLaunch();
   poll_timer_.expires_after(kPollPeriod);
   poll_timer_.async_wait([this](const boost::system::error_code& ec) {
     if (!ec) poll();
@@ -78,33 +78,49 @@ int Community::run() {
   return 0;
 }
 
+void Community::post(std::function<void()> fn) { boost::asio::post(io_, std::move(fn)); }
+
 void Community::say(const std::string& line, bool terse_too) {
   using V = CommunityOptions::Verbosity;
   if (options_.verbosity == V::Normal || (terse_too && options_.verbosity == V::Terse))
     std::cout << line << std::endl;
 }
 
-bool Community::wanted(const AntlerLaunch& launch) const {
-  // A distributed primary leaves the lines with an AntlerID to its drones.
-  if (config_.enable_distributed && !launch.run.antler_id.empty()) return false;
-  if (options_.filter.empty()) return true;
-  return std::find(options_.filter.begin(), options_.filter.end(), launch.run.moos_name) !=
-         options_.filter.end();
+void Community::childEvent(const char* action, const Child& child) {
+  if (options_.on_child_event) options_.on_child_event(action, child.program);
 }
 
-void Community::launchNext() {
+void Community::scheduleLaunch() {
+  launching_done_ = false;
+  next_launch_ = 0;
+  launch_timer_.cancel();
+  boost::asio::post(io_, [this, generation = ++launch_generation_] { launchNext(generation); });
+}
+
+void Community::launchNext(unsigned generation) {
+  if (generation != launch_generation_) return;
   if (next_launch_ >= config_.launches.size()) {
     launching_done_ = true;
-    if (children_.empty()) io_.stop();
+    if (options_.on_launching_done) options_.on_launching_done();
+    if (children_.empty() && !options_.stay_alive) io_.stop();
     return;
   }
   const AntlerLaunch& launch = config_.launches[next_launch_++];
-  if (wanted(launch)) start(launch);
+  if (!options_.select || options_.select(launch)) start(launch);
   // The pause follows every Run line, launched or not, as in the original.
   launch_timer_.expires_after(std::chrono::milliseconds(config_.ms_between_launches));
-  launch_timer_.async_wait([this](const boost::system::error_code& ec) {
-    if (!ec) launchNext();
+  launch_timer_.async_wait([this, generation](const boost::system::error_code& ec) {
+    if (!ec) launchNext(generation);
   });
+}
+
+void Community::relaunch(AntlerConfig config, std::function<bool(const AntlerLaunch&)> select,
+                         std::string mission_file) {
+  stopChildren();
+  config_ = std::move(config);
+  options_.select = std::move(select);
+  options_.mission_file = std::move(mission_file);
+  scheduleLaunch();
 }
 
 void Community::start(const AntlerLaunch& launch) {
@@ -158,6 +174,7 @@ void Community::start(const AntlerLaunch& launch) {
           padded(name, 15) + " launched successfully",
       true);
   children_.push_back(std::move(child));
+  childEvent("Launched", children_.back());
 }
 
 void Community::poll() {
@@ -172,9 +189,10 @@ void Community::poll() {
       std::cerr << "pAntler: the MOOSDB (" << it->moos_name << ") has died ("
                 << describeExit(it->process.native_exit_code())
                 << "); the other apps of the community have no database now" << std::endl;
+    childEvent("Quit", *it);
     it = children_.erase(it);
   }
-  if (launching_done_ && children_.empty()) {
+  if (launching_done_ && children_.empty() && !options_.stay_alive) {
     io_.stop();
     return;
   }
@@ -213,15 +231,22 @@ void Community::stopChild(Child& child) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   say("Signalling " + child.program + (killed ? " [KILLED after grace period]" : " [OK]"));
+  childEvent("Quit", child);
+}
+
+void Community::stopChildren() {
+  // A launch still in progress belongs to the mission being stopped.
+  ++launch_generation_;
+  launch_timer_.cancel();
+  launching_done_ = true;
+  for (auto it = children_.rbegin(); it != children_.rend(); ++it) stopChild(*it);
+  children_.clear();
 }
 
 void Community::stopAll() {
-  launch_timer_.cancel();
   poll_timer_.cancel();
-  launching_done_ = true;
   say("|***** Shutdown *****|");
-  for (auto it = children_.rbegin(); it != children_.rend(); ++it) stopChild(*it);
-  children_.clear();
+  stopChildren();
   say("All spawned processes shutdown.");
   say("That was the MOOS");
   io_.stop();

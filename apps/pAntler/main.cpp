@@ -7,6 +7,8 @@
 #include "AntlerCommandLine.h"
 #include "AntlerConfig.h"
 #include "Community.h"
+#include "Distributed.h"
+#include "DistributedAntler.h"
 #include "MissionFile.h"
 #include "MissionOverloads.h"
 #include "ProgramLocator.h"
@@ -23,7 +25,7 @@ const char* kUsage =
     "  pAntler MISSION.moos \"NAME1 NAME2 ...\"\n"
     "      launch only the Run lines with these MOOS names\n"
     "  pAntler DBHOST DBPORT ANTLERNAME\n"
-    "      headless drone of a distributed Antler (not supported yet)\n"
+    "      headless drone of a distributed Antler: waits for the primary's MISSION_FILE\n"
     "--NAME=VALUE replaces every `NAME = ...` line in a copy of the mission, MISSION.moos++,\n"
     "which the launched apps then read.\n";
 
@@ -63,10 +65,6 @@ int main(int argc, char** argv) {
       std::cout << "pAntler " << MOOSIVP_VERSION << " (moosivp, C++ reimplementation)\n";
       return 0;
     case AntlerCommandLine::Mode::Drone:
-      std::cerr << "pAntler: the headless drone form (DBHOST DBPORT ANTLERNAME) of a "
-                   "distributed Antler is not supported yet"
-                << std::endl;
-      return kFailure;
     case AntlerCommandLine::Mode::Primary:
     case AntlerCommandLine::Mode::Filtered:
       break;
@@ -77,6 +75,12 @@ int main(int argc, char** argv) {
   options.verbosity = cl.quiet ? V::Quiet : (cl.terse ? V::Terse : V::Normal);
   bool chatty = options.verbosity == V::Normal;
   if (chatty) std::cout << kBanner;
+  options.own_dir = executableDirectory();
+  const char* path = std::getenv("PATH");
+  options.path_env = path ? path : "";
+  const char* display = std::getenv("DISPLAY");
+  options.have_display = display && *display;
+  if (cl.mode == AntlerCommandLine::Mode::Drone) return runDrone(cl, std::move(options));
 
   options.mission_file = cl.mission_file;
   if (cl.needsMissionCopy() && !writeOverloadedCopy(cl, options.mission_file)) {
@@ -96,20 +100,19 @@ int main(int argc, char** argv) {
     return kFailure;
   }
   for (const std::string& p : config->problems) std::cerr << p << std::endl;
-  if (config->enable_distributed)
-    std::cerr << "pAntler: EnableDistributed: launching the Run lines without AntlerID only; "
-                 "handing the others to drones is not supported yet"
-              << std::endl;
   if (chatty && config->executable_path.empty())
     std::cout << "Unless directed otherwise using system path to locate binaries" << std::endl;
   if (chatty) std::cout << "|****** Launch ******|" << std::endl;
 
-  options.filter = cl.filter;
-  options.own_dir = executableDirectory();
-  const char* path = std::getenv("PATH");
-  options.path_env = path ? path : "";
-  const char* display = std::getenv("DISPLAY");
-  options.have_display = display && *display;
+  const bool distributed = config->enable_distributed;
+  options.select = [distributed, filter = cl.filter](const AntlerLaunch& launch) {
+    return primaryLaunches(launch, distributed, filter);
+  };
+  std::optional<PrimaryLink> link;
+  options.on_launching_done = [&link] {
+    if (link) link->start();
+  };
   Community community(std::move(*config), options);
+  if (distributed) link.emplace(community, *mission, cl.filter, chatty);
   return community.run();
 }

@@ -52,6 +52,7 @@ std::optional<AntlerConfig> AntlerConfig::fromMission(const MissionFile& mission
   };
   readBool("GentleKill", config.gentle_kill);
   readBool("EnableDistributed", config.enable_distributed);
+  readBool("KillOnDBDisconnect", config.kill_on_db_disconnect);
   if (auto v = mission.blockValue(kBlock, "TermGracePeriod")) {
     double seconds = 0;
     if (setNonNegDoubleOnString(seconds, *v))

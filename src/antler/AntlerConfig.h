@@ -20,6 +20,7 @@ struct AntlerConfig {
   std::string executable_path;  // prefix for every program; empty = PATH search
   bool gentle_kill = true;      // children in their own process group
   bool enable_distributed = false;
+  bool kill_on_db_disconnect = true;  // a drone stops its children when the DB goes away
   // Seconds a child gets to exit after SIGTERM before it is killed (our addition; the
   // original waits forever).
   double term_grace_period = 5.0;

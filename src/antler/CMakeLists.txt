@@ -1,5 +1,5 @@
 add_library(antler STATIC AntlerCommandLine.cpp MissionOverloads.cpp RunLine.cpp
-  AntlerConfig.cpp ChildCommand.cpp ProgramLocator.cpp)
+  AntlerConfig.cpp ChildCommand.cpp ProgramLocator.cpp DistributedAntler.cpp)
 target_include_directories(antler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(antler PUBLIC moos_config moos_util PRIVATE project_warnings)
 

@@ -95,6 +95,7 @@ void MissionFile::parse(const std::string& text) {
       line.replace(pos, end - pos + 1, value);
     }
     if (line.empty()) continue;
+    valid_lines_.push_back(line);
 
     if (expect_brace) {
       expect_brace = false;

@@ -40,6 +40,10 @@ class MissionFile {
   // Names of all ProcessConfig blocks, in file order.
   std::vector<std::string> blockNames() const;
 
+  // Every line that holds something, in file order, as the reader saw it: comment removed,
+  // ${} expanded, blank ends stripped (pAntler's primary sends these to its drones).
+  const std::vector<std::string>& validLines() const { return valid_lines_; }
+
   // "file:line: message" for each syntax problem found while reading.
   const std::vector<std::string>& problems() const { return problems_; }
 
@@ -60,4 +64,5 @@ class MissionFile {
   std::vector<ConfigParam> globals_;
   std::vector<Block> blocks_;
   std::vector<std::string> problems_;
+  std::vector<std::string> valid_lines_;
 };

@@ -7,3 +7,8 @@ moos_unit_test(test_pantler SOURCES test_pantler.cpp LIBS moos_test_support
                LABELS "integration;antler" TIMEOUT 120)
 target_compile_definitions(test_pantler PRIVATE FAKE_MOOS_APP="$<TARGET_FILE:antler_fake_app>")
 add_dependencies(test_pantler pAntler MOOSDB nsplug antler_fake_app)
+
+moos_unit_test(test_pantler_distributed SOURCES test_pantler_distributed.cpp
+               LIBS moos_test_support LABELS "integration;antler" TIMEOUT 120)
+target_compile_definitions(test_pantler_distributed PRIVATE FAKE_MOOS_APP="$<TARGET_FILE:antler_fake_app>")
+add_dependencies(test_pantler_distributed pAntler MOOSDB antler_fake_app)

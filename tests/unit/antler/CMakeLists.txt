@@ -5,3 +5,5 @@ moos_unit_test(test_mission_overloads SOURCES test_mission_overloads.cpp LIBS an
 moos_unit_test(test_antler_command_line SOURCES test_antler_command_line.cpp LIBS antler
   LABELS unit)
 moos_unit_test(test_program_locator SOURCES test_program_locator.cpp LIBS antler LABELS unit)
+moos_unit_test(test_distributed_antler SOURCES test_distributed_antler.cpp LIBS antler
+  LABELS unit)
