@@ -32,6 +32,9 @@ void WildcardSelector::addOmitPatterns(const std::string& list) {
 }
 
 WildcardRoute WildcardSelector::classify(const std::string& var) const {
+  // A distributed Antler's thinned mission (essentials.md §3.7) is never logged, not even
+  // into the .xlog: it is the whole mission again, once per primary connection.
+  if (var == "MISSION_FILE") return WildcardRoute::Ignore;
   const bool accepted = accept_.empty() || anyMatch(accept_, var);
   if (accepted && !anyMatch(omit_, var)) return WildcardRoute::Log;
   return exclusion_log_ ? WildcardRoute::Exclude : WildcardRoute::Ignore;

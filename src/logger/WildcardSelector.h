@@ -1,7 +1,7 @@
 // Decides where a variable met through wildcard logging goes (essentials.md §4.3): into the
 // .alog when the accept list is empty or matches it and no omit pattern does; otherwise into
 // the .xlog with WildCardExclusionLog, else nowhere. Patterns use the MOOSDB's `*`/`?`
-// matching, case-sensitive. MISSION_FILE is always omitted.
+// matching, case-sensitive. MISSION_FILE is always ignored, even with WildCardExclusionLog.
 #pragma once
 
 #include <string>

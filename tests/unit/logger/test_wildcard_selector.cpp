@@ -9,6 +9,15 @@ BOOST_AUTO_TEST_CASE(everything_is_logged_by_default_but_the_mission_file) {
   BOOST_TEST((s.route("MISSION_FILE") == WildcardRoute::Ignore));
 }
 
+BOOST_AUTO_TEST_CASE(the_mission_file_stays_out_of_the_xlog_too) {
+  WildcardSelector s;
+  s.setExclusionLog(true);
+  s.addAcceptPatterns("MISSION_*");
+  BOOST_TEST((s.route("MISSION_FILE") == WildcardRoute::Ignore));
+  BOOST_TEST((s.route("MISSION_X") == WildcardRoute::Log));
+  BOOST_TEST((s.route("NAV_X") == WildcardRoute::Exclude));
+}
+
 BOOST_AUTO_TEST_CASE(omit_patterns_from_several_lines) {
   WildcardSelector s;
   s.addOmitPatterns("*_STATUS, DB_VARSUMMARY");
