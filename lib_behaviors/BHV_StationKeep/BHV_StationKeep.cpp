@@ -31,39 +31,43 @@ BHV_StationKeep::BHV_StationKeep(IvPDomain domain) : IvPBehavior(domain) {
 bool BHV_StationKeep::setParam(std::string param, std::string value) {
   param = tolower(stripBlankEnds(param));
   value = stripBlankEnds(value);
+  const auto refuse = [this](const char* expected) {
+    setParamError(std::string("expected ") + expected);
+    return false;
+  };
+  const auto nonNeg = [&](double& target) {
+    return setNonNegDoubleOnString(target, value) || refuse("a non-negative number");
+  };
   if (param == "station_pt") {
     if (tolower(value) == "present_position") {
       m_station.requestPresentPosition();
       return true;
     }
     const XYPoint pt = string_to_point(value);
-    if (!pt.valid()) return false;
+    if (!pt.valid()) return refuse("x,y or present_position");
     m_station.setFixed(pt.x(), pt.y());
     return true;
   }
   if (param == "center_activate") {
     bool v = false;
-    if (!setBooleanOnString(v, value)) return false;
+    if (!setBooleanOnString(v, value)) return refuse("true or false");
     m_station.setCenterActivate(v);
     return true;
   }
-  if (param == "inner_radius") return setNonNegDoubleOnString(m_speed.inner_radius, value);
-  if (param == "outer_radius") return setNonNegDoubleOnString(m_speed.outer_radius, value);
-  if (param == "outer_speed") return setNonNegDoubleOnString(m_speed.outer_speed, value);
-  if (param == "transit_speed") return setNonNegDoubleOnString(m_speed.transit_speed, value);
-  if (param == "swing_time") {
-    double secs = 0;
-    if (!setDoubleOnString(secs, value) || !std::isfinite(secs)) return false;
-    m_station.setSwingTime(secs);
+  if (param == "inner_radius") return nonNeg(m_speed.inner_radius);
+  if (param == "outer_radius") return nonNeg(m_speed.outer_radius);
+  if (param == "outer_speed") return nonNeg(m_speed.outer_speed);
+  if (param == "transit_speed") return nonNeg(m_speed.transit_speed);
+  if (param == "swing_time" || param == "hibernation_radius") {
+    double v = 0;
+    if (!setDoubleOnString(v, value) || !std::isfinite(v)) return refuse("a number");
+    if (param == "swing_time")
+      m_station.setSwingTime(v);  // clipped to [0, 60], not refused (guide 35.3)
+    else
+      m_hibernation_radius = v;
     return true;
   }
-  if (param == "hibernation_radius") {
-    double r = 0;
-    if (!setDoubleOnString(r, value) || !std::isfinite(r)) return false;
-    m_hibernation_radius = r;
-    return true;
-  }
-  if (param == "visual_hints") return m_hints.set(value);
+  if (param == "visual_hints") return m_hints.set(value) || refuse("name=value pairs");
   return false;
 }
 

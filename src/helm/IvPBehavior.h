@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "InfoBuffer.h"
@@ -93,6 +94,9 @@ class IvPBehavior {
   // Comma-separated variable names the helm registers for on this behavior's behalf.
   // `type` is the original's optional tag ("no_warning"); registration does not depend on it.
   void addInfoVars(std::string var_names, std::string type = "");
+  // Says why setParam() is about to refuse a pair; the helm adds it to the problem it
+  // reports ("file:line: param = value (why)").
+  void setParamError(std::string why) { m_param_error = std::move(why); }
 
   std::string getBufferStringVal(std::string var, bool& ok) const;
   double getBufferDoubleVal(std::string var, bool& ok) const;

@@ -154,10 +154,13 @@ BOOST_AUTO_TEST_CASE(inconsistent_settings_are_reconciled_not_rejected) {
 
 BOOST_AUTO_TEST_CASE(bad_values_are_config_errors_naming_the_parameter) {
   const std::pair<const char*, const char*> cases[] = {
-      {"station_pt = here", "sk.bhv:4: station_pt = here"},
-      {"inner_radius = -3", "sk.bhv:4: inner_radius = -3"},
-      {"center_activate = maybe", "sk.bhv:4: center_activate = maybe"},
-      {"visual_hints = edge_color", "sk.bhv:4: visual_hints = edge_color"}};
+      {"station_pt = here", "sk.bhv:4: station_pt = here (expected x,y or present_position)"},
+      {"inner_radius = -3", "sk.bhv:4: inner_radius = -3 (expected a non-negative number)"},
+      {"center_activate = maybe", "sk.bhv:4: center_activate = maybe (expected true or false)"},
+      {"swing_time = soon", "sk.bhv:4: swing_time = soon (expected a number)"},
+      {"visual_hints = edge_color",
+       "sk.bhv:4: visual_hints = edge_color (expected name=value pairs)"},
+      {"inner_radiu = 3", "sk.bhv:4: inner_radiu = 3"}};
   for (const auto& [line, problem] : cases) {
     StationHelm h(std::string("Behavior = BHV_StationKeep\n{\n name = sk\n ") + line + "\n}\n");
     const auto& problems = h.engine().getConfigProblems();
