@@ -150,7 +150,12 @@ class Drone {
   }
 
   void lostDB() {
-    if (!running_ || !kill_on_db_disconnect_) return;
+    if (!running_) return;
+    if (!kill_on_db_disconnect_) {
+      std::cout << "pAntler: lost the MOOSDB at " << where_
+                << "; KillOnDBDisconnect = false, the mission keeps running" << std::endl;
+      return;
+    }
     std::cout << "pAntler: lost the MOOSDB at " << where_ << "; stopping the mission" << std::endl;
     community_->stopChildren();
     running_ = false;

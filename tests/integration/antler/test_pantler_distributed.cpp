@@ -4,6 +4,7 @@
 #define BOOST_TEST_MODULE pantler_distributed
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
+#include <cstdlib>
 #include <memory>
 
 #include "MOOSDBProcess.h"
@@ -34,15 +35,60 @@ std::string distributedMission(int port, const std::string& extra_antler_lines =
 }
 
 // The drone runs in `dir` (it writes runtime_<stamp>.moos there), through a shell that
-// execs it, so the TestProcess PID is the drone's.
-std::unique_ptr<TestProcess> startDrone(const Community& c, const fs::path& dir, int port) {
+// execs it, so the TestProcess PID is the drone's. With `netns` it runs in that network
+// namespace (`ip netns exec` execs too).
+std::unique_ptr<TestProcess> startDrone(const Community& c, const fs::path& dir, int port,
+                                        const std::string& host = "127.0.0.1",
+                                        const std::string& netns = "") {
   fs::create_directories(dir);
   std::string command = "cd '" + dir.string() + "' && exec '" +
-                        moos::test::binaryPath("pAntler") + "' 127.0.0.1 " +
+                        moos::test::binaryPath("pAntler") + "' " + host + " " +
                         std::to_string(port) + " drone1";
-  return std::make_unique<TestProcess>("/bin/sh", std::vector<std::string>{"-c", command},
-                                       c.env());
+  if (netns.empty())
+    return std::make_unique<TestProcess>("/bin/sh", std::vector<std::string>{"-c", command},
+                                         c.env());
+  return std::make_unique<TestProcess>(
+      "/bin/ip", std::vector<std::string>{"netns", "exec", netns, "/bin/sh", "-c", command},
+      c.env());
 }
+
+// A second "host": a network namespace joined to this one by a veth pair, 10.213.N.1 here
+// and 10.213.N.2 there. Everything it creates is deleted again; ok() is false if `ip netns`
+// is not permitted.
+class DroneHost {
+ public:
+  DroneHost() {
+    const std::string id = std::to_string(getpid() % 100000);
+    const std::string net = "10.213." + std::to_string(getpid() % 200 + 20);
+    name_ = "antler_test_" + id;
+    veth_ = "antv" + id;
+    here_ = net + ".1";
+    if (!sh("ip netns add " + name_)) return;
+    created_ = true;
+    ok_ = sh("ip link add " + veth_ + " type veth peer name " + veth_ + "d") &&
+          sh("ip link set " + veth_ + "d netns " + name_) &&
+          sh("ip addr add " + here_ + "/30 dev " + veth_) && sh("ip link set " + veth_ + " up") &&
+          sh("ip netns exec " + name_ + " ip addr add " + net + ".2/30 dev " + veth_ + "d") &&
+          sh("ip netns exec " + name_ + " ip link set " + veth_ + "d up") &&
+          sh("ip netns exec " + name_ + " ip link set lo up");
+  }
+  ~DroneHost() {
+    if (!created_) return;
+    sh("ip link del " + veth_);  // takes the peer in the namespace with it
+    sh("ip netns del " + name_);
+  }
+  bool ok() const { return ok_; }
+  const std::string& name() const { return name_; }
+  const std::string& primaryAddress() const { return here_; }
+
+ private:
+  static bool sh(const std::string& command) {
+    return std::system((command + " >/dev/null 2>&1").c_str()) == 0;
+  }
+  std::string name_, veth_, here_;
+  bool created_ = false;
+  bool ok_ = false;
+};
 
 std::vector<fs::path> runtimeFiles(const fs::path& dir) {
   std::vector<fs::path> files;
@@ -161,4 +207,53 @@ BOOST_AUTO_TEST_CASE(a_new_mission_file_restarts_the_drone_with_a_growing_filter
   // SIGTERM ends the drone and everything it started.
   BOOST_TEST(WIFEXITED(drone->stop()));
   for (const Started& s : c.started()) BOOST_TEST(processGone(s.pid));
+}
+
+BOOST_AUTO_TEST_CASE(a_drone_on_another_host_takes_its_line_and_drops_it_with_the_db) {
+  DroneHost host;
+  if (!host.ok()) {
+    BOOST_TEST_MESSAGE("skipped: cannot create a network namespace (ip netns)");
+    return;
+  }
+  Community c;
+  auto db = std::make_unique<MOOSDBProcess>();
+  c.writeMission(distributedMission(db->port()));
+  auto drone = startDrone(c, c.root / "drone", db->port(), host.primaryAddress(), host.name());
+  BOOST_REQUIRE(drone->waitForOutput("Speak to me Monarch....", 10));
+  TestProcess primary("pAntler", {c.mission.string()}, c.env());
+  BOOST_REQUIRE(primary.waitForOutput("   [rmt] Process pFakeB has Launched (by drone1)", 10));
+  BOOST_REQUIRE(waitFor([&] { return c.find("pFakeB_d1").has_value(); }, 5));
+  pid_t remote = c.find("pFakeB_d1")->pid;
+
+  db.reset();
+  BOOST_TEST(waitFor([&] { return processGone(remote); }, 10));
+  BOOST_TEST(drone->waitForOutput("; stopping the mission", 5));
+  BOOST_TEST(drone->running());
+  primary.stop();
+  BOOST_TEST(WIFEXITED(drone->stop()));
+  for (const Started& s : c.started()) BOOST_TEST(processGone(s.pid));
+}
+
+BOOST_AUTO_TEST_CASE(kill_on_db_disconnect_false_keeps_the_drone_mission_running) {
+  Community c;
+  auto db = std::make_unique<MOOSDBProcess>();
+  auto drone = startDrone(c, c.root / "drone", db->port());
+  BOOST_REQUIRE(drone->waitForOutput("Speak to me Monarch....", 10));
+  {
+    moos::test::WireTestClient monarch(db->port());
+    BOOST_REQUIRE(monarch.handshake("Antler{}").GetMsgType() == 'W');
+    monarch.notify("MISSION_FILE",
+                   "ANTLERFILTER:\nProcessConfig = ANTLER\n{\nMSBetweenLaunches = 50\n"
+                   "EnableDistributed = true\nKillOnDBDisconnect = false\n"
+                   "Run = pFakeA @ AntlerID = Drone1\n}\n");
+    BOOST_REQUIRE(waitFor([&] { return c.find("pFakeA").has_value(); }, 10));
+  }
+  pid_t app = c.find("pFakeA")->pid;
+  db.reset();
+  BOOST_REQUIRE(drone->waitForOutput("KillOnDBDisconnect = false, the mission keeps running", 10));
+  BOOST_TEST(!processGone(app));
+  BOOST_TEST(!c.find("pFakeA")->got_sigterm);
+  // Its own shutdown still takes the app along.
+  BOOST_TEST(WIFEXITED(drone->stop()));
+  BOOST_TEST(processGone(app));
 }
