@@ -1,0 +1,158 @@
+#define BOOST_TEST_MODULE uprocesswatch_app
+#include <boost/test/unit_test.hpp>
+
+#include <chrono>
+#include <cstdlib>
+
+#include "InProcessComms.h"
+#include "UProcessWatch.h"
+
+namespace {
+std::string report(UProcessWatch& app) {
+  auto cast = app.MakeAppCast();
+  return cast ? cast->getFormattedString() : "";
+}
+
+std::vector<std::string> values(const InProcessComms& comms, const std::string& var) {
+  std::vector<std::string> out;
+  for (const CMOOSMsg& m : comms.PostedTo(var)) out.push_back(m.GetAsString());
+  return out;
+}
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+}  // namespace
+
+// The s4_delta mission as shipped: its uProcessWatch block and its Antler list.
+BOOST_AUTO_TEST_CASE(delta_mission_block_is_accepted_and_watches_the_antler_list) {
+  const char* shared = std::getenv("MOOSIVP_SHARED");
+  BOOST_REQUIRE(shared);
+  std::string error;
+  auto mission =
+      MissionFile::load(std::string(shared) + "/fixtures/missions/s4_delta/delta.moos", error);
+  BOOST_REQUIRE_MESSAGE(mission, error);
+  UProcessWatch app;
+  InProcessComms comms("uProcessWatch", "henry");
+  BOOST_REQUIRE(app.StartUp("uProcessWatch", *mission, comms));
+  BOOST_TEST(app.GetAppCast().getConfigWarningCount() == 0u, report(app));
+  comms.Connect();
+  app.Step();
+  BOOST_TEST(comms.Subscriptions().has("DB_CLIENTS"));
+  BOOST_TEST(comms.Subscriptions().has("EXITED_NORMALLY"));
+  BOOST_TEST(values(comms, "PROC_WATCH_TIME_WARP") == std::vector<std::string>{"1"});
+  BOOST_TEST(values(comms, "PROC_WATCH_SUMMARY").empty());  // nothing known yet
+
+  comms.Deliver("DB_CLIENTS",
+                "uXMS_12,pLogger,uSimMarine,pNodeReporter,pMarinePID,pMarineViewer,pHelmIvP,"
+                "uTimerScript,uProcessWatch,");
+  app.Step();
+  BOOST_TEST(values(comms, "PROC_WATCH_SUMMARY") == std::vector<std::string>{"All Present"});
+  BOOST_TEST(values(comms, "PROC_WATCH_EVENT").size() == 7u);
+  BOOST_TEST(values(comms, "PROC_WATCH_FULL_SUMMARY").back() ==
+             "pLogger(1/0),uSimMarine(1/0),pNodeReporter(1/0),pMarinePID(1/0),"
+             "pMarineViewer(1/0),pHelmIvP(1/0),uTimerScript(1/0)");
+  std::string text = report(app);
+  BOOST_TEST(has(text, "Summary: All Present"), text);
+  BOOST_TEST(has(text, "Antler List: pLogger,uSimMarine,pNodeReporter,pMarinePID,"
+                       "pMarineViewer,pHelmIvP,uTimerScript"),
+             text);
+  BOOST_TEST(has(text, "Noted to be present: [pHelmIvP]"), text);
+  BOOST_TEST(!has(text, "uXMS_12"), text);  // nowatch = uXMS*
+
+  comms.Deliver("EXITED_NORMALLY", "uTimerScript", "uTimerScript");
+  comms.Deliver("DB_CLIENTS", "pLogger,uSimMarine,pMarinePID,pMarineViewer,pHelmIvP,");
+  app.Step();
+  BOOST_TEST(values(comms, "PROC_WATCH_SUMMARY").back() == "AWOL: pNodeReporter");
+  BOOST_TEST(values(comms, "PROC_WATCH_EVENT").back() ==
+             "Process [uTimerScript] is gone but excused.");
+  text = report(app);
+  BOOST_TEST(app.GetAppCast().getRunWarningCount() == 1u, text);
+  BOOST_TEST(has(text, "Process [ pNodeReporter ] is missing."), text);
+  BOOST_TEST(has(text, "EXCUSED"), text);
+  BOOST_TEST(has(text, "MISSING"), text);
+
+  comms.Deliver("DB_CLIENTS", "pLogger,uSimMarine,pNodeReporter,pMarinePID,pMarineViewer,"
+                              "pHelmIvP,");
+  app.Step();
+  BOOST_TEST(values(comms, "PROC_WATCH_SUMMARY").back() == "All Present");
+  BOOST_TEST(values(comms, "PROC_WATCH_EVENT").back() ==
+             "Process [pNodeReporter] is resurrected!!!");
+  BOOST_TEST(app.GetAppCast().getRunWarningCount() == 0u, report(app));  // retracted
+}
+
+BOOST_AUTO_TEST_CASE(listing_71_presence_variables_mapping_and_heartbeat) {
+  const char* mission =
+      "TERM_REPORTING = false\nMOOSTimeWarp = 1\nProcessConfig = uProcessWatch\n{\n"
+      "  AppTick = 4\n  CommsTick = 4\n  watch_all = true    // The default is true.\n"
+      "  watch    = pMarinePID:PID_OK\n  watch    = uSimMarine:USM_OK\n  nowatch = uXMS*\n"
+      "  allow_retractions = true\n  summary_wait = 10 // Seconds. Default is -1.\n"
+      "  post_mapping = PROC_WATCH_FULL_SUMMARY, UPW_FULL_SUMMARY\n}\n";
+  UProcessWatch app;
+  InProcessComms comms("uProcessWatch");
+  BOOST_REQUIRE(app.StartUp("uProcessWatch", MissionFile::fromString(mission, "l.moos"), comms));
+  BOOST_TEST(app.GetAppCast().getConfigWarningCount() == 0u, report(app));
+  comms.Connect();
+  comms.Deliver("DB_CLIENTS", "pMarinePID,");
+  app.Step();
+  BOOST_TEST(values(comms, "PROC_WATCH_SUMMARY").back() == "AWOL: uSimMarine");
+  BOOST_TEST(values(comms, "PID_OK") == std::vector<std::string>{"true"});
+  BOOST_TEST(values(comms, "USM_OK") == std::vector<std::string>{"false"});
+  BOOST_TEST(values(comms, "PROC_WATCH_FULL_SUMMARY").empty());  // mapped
+  BOOST_TEST(values(comms, "UPW_FULL_SUMMARY").back() == "pMarinePID(1/0),uSimMarine(0/0)");
+
+  comms.Deliver("DB_CLIENTS", "pMarinePID,uSimMarine,");
+  app.Step();
+  BOOST_TEST(values(comms, "USM_OK").back() == "true");
+  BOOST_TEST(values(comms, "PID_OK").size() == 1u);  // posted on change only
+  const size_t summaries = values(comms, "PROC_WATCH_SUMMARY").size();
+  comms.Deliver("DB_CLIENTS", "pMarinePID,uSimMarine,");
+  app.Step();
+  BOOST_TEST(values(comms, "PROC_WATCH_SUMMARY").size() == summaries);  // unchanged, not due
+}
+
+BOOST_AUTO_TEST_CASE(heartbeat_reposts_the_unchanged_summary) {
+  const char* mission =
+      "TERM_REPORTING = false\nMOOSTimeWarp = 100\nProcessConfig = uProcessWatch\n{\n"
+      "  AppTick = 50\n  summary_wait = 2\n}\n";
+  UProcessWatch app;
+  InProcessComms comms("uProcessWatch");
+  BOOST_REQUIRE(app.StartUp("uProcessWatch", MissionFile::fromString(mission, "h.moos"), comms));
+  comms.Connect();
+  comms.Deliver("DB_CLIENTS", "pA,");
+  app.Step();
+  BOOST_REQUIRE(values(comms, "PROC_WATCH_SUMMARY").size() == 1u);
+  // 2 s of MOOS time at warp 100 is 20 ms of real time; give it up to 2 s.
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  while (std::chrono::steady_clock::now() < end && values(comms, "PROC_WATCH_SUMMARY").size() < 2)
+    app.Step();
+  BOOST_TEST(values(comms, "PROC_WATCH_SUMMARY").size() >= 2u);
+  BOOST_TEST(values(comms, "PROC_WATCH_SUMMARY").back() == "All Present");
+}
+
+BOOST_AUTO_TEST_CASE(retractions_off_keeps_the_warning_and_bad_config_is_named) {
+  const char* mission =
+      "TERM_REPORTING = false\nProcessConfig = uProcessWatch\n{\n  allow_retractions = false\n"
+      "  watch_all = sometimes\n  watch = uXMS*:X_OK\n  nowatch = pA:B\n"
+      "  post_mapping = PROC_WATCH_EVENT\n}\n";
+  UProcessWatch app;
+  InProcessComms comms("uProcessWatch");
+  BOOST_REQUIRE(app.StartUp("uProcessWatch", MissionFile::fromString(mission, "r.moos"), comms));
+  const std::string text = report(app);
+  BOOST_TEST(app.GetAppCast().getConfigWarningCount() == 4u, text);
+  BOOST_TEST(has(text, "expected true, false, antler or dbclients"), text);
+  BOOST_TEST(has(text, "expected post_mapping = VAR, NEWVAR"), text);
+  comms.Connect();
+  comms.Deliver("DB_CLIENTS", "pA,pB,");
+  app.Step();
+  comms.Deliver("DB_CLIENTS", "pA,");
+  app.Step();
+  BOOST_TEST(app.GetAppCast().getRunWarningCount() == 1u);
+  comms.Deliver("DB_CLIENTS", "pA,pB,");
+  app.Step();
+  BOOST_TEST(values(comms, "PROC_WATCH_SUMMARY").back() == "All Present");
+  BOOST_TEST(app.GetAppCast().getRunWarningCount() == 1u);  // not retracted
+  comms.Deliver("EXITED_NORMALLY", "pB", "pA");
+  app.Step();
+  BOOST_TEST(has(report(app), "EXITED_NORMALLY=pB from pA ignored"), report(app));
+}
