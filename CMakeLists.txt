@@ -27,7 +27,7 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 find_package(Threads REQUIRED)
-find_package(Boost 1.81 CONFIG REQUIRED COMPONENTS unit_test_framework program_options filesystem json)
+find_package(Boost 1.81 CONFIG REQUIRED COMPONENTS unit_test_framework program_options filesystem json iostreams)
 
 include(cmake/ProjectWarnings.cmake)
 include(cmake/ProjectTesting.cmake)

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(
   cmake ninja-build ccache pkg-config g++ clang libclang-rt-14-dev
   libboost1.81-dev libboost-test1.81-dev libboost-json1.81-dev libboost-program-options1.81-dev
-  libboost-filesystem1.81-dev libboost-system1.81-dev libboost-thread1.81-dev libboost-url1.81-dev
+  libboost-filesystem1.81-dev libboost-system1.81-dev libboost-thread1.81-dev libboost-url1.81-dev libboost-iostreams1.81-dev
   libeigen3-dev liblcm-dev liblcm-bin libosmesa6-dev
 )
 missing=()

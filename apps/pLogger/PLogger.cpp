@@ -126,7 +126,7 @@ void PLogger::declareParams() {
         "append @<community> to the source of mail from another community",
         boolInto(mark_externals_));
   t.add("MarkDataType", "bool", "false", "prefix values with D: or S:", boolInto(mark_data_type_));
-  t.add("CompressAlogs", "bool", "false", "gzip the .alog/.xlog (not built in: plain files)",
+  t.add("CompressAlogs", "bool", "false", "write the .alog/.xlog gzipped, as .alog.gz/.xlog.gz",
         boolInto(compress_alogs_));
   t.add("DynamicSyncLogColumns", dynamic_sync_columns_,
         ".slog columns reserved for run-time LOG_REQUESTs (not supported: must be 0)");
@@ -166,6 +166,7 @@ LogSessionOptions PLogger::sessionOptions() const {
     if (logged_.at(var).request.sync) o.sync_vars.push_back(var);
   o.mission_file = m_MissionReader.GetFileName();
   if (auto task = m_MissionReader.File().blockValue("pHelm", "TaskFile")) o.hoof_file = *task;
+  o.compress = compress_alogs_;
   o.record.log_start = log_start_;
   o.record.double_precision = double_precision_;
   o.record.log_aux_src = log_aux_src_;
@@ -199,8 +200,6 @@ bool PLogger::OnStartUp() {
   if (!mission.hasBlock(GetAppName())) wildcard_logging_ = true;
   wildcards_.setExclusionLog(exclusion_log_);
   if (wildcard_logging_) async_log_ = true;
-  if (compress_alogs_)
-    OnConfigWarning("CompressAlogs: this build has no compression; writing plain files");
   if (dynamic_sync_columns_ != 0)
     OnConfigWarning("DynamicSyncLogColumns: reserved .slog columns are not supported");
 

@@ -7,6 +7,9 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <stdexcept>
+
+#include "GzipMember.h"
 
 namespace {
 using Clock = std::chrono::steady_clock;
@@ -19,7 +22,7 @@ BackgroundWriter::BackgroundWriter(Options options) : options_(options) {
 BackgroundWriter::~BackgroundWriter() { close(); }
 
 std::optional<BackgroundWriter::FileId> BackgroundWriter::open(const std::string& path,
-                                                               std::string& error) {
+                                                               std::string& error, bool gzip) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) {
     error = path + ": " + std::strerror(errno);
@@ -28,6 +31,7 @@ std::optional<BackgroundWriter::FileId> BackgroundWriter::open(const std::string
   std::lock_guard<std::mutex> lock(mutex_);
   fds_.push_back(fd);
   paths_.push_back(path);
+  gzip_.push_back(gzip);
   return fds_.size() - 1;
 }
 
@@ -43,7 +47,7 @@ void BackgroundWriter::write(FileId file, std::string& bytes) {
       dropped_bytes_ += bytes.size();
     } else {
       pending_ += bytes.size();
-      queue_.push_back(Chunk{fds_[file], std::move(bytes), 0});
+      queue_.push_back(Chunk{fds_[file], std::move(bytes), 0, gzip_[file]});
     }
   }
   bytes.clear();
@@ -87,9 +91,27 @@ void BackgroundWriter::run() {
     std::deque<Chunk> kept;
     std::vector<std::pair<int, std::string>> failures;  // fd, error
     size_t batch_written = 0;
+    size_t compressed_away = 0;  // plain bytes counted in pending_ that became no disk bytes
+    size_t unencodable = 0;
+    size_t grown = 0;  // disk bytes beyond the plain ones (a member of a tiny chunk)
     for (Chunk& c : batch) {
       const bool failed_before = std::any_of(failures.begin(), failures.end(),
                                              [&](const auto& f) { return f.first == c.fd; });
+      if (!failed_before && c.compress) {
+        c.compress = false;
+        const size_t plain = c.bytes.size();
+        try {
+          c.bytes = gzipMember(c.bytes);
+          compressed_away += plain - std::min(plain, c.bytes.size());
+          grown += c.bytes.size() - std::min(plain, c.bytes.size());
+        } catch (const std::runtime_error& e) {
+          // A half member would spoil the file for readers: the chunk is lost instead.
+          unencodable += plain;
+          c.bytes.clear();
+          failures.emplace_back(c.fd, e.what());
+          continue;
+        }
+      }
       if (!failed_before) {
         const size_t before = c.done;
         std::string error;
@@ -104,7 +126,9 @@ void BackgroundWriter::run() {
     lock.lock();
     writing_ = false;
     written_bytes_ += batch_written;
-    pending_ -= batch_written;
+    pending_ += grown;
+    pending_ -= batch_written + compressed_away + unencodable;
+    dropped_bytes_ += unencodable;
     failing_.clear();
     for (const auto& f : failures) failing_.insert(f.first);
     if (failures.empty()) {

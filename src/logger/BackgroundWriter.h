@@ -5,7 +5,8 @@
 // `retry_interval_s` (the other files keep being written, once per retry meanwhile),
 // problem() says what went wrong, and while more than `max_pending_bytes` wait, new chunks
 // for a failing file are dropped whole and counted, so memory stays bounded and files keep
-// whole lines.
+// whole lines. A file opened with `gzip` gets each chunk as one gzip member (GzipMember.h),
+// compressed on the writer thread; byte counts are then those on disk.
 #pragma once
 
 #include <condition_variable>
@@ -34,7 +35,7 @@ class BackgroundWriter {
   BackgroundWriter& operator=(const BackgroundWriter&) = delete;
 
   // Creates or truncates `path`. Nothing, with `error`, if it cannot.
-  std::optional<FileId> open(const std::string& path, std::string& error);
+  std::optional<FileId> open(const std::string& path, std::string& error, bool gzip = false);
   // Queues `bytes` (taken over; the string is left empty) for writing to `file`.
   void write(FileId file, std::string& bytes);
   // Waits until everything handed over has been written, or a write has failed (no use
@@ -54,7 +55,8 @@ class BackgroundWriter {
   struct Chunk {
     int fd = -1;
     std::string bytes;
-    size_t done = 0;  // bytes of this chunk already written
+    size_t done = 0;        // bytes of this chunk already written
+    bool compress = false;  // still plain text, to become one gzip member before writing
   };
   void run();
   // Writes the chunk's remainder; false with `error` on a failure other than EINTR.
@@ -67,8 +69,9 @@ class BackgroundWriter {
   std::deque<Chunk> queue_;
   std::vector<int> fds_;
   std::vector<std::string> paths_;
+  std::vector<bool> gzip_;
   std::set<int> failing_;  // fds whose last write failed
-  size_t pending_ = 0;  // bytes in queue_ plus the batch being written
+  size_t pending_ = 0;     // bytes in queue_ plus the batch being written
   bool writing_ = false;
   bool stopping_ = false;
   bool closed_ = false;

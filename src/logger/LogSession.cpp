@@ -14,6 +14,10 @@ std::string LogSession::filePath(const std::string& extension) const {
   return folder_ + "/" + root_ + "." + extension;
 }
 
+std::string LogSession::extension(const std::string& log) const {
+  return options_.compress ? log + ".gz" : log;
+}
+
 std::string LogSession::banner(const std::string& path) const {
   AlogHeaderInfo info;
   info.file_path = path;
@@ -24,8 +28,11 @@ std::string LogSession::banner(const std::string& path) const {
   return out;
 }
 
-bool LogSession::openOutput(Output& out, const std::string& extension, std::string& error) {
-  out.id = writer_->open(filePath(extension), error);
+bool LogSession::openOutput(Output& out, const std::string& extension, std::string& error,
+                            bool gzip) {
+  out.id = writer_->open(filePath(extension), error, gzip);
+  out.gzip = gzip;
+  out.handed_off = std::chrono::steady_clock::now();
   return out.id.has_value();
 }
 
@@ -52,21 +59,24 @@ bool LogSession::open(const LogSessionOptions& options, std::time_t wall_clock,
   blog_name_ = root_ + ".blog";
 
   bool ok = openOutput(ylog_, "ylog", error) && openOutput(blog_, "blog", error);
-  if (ok && options.async_log) ok = openOutput(alog_, "alog", error);
-  if (ok && options.exclusion_log) ok = openOutput(xlog_, "xlog", error);
+  const bool gz = options.compress;
+  if (ok && options.async_log) ok = openOutput(alog_, extension("alog"), error, gz);
+  if (ok && options.exclusion_log) ok = openOutput(xlog_, extension("xlog"), error, gz);
   if (ok && options.sync_log) ok = openOutput(slog_, "slog", error);
   if (!ok) {
     writer_.reset();
     return false;
   }
-  for (auto [out, ext] : {std::pair{&alog_, "alog"}, {&xlog_, "xlog"}, {&ylog_, "ylog"}})
+  for (auto [out, ext] : {std::pair{&alog_, extension("alog")},
+                          {&xlog_, extension("xlog")},
+                          {&ylog_, std::string("ylog")}})
     if (out->id) out->buffer = banner(filePath(ext));
   if (slog_.id) {
     sync_table_ = std::make_unique<SyncLogTable>(options.sync_vars);
     sync_table_->appendHeader(slog_.buffer, banner(filePath("slog")), 0.0);
   }
   // The headers go through to the kernel now, so a full disk shows at start-up.
-  flush();
+  handOffAll();
   if (!writer_->waitWritten(5.0) || !writer_->problem().empty()) {
     error = writer_->problem().empty() ? "timed out writing the log headers" : writer_->problem();
     writer_.reset();
@@ -158,15 +168,27 @@ std::optional<std::string> LogSession::copyFile(const std::string& source, std::
 void LogSession::handOff(Output& out) {
   if (out.id && writer_) writer_->write(*out.id, out.buffer);
   out.buffer.clear();
+  out.handed_off = std::chrono::steady_clock::now();
+}
+
+void LogSession::handOffAll() {
+  for (Output* out : {&alog_, &xlog_, &ylog_, &blog_, &slog_}) handOff(*out);
 }
 
 void LogSession::flush() {
-  for (Output* out : {&alog_, &xlog_, &ylog_, &blog_, &slog_}) handOff(*out);
+  const auto now = std::chrono::steady_clock::now();
+  const std::chrono::duration<double> interval(options_.gzip_member_interval_s);
+  for (Output* out : {&alog_, &xlog_, &ylog_, &blog_, &slog_})
+    if (!out->gzip || now - out->handed_off >= interval) handOff(*out);
+}
+
+bool LogSession::waitWritten(double timeout_s) {
+  return !writer_ || writer_->waitWritten(timeout_s);
 }
 
 bool LogSession::close(double timeout_s) {
   if (!writer_) return true;
-  flush();
+  handOffAll();
   writer_->waitWritten(timeout_s);
   writer_->close();
   const bool lossless = writer_->bytesDropped() == 0;

@@ -5,8 +5,14 @@
 // Lines are formatted into per-file buffers on the caller's thread and handed to a
 // BackgroundWriter at every flush() (pLogger calls it each Iterate) and whenever a buffer
 // passes `handoff_bytes`; close() writes everything out before it returns.
+//
+// With `compress` (CompressAlogs) the .alog and .xlog are ROOT.alog.gz/ROOT.xlog.gz, and
+// their buffers go to the writer at most every `gzip_member_interval_s` real seconds (or at
+// `handoff_bytes`), each hand-over becoming one gzip member: bigger members compress better,
+// and a killed logger still leaves a valid file missing at most that interval.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <ctime>
 #include <memory>
@@ -32,6 +38,8 @@ struct LogSessionOptions {
   std::string hoof_file;               // copied as ROOT._hoof when set (legacy pHelm TaskFile)
   LogRecordOptions record;             // record.log_start is LOGSTART
   size_t handoff_bytes = 256u << 10;
+  bool compress = false;  // `CompressAlogs`: gzip the .alog and .xlog
+  double gzip_member_interval_s = 1.0;
   BackgroundWriter::Options writer;
 };
 
@@ -51,6 +59,8 @@ class LogSession {
   const std::string& folder() const { return folder_; }
   const std::string& root() const { return root_; }
   std::string filePath(const std::string& extension) const;  // "<folder>/<root>.<ext>"
+  // "alog" or, with compression, "alog.gz"; the same for "xlog".
+  std::string extension(const std::string& log) const;
   const std::vector<std::string>& notes() const { return notes_; }
   // This community, against which MarkExternalCommunityMessages compares.
   void setCommunity(const std::string& community);
@@ -65,8 +75,10 @@ class LogSession {
   // Copies a file into the folder (`<stem>._<ext>`); the destination, or nothing with `error`.
   std::optional<std::string> copyFile(const std::string& source, std::string& error);
 
-  // Hands every buffered line to the writer thread.
+  // Hands every buffered line to the writer thread (compressed logs: if their interval is up).
   void flush();
+  // Waits up to `timeout_s` for what flush() handed over to reach the kernel.
+  bool waitWritten(double timeout_s);
   // Flushes, waits up to `timeout_s` for the disk, closes the files. False if lines were
   // lost (see problem()).
   bool close(double timeout_s = 10.0);
@@ -80,14 +92,17 @@ class LogSession {
   struct Output {
     std::optional<BackgroundWriter::FileId> id;
     std::string buffer;
+    bool gzip = false;
+    std::chrono::steady_clock::time_point handed_off{};
   };
-  bool openOutput(Output& out, const std::string& extension, std::string& error);
+  bool openOutput(Output& out, const std::string& extension, std::string& error, bool gzip = false);
   std::string banner(const std::string& path) const;
   void handOff(Output& out);
   void maybeHandOff(Output& out) {
     if (out.buffer.size() >= options_.handoff_bytes) handOff(out);
   }
   void copyMissionFile();
+  void handOffAll();
 
   LogSessionOptions options_;
   std::unique_ptr<LogRecordFormatter> formatter_;

@@ -21,6 +21,7 @@
 #include <sstream>
 #include <thread>
 
+#include "GzipMember.h"
 #include "MOOSDBProcess.h"
 #include "TestProcess.h"
 #include "WireTestClient.h"
@@ -118,27 +119,49 @@ std::string fixed5(double v) {
 // Runs pLogger in `dir` (the child inherits the working folder).
 struct Logger {
   std::unique_ptr<TestProcess> process;
-  Logger(const TempDir& dir, const std::string& mission) {
+  Logger(const TempDir& dir, const std::string& mission, const std::string& run_name = "") {
     const fs::path old = fs::current_path();
     fs::current_path(dir.path);
-    process = std::make_unique<TestProcess>("pLogger", std::vector<std::string>{mission});
+    std::vector<std::string> args{mission};
+    if (!run_name.empty()) args.push_back(run_name);
+    process = std::make_unique<TestProcess>("pLogger", args);
     fs::current_path(old);
   }
 };
 
-// Publishes PROBE until it shows in the .alog, so pLogger is connected and subscribed.
-bool waitUntilLogging(WireTestClient& c, const fs::path& parent, const std::string& prefix) {
+// A .alog.gz as text; empty while it is no valid gzip (yet).
+std::string readGzipFile(const fs::path& p) {
+  std::string error;
+  return gunzip(readFile(p), error).value_or("");
+}
+
+// The .alog (or .alog.gz) in `folder`, as text.
+std::string readAlog(const fs::path& folder) {
+  for (const auto& e : fs::directory_iterator(folder)) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() == ".alog") return readFile(e.path());
+    if (name.size() > 8 && name.substr(name.size() - 8) == ".alog.gz")
+      return readGzipFile(e.path());
+  }
+  return "";
+}
+
+// Polls, publishing PROBE each time, until the .alog of the only folder under `parent`
+// starting with `prefix` contains `text`: pLogger is connected and has written that far.
+bool waitUntilAlogHas(WireTestClient& c, const fs::path& parent, const std::string& prefix,
+                      const std::string& text) {
   for (int i = 0; i < 200; ++i) {
     c.notify("PROBE", static_cast<double>(i));
     fs::path folder = findFolder(parent, prefix);
-    if (!folder.empty())
-      for (const auto& e : fs::directory_iterator(folder))
-        if (e.path().extension() == ".alog" &&
-            readFile(e.path()).find(" PROBE ") != std::string::npos)
-          return true;
+    if (!folder.empty() && readAlog(folder).find(text) != std::string::npos) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   return false;
+}
+
+// Publishes PROBE until it shows in the .alog, so pLogger is connected and subscribed.
+bool waitUntilLogging(WireTestClient& c, const fs::path& parent, const std::string& prefix) {
+  return waitUntilAlogHas(c, parent, prefix, " PROBE ");
 }
 
 struct Expected {
@@ -352,4 +375,102 @@ BOOST_AUTO_TEST_CASE(unwritable_place_is_a_clear_start_up_error) {
   BOOST_TEST(WEXITSTATUS(*status) != 0);
   BOOST_TEST(logger.process->errorOutput().find("Failed to create a logging directory") !=
              std::string::npos);
+}
+
+// CompressAlogs: a compressed and a plain logger side by side get the same traffic; after
+// SIGTERM the .alog.gz is complete gzip and holds what the .alog does.
+BOOST_AUTO_TEST_CASE(compressed_alog_matches_a_plain_run) {
+  TempDir dir;
+  MOOSDBProcess db;
+  const std::string mission_text =
+      "ServerPort = " + std::to_string(db.port()) +
+      "\nProcessConfig = pLogger_plain\n{\n  File = LOG_PLAIN\n  FileTimeStamp = false\n"
+      "  Log = V @ 0\n  Log = S @ 0\n  Log = PROBE @ 0\n}\n"
+      "ProcessConfig = pLogger_gz\n{\n  File = LOG_GZ\n  FileTimeStamp = false\n"
+      "  CompressAlogs = true\n  Log = V @ 0\n  Log = S @ 0\n  Log = PROBE @ 0\n}\n";
+  writeFile(dir.path / "m.moos", mission_text);
+  Logger plain(dir, (dir.path / "m.moos").string(), "pLogger_plain");
+  Logger gz(dir, (dir.path / "m.moos").string(), "pLogger_gz");
+  WireTestClient c(db.port());
+  c.handshake("pub");
+  BOOST_REQUIRE(waitUntilLogging(c, dir.path, "LOG_PLAIN"));
+  BOOST_REQUIRE(waitUntilLogging(c, dir.path, "LOG_GZ"));
+  std::vector<CMOOSMsg> packet;
+  for (int i = 0; i < 50000; ++i) {
+    packet.push_back(i % 4 ? c.makeNotify("V", i * 0.5)
+                           : c.makeNotify("S", "entry " + std::to_string(i) + ", a=b"));
+    if (packet.size() == 500) c.send(packet), packet.clear();
+  }
+  barrier(c);
+  for (Logger* l : {&plain, &gz}) {
+    const int status = l->process->stop(SIGTERM, 15);
+    BOOST_TEST(WIFEXITED(status));
+    BOOST_TEST(WEXITSTATUS(status) == 0);
+  }
+  const fs::path gz_folder = dir.path / "LOG_GZ";
+  const fs::path gz_file = gz_folder / "LOG_GZ.alog.gz";
+  BOOST_TEST_REQUIRE(fs::exists(gz_file));
+  BOOST_TEST(!fs::exists(gz_folder / "LOG_GZ.alog"));
+  BOOST_TEST(fs::exists(gz_folder / "LOG_GZ.ylog"));  // not compressed
+  BOOST_TEST(fs::exists(gz_folder / "LOG_GZ.blog"));
+  std::string error;
+  const auto text = gunzip(readFile(gz_file), error);
+  BOOST_TEST_REQUIRE(text.has_value(), error);
+  BOOST_TEST(lines(*text).at(1) == "%% LOG FILE:       ./LOG_GZ/LOG_GZ.alog.gz");
+  const std::string plain_text = readFile(dir.path / "LOG_PLAIN" / "LOG_PLAIN.alog");
+  BOOST_TEST(fs::file_size(gz_file) * 4 < plain_text.size());
+  BOOST_TEST_MESSAGE("alog " << plain_text.size() << " bytes, alog.gz " << fs::file_size(gz_file));
+  if (std::system("command -v gzip >/dev/null 2>&1") == 0)
+    BOOST_TEST(std::system(("gzip -t '" + gz_file.string() + "'").c_str()) == 0);
+
+  // The same entries, at the same absolute times (each file counts from its own LOGSTART).
+  auto traffic = [](const std::string& alog) {
+    std::vector<Entry> out;
+    for (const Entry& e : entries(alog))
+      if (e.var == "V" || e.var == "S") out.push_back(e);
+    return out;
+  };
+  const std::vector<Entry> want = traffic(plain_text), got = traffic(*text);
+  BOOST_TEST_REQUIRE(want.size() == 50000u);
+  BOOST_TEST_REQUIRE(got.size() == want.size());
+  const double plain_start = logStart(plain_text), gz_start = logStart(*text);
+  size_t bad = 0;
+  for (size_t i = 0; i < want.size(); ++i)
+    if (got[i].var != want[i].var || got[i].src != want[i].src || got[i].value != want[i].value ||
+        std::fabs((got[i].time + gz_start) - (want[i].time + plain_start)) > 2e-5)
+      if (bad++ < 5) BOOST_ERROR("entry " << i << ": " << got[i].var << " " << got[i].value);
+  BOOST_TEST(bad == 0u);
+}
+
+// A compressed log reaches the disk while pLogger runs, as whole gzip members, so even a
+// SIGKILL leaves a valid file with everything up to the last member.
+BOOST_AUTO_TEST_CASE(killed_compressing_logger_leaves_valid_gzip) {
+  TempDir dir;
+  MOOSDBProcess db;
+  writeFile(dir.path / "m.moos", "ServerPort = " + std::to_string(db.port()) +
+                                     "\nProcessConfig = pLogger\n{\n  File = LOG_KILL\n"
+                                     "  FileTimeStamp = false\n  CompressAlogs = true\n"
+                                     "  Log = V @ 0\n  Log = PROBE @ 0\n}\n");
+  Logger logger(dir, (dir.path / "m.moos").string());
+  WireTestClient c(db.port());
+  c.handshake("pub");
+  BOOST_REQUIRE(waitUntilLogging(c, dir.path, "LOG_KILL"));
+  for (int i = 0; i < 1000; ++i) c.notify("V", static_cast<double>(i));
+  barrier(c);
+  // Written without any shutdown: within about a second (the member interval) plus a tick.
+  BOOST_REQUIRE(waitUntilAlogHas(c, dir.path, "LOG_KILL", " " + fixed5(999.0)));
+  logger.process->stop(SIGKILL, 15);
+  const fs::path file = dir.path / "LOG_KILL" / "LOG_KILL.alog.gz";
+  std::string error;
+  const auto text = gunzip(readFile(file), error);
+  BOOST_TEST_REQUIRE(text.has_value(), error);
+  std::vector<std::string> values;
+  for (const Entry& e : entries(*text))
+    if (e.var == "V") values.push_back(e.value);
+  BOOST_TEST_REQUIRE(values.size() == 1000u);
+  for (size_t i = 0; i < values.size(); ++i)
+    if (values[i] != fixed5(static_cast<double>(i))) {
+      BOOST_ERROR("entry " << i << " is " << values[i]);
+      break;
+    }
 }
