@@ -27,7 +27,8 @@ class BHV_MaxDepth : public IvPBehavior {
       return true;
     }
     // The guide names tolerance an alias of basewidth (ch. 32.3).
-    if (param == "basewidth" || param == "tolerance") return setNonNegDoubleOnString(m_basewidth, value);
+    if (param == "basewidth" || param == "tolerance")
+      return setNonNegDoubleOnString(m_basewidth, value);
     if (param == "depth_slack_var") return setNonWhiteVarOnString(m_depth_slack_var, value);
     return false;
   }
@@ -35,7 +36,8 @@ class BHV_MaxDepth : public IvPBehavior {
   IvPFunction* onRunState() override {
     // The guide gives no default limit; guessing one could let a vehicle dive too deep.
     if (!m_max_depth) {
-      postEMessage("BHV_MaxDepth " + m_descriptor + ": max_depth is not set (expected max_depth = <meters>)");
+      postEMessage("BHV_MaxDepth " + m_descriptor +
+                   ": max_depth is not set (expected max_depth = <meters>)");
       return nullptr;
     }
     if (!m_depth_slack_var.empty()) {

@@ -22,8 +22,11 @@ double AscentProfile::speedAt(double depth) const {
   if (climb <= 0) return start_speed;
   const double f = std::clamp((depth - zero_speed_depth) / climb, 0.0, 1.0);
   switch (grade) {
-    case AscentGrade::Quadratic: return start_speed * f * f;
-    case AscentGrade::Quasi: return start_speed * std::pow(f, 1.5);
-    default: return start_speed * f;
+    case AscentGrade::Quadratic:
+      return start_speed * f * f;
+    case AscentGrade::Quasi:
+      return start_speed * std::pow(f, 1.5);
+    default:
+      return start_speed * f;
   }
 }

@@ -4,10 +4,14 @@
 
 std::string surfaceModeName(SurfaceMode mode) {
   switch (mode) {
-    case SurfaceMode::Waiting: return "WAITING";
-    case SurfaceMode::AscendingBlocked: return "ASCENDING_BLOCKED";
-    case SurfaceMode::Ascending: return "ASCENDING";
-    case SurfaceMode::AtSurface: return "AT_SURFACE";
+    case SurfaceMode::Waiting:
+      return "WAITING";
+    case SurfaceMode::AscendingBlocked:
+      return "ASCENDING_BLOCKED";
+    case SurfaceMode::Ascending:
+      return "ASCENDING";
+    case SurfaceMode::AtSurface:
+      return "AT_SURFACE";
   }
   return "";
 }

@@ -6,3 +6,7 @@ target_include_directories(moos_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(moos_test_support PUBLIC moos_wire moos_util PRIVATE project_warnings)
 # The original MOOSDB's recorded behaviour served to one client (wire vectors).
 target_sources(moos_test_support PRIVATE RecordedMOOSDB.cpp)
+# A helm holding this build's behavior plugins, for behavior tests.
+add_library(helm_test_support STATIC PluginHelm.cpp)
+target_include_directories(helm_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(helm_test_support PUBLIC helm PRIVATE project_warnings)

@@ -3,7 +3,7 @@ moos_unit_test(test_surface_cycle SOURCES test_surface_cycle.cpp LIBS periodic_s
                LABELS unit)
 moos_unit_test(test_depth_limit_function SOURCES test_depth_limit_function.cpp LIBS depth_limit
                LABELS unit)
-moos_unit_test(test_depth_behaviors_helm SOURCES test_depth_behaviors_helm.cpp LIBS helm
+moos_unit_test(test_depth_behaviors_helm SOURCES test_depth_behaviors_helm.cpp LIBS helm_test_support
                LABELS unit ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}")
 add_dependencies(test_depth_behaviors_helm BHV_MaxDepth BHV_PeriodicSurface BHV_ConstantDepth
                  BHV_ConstantSpeed)
