@@ -7,67 +7,37 @@
 #include <memory>
 #include <utility>
 
-#include "BehaviorFileReader.h"
-#include "BehaviorLibraryLoader.h"
-#include "HelmEngine.h"
+#include "BehaviorTestHelm.h"
 
 namespace {
 
-// A helm in DRIVE over course x speed (0.1 m/s steps), fed one ownship position per step.
-class StationHelm {
- public:
-  explicit StationHelm(const std::string& bhv) {
-    LibraryLoadReport report;
-    const char* dirs = std::getenv("IVP_BEHAVIOR_DIRS");
-    BOOST_REQUIRE(dirs);
-    loadBehaviorDirectory(dirs, m_registry, report);
-    HelmOptions o;
-    o.domain.addDomain("course", 0, 359, 360);
-    o.domain.addDomain("speed", 0, 4, 41);
-    o.start_in_drive = true;
-    o.ownship = "charlie";
-    m_engine = std::make_unique<HelmEngine>(o, m_registry);
-    BehaviorFile file;
-    BehaviorFileReader(file).readText(bhv, "sk.bhv");
-    m_engine->configure(file);
-  }
-  HelmEngine& engine() { return *m_engine; }
-  void mail(const std::string& var, const std::string& v) {
-    m_engine->setCurrTime(m_now);
-    m_engine->handleMail(var, v);
-  }
-  // Advances the clock by `dt` seconds with ownship at (x, y) and runs one iteration.
-  HelmIterationResult stepAt(double x, double y, double dt = 1) {
-    m_now += dt;
-    m_engine->setCurrTime(m_now);
-    m_engine->handleMail("NAV_X", x);
-    m_engine->handleMail("NAV_Y", y);
-    return m_engine->iterate(m_now);
-  }
+using Helm = BehaviorTestHelm;
 
- private:
-  BehaviorRegistry m_registry;
-  std::unique_ptr<HelmEngine> m_engine;
-  double m_now = 0;
-};
+Helm::Options charlie() {
+  Helm::Options o;
+  o.ownship = "charlie";
+  return o;
+}
+
+// A StationKeep named sk at (0,0) with the extra parameter lines, configured cleanly.
+std::unique_ptr<Helm> stationAtOrigin(const std::string& extra = "") {
+  auto h = std::make_unique<Helm>(
+      "Behavior = BHV_StationKeep\n{\n name = sk\n station_pt = 0,0\n" + extra + "}\n",
+      charlie());
+  for (const auto& p : h->problems()) BOOST_ERROR(p);
+  return h;
+}
 
 std::string lastPost(const HelmIterationResult& r, const std::string& var,
                      const std::string& contains = "") {
-  std::string last;
-  for (const auto& p : r.posts)
-    if (p.var == var && p.valueText().find(contains) != std::string::npos) last = p.valueText();
-  return last;
+  return Helm::lastPost(r, var, contains);
 }
-
-const char* kFixedBlock =
-    "Behavior = BHV_StationKeep\n{\n name = sk\n station_pt = 0,0\n"
-    " updates = STATION_UPDATES\n}\n";
 
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(speed_falls_linearly_inside_the_outer_radius) {
-  StationHelm h(kFixedBlock);
-  BOOST_REQUIRE(h.engine().getConfigProblems().empty());
+  auto hp = stationAtOrigin(" updates = STATION_UPDATES\n");
+  Helm& h = *hp;
   // 9.5 m south of the point with the defaults (4, 15, 1.2): 0.6 m/s, heading north.
   auto r = h.stepAt(0, -9.5);
   BOOST_REQUIRE(r.decided);
@@ -93,7 +63,8 @@ BOOST_AUTO_TEST_CASE(speed_falls_linearly_inside_the_outer_radius) {
 }
 
 BOOST_AUTO_TEST_CASE(updates_move_the_station_point_and_switch_center_activate) {
-  StationHelm h(kFixedBlock);
+  auto hp = stationAtOrigin(" updates = STATION_UPDATES\n");
+  Helm& h = *hp;
   h.stepAt(0, -9.5);
   h.mail("STATION_UPDATES", "station_pt=45,-150 # center_activate=false");
   auto r = h.stepAt(45, -100);  // 50 m north of the new point
@@ -110,8 +81,8 @@ BOOST_AUTO_TEST_CASE(updates_move_the_station_point_and_switch_center_activate) 
 }
 
 BOOST_AUTO_TEST_CASE(no_station_point_warns_and_stays_inactive) {
-  StationHelm h("Behavior = BHV_StationKeep\n{\n name = sk\n}\n");
-  BOOST_REQUIRE(h.engine().getConfigProblems().empty());
+  Helm h("Behavior = BHV_StationKeep\n{\n name = sk\n}\n", charlie());
+  BOOST_REQUIRE(h.problems().empty());
   const auto r = h.stepAt(0, 0);
   BOOST_CHECK(!r.decided);
   BOOST_CHECK(lastPost(r, "BHV_WARNING").find("STATION_POINT_NOT_SET") != std::string::npos);
@@ -119,10 +90,8 @@ BOOST_AUTO_TEST_CASE(no_station_point_warns_and_stays_inactive) {
 }
 
 BOOST_AUTO_TEST_CASE(passive_mode_hibernates_and_reseeks) {
-  StationHelm h(
-      "Behavior = BHV_StationKeep\n{\n name = sk\n station_pt = 0,0\n hibernation_radius = 25\n"
-      " visual_hints = edge_color = khaki\n}\n");
-  BOOST_REQUIRE(h.engine().getConfigProblems().empty());
+  auto hp = stationAtOrigin(" hibernation_radius = 25\n visual_hints = edge_color = khaki\n");
+  Helm& h = *hp;
   auto r = h.stepAt(0, -30);
   BOOST_CHECK_EQUAL(lastPost(r, "PSKEEP_MODE"), "SEEKING_STATION");
   BOOST_CHECK_CLOSE(r.decision["speed"], 2.5, 1e-6);
@@ -143,27 +112,25 @@ BOOST_AUTO_TEST_CASE(passive_mode_hibernates_and_reseeks) {
 }
 
 BOOST_AUTO_TEST_CASE(inconsistent_settings_are_reconciled_not_rejected) {
-  StationHelm h(
-      "Behavior = BHV_StationKeep\n{\n name = sk\n station_pt = 0,0\n inner_radius = 20\n"
-      " outer_radius = 10\n outer_speed = 3\n transit_speed = 2\n}\n");
-  BOOST_REQUIRE(h.engine().getConfigProblems().empty());
-  auto r = h.stepAt(0, -21);
+  auto h = stationAtOrigin(
+      " inner_radius = 20\n outer_radius = 10\n outer_speed = 3\n transit_speed = 2\n");
+  auto r = h->stepAt(0, -21);
   BOOST_CHECK_CLOSE(r.decision["speed"], 3, 1e-6);  // transit raised to outer_speed
   BOOST_CHECK(lastPost(r, "VIEW_POLYGON", "_outer").find("pts={20,0:") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(bad_values_are_config_errors_naming_the_parameter) {
   const std::pair<const char*, const char*> cases[] = {
-      {"station_pt = here", "sk.bhv:4: station_pt = here (expected x,y or present_position)"},
-      {"inner_radius = -3", "sk.bhv:4: inner_radius = -3 (expected a non-negative number)"},
-      {"center_activate = maybe", "sk.bhv:4: center_activate = maybe (expected true or false)"},
-      {"swing_time = soon", "sk.bhv:4: swing_time = soon (expected a number)"},
+      {"station_pt = here", "test.bhv:4: station_pt = here (expected x,y or present_position)"},
+      {"inner_radius = -3", "test.bhv:4: inner_radius = -3 (expected a non-negative number)"},
+      {"center_activate = maybe", "test.bhv:4: center_activate = maybe (expected true or false)"},
+      {"swing_time = soon", "test.bhv:4: swing_time = soon (expected a number)"},
       {"visual_hints = edge_color",
-       "sk.bhv:4: visual_hints = edge_color (expected name=value pairs)"},
-      {"inner_radiu = 3", "sk.bhv:4: inner_radiu = 3"}};
+       "test.bhv:4: visual_hints = edge_color (expected name=value pairs)"},
+      {"inner_radiu = 3", "test.bhv:4: inner_radiu = 3"}};
   for (const auto& [line, problem] : cases) {
-    StationHelm h(std::string("Behavior = BHV_StationKeep\n{\n name = sk\n ") + line + "\n}\n");
-    const auto& problems = h.engine().getConfigProblems();
+    Helm h(std::string("Behavior = BHV_StationKeep\n{\n name = sk\n ") + line + "\n}\n");
+    const auto& problems = h.problems();
     BOOST_REQUIRE_EQUAL(problems.size(), 1u);
     BOOST_CHECK_EQUAL(problems[0], problem);
   }
@@ -183,9 +150,8 @@ BOOST_AUTO_TEST_CASE(charlie_block_center_activates_with_swing_time) {
     if (inside && line.find('}') != std::string::npos) break;
   }
   BOOST_REQUIRE(block.find("swing_time = 10") != std::string::npos);
-  StationHelm h(block);
-  BOOST_REQUIRE_MESSAGE(h.engine().getConfigProblems().empty(),
-                        h.engine().getConfigProblems().front());
+  Helm h(block, charlie());
+  BOOST_REQUIRE_MESSAGE(h.problems().empty(), h.problems().front());
   auto r = h.stepAt(100, 100);
   BOOST_CHECK(!r.decided);  // MODE is not STATION-KEEPING: idle
   h.mail("MODE", "STATION-KEEPING");
