@@ -4,8 +4,9 @@
 
 #include "AngleUtils.h"
 #include "BuildUtils.h"
+#include "CourseSpeedCoupling.h"
 #include "MBUtils.h"
-#include "OF_Coupler.h"
+#include "OwnshipPosition.h"
 #include "XYFormatUtils.h"
 #include "ZAIC_PEAK.h"
 
@@ -29,14 +30,7 @@ bool BHV_Loiter::setParam(std::string param, std::string value) {
   value = stripBlankEnds(value);
   if (param == "polygon") return setPolygon(value);
   if (param == "clockwise") return setClockwise(value);
-  if (param == "speed") {
-    double speed = 0;
-    if (!setNonNegDoubleOnString(speed, value) || !std::isfinite(speed)) return false;
-    m_speed = speed;
-    return true;
-  }
-  if (param == "speed_alt") return setDoubleOnString(m_speed_alt, value);
-  if (param == "use_alt_speed") return setBooleanOnString(m_use_alt_speed, value);
+  if (const auto speed_ok = m_speed.setParam(param, value)) return *speed_ok;
   if (param == "capture_radius" || param == "radius" || param == "slip_radius" ||
       param == "nm_radius" || param == "acquire_dist") {
     double d = 0;
@@ -126,19 +120,14 @@ void BHV_Loiter::activate(double osx, double osy) {
   m_engine.resetAcquire();
 }
 
-double BHV_Loiter::cruiseSpeed() const {
-  return (m_use_alt_speed && m_speed_alt >= 0) ? m_speed_alt : m_speed;
-}
-
 IvPFunction* BHV_Loiter::onRunState() {
-  bool okx = false;
-  bool oky = false;
-  const double osx = getBufferDoubleVal("NAV_X", okx);
-  const double osy = getBufferDoubleVal("NAV_Y", oky);
-  if (!okx || !oky) {
+  const std::optional<XYPoint> os = ownshipPosition(m_info_buffer);
+  if (!os) {
     postWMessage("No ownship X/Y info in info_buffer.");
     return nullptr;
   }
+  const double osx = os->x();
+  const double osy = os->y();
   if (m_engine.empty()) {
     postWMessage("No loiter polygon given.");
     return nullptr;
@@ -151,9 +140,7 @@ IvPFunction* BHV_Loiter::onRunState() {
   postStatus(osx, osy);
   postViewPolygon();
   postViewPoint(true);
-  IvPFunction* ipf = buildFunction(osx, osy);
-  if (!ipf) postWMessage("Problem Creating the IvP Function");
-  return ipf;
+  return buildFunction(osx, osy);
 }
 
 void BHV_Loiter::postStatus(double osx, double osy) {
@@ -210,22 +197,16 @@ void BHV_Loiter::onCompleteState() { postViewPoint(false); }
 
 IvPFunction* BHV_Loiter::buildFunction(double osx, double osy) {
   const XYPoint next = m_engine.getTarget();
-  const double speed = cruiseSpeed();
+  const double speed = m_speed.get();
   ZAIC_PEAK spd(subDomain(m_domain, "speed"), "speed");
   spd.setParams(speed, speed / 2, 1.6, 20, 0, 100);
   ZAIC_PEAK crs(subDomain(m_domain, "course"), "course");
   crs.setParams(relAng(osx, osy, next.x(), next.y()), 0, 180, 50, 0, 100);
   crs.setValueWrap(true);
-  IvPFunction* spd_ipf = spd.extractIvPFunction();
-  IvPFunction* crs_ipf = crs.extractIvPFunction();
-  if (!spd_ipf || !crs_ipf) {
-    delete spd_ipf;
-    delete crs_ipf;
-    postWMessage("ZAIC problems: " + spd.getWarnings() + crs.getWarnings());
-    return nullptr;
-  }
-  OF_Coupler coupler;
-  return coupler.couple(crs_ipf, spd_ipf, 50, 50);
+  std::string warnings;
+  IvPFunction* ipf = coupleCourseSpeed(crs, spd, 50, warnings);
+  if (!ipf) postWMessage("ZAIC problems: " + warnings);
+  return ipf;
 }
 
 extern "C" IvPBehavior* createBehavior(std::string name, IvPDomain domain) {

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "CruiseSpeed.h"
 #include "IvPBehavior.h"
 #include "LoiterEngine.h"
 #include "VisualHints.h"
@@ -24,7 +25,6 @@ class BHV_Loiter : public IvPBehavior {
   // A centre coordinate given before any polygon waits for one.
   void assignCenter(std::optional<double> x, std::optional<double> y);
   void activate(double osx, double osy);
-  double cruiseSpeed() const;
   void postStatus(double osx, double osy);
   void postViewPolygon();
   void postViewPoint(bool active);
@@ -36,9 +36,7 @@ class BHV_Loiter : public IvPBehavior {
   bool m_center_activate = false;
   std::optional<double> m_pending_cx;
   std::optional<double> m_pending_cy;
-  double m_speed = 0;
-  double m_speed_alt = -1;
-  bool m_use_alt_speed = false;
+  CruiseSpeed m_speed;
   std::string m_post_suffix;
   VisualHints m_hints;
 
