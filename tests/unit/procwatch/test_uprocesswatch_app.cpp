@@ -105,6 +105,13 @@ BOOST_AUTO_TEST_CASE(listing_71_presence_variables_mapping_and_heartbeat) {
   app.Step();
   BOOST_TEST(values(comms, "USM_OK").back() == "true");
   BOOST_TEST(values(comms, "PID_OK").size() == 1u);  // posted on change only
+  comms.Deliver("PMARINEPID_STATUS", "AppErrorFlag=false,Uptime=3,cpuload=0.34,MOOSName=pMarinePID",
+                "pMarinePID");
+  comms.Deliver("PMARINEPID_STATUS", "AppErrorFlag=false,Uptime=5,cpuload=0.25,MOOSName=pMarinePID",
+                "pMarinePID");
+  app.Step();
+  const std::string text = report(app);
+  BOOST_TEST(has(text, "pMarinePID          WATCH DB      OK       0.25      0.34"), text);
   const size_t summaries = values(comms, "PROC_WATCH_SUMMARY").size();
   comms.Deliver("DB_CLIENTS", "pMarinePID,uSimMarine,");
   app.Step();

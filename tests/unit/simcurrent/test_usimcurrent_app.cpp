@@ -2,6 +2,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -97,23 +98,26 @@ BOOST_AUTO_TEST_CASE(vehicle_outside_the_field_gets_zero_drift) {
 }
 
 BOOST_AUTO_TEST_CASE(missing_or_bad_field_file_is_a_config_warning) {
-  // The s2_bravo block: its bravo.cfd is not among the fixtures.
-  const std::string mission = "TERM_REPORTING = false\nProcessConfig = uSimCurrent\n{\n"
-                              "  AppTick\t= 10\n  CommsTick\t= 10\n\n"
-                              "  current_field = no_such_dir/bravo.cfd\n}\n";
+  // The s2_bravo mission as shipped: its bravo.cfd is not among the fixtures.
+  const char* shared = std::getenv("MOOSIVP_SHARED");
+  BOOST_REQUIRE(shared);
+  std::string error;
+  auto mission =
+      MissionFile::load(std::string(shared) + "/fixtures/missions/s2_bravo/bravo.moos", error);
+  BOOST_REQUIRE_MESSAGE(mission, error);
   USimCurrent app;
   InProcessComms comms("uSimCurrent");
-  BOOST_REQUIRE(app.StartUp("uSimCurrent", MissionFile::fromString(mission, "b.moos"), comms));
+  BOOST_REQUIRE(app.StartUp("uSimCurrent", *mission, comms));
   BOOST_TEST(!app.fieldLoaded());
   const std::string text = report(app);
   BOOST_TEST(app.GetAppCast().getConfigWarningCount() == 1u, text);
-  BOOST_TEST(text.find("current_field file not found: no_such_dir/bravo.cfd") != std::string::npos,
-             text);
+  BOOST_TEST(text.find("current_field file not found: bravo.cfd") != std::string::npos, text);
   comms.Connect();
   comms.Deliver("NAV_X", 1.0);
   comms.Deliver("NAV_Y", 1.0);
   app.Step();
   BOOST_TEST(comms.PostedTo("DRIFT_VECTOR").empty());
+  BOOST_TEST(comms.PostedTo("USC_CFIELD_SUMMARY").empty());
 
   FieldFile bad("0,0,90\n");
   USimCurrent app2;
