@@ -2,7 +2,6 @@
 // event (typically a GPS fix) is marked (guide ch. 28). The mode logic is SurfaceCycle, the
 // ascent speed AscentProfile; this class reads the buffer, posts status and builds the
 // objective function.
-#include <cstdio>
 #include <optional>
 
 #include "AscentProfile.h"
@@ -10,44 +9,18 @@
 #include "DepthLimitFunction.h"
 #include "IvPBehavior.h"
 #include "MBUtils.h"
+#include "MarkWatcher.h"
 #include "OF_Coupler.h"
 #include "SurfaceCycle.h"
 #include "ZAIC_PEAK.h"
 
 namespace {
 
-// Remembers the last known value of a mark variable (string or number) and tells whether
-// the latest one differs (guide ch. 28.2.2). The first value ever seen counts as a change:
-// in the Delta mission the first fix arrives only once the vehicle waits at the surface.
-class MarkWatcher {
- public:
-  std::string var;
-  bool changed(const InfoBuffer* buffer) {
-    if (var.empty() || !buffer) return false;
-    bool ok = false;
-    std::string value = buffer->sQuery(var, ok);
-    if (!ok) {
-      const double number = buffer->dQuery(var, ok);
-      if (!ok) return false;
-      char text[32];
-      std::snprintf(text, sizeof(text), "%.17g", number);
-      value = text;
-    }
-    if (m_last == value) return false;
-    m_last = value;
-    return true;
-  }
-
- private:
-  std::optional<std::string> m_last;
-};
-
 class BHV_PeriodicSurface : public IvPBehavior {
  public:
   explicit BHV_PeriodicSurface(IvPDomain domain) : IvPBehavior(domain) {
     IvPBehavior::setParam("name", "periodic_surface");
     m_domain = subDomain(m_domain, m_domain.hasDomain("speed") ? "depth,speed" : "depth");
-    m_mark.var = "GPS_UPDATE_RECEIVED";
     addInfoVars("NAV_DEPTH, NAV_SPEED, GPS_UPDATE_RECEIVED");
   }
 
@@ -103,8 +76,7 @@ class BHV_PeriodicSurface : public IvPBehavior {
   bool setMarkVar(MarkWatcher& mark, const std::string& value) {
     std::string var;
     if (!setNonWhiteVarOnString(var, value)) return false;
-    mark = MarkWatcher{};
-    mark.var = var;
+    mark = MarkWatcher(var);
     addInfoVars(var);
     return true;
   }
@@ -115,8 +87,8 @@ class BHV_PeriodicSurface : public IvPBehavior {
     const double depth = getBufferDoubleVal("NAV_DEPTH", ok);
     const std::optional<double> observed_depth = ok ? std::optional<double>(depth) : std::nullopt;
     // Both watchers must see every iteration, so neither short-circuits the other.
-    const bool gps = m_mark.changed(m_info_buffer);
-    const bool acomms = m_acomms_mark.changed(m_info_buffer);
+    const bool gps = m_info_buffer && m_mark.changed(*m_info_buffer);
+    const bool acomms = m_info_buffer && m_acomms_mark.changed(*m_info_buffer);
     const SurfaceMode mode = m_cycle.update(now, running, observed_depth, gps || acomms);
     if (m_cycle.ascentBegan()) planAscent(observed_depth);
     m_depth = observed_depth;
@@ -160,7 +132,7 @@ class BHV_PeriodicSurface : public IvPBehavior {
 
   SurfaceCycle m_cycle;
   AscentProfile m_profile;
-  MarkWatcher m_mark;
+  MarkWatcher m_mark{"GPS_UPDATE_RECEIVED"};
   MarkWatcher m_acomms_mark;
   std::optional<double> m_ascent_speed;
   std::optional<double> m_depth;

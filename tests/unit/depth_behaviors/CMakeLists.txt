@@ -1,6 +1,8 @@
 # BHV_MaxDepth and BHV_PeriodicSurface: their parts, then the plugins in a helm.
 moos_unit_test(test_surface_cycle SOURCES test_surface_cycle.cpp LIBS periodic_surface_core
                LABELS unit)
+moos_unit_test(test_mark_watcher SOURCES test_mark_watcher.cpp LIBS periodic_surface_core
+               LABELS unit)
 moos_unit_test(test_depth_limit_function SOURCES test_depth_limit_function.cpp LIBS depth_limit
                LABELS unit)
 moos_unit_test(test_depth_behaviors_helm SOURCES test_depth_behaviors_helm.cpp LIBS helm_test_support
