@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "AngleUtils.h"
 #include "BuildUtils.h"
+#include "CourseSpeedCoupling.h"
 #include "GeomUtils.h"
 #include "MBUtils.h"
-#include "OF_Coupler.h"
+#include "OwnshipPosition.h"
 #include "ShapePatterns.h"
 #include "XYFormatUtils.h"
 #include "ZAIC_PEAK.h"
@@ -78,14 +80,13 @@ IvPFunction* BHV_StationKeep::onRunState() {
     m_passive.reset();
     m_activated = true;
   }
-  bool okx = false;
-  bool oky = false;
-  const double osx = getBufferDoubleVal("NAV_X", okx);
-  const double osy = getBufferDoubleVal("NAV_Y", oky);
-  if (!okx || !oky) {
+  const std::optional<XYPoint> os = ownshipPosition(m_info_buffer);
+  if (!os) {
     postWMessage("No ownship X/Y info in info_buffer.");
     return nullptr;
   }
+  const double osx = os->x();
+  const double osy = os->y();
   const auto station = m_station.update(now, osx, osy);
   if (!station) {
     postWMessage("STATION_POINT_NOT_SET");
@@ -104,9 +105,7 @@ IvPFunction* BHV_StationKeep::onRunState() {
     if (mode == PassiveStationKeep::Mode::Hibernating) speed = 0;
   }
   postCircles(true);
-  IvPFunction* ipf = buildFunction(osx, osy, m_sx, m_sy, speed);
-  if (!ipf) postWMessage("Problem Creating the IvP Function");
-  return ipf;
+  return buildFunction(osx, osy, m_sx, m_sy, speed);
 }
 
 IvPFunction* BHV_StationKeep::buildFunction(double osx, double osy, double sx, double sy,
@@ -122,16 +121,10 @@ IvPFunction* BHV_StationKeep::buildFunction(double osx, double osy, double sx, d
     // may not hold one), so every course rates the same.
     crs.setParams(0, 180, 0, 0, 0, 100);
   }
-  IvPFunction* spd_ipf = spd.extractIvPFunction();
-  IvPFunction* crs_ipf = crs.extractIvPFunction();
-  if (!spd_ipf || !crs_ipf) {
-    delete spd_ipf;
-    delete crs_ipf;
-    postWMessage("ZAIC problems: " + spd.getWarnings() + crs.getWarnings());
-    return nullptr;
-  }
-  OF_Coupler coupler;
-  return coupler.couple(crs_ipf, spd_ipf, 50, 50);
+  std::string warnings;
+  IvPFunction* ipf = coupleCourseSpeed(crs, spd, 50, warnings);
+  if (!ipf) postWMessage("ZAIC problems: " + warnings);
+  return ipf;
 }
 
 void BHV_StationKeep::postCircle(const std::string& tag, double radius, bool active) {
