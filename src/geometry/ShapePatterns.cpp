@@ -79,3 +79,18 @@ XYPolygon buildEllipsePoly(double x, double y, double major, double minor, doubl
   if (snap > 0) poly.apply_snap(snap);
   return poly;
 }
+
+XYSegList buildBowtie(double x, double y, double height, const std::vector<double>& widths) {
+  XYSegList out;
+  if (!(height > 0) || widths.empty()) return out;
+  for (double w : widths)
+    if (!(w > 0)) return XYSegList();
+  const double h = height / 2;
+  for (double w : widths) {
+    out.add_vertex(x - w / 2, y + h);
+    out.add_vertex(x + w / 2, y - h);
+    out.add_vertex(x + w / 2, y + h);
+    out.add_vertex(x - w / 2, y - h);
+  }
+  return out;
+}

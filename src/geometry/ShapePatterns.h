@@ -2,6 +2,8 @@
 // usable directly by behaviors. Angles are compass degrees; rotation is clockwise.
 #pragma once
 
+#include <vector>
+
 #include "XYPolygon.h"
 #include "XYSegList.h"
 
@@ -18,6 +20,13 @@ struct LawnmowerSpec {
 };
 // An empty seglist if the dimensions are not all positive.
 XYSegList buildLawnmower(const LawnmowerSpec& spec);
+
+// "format=bowtie" (Delta mission, not in the guide, so the shape is our reading of its
+// parameters): for each width in order, one bow tie centred on (x,y) and `height` tall,
+// flown as its two crossing diagonals: top-left, bottom-right, top-right, bottom-left. The
+// widths (wid1, wid2, wid3 in the file) nest bow ties of growing span into one survey.
+// Empty if the height or any width is not positive, or no width is given.
+XYSegList buildBowtie(double x, double y, double height, const std::vector<double>& widths);
 
 // `pts` vertices at `radius` around (x,y), clockwise, the first due east of the centre;
 // snap > 0 rounds the vertices. Empty if pts < 3 or radius <= 0.

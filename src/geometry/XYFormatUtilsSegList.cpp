@@ -52,6 +52,36 @@ XYSegList lawnmowerFromPairs(const std::vector<SpecPair>& pairs) {
   if (out.size() > 0) static_cast<XYObject&>(out) = props;
   return out;
 }
+XYSegList bowtieFromPairs(const std::vector<SpecPair>& pairs) {
+  double x = 0, y = 0, height = 0;
+  double wid[3] = {0, 0, 0};
+  bool wid_given[3] = {false, false, false};
+  XYObject props;
+  for (const SpecPair& p : pairs) {
+    bool ok = true;
+    if (p.param == "format" || p.param == "vname") continue;
+    if (p.param == "x")
+      ok = setDoubleOnString(x, p.value);
+    else if (p.param == "y")
+      ok = setDoubleOnString(y, p.value);
+    else if (p.param == "height")
+      ok = setPosDoubleOnString(height, p.value);
+    else if (p.param.size() == 4 && p.param.compare(0, 3, "wid") == 0 && p.param[3] >= '1' &&
+             p.param[3] <= '3') {
+      const int i = p.param[3] - '1';
+      ok = wid_given[i] = setPosDoubleOnString(wid[i], p.value);
+    } else {
+      ok = props.set_param(p.param, p.value);
+    }
+    if (!ok) return XYSegList();
+  }
+  std::vector<double> widths;
+  for (int i = 0; i < 3; ++i)
+    if (wid_given[i]) widths.push_back(wid[i]);
+  XYSegList out = buildBowtie(x, y, height, widths);
+  if (out.size() > 0) static_cast<XYObject&>(out) = props;
+  return out;
+}
 }  // namespace
 
 XYSegList string_to_seglist(const std::string& spec) {
@@ -77,6 +107,7 @@ XYSegList string_to_seglist(const std::string& spec) {
   for (const SpecPair& p : pairs)
     if (p.param == "format") {
       if (tolower(p.value) == "lawnmower") return lawnmowerFromPairs(pairs);
+      if (tolower(p.value) == "bowtie") return bowtieFromPairs(pairs);
       return XYSegList();
     }
   bool pts_given = false;
