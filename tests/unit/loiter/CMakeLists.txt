@@ -1,5 +1,6 @@
-moos_unit_test(test_loiter_engine SOURCES test_loiter_engine.cpp LIBS loiter_core LABELS unit
-               behaviors)
-moos_unit_test(test_bhv_loiter SOURCES test_bhv_loiter.cpp LIBS helm LABELS unit behaviors
-               ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}")
-add_dependencies(test_bhv_loiter behaviors)
+moos_unit_test(test_loiter_engine SOURCES test_loiter_engine.cpp LIBS loiter_core
+               LABELS unit behaviors)
+# Only the Loiter plugin is needed; building just it keeps others' work out of this test.
+moos_unit_test(test_bhv_loiter SOURCES test_bhv_loiter.cpp LIBS helm_test_support
+               LABELS unit behaviors ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}")
+add_dependencies(test_bhv_loiter BHV_Loiter)

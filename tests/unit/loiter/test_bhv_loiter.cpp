@@ -4,74 +4,49 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
-#include <memory>
 #include <regex>
 #include <sstream>
 
 #include "AngleUtils.h"
-#include "BehaviorFileReader.h"
-#include "BehaviorLibraryLoader.h"
-#include "HelmEngine.h"
+#include "PluginHelm.h"
 #include "XYFormatUtils.h"
 
 namespace {
 
-// A helm in DRIVE over course x speed with this build's behavior plugins, flying a vehicle
-// that turns and speeds up instantly to what the helm decides.
+// A vehicle under a helm holding this build's plugins: it turns and speeds up instantly to
+// what the helm decides.
 struct LoiterHelm {
-  BehaviorRegistry registry;
-  std::unique_ptr<HelmEngine> engine;
-  double now = 0;
+  PluginHelm helm;
   double x = 0, y = 0, heading = 0;
   HelmIterationResult last;
   std::map<std::string, std::string> latest;  // the helm posts only changes
 
-  explicit LoiterHelm(const std::string& bhv) {
-    LibraryLoadReport report;
-    const char* dirs = std::getenv("IVP_BEHAVIOR_DIRS");
-    BOOST_REQUIRE(dirs);
-    loadBehaviorDirectory(dirs, registry, report);
-    BOOST_REQUIRE(report.errors.empty());
-    HelmOptions o;
-    o.domain.addDomain("course", 0, 359, 360);
-    o.domain.addDomain("speed", 0, 4, 41);
-    o.start_in_drive = true;
-    o.ownship = "charlie";
-    engine = std::make_unique<HelmEngine>(o, registry);
-    BehaviorFile file;
-    BehaviorFileReader(file).readText(bhv, "b.bhv");
-    engine->configure(file);
+  static IvPDomain courseSpeed() {
+    IvPDomain domain;
+    domain.addDomain("course", 0, 359, 360);
+    domain.addDomain("speed", 0, 4, 41);
+    return domain;
   }
-  void mail(const std::string& var, const std::string& v) {
-    engine->setCurrTime(now);
-    engine->handleMail(var, v);
-  }
-  void mail(const std::string& var, double v) {
-    engine->setCurrTime(now);
-    engine->handleMail(var, v);
-  }
+  explicit LoiterHelm(const std::string& bhv) : helm(bhv, courseSpeed(), "charlie") {}
+  const std::vector<std::string>& problems() const { return helm.problems(); }
+  void mail(const std::string& var, const std::string& v) { helm.mail(var, v); }
   // One helm iteration at the present pose, then one second of travel.
   HelmIterationResult& step() {
-    mail("NAV_X", x);
-    mail("NAV_Y", y);
-    mail("NAV_HEADING", heading);
-    last = engine->iterate(++now);
+    helm.mail("NAV_X", x);
+    helm.mail("NAV_Y", y);
+    helm.mail("NAV_HEADING", heading);
+    last = helm.step();
     for (const auto& p : last.posts) latest[p.var] = p.valueText();
     if (last.decided) {
       heading = last.decision["course"];
       const double speed = last.decision["speed"];
-      mail("NAV_SPEED", speed);
+      helm.mail("NAV_SPEED", speed);
       x += speed * std::sin(degToRadians(heading));
       y += speed * std::cos(degToRadians(heading));
     }
     return last;
   }
-  std::string post(const std::string& var) const {
-    std::string value;
-    for (const auto& p : last.posts)
-      if (p.var == var) value = p.valueText();
-    return value;
-  }
+  std::string post(const std::string& var) const { return lastPost(last, var); }
 };
 
 std::string fixtureText(const std::string& rel) {
@@ -124,7 +99,7 @@ void checkTurns(const std::vector<double>& bearings, double step) {
 // Charlie's block as shipped: counter-clockwise at 1.3 m/s around the radial hexagon.
 BOOST_AUTO_TEST_CASE(charlie_block_loiters_counter_clockwise) {
   LoiterHelm h(loiterBlock("s3_charlie/charlie.bhv"));
-  BOOST_REQUIRE(h.engine->getConfigProblems().empty());
+  BOOST_REQUIRE(h.problems().empty());
   h.step();
   BOOST_CHECK(!h.last.decided);  // MODE is not LOITERING yet
   h.mail("MODE", "LOITERING");
@@ -169,7 +144,7 @@ BOOST_AUTO_TEST_CASE(charlie_block_loiters_counter_clockwise) {
 BOOST_AUTO_TEST_CASE(delta_block_picks_the_direction_it_is_heading) {
   for (const double start_heading : {90.0, 270.0}) {
     LoiterHelm h(loiterBlock("s4_delta/delta.bhv"));
-    BOOST_REQUIRE(h.engine->getConfigProblems().empty());
+    BOOST_REQUIRE(h.problems().empty());
     h.mail("MODE", "LOITERING");
     // South of the polygon (centre 20,-80): heading east sweeps counter-clockwise.
     h.x = 20;
@@ -188,7 +163,7 @@ BOOST_AUTO_TEST_CASE(post_suffix_center_updates_and_alt_speed) {
       "Behavior = BHV_Loiter\n{\n name = loiter\n updates = NEW_CONFIG\n speed = 2\n"
       " speed_alt = 1\n post_suffix = HENRY\n"
       " polygon = format=radial, x=0, y=-75, radius=40, pts=6, snap=1, label=Lima\n}\n");
-  BOOST_REQUIRE(h.engine->getConfigProblems().empty());
+  BOOST_REQUIRE(h.problems().empty());
   h.step();
   BOOST_CHECK(!h.post("LOITER_INDEX_HENRY").empty());
   BOOST_CHECK(!h.post("LOITER_REPORT_HENRY").empty());
@@ -229,7 +204,7 @@ BOOST_AUTO_TEST_CASE(center_activate_centres_on_the_vehicle) {
       "Behavior = BHV_Loiter\n{\n name = loiter\n condition = LOITER = true\n"
       " center_activate = true\n speed = 1\n"
       " polygon = format=radial, x=0, y=0, radius=20, pts=8\n}\n");
-  BOOST_REQUIRE(h.engine->getConfigProblems().empty());
+  BOOST_REQUIRE(h.problems().empty());
   h.x = 100;
   h.y = -50;
   h.mail("LOITER", "true");
@@ -242,14 +217,14 @@ BOOST_AUTO_TEST_CASE(center_activate_centres_on_the_vehicle) {
 
 BOOST_AUTO_TEST_CASE(bad_configuration_names_the_line) {
   const std::pair<const char*, const char*> bad[] = {
-      {"polygon = 0,0:10,10:0,10:10,0", "b.bhv:3: polygon = 0,0:10,10:0,10:10,0"},  // crossed
-      {"clockwise = sometimes", "b.bhv:3: clockwise = sometimes"},
-      {"acquire_dist = -1", "b.bhv:3: acquire_dist = -1"},
-      {"center_assign = here", "b.bhv:3: center_assign = here"},
+      {"polygon = 0,0:10,10:0,10:10,0", "test.bhv:3: polygon = 0,0:10,10:0,10:10,0"},  // crossed
+      {"clockwise = sometimes", "test.bhv:3: clockwise = sometimes"},
+      {"acquire_dist = -1", "test.bhv:3: acquire_dist = -1"},
+      {"center_assign = here", "test.bhv:3: center_assign = here"},
   };
   for (const auto& [line, problem] : bad) {
     LoiterHelm h(std::string("Behavior = BHV_Loiter\n{\n ") + line + "\n}\n");
-    BOOST_REQUIRE_EQUAL(h.engine->getConfigProblems().size(), 1u);
-    BOOST_CHECK_EQUAL(h.engine->getConfigProblems()[0], problem);
+    BOOST_REQUIRE_EQUAL(h.problems().size(), 1u);
+    BOOST_CHECK_EQUAL(h.problems()[0], problem);
   }
 }
