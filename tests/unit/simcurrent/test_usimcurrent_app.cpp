@@ -28,12 +28,15 @@ struct FieldFile {
   std::filesystem::path dir;
   static inline int count = 0;
 };
+
+std::string missionWith(const std::string& block_lines) {
+  return "TERM_REPORTING = false\nProcessConfig = uSimCurrent\n{\n" + block_lines + "}\n";
+}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(posts_the_drift_at_the_vehicle_position) {
   FieldFile file("0,0,90,1\n100,0,0,1\n");
-  const std::string mission = "TERM_REPORTING = false\nProcessConfig = uSimCurrent\n{\n"
-                              "  current_field = " + file.path() + "\n}\n";
+  const std::string mission = missionWith("  current_field = " + file.path() + "\n");
   USimCurrent app;
   InProcessComms comms("uSimCurrent");
   BOOST_REQUIRE(app.StartUp("uSimCurrent", MissionFile::fromString(mission, "a.moos"), comms));
@@ -63,8 +66,8 @@ BOOST_AUTO_TEST_CASE(posts_the_drift_at_the_vehicle_position) {
 
 BOOST_AUTO_TEST_CASE(file_is_found_next_to_the_mission_and_can_be_inactive) {
   FieldFile file("radius = 5\n0,0,180,0.2\n");
-  const std::string mission = "TERM_REPORTING = false\nProcessConfig = uSimCurrent\n{\n"
-                              "  current_field = field.cfd\n  current_field_active = false\n}\n";
+  const std::string mission =
+      missionWith("  current_field = field.cfd\n  current_field_active = false\n");
   USimCurrent app;
   InProcessComms comms("uSimCurrent");
   BOOST_REQUIRE(app.StartUp(
@@ -82,8 +85,7 @@ BOOST_AUTO_TEST_CASE(file_is_found_next_to_the_mission_and_can_be_inactive) {
 
 BOOST_AUTO_TEST_CASE(vehicle_outside_the_field_gets_zero_drift) {
   FieldFile file("radius = 5\n0,0,180,0.2\n");
-  const std::string mission = "TERM_REPORTING = false\nProcessConfig = uSimCurrent\n{\n"
-                              "  current_field = " + file.path() + "\n}\n";
+  const std::string mission = missionWith("  current_field = " + file.path() + "\n");
   USimCurrent app;
   InProcessComms comms("uSimCurrent");
   BOOST_REQUIRE(app.StartUp("uSimCurrent", MissionFile::fromString(mission, "a.moos"), comms));
@@ -122,8 +124,8 @@ BOOST_AUTO_TEST_CASE(missing_or_bad_field_file_is_a_config_warning) {
   FieldFile bad("0,0,90\n");
   USimCurrent app2;
   InProcessComms comms2("uSimCurrent");
-  const std::string mission2 = "TERM_REPORTING = false\nProcessConfig = uSimCurrent\n{\n"
-                               "  current_field = " + bad.path() + "\n  current_feild = x\n}\n";
+  const std::string mission2 =
+      missionWith("  current_field = " + bad.path() + "\n  current_feild = x\n");
   BOOST_REQUIRE(app2.StartUp("uSimCurrent", MissionFile::fromString(mission2, "c.moos"), comms2));
   const std::string text2 = report(app2);
   BOOST_TEST(text2.find("line 1: expected x, y, heading, magnitude") != std::string::npos, text2);
