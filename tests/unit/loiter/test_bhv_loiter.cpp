@@ -228,3 +228,54 @@ BOOST_AUTO_TEST_CASE(bad_configuration_names_the_line) {
     BOOST_CHECK_EQUAL(h.problems()[0], problem);
   }
 }
+
+// Listing 26.12 as printed (spaces around the hint '=', the old "radial::" polygon, the
+// -2 spiral factor): every line is accepted and the block drives.
+BOOST_AUTO_TEST_CASE(guide_listing_26_12_is_accepted) {
+  LoiterHelm h(R"(
+Behavior = BHV_Loiter
+{
+    // General Behavior Parameters
+    // -----
+    name      = transit           // example
+    pwt       = 100               // default
+    condition = MODE==LOITERING // example
+    updates   = LOITER_UPDATES   // example
+
+    // Parameters specific to this behavior
+    // -----
+        acquire_dist = 10          // default
+        capture_radius = 3         // default
+        center_activate = false    // default
+            clockwise = true       // default
+        slip_radius = 15           // default
+            speed = 0              // default
+        spiral_factor = -2         // default
+
+        polygon = radial:: x=5,y=8,radius=20,pts=8 // example
+        post_suffix = HENRY           // example
+
+        center_assign = 40,50        // example
+        xcenter_assign = 40          // example
+        ycenter_assign = 50          // example
+
+        visual_hints = vertex_size = 1 // default
+        visual_hints = edge_size     = 1 // default
+        visual_hints = vertex_color = dodger_blue // default
+        visual_hints = edge_color   = white    // default
+        visual_hints = nextpt_color = yellow   // default
+        visual_hints = nextpt_lcolor = aqua     // default
+        visual_hints = nextpt_vertex_size = 5 // default
+        visual_hints = label        = zone3    // example
+}
+)");
+  for (const auto& p : h.problems()) BOOST_ERROR(p);
+  h.mail("MODE", "LOITERING");
+  h.step();
+  BOOST_CHECK_EQUAL(h.post("LOITER_MODE_HENRY"), "acquiring_external");
+  const XYPolygon poly = string_to_poly(h.post("VIEW_POLYGON"));
+  BOOST_CHECK_EQUAL(poly.size(), 8u);
+  BOOST_CHECK_CLOSE(poly.get_centroid_x(), 40, 1e-3);  // center_assign = 40,50
+  BOOST_CHECK_CLOSE(poly.get_centroid_y(), 50, 1e-3);
+  BOOST_CHECK_EQUAL(poly.get_label(), "zone3");
+}
