@@ -5,6 +5,8 @@ moos_unit_test(test_mark_watcher SOURCES test_mark_watcher.cpp LIBS periodic_sur
                LABELS unit)
 moos_unit_test(test_depth_limit_function SOURCES test_depth_limit_function.cpp LIBS depth_limit
                LABELS unit)
+# ivptest::at(), the ivpbuild tests' point evaluation.
+target_include_directories(test_depth_limit_function PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit/ivpbuild)
 moos_unit_test(test_depth_behaviors_helm SOURCES test_depth_behaviors_helm.cpp LIBS helm_test_support
                LABELS unit ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}")
 add_dependencies(test_depth_behaviors_helm BHV_MaxDepth BHV_PeriodicSurface BHV_ConstantDepth

@@ -221,14 +221,19 @@ BOOST_AUTO_TEST_CASE(plugin_functions) {
   const BehaviorRegistry& registry = helm.registry();
   InfoBuffer buffer;
   buffer.setValue("NAV_DEPTH", 40.0);
+  // One running iteration of a fresh behavior of `type` with these parameters.
+  auto runOnce = [&](const std::string& type,
+                     const std::vector<std::pair<std::string, std::string>>& params) {
+    CreatedBehavior created = registry.create(type, domain);
+    BOOST_REQUIRE_MESSAGE(created.behavior, created.error);
+    for (const auto& [param, value] : params)
+      BOOST_REQUIRE(created.behavior->applyParam(param, value));
+    created.behavior->setInfoBuffer(&buffer);
+    return std::unique_ptr<IvPFunction>(created.behavior->onRunState());
+  };
 
   // MaxDepth: over depth alone, full utility to max_depth, none past the tolerance.
-  CreatedBehavior max_depth = registry.create("BHV_MaxDepth", domain);
-  BOOST_REQUIRE_MESSAGE(max_depth.behavior, max_depth.error);
-  BOOST_REQUIRE(max_depth.behavior->applyParam("max_depth", "7"));
-  BOOST_REQUIRE(max_depth.behavior->applyParam("tolerance", "1"));
-  max_depth.behavior->setInfoBuffer(&buffer);
-  std::unique_ptr<IvPFunction> ceiling(max_depth.behavior->onRunState());
+  const auto ceiling = runOnce("BHV_MaxDepth", {{"max_depth", "7"}, {"tolerance", "1"}});
   BOOST_REQUIRE(ceiling);
   BOOST_CHECK_EQUAL(ceiling->getDim(), 1);
   double value = -1;
@@ -239,12 +244,7 @@ BOOST_AUTO_TEST_CASE(plugin_functions) {
 
   // PeriodicSurface, ascending: depth and speed coupled, best at the surface and the ascent
   // speed.
-  CreatedBehavior surface = registry.create("BHV_PeriodicSurface", domain);
-  BOOST_REQUIRE_MESSAGE(surface.behavior, surface.error);
-  BOOST_REQUIRE(surface.behavior->applyParam("period", "0"));
-  BOOST_REQUIRE(surface.behavior->applyParam("ascent_speed", "1.5"));
-  surface.behavior->setInfoBuffer(&buffer);
-  std::unique_ptr<IvPFunction> f(surface.behavior->onRunState());
+  const auto f = runOnce("BHV_PeriodicSurface", {{"period", "0"}, {"ascent_speed", "1.5"}});
   BOOST_REQUIRE(f);
   BOOST_REQUIRE_EQUAL(f->getDim(), 2);
   BOOST_CHECK_EQUAL(f->getVarName(0), "depth");

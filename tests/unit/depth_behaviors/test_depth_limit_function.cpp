@@ -1,9 +1,11 @@
 #define BOOST_TEST_MODULE depth_limit_function
 #include <boost/test/unit_test.hpp>
-#include <cmath>
 #include <memory>
 
 #include "DepthLimitFunction.h"
+#include "IvPTestUtils.h"
+
+using ivptest::at;
 
 namespace {
 
@@ -12,12 +14,6 @@ IvPDomain helmDomain() {
   d.addDomain("course", 0, 359, 360);
   d.addDomain("depth", 0, 500, 501);
   return d;
-}
-
-double at(const IvPFunction& f, double depth) {
-  double v = std::nan("");
-  BOOST_REQUIRE(f.evalPoint({depth}, v));
-  return v;
 }
 
 }  // namespace
@@ -29,20 +25,20 @@ BOOST_AUTO_TEST_CASE(full_utility_above_the_limit_none_past_the_tolerance) {
   BOOST_REQUIRE(f);
   BOOST_CHECK_EQUAL(f->getDim(), 1);
   BOOST_CHECK_EQUAL(f->getVarName(0), "depth");
-  BOOST_CHECK_EQUAL(at(*f, 0), 100);
-  BOOST_CHECK_EQUAL(at(*f, 7), 100);
-  BOOST_CHECK_EQUAL(at(*f, 8), 0);
-  BOOST_CHECK_EQUAL(at(*f, 300), 0);
+  BOOST_CHECK_EQUAL(at(f.get(), 0), 100);
+  BOOST_CHECK_EQUAL(at(f.get(), 7), 100);
+  BOOST_CHECK_EQUAL(at(f.get(), 8), 0);
+  BOOST_CHECK_EQUAL(at(f.get(), 300), 0);
 }
 
 BOOST_AUTO_TEST_CASE(default_basewidth_ramps_over_100_m) {
   std::string warnings;
   std::unique_ptr<IvPFunction> f(buildDepthLimitFunction(helmDomain(), 80, 100, warnings));
   BOOST_REQUIRE(f);
-  BOOST_CHECK_EQUAL(at(*f, 80), 100);
-  BOOST_CHECK_CLOSE(at(*f, 130), 50, 1e-9);
-  BOOST_CHECK_EQUAL(at(*f, 180), 0);
-  BOOST_CHECK_EQUAL(at(*f, 400), 0);
+  BOOST_CHECK_EQUAL(at(f.get(), 80), 100);
+  BOOST_CHECK_CLOSE(at(f.get(), 130), 50, 1e-9);
+  BOOST_CHECK_EQUAL(at(f.get(), 180), 0);
+  BOOST_CHECK_EQUAL(at(f.get(), 400), 0);
 }
 
 BOOST_AUTO_TEST_CASE(no_depth_variable_is_refused) {
