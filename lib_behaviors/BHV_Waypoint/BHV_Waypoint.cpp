@@ -100,7 +100,10 @@ bool BHV_Waypoint::setParam(std::string param, std::string value) {
   if (param == "wptflag_on_start") return setBooleanOnString(m_wptflag_on_start, value);
   if (param == "efficiency_measure") {
     const std::string v = tolower(value);
-    return v == "off" || v == "all";
+    if (v != "off" && v != "all") return false;
+    m_measure_efficiency = v == "all";
+    m_efficiency.clear();
+    return true;
   }
   if (param == "visual_hints") return m_hints.set(value);
   return false;
@@ -119,6 +122,7 @@ bool BHV_Waypoint::setPoints(const std::string& param, const std::string& value)
   if (!points.valid()) return false;
   m_engine.setSegList(points);
   m_first_run = true;
+  m_efficiency.abandonLeg();  // a new route: the next leg starts where the vehicle is
   return true;
 }
 
@@ -155,11 +159,14 @@ IvPFunction* BHV_Waypoint::onRunState() {
     if (m_wptflag_on_start) postEventFlags(m_wpt_flags);
   }
 
+  const double now = getBufferCurrTime();
+  if (m_measure_efficiency) m_efficiency.update(osx, osy, now);
   const auto status = m_engine.setNextWaypoint(osx, osy);
   if (status == WaypointEngine::Status::Advanced || status == WaypointEngine::Status::Cycled ||
       status == WaypointEngine::Status::Completed) {
     m_reached = m_engine.getPrevPoint();
     postEventFlags(m_wpt_flags);
+    if (m_measure_efficiency) postEfficiency(m_efficiency.finishLeg(osx, osy, now));
   }
   if (status == WaypointEngine::Status::Cycled || status == WaypointEngine::Status::Completed) {
     postEventFlags(m_cycle_flags);
@@ -202,6 +209,14 @@ void BHV_Waypoint::postStatus(double osx, double osy) {
                                           ",cycles=" + uintToString(m_engine.getCycles()) +
                                           ",dist=" + doubleToString(dist, 0) + ",eta=" + eta);
   postMessage(suffixed(m_index_var), static_cast<double>(m_engine.getCurrIndex()));
+}
+
+void BHV_Waypoint::postEfficiency(const LegEfficiency::Report& r) {
+  const std::pair<const char*, double> posts[] = {
+      {"WPT_EFF_DIST_LEG", r.leg_dist},  {"WPT_EFF_TIME_LEG", r.leg_time},
+      {"WPT_EFFICIENCY_LEG", r.leg_eff}, {"WPT_EFF_DIST_ALL", r.all_dist},
+      {"WPT_EFF_TIME_ALL", r.all_time},  {"WPT_EFFICIENCY_SUM", r.all_eff}};
+  for (const auto& [var, value] : posts) postMessage(suffixed(var), value, "repeatable");
 }
 
 void BHV_Waypoint::postEventFlags(const std::vector<VarDataPair>& flags) {
@@ -247,6 +262,8 @@ void BHV_Waypoint::postViewPoints(bool active, const XYPoint& steer) {
 }
 
 void BHV_Waypoint::onIdleState() {
+  // Travel while idle is none of this behavior's doing: the leg restarts when it runs again.
+  m_efficiency.abandonLeg();
   if (!m_engine.empty()) postViewPoints(false);
 }
 

@@ -1,12 +1,14 @@
 // Drives through a list of waypoints (guide ch. 23): capture and slip radii, capture
 // line, order and repeats, track-line following with lead and lead_damper, status posts,
-// flags with macros, and a course x speed function from two coupled ZAIC_PEAKs.
+// flags with macros, leg-by-leg efficiency reports, and a course x speed function from two
+// coupled ZAIC_PEAKs.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "IvPBehavior.h"
+#include "LegEfficiency.h"
 #include "VarDataPair.h"
 #include "VisualHints.h"
 #include "WaypointEngine.h"
@@ -31,6 +33,7 @@ class BHV_Waypoint : public IvPBehavior {
   void postViewPoints(bool active, const XYPoint& steer = XYPoint());
   IvPFunction* buildFunction(double osx, double osy, const XYPoint& steer);
   std::string suffixed(const std::string& var) const;
+  void postEfficiency(const LegEfficiency::Report& r);
 
   WaypointEngine m_engine;
   double m_speed = 0;
@@ -48,6 +51,8 @@ class BHV_Waypoint : public IvPBehavior {
   VisualHints m_hints;
 
   bool m_wptflag_on_start = false;
+  bool m_measure_efficiency = false;  // efficiency_measure = all
+  LegEfficiency m_efficiency;
 
   bool m_first_run = true;
   double m_osx = 0;

@@ -1,6 +1,11 @@
 #define BOOST_TEST_MODULE waypoint_engine
 #include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <map>
 
+#include "LegEfficiency.h"
+#include "PluginHelm.h"
 #include "TrackLine.h"
 #include "WaypointEngine.h"
 #include "XYFormatUtils.h"
@@ -108,4 +113,118 @@ BOOST_AUTO_TEST_CASE(track_line_point) {
   BOOST_CHECK_CLOSE(p.x(), 36, 1e-9);
   p = trackLinePoint(prev, next, 20, -5, 8, 1);  // outside the damper: plain lead
   BOOST_CHECK_CLOSE(p.x(), 28, 1e-9);
+}
+
+// efficiency_measure (guide §23.1): per leg, distance, time and straight-line / travelled.
+BOOST_AUTO_TEST_CASE(leg_efficiency_straight_and_dogleg) {
+  LegEfficiency e;
+  e.startLeg(0, 0, 100);
+  e.update(0, 5, 105);
+  auto r = e.finishLeg(0, 10, 110);  // a straight leg
+  BOOST_CHECK_CLOSE(r.leg_dist, 10, 1e-9);
+  BOOST_CHECK_CLOSE(r.leg_time, 10, 1e-9);
+  BOOST_CHECK_CLOSE(r.leg_eff, 100, 1e-9);
+  // Next leg from (0,10): north 10 m, then east 10 m to (10,20): 20 travelled, 14.14 straight.
+  e.update(0, 20, 120);
+  r = e.finishLeg(10, 20, 130);
+  BOOST_CHECK_CLOSE(r.leg_dist, 20, 1e-9);
+  BOOST_CHECK_CLOSE(r.leg_time, 20, 1e-9);
+  BOOST_CHECK_CLOSE(r.leg_eff, 100 * std::sqrt(200.0) / 20, 1e-9);
+  BOOST_CHECK_CLOSE(r.all_dist, 30, 1e-9);
+  BOOST_CHECK_CLOSE(r.all_time, 30, 1e-9);
+  BOOST_CHECK_CLOSE(r.all_eff, 100 * (10 + std::sqrt(200.0)) / 30, 1e-9);
+}
+
+BOOST_AUTO_TEST_CASE(leg_efficiency_skips_travel_while_abandoned) {
+  LegEfficiency e;
+  e.startLeg(0, 0, 0);
+  e.update(0, 4, 4);
+  e.abandonLeg();  // the behavior went idle; the vehicle is moved elsewhere meanwhile
+  BOOST_CHECK(!e.legStarted());
+  e.update(50, 50, 60);  // runs again: the leg starts here
+  BOOST_CHECK(e.legStarted());
+  const auto r = e.finishLeg(50, 56, 66);
+  BOOST_CHECK_CLOSE(r.leg_dist, 6, 1e-9);
+  BOOST_CHECK_CLOSE(r.leg_time, 6, 1e-9);
+  BOOST_CHECK_CLOSE(r.all_dist, 6, 1e-9);  // nothing finished before
+  // Arrival where the leg started: nothing wasted.
+  BOOST_CHECK_CLOSE(e.finishLeg(50, 56, 67).leg_eff, 100, 1e-9);
+}
+
+namespace {
+
+// BHV_Waypoint in a helm over course x speed, with the given extra parameters.
+struct WaypointHelm : PluginHelm {
+  explicit WaypointHelm(const std::string& params)
+      : PluginHelm(
+            "Behavior = BHV_Waypoint\n{\n name = wpt\n speed = 2\n capture_radius = 1\n"
+            " slip_radius = 2\n" +
+                params + "}\n",
+            courseSpeed()) {}
+  static IvPDomain courseSpeed() {
+    IvPDomain d;
+    d.addDomain("course", 0, 359, 360);
+    d.addDomain("speed", 0, 4, 21);
+    return d;
+  }
+  // Ownship at (x, y), then one iteration a second later; the posts whose names start
+  // with `prefix`, by variable.
+  std::map<std::string, double> stepAt(double x, double y, const std::string& prefix) {
+    mail("NAV_X", x);
+    mail("NAV_Y", y);
+    mail("NAV_HEADING", 0.0);
+    std::map<std::string, double> out;
+    for (const auto& p : step().posts)
+      if (p.var.rfind(prefix, 0) == 0) out[p.var] = std::atof(p.valueText().c_str());
+    return out;
+  }
+};
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(waypoint_posts_efficiency_at_each_arrival) {
+  WaypointHelm h(" points = 0,10:10,10\n efficiency_measure = all\n");
+  BOOST_REQUIRE(h.problems().empty());
+  BOOST_CHECK(h.stepAt(0, 0, "WPT_EFF").empty());  // the first leg starts here
+  BOOST_CHECK(h.stepAt(0, 5, "WPT_EFF").empty());
+  auto leg1 = h.stepAt(0, 9.5, "WPT_EFF");  // reached (0,10): 9.5 m straight in 2 s
+  BOOST_REQUIRE_EQUAL(leg1.size(), 6u);
+  BOOST_CHECK_CLOSE(leg1["WPT_EFF_DIST_LEG"], 9.5, 1e-6);
+  BOOST_CHECK_CLOSE(leg1["WPT_EFF_TIME_LEG"], 2, 1e-6);
+  BOOST_CHECK_CLOSE(leg1["WPT_EFFICIENCY_LEG"], 100, 1e-6);
+  // The second leg from (0,9.5) wanders: north of the line, then to (10,10).
+  BOOST_CHECK(h.stepAt(5, 13.5, "WPT_EFF").empty());
+  auto leg2 = h.stepAt(9.5, 10, "WPT_EFF");
+  BOOST_REQUIRE_EQUAL(leg2.size(), 6u);
+  const double travelled = std::hypot(5, 4) + std::hypot(4.5, 3.5);
+  const double straight = std::hypot(9.5, 0.5);
+  BOOST_CHECK_CLOSE(leg2["WPT_EFF_DIST_LEG"], travelled, 1e-3);
+  BOOST_CHECK_CLOSE(leg2["WPT_EFF_TIME_LEG"], 2, 1e-6);
+  BOOST_CHECK_CLOSE(leg2["WPT_EFFICIENCY_LEG"], 100 * straight / travelled, 1e-3);
+  BOOST_CHECK_CLOSE(leg2["WPT_EFF_DIST_ALL"], 9.5 + travelled, 1e-3);
+  BOOST_CHECK_CLOSE(leg2["WPT_EFF_TIME_ALL"], 4, 1e-6);
+  BOOST_CHECK_CLOSE(leg2["WPT_EFFICIENCY_SUM"], 100 * (9.5 + straight) / (9.5 + travelled), 1e-3);
+  BOOST_CHECK(leg2["WPT_EFFICIENCY_SUM"] < 100);
+}
+
+BOOST_AUTO_TEST_CASE(waypoint_efficiency_is_off_by_default_and_follows_post_suffix) {
+  WaypointHelm off(" point = 0,10\n");
+  off.stepAt(0, 0, "WPT_EFF");
+  BOOST_CHECK(off.stepAt(0, 9.5, "WPT_").count("WPT_STAT"));  // completed, posted its status
+  off.stepAt(0, 0, "WPT_EFF");
+  BOOST_CHECK(off.stepAt(0, 9.5, "WPT_EFF").empty());
+
+  WaypointHelm suffixed(" point = 0,10\n efficiency_measure = ALL\n post_suffix = HENRY\n");
+  suffixed.stepAt(0, 0, "WPT_EFF");
+  auto posts = suffixed.stepAt(0, 9.5, "WPT_EFF");
+  BOOST_CHECK(posts.count("WPT_EFFICIENCY_LEG_HENRY"));
+  BOOST_CHECK(posts.count("WPT_EFF_TIME_ALL_HENRY"));
+  BOOST_CHECK(!posts.count("WPT_EFFICIENCY_LEG"));
+}
+
+BOOST_AUTO_TEST_CASE(waypoint_efficiency_measure_values) {
+  WaypointHelm bad(" point = 0,10\n efficiency_measure = sometimes\n");
+  BOOST_CHECK(!bad.problems().empty());
+  WaypointHelm off(" point = 0,10\n efficiency_measure = off\n");
+  BOOST_CHECK(off.problems().empty());
 }
