@@ -30,6 +30,16 @@ std::string stripComment(const std::string& line) {
   return c == std::string::npos ? line : line.substr(0, c);
 }
 
+// Keeps double quotes; comments inside the first quoted pair stay as in stripComment.
+std::string stripCommentKeepQuotes(const std::string& line) {
+  size_t q1 = line.find('"');
+  size_t q2 = q1 == std::string::npos ? q1 : line.find('"', q1 + 1);
+  if (q2 == std::string::npos || line.substr(0, q1).find("//") != std::string::npos)
+    return stripComment(line);
+  size_t c = line.find("//", q2 + 1);
+  return c == std::string::npos ? line : line.substr(0, c);
+}
+
 }  // namespace
 
 std::optional<MissionFile> MissionFile::load(const std::string& path, std::string& error) {
@@ -53,6 +63,36 @@ MissionFile MissionFile::fromString(const std::string& text, const std::string& 
   return file;
 }
 
+void MissionFile::expandDefines(std::string& line,
+                                const std::map<std::string, std::string>& defines, int number,
+                                bool report) {
+  // ${NAME}: the file's define: lines first, then the environment.
+  int expansions = 0;
+  for (size_t pos; (pos = line.find("${")) != std::string::npos;) {
+    size_t end = line.find('}', pos);
+    if (end == std::string::npos) break;
+    if (++expansions > kMaxExpansionsPerLine) {
+      if (report)
+        problems_.push_back(where(number) + ": ${} expansion does not end (a define: that " +
+                            "refers to itself?)");
+      break;
+    }
+    std::string name = line.substr(pos + 2, end - pos - 2);
+    std::string value;
+    if (auto it = defines.find(name); it != defines.end()) {
+      value = it->second;
+    } else if (const char* env = std::getenv(name.c_str())) {
+      value = env;
+    } else {
+      if (report)
+        problems_.push_back(where(number) + ": no define: or environment value for ${" + name +
+                            "}");
+      value = name;
+    }
+    line.replace(pos, end - pos + 1, value);
+  }
+}
+
 void MissionFile::parse(const std::string& text) {
   std::map<std::string, std::string> defines;
   std::istringstream in(text);
@@ -71,29 +111,7 @@ void MissionFile::parse(const std::string& text) {
       if (!name.empty()) defines[name] = removeWhite(def);
     }
     std::string line = stripBlankEnds(stripComment(raw));
-    // ${NAME}: the file's define: lines first, then the environment.
-    int expansions = 0;
-    for (size_t pos; (pos = line.find("${")) != std::string::npos;) {
-      size_t end = line.find('}', pos);
-      if (end == std::string::npos) break;
-      if (++expansions > kMaxExpansionsPerLine) {
-        problems_.push_back(where(number) + ": ${} expansion does not end (a define: that " +
-                            "refers to itself?)");
-        break;
-      }
-      std::string name = line.substr(pos + 2, end - pos - 2);
-      std::string value;
-      if (auto it = defines.find(name); it != defines.end()) {
-        value = it->second;
-      } else if (const char* env = std::getenv(name.c_str())) {
-        value = env;
-      } else {
-        problems_.push_back(where(number) + ": no define: or environment value for ${" + name +
-                            "}");
-        value = name;
-      }
-      line.replace(pos, end - pos + 1, value);
-    }
+    expandDefines(line, defines, number, true);
     if (line.empty()) continue;
     valid_lines_.push_back(line);
 
@@ -134,8 +152,12 @@ void MissionFile::parse(const std::string& text) {
                             open->name + ", got '" + line + "'");
       continue;
     }
+    std::string kept = stripBlankEnds(stripCommentKeepQuotes(raw));
+    expandDefines(kept, defines, number, false);
+    const size_t kept_eq = kept.find('=');
     ConfigParam p{stripBlankEnds(line.substr(0, eq)), stripBlankEnds(line.substr(eq + 1)),
-                  number};
+                  number,
+                  kept_eq == std::string::npos ? "" : stripBlankEnds(kept.substr(kept_eq + 1))};
     if (p.name.empty()) {
       problems_.push_back(where(number) + ": expected a parameter name before '='");
       continue;

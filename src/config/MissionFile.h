@@ -5,6 +5,7 @@
 // with defaults when its mission file is imperfect.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,9 @@ struct ConfigParam {
   std::string name;   // as written, blank ends trimmed
   std::string value;  // blank ends trimmed, internal white space kept, first quote pair removed
   int line = 0;       // 1-based line in the file
+  // The same value with its double quotes kept, for parameters whose quotes carry meaning
+  // (the original's "verbatim quoting" switched off, e.g. uTimerScript's `val="99"`).
+  std::string quoted_value;
 };
 
 class MissionFile {
@@ -57,6 +61,9 @@ class MissionFile {
     std::vector<ConfigParam> params;
   };
   void parse(const std::string& text);
+  // Replaces ${NAME} in `line` (line `number` of the file); problems are recorded if `report`.
+  void expandDefines(std::string& line, const std::map<std::string, std::string>& defines,
+                     int number, bool report);
   const Block* findBlock(const std::string& process) const;
 
   std::string path_;

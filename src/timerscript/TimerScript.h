@@ -62,6 +62,7 @@ class TimerScript {
   void setConditionsOk(bool ok);
   // MOOS time at which the MOOSDB started (from DB_UPTIME), for $[DBTIME].
   void setDBStartTime(double t) { m_db_start = t; }
+  double dbStartTime() const { return m_db_start; }
 
   // UTS_STATUS is due: 2 s since the last one, or something changed (guide 48.5.3).
   bool statusDue(double now) const;

@@ -99,6 +99,11 @@ ParamTable& ParamTable::add(const std::string& name, const std::string& type_tex
       {name, ParamType::Custom, type_text, default_text, doc, repeatable, std::move(handler)});
 }
 
+ParamTable& ParamTable::keepQuotes() {
+  if (!specs_.empty()) specs_.back().keep_quotes = true;
+  return *this;
+}
+
 const ParamSpec* ParamTable::find(const std::string& name) const {
   for (const ParamSpec& s : specs_)
     if (MOOSStrCmp(s.name, name)) return &s;
@@ -127,8 +132,9 @@ std::vector<std::string> ParamTable::apply(const std::vector<ConfigParam>& block
       }
     }
     std::string why;
-    if (!spec->apply || !spec->apply(p.value, why))
-      warnings.push_back(file.where(p.line) + ": bad value for '" + p.name + "': '" + p.value +
+    const std::string& value = spec->keep_quotes ? p.quoted_value : p.value;
+    if (!spec->apply || !spec->apply(value, why))
+      warnings.push_back(file.where(p.line) + ": bad value for '" + p.name + "': '" + value +
                          "'" + (why.empty() ? "" : " (" + why + ")"));
   }
   return warnings;

@@ -22,6 +22,7 @@ struct ParamSpec {
   bool repeatable = false;   // may appear on several lines (each one applied)
   // Applies one value; returns false with `why` set to refuse it.
   std::function<bool(const std::string& value, std::string& why)> apply;
+  bool keep_quotes = false;  // gets ConfigParam::quoted_value (double quotes kept)
 };
 
 class ParamTable {
@@ -42,6 +43,10 @@ class ParamTable {
   ParamTable& add(const std::string& name, const std::string& type_text,
                   const std::string& default_text, const std::string& doc, Handler handler,
                   bool repeatable = false);
+
+  // The entry added last gets its values with their double quotes kept, for values whose
+  // quotes protect commas or force a string type (uTimerScript's events).
+  ParamTable& keepQuotes();
 
   // Case-insensitive lookup.
   const ParamSpec* find(const std::string& name) const;

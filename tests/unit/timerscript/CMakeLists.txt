@@ -4,3 +4,5 @@ moos_unit_test(test_timerscript_parts SOURCES test_timerscript_parts.cpp LIBS ti
                LABELS unit timerscript)
 moos_unit_test(test_timerscript_engine SOURCES test_timerscript_engine.cpp LIBS timerscript
                LABELS unit timerscript)
+moos_unit_test(test_utimerscript_app SOURCES test_utimerscript_app.cpp LIBS utimerscript_app
+               LABELS unit timerscript)
