@@ -114,5 +114,8 @@ int main(int argc, char** argv) {
   };
   Community community(std::move(*config), options);
   if (distributed) link.emplace(community, *mission, cl.filter, chatty);
-  return community.run();
+  const int status = community.run();
+  // The link's comms thread posts to the community: close it while the community exists.
+  link.reset();
+  return status;
 }

@@ -104,10 +104,10 @@ bool hasStatus(const std::vector<CMOOSMsg>& mail, const std::string& status) {
   });
 }
 
-size_t count(const std::string& text, const std::string& needle) {
-  size_t n = 0;
-  for (size_t p = text.find(needle); p != std::string::npos; p = text.find(needle, p + 1)) ++n;
-  return n;
+// Whether `later` appears in `text` after `first`.
+bool followedBy(const std::string& text, const std::string& first, const std::string& later) {
+  size_t at = text.find(first);
+  return at != std::string::npos && text.find(later, at) != std::string::npos;
 }
 
 }  // namespace
@@ -155,7 +155,11 @@ BOOST_AUTO_TEST_CASE(primary_hands_a_run_line_to_the_drone_and_the_drone_outlive
   db.reset();
   BOOST_TEST(waitFor([&] { return processGone(remote.pid); }, 10));
   BOOST_TEST(c.find("pFakeB_d1")->got_sigterm);
-  BOOST_TEST(waitFor([&] { return count(drone->output(), "Speak to me Monarch....") == 2; }, 5));
+  BOOST_TEST(waitFor(
+      [&] {
+        return followedBy(drone->output(), "; stopping the mission", "Speak to me Monarch....");
+      },
+      5));
   BOOST_TEST(drone->running());
   BOOST_TEST(!processGone(local));  // the primary's own app is the primary's business
 
