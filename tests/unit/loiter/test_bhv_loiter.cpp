@@ -279,3 +279,61 @@ Behavior = BHV_Loiter
   BOOST_CHECK_CLOSE(poly.get_centroid_y(), 50, 1e-3);
   BOOST_CHECK_EQUAL(poly.get_label(), "zone3");
 }
+
+// Charlie's pMarineViewer actions on UP_LOITER (charlie.moos), as the helm receives them.
+BOOST_AUTO_TEST_CASE(charlie_actions_reshape_and_move_the_polygon) {
+  LoiterHelm h(loiterBlock("s3_charlie/charlie.bhv"));
+  BOOST_REQUIRE(h.problems().empty());
+  h.mail("MODE", "LOITERING");
+  h.step();
+  auto polygon = [&] { return string_to_poly(h.latest["VIEW_POLYGON"]); };
+  BOOST_CHECK_EQUAL(polygon().size(), 6u);
+
+  h.mail("UP_LOITER",
+         "polygon = format=ellipse, x=110, y=-75, degs=150, pts=14, major=80, minor=20");
+  h.step();
+  BOOST_CHECK_EQUAL(polygon().size(), 14u);
+  BOOST_CHECK_CLOSE(polygon().get_centroid_x(), 110, 1e-3);
+  BOOST_CHECK_EQUAL(h.latest["LOITER_ACQUIRE"], "1");  // a new region is acquired afresh
+
+  h.mail("UP_LOITER", "center_assign = x=100, y=-80");
+  h.step();
+  BOOST_CHECK_EQUAL(polygon().size(), 14u);  // only the position changes
+  BOOST_CHECK_CLOSE(polygon().get_centroid_x(), 100, 1e-3);
+  BOOST_CHECK_CLOSE(polygon().get_centroid_y(), -80, 1e-3);
+
+  h.mail("UP_LOITER", "center_assign = 40,-40");
+  h.step();
+  BOOST_CHECK_CLOSE(polygon().get_centroid_x(), 40, 1e-3);
+  BOOST_CHECK_CLOSE(polygon().get_centroid_y(), -40, 1e-3);
+
+  h.mail("UP_LOITER", "polygon = format=radial, x=0, y=-75, radius=40, pts=6");
+  h.step();
+  BOOST_CHECK_EQUAL(polygon().size(), 6u);
+
+  // center_activate takes effect at the next entry into the loiter mode, not at once.
+  h.mail("UP_LOITER", "center_activate = true");
+  h.step();
+  BOOST_CHECK_CLOSE(polygon().get_centroid_y(), -75, 1e-3);
+  h.mail("MODE", "RETURNING");
+  h.step();
+  h.x = -60;
+  h.y = 30;
+  h.mail("MODE", "LOITERING");
+  h.step();
+  BOOST_CHECK_CLOSE(polygon().get_centroid_x(), -60, 1e-3);
+  BOOST_CHECK_CLOSE(polygon().get_centroid_y(), 30, 1e-3);
+}
+
+// Delta's action UP_LOITER="speed=0": the loiter holds still.
+BOOST_AUTO_TEST_CASE(delta_speed_update) {
+  LoiterHelm h(loiterBlock("s4_delta/delta.bhv"));
+  BOOST_REQUIRE(h.problems().empty());
+  h.mail("MODE", "LOITERING");
+  h.step();
+  BOOST_CHECK_CLOSE(h.last.decision["speed"], 1.3, 1e-6);
+  h.mail("UP_LOITER", "speed=0");
+  h.step();
+  BOOST_REQUIRE(h.last.decided);
+  BOOST_CHECK_SMALL(h.last.decision["speed"], 1e-9);
+}
