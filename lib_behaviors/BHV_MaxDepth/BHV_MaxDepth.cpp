@@ -22,14 +22,17 @@ class BHV_MaxDepth : public IvPBehavior {
     value = stripBlankEnds(value);
     if (param == "max_depth") {
       double depth = 0;
-      if (!setNonNegDoubleOnString(depth, value)) return false;
+      if (!setNonNegDoubleOnString(depth, value)) return refuse("a non-negative depth in meters");
       m_max_depth = depth;
       return true;
     }
     // The guide names tolerance an alias of basewidth (ch. 32.3).
     if (param == "basewidth" || param == "tolerance")
-      return setNonNegDoubleOnString(m_basewidth, value);
-    if (param == "depth_slack_var") return setNonWhiteVarOnString(m_depth_slack_var, value);
+      return setNonNegDoubleOnString(m_basewidth, value) ||
+             refuse("a non-negative width in meters");
+    if (param == "depth_slack_var")
+      return setNonWhiteVarOnString(m_depth_slack_var, value) ||
+             refuse("a MOOS variable name without white space");
     return false;
   }
 
@@ -52,6 +55,11 @@ class BHV_MaxDepth : public IvPBehavior {
   }
 
  private:
+  bool refuse(const std::string& expected) {
+    setParamError("expected " + expected);
+    return false;
+  }
+
   std::optional<double> m_max_depth;
   double m_basewidth = 100;  // guide ch. 32.3
   std::string m_depth_slack_var;

@@ -28,38 +28,37 @@ class BHV_PeriodicSurface : public IvPBehavior {
     param = tolower(stripBlankEnds(param));
     value = stripBlankEnds(value);
     double number = 0;
-    if (param == "period") {
-      if (!setNonNegDoubleOnString(number, value)) return false;
-      m_cycle.setPeriod(number);
-      return true;
-    }
-    if (param == "max_time_at_surface") {
-      if (!setNonNegDoubleOnString(number, value)) return false;
-      m_cycle.setMaxTimeAtSurface(number);
+    const bool non_neg = setNonNegDoubleOnString(number, value);
+    if (param == "period" || param == "max_time_at_surface") {
+      if (!non_neg) return refuse("a non-negative number of seconds");
+      if (param == "period")
+        m_cycle.setPeriod(number);
+      else
+        m_cycle.setMaxTimeAtSurface(number);
       return true;
     }
     if (param == "zero_speed_depth") {
-      if (!setNonNegDoubleOnString(number, value)) return false;
+      if (!non_neg) return refuse("a non-negative depth in meters");
       m_zero_speed_depth = number;
       m_cycle.setSurfaceDepth(number);
       return true;
     }
     if (param == "ascent_speed") {
       // Negative (the guide's default -1) means: the speed noted when the ascent begins.
-      if (!setDoubleOnString(number, value)) return false;
+      if (!setDoubleOnString(number, value)) return refuse("a speed in m/s, or -1");
       m_ascent_speed = number < 0 ? std::nullopt : std::optional<double>(number);
       return true;
     }
     if (param == "ascent_grade") {
       const auto grade = parseAscentGrade(value);
-      if (!grade) return false;
+      if (!grade) return refuse("fullspeed, linear, quadratic or quasi");
       m_profile.grade = *grade;
       return true;
     }
     if (param == "mark_variable") return setMarkVar(m_mark, value);
     if (param == "acomms_mark_variable") return setMarkVar(m_acomms_mark, value);
-    if (param == "pending_status_var") return setNonWhiteVarOnString(m_pending_var, value);
-    if (param == "atsurface_status_var") return setNonWhiteVarOnString(m_atsurface_var, value);
+    if (param == "pending_status_var") return setVarName(m_pending_var, value);
+    if (param == "atsurface_status_var") return setVarName(m_atsurface_var, value);
     return false;
   }
 
@@ -73,9 +72,19 @@ class BHV_PeriodicSurface : public IvPBehavior {
   }
 
  private:
+  bool refuse(const std::string& expected) {
+    setParamError("expected " + expected);
+    return false;
+  }
+
+  bool setVarName(std::string& name, const std::string& value) {
+    return setNonWhiteVarOnString(name, value) ||
+           refuse("a MOOS variable name without white space");
+  }
+
   bool setMarkVar(MarkWatcher& mark, const std::string& value) {
     std::string var;
-    if (!setNonWhiteVarOnString(var, value)) return false;
+    if (!setVarName(var, value)) return false;
     mark = MarkWatcher(var);
     addInfoVars(var);
     return true;
