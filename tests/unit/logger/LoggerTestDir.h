@@ -1,5 +1,5 @@
 // A private temporary folder for one logger unit test, removed with everything in it when
-// the test ends.
+// the test ends; and what the LogSession tests share.
 #pragma once
 
 #include <unistd.h>
@@ -8,6 +8,9 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+
+#include "AlogFormat.h"
+#include "LogSession.h"
 
 struct LoggerTestDir {
   std::filesystem::path path;
@@ -25,4 +28,25 @@ struct LoggerTestDir {
 inline std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A session under `parent` named `stem` + the stamp (in UTC), LOGSTART `log_start`.
+inline LogSessionOptions sessionOptions(const std::string& stem, const std::string& parent,
+                                        double log_start) {
+  LogSessionOptions o;
+  o.stem = stem;
+  o.parent = parent;
+  o.utc = true;
+  o.record.log_start = log_start;
+  return o;
+}
+
+// The banner LogSession writes at the top of the file `path`.
+inline std::string banner(const std::string& path, double log_start) {
+  AlogHeaderInfo info;
+  info.file_path = path;
+  info.log_start = log_start;
+  std::string out;
+  appendAlogHeader(out, info);
+  return out;
 }

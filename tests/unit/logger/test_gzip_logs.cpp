@@ -20,24 +20,13 @@ constexpr std::time_t kWhen = 1785954175;  // 2026-08-05 18:22:55 UTC
 constexpr double kStart = 1000.0;
 
 LogSessionOptions options(const std::string& parent, bool compress) {
-  LogSessionOptions o;
-  o.stem = "LOG_GZ";
-  o.parent = parent;
-  o.utc = true;
+  LogSessionOptions o = sessionOptions("LOG_GZ", parent, kStart);
   o.exclusion_log = true;
   o.compress = compress;
-  o.record.log_start = kStart;
   return o;
 }
 
-std::string header(const std::string& path) {
-  AlogHeaderInfo info;
-  info.file_path = path;
-  info.log_start = kStart;
-  std::string out;
-  appendAlogHeader(out, info);
-  return out;
-}
+std::string header(const std::string& path) { return banner(path, kStart); }
 
 // The same traffic for every session: strings, doubles, a binary payload, exclusions.
 void logTraffic(LogSession& s, int n) {

@@ -15,22 +15,10 @@ constexpr std::time_t kWhen = 1785954175;  // 2026-08-05 18:22:55 UTC
 constexpr double kStart = 1000.0;
 
 LogSessionOptions baseOptions(const std::string& parent) {
-  LogSessionOptions o;
-  o.stem = "LOG_ABE";
-  o.parent = parent;
-  o.utc = true;
-  o.record.log_start = kStart;
-  return o;
+  return sessionOptions("LOG_ABE", parent, kStart);
 }
 
-std::string header(const std::string& path) {
-  AlogHeaderInfo info;
-  info.file_path = path;
-  info.log_start = kStart;
-  std::string out;
-  appendAlogHeader(out, info);
-  return out;
-}
+std::string header(const std::string& path) { return banner(path, kStart); }
 
 CMOOSMsg msg(const std::string& key, const std::string& value, double since_start) {
   CMOOSMsg m(MOOS_NOTIFY, key, value, kStart + since_start);
