@@ -97,7 +97,7 @@ std::vector<std::string> UProcessWatch::readAntlerList() {
 bool UProcessWatch::OnConnectToServer() {
   AppCastingMOOSApp::OnConnectToServer();
   registerVariables();
-  post("PROC_WATCH_TIME_WARP", GetMOOSTimeWarp());
+  Notify(mapped("PROC_WATCH_TIME_WARP"), GetMOOSTimeWarp());
   return true;
 }
 
@@ -177,15 +177,14 @@ void UProcessWatch::postSummaries() {
   }
 }
 
-void UProcessWatch::post(const std::string& var, const std::string& value) {
-  auto mapped = m_post_mapping.find(var);
-  Notify(mapped == m_post_mapping.end() ? var : mapped->second, value);
-  m_posted[var] = value;
+std::string UProcessWatch::mapped(const std::string& var) const {
+  auto it = m_post_mapping.find(var);
+  return it == m_post_mapping.end() ? var : it->second;
 }
 
-void UProcessWatch::post(const std::string& var, double value) {
-  auto mapped = m_post_mapping.find(var);
-  Notify(mapped == m_post_mapping.end() ? var : mapped->second, value);
+void UProcessWatch::post(const std::string& var, const std::string& value) {
+  Notify(mapped(var), value);
+  m_posted[var] = value;
 }
 
 bool UProcessWatch::Iterate() {

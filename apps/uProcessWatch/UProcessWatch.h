@@ -32,8 +32,8 @@ class UProcessWatch : public AppCastingMOOSApp {
   void handleStatus(const CMOOSMsg& msg);
   void updateWarnings();
   void postSummaries();
+  std::string mapped(const std::string& var) const;  // its post_mapping name
   void post(const std::string& var, const std::string& value);
-  void post(const std::string& var, double value);
 
   // Configuration
   WatchAll m_watch_all = WatchAll::All;

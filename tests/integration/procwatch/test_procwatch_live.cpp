@@ -9,6 +9,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <regex>
 
 #include "MOOSDBProcess.h"
 #include "MOOSTime.h"
@@ -103,6 +104,14 @@ BOOST_AUTO_TEST_CASE(current_drifts_the_vehicle_and_a_killed_app_is_reported_awo
   BOOST_REQUIRE(obs.waitFor([&] { return obs.sawEvent("Process [uSimCurrent] is noted to be present."); }, 20));
   BOOST_REQUIRE(obs.waitForValue("PROC_WATCH_SUMMARY", "All Present", 20));
   BOOST_TEST(obs.sawEvent("Process [uSimMarineV22] is noted to be present."));
+
+  // The appcast shows the CPU load the simulator reports in its USIMMARINEV22_STATUS.
+  const std::regex sim_row(R"(uSimMarineV22\s+DB\s+OK\s+[0-9.]+\s+[0-9.]+)");
+  obs.client.registerVar("APPCAST");
+  obs.client.notify("APPCAST_REQ", "node=alpha,app=uProcessWatch,duration=30,key=test,thresh=any");
+  const bool cpu_shown =
+      obs.waitFor([&] { return std::regex_search(obs.latest["APPCAST"], sim_row); }, 20);
+  BOOST_TEST(cpu_shown, obs.latest["APPCAST"]);
 
   current->stop(SIGKILL);
   BOOST_TEST(obs.waitForValue("PROC_WATCH_SUMMARY", "AWOL: uSimCurrent", 20),
