@@ -14,10 +14,12 @@ bool isStatus(const CMOOSMsg& msg) { return msg.GetKey() == kAntlerStatusVar && 
 }  // namespace
 
 PrimaryLink::PrimaryLink(Community& community, const MissionFile& mission,
-                         const std::vector<std::string>& filter, bool chatty)
+                         const std::vector<std::string>& filter,
+                         CommunityOptions::Verbosity verbosity)
     : community_(community),
       mission_value_(thinnedMissionFile(filter, mission.validLines())),
-      chatty_(chatty) {
+      chatty_(verbosity == CommunityOptions::Verbosity::Normal),
+      show_remote_(verbosity != CommunityOptions::Verbosity::Quiet) {
   if (auto host = mission.global("ServerHost"); host && !host->empty()) host_ = *host;
   else host_ = "localhost";
   if (auto port = mission.globalDouble("ServerPort"); port && *port > 0)
@@ -45,7 +47,7 @@ void PrimaryLink::start() {
       client_.Fetch(mail);
       for (const CMOOSMsg& msg : mail)
         if (isStatus(msg))
-          if (auto line = remoteStatusLine(msg.GetString()); line && chatty_)
+          if (auto line = remoteStatusLine(msg.GetString()); line && show_remote_)
             std::cout << *line << std::endl;
     });
   });

@@ -14,7 +14,7 @@
 class PrimaryLink {
  public:
   PrimaryLink(Community& community, const MissionFile& mission,
-              const std::vector<std::string>& filter, bool chatty);
+              const std::vector<std::string>& filter, CommunityOptions::Verbosity verbosity);
   ~PrimaryLink();
   void start();
 
@@ -23,7 +23,8 @@ class PrimaryLink {
   std::string host_;
   int port_ = 9000;
   std::string mission_value_;  // the thinned MISSION_FILE
-  bool chatty_;
+  bool chatty_;        // the Propagate lines
+  bool show_remote_;   // the drones' launch and quit lines (also with --terse)
   MOOSAsyncCommClient client_;
 };
 

@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
     if (link) link->start();
   };
   Community community(std::move(*config), options);
-  if (distributed) link.emplace(community, *mission, cl.filter, chatty);
+  if (distributed) link.emplace(community, *mission, cl.filter, options.verbosity);
   const int status = community.run();
   // The link's comms thread posts to the community: close it while the community exists.
   link.reset();

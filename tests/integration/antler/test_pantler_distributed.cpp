@@ -131,8 +131,6 @@ BOOST_AUTO_TEST_CASE(primary_hands_a_run_line_to_the_drone_and_the_drone_outlive
   BOOST_TEST(!c.find("pFakeB_d2").has_value());
   BOOST_TEST(c.started().size() == 2u);
   BOOST_TEST(primary.output().find("|***** Propagate *****|\n") != std::string::npos);
-  BOOST_TEST(primary.output().find("Monarch published thinned mission file [") !=
-             std::string::npos);
 
   // The drone's app runs on the runtime copy in the drone's folder: comments gone, the
   // ANTLERFILTER line taken off.
@@ -147,6 +145,10 @@ BOOST_AUTO_TEST_CASE(primary_hands_a_run_line_to_the_drone_and_the_drone_outlive
   BOOST_TEST(runtime.find("Community  = alpha\n") != std::string::npos);
   BOOST_TEST(runtime.find("comments") == std::string::npos);
   BOOST_TEST(runtime.find("ANTLERFILTER") == std::string::npos);
+  // The size the primary reports is what it sent: the empty filter line plus this text.
+  BOOST_TEST(primary.output().find("Monarch published thinned mission file [" +
+                                   std::to_string(runtime.size() + 14) + " bytes]") !=
+             std::string::npos);
   BOOST_TEST(runtime.find("Run = pFakeB @ NewConsole = false, AntlerID = drone1 ~ pFakeB_d1\n") !=
              std::string::npos);
 
