@@ -100,7 +100,10 @@ bool BHV_Waypoint::setParam(std::string param, std::string value) {
   if (param == "wptflag_on_start") return setBooleanOnString(m_wptflag_on_start, value);
   if (param == "efficiency_measure") {
     const std::string v = tolower(value);
-    if (v != "off" && v != "all") return false;
+    if (v != "off" && v != "all") {
+      setParamError("expected off or all");
+      return false;
+    }
     m_measure_efficiency = v == "all";
     m_efficiency.clear();
     return true;

@@ -224,7 +224,9 @@ BOOST_AUTO_TEST_CASE(waypoint_efficiency_is_off_by_default_and_follows_post_suff
 
 BOOST_AUTO_TEST_CASE(waypoint_efficiency_measure_values) {
   WaypointHelm bad(" point = 0,10\n efficiency_measure = sometimes\n");
-  BOOST_CHECK(!bad.problems().empty());
+  BOOST_REQUIRE_EQUAL(bad.problems().size(), 1u);
+  BOOST_CHECK(bad.problems()[0].find("efficiency_measure") != std::string::npos);
+  BOOST_CHECK(bad.problems()[0].find("expected off or all") != std::string::npos);
   WaypointHelm off(" point = 0,10\n efficiency_measure = off\n");
   BOOST_CHECK(off.problems().empty());
 }
