@@ -36,8 +36,7 @@ UProcessWatch::UProcessWatch() {
           [this](const std::string& v, std::string& why) {
             auto patterns = parseWatchPatterns(v, false, why);
             if (!patterns) return false;
-            m_nowatch_patterns.insert(m_nowatch_patterns.end(), patterns->begin(),
-                                      patterns->end());
+            m_nowatch_patterns.insert(m_nowatch_patterns.end(), patterns->begin(), patterns->end());
             return true;
           },
           true)

@@ -119,10 +119,9 @@ bool USimCurrent::buildReport() {
   m_msgs << "Loaded from:        " << (m_field_loaded ? m_field_path : "(not loaded)") << "\n";
   m_msgs << "Field:              " << m_field.summary() << "\n";
   m_msgs << "Active:             " << boolToString(m_active) << "\n\n";
-  m_msgs << "NAV_X, NAV_Y:       "
-         << (m_nav_x ? doubleToStringX(*m_nav_x, 2) : std::string("?")) << ", "
-         << (m_nav_y ? doubleToStringX(*m_nav_y, 2) : std::string("?")) << "\n";
-  m_msgs << "DRIFT_VECTOR:       " << (m_last_drift.empty() ? "(not posted)" : m_last_drift)
-         << " (" << m_drift_posts << " posts)\n";
+  m_msgs << "NAV_X, NAV_Y:       " << (m_nav_x ? doubleToStringX(*m_nav_x, 2) : std::string("?"))
+         << ", " << (m_nav_y ? doubleToStringX(*m_nav_y, 2) : std::string("?")) << "\n";
+  m_msgs << "DRIFT_VECTOR:       " << (m_last_drift.empty() ? "(not posted)" : m_last_drift) << " ("
+         << m_drift_posts << " posts)\n";
   return true;
 }

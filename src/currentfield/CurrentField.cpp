@@ -23,8 +23,7 @@ std::optional<XYVector> parseSample(const std::string& line) {
 }
 }  // namespace
 
-CurrentField CurrentField::fromText(const std::string& text,
-                                    std::vector<std::string>& problems) {
+CurrentField CurrentField::fromText(const std::string& text, std::vector<std::string>& problems) {
   CurrentField field;
   int line_no = 0;
   for (const std::string& raw : parseString(text, '\n')) {
@@ -48,8 +47,8 @@ CurrentField CurrentField::fromText(const std::string& text,
     if (auto sample = parseSample(line))
       field.addSample(*sample);
     else
-      problems.push_back(where + "expected x, y, heading, magnitude or x=,y=,ang=,mag=, got: " +
-                         line);
+      problems.push_back(where +
+                         "expected x, y, heading, magnitude or x=,y=,ang=,mag=, got: " + line);
   }
   return field;
 }

@@ -28,10 +28,14 @@ std::string WatchedProc::reasons() const {
 std::string WatchEvent::text() const {
   const std::string p = "Process [" + proc + "] ";
   switch (kind) {
-    case Kind::Present: return p + "is noted to be present.";
-    case Kind::Died: return p + "has died!!!!";
-    case Kind::Resurrected: return p + "is resurrected!!!";
-    case Kind::Excused: return p + "is gone but excused.";
+    case Kind::Present:
+      return p + "is noted to be present.";
+    case Kind::Died:
+      return p + "has died!!!!";
+    case Kind::Resurrected:
+      return p + "is resurrected!!!";
+    case Kind::Excused:
+      return p + "is gone but excused.";
   }
   return p;
 }
@@ -106,14 +110,12 @@ std::vector<WatchEvent> ProcessWatch::updateClients(const std::string& db_client
     if (w->present) continue;
     w->present = true;
     w->excused = false;
-    events.push_back({w->connects == 0 ? WatchEvent::Kind::Present
-                                       : WatchEvent::Kind::Resurrected,
-                      name});
+    events.push_back(
+        {w->connects == 0 ? WatchEvent::Kind::Present : WatchEvent::Kind::Resurrected, name});
     ++w->connects;
   }
   for (WatchedProc& w : m_procs) {
-    if (!w.present || std::find(clients.begin(), clients.end(), w.name) != clients.end())
-      continue;
+    if (!w.present || std::find(clients.begin(), clients.end(), w.name) != clients.end()) continue;
     w.present = false;
     ++w.disconnects;
     events.push_back({w.excused ? WatchEvent::Kind::Excused : WatchEvent::Kind::Died, w.name});

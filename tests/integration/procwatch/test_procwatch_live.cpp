@@ -3,7 +3,6 @@
 // PROC_WATCH_SUMMARY from "All Present" into "AWOL: uSimCurrent" until it is restarted.
 #define BOOST_TEST_MODULE procwatch_live
 #include <boost/test/unit_test.hpp>
-
 #include <csignal>
 #include <cstdio>
 #include <functional>
@@ -37,7 +36,9 @@ std::string missionText(int port, const std::string& field_path) {
          "ProcessConfig = uSimMarineV22\n{\n  AppTick = 10\n  CommsTick = 10\n"
          "  start_pos = x=0, y=0, heading=0, speed=0\n  prefix = NAV\n}\n"
          "ProcessConfig = uSimCurrent\n{\n  AppTick = 10\n  CommsTick = 10\n"
-         "  current_field = " + field_path + "\n}\n"
+         "  current_field = " +
+         field_path +
+         "\n}\n"
          "ProcessConfig = uProcessWatch\n{\n  AppTick = 4\n  CommsTick = 4\n"
          "  watch_all = true\n  nowatch = uXMS*\n}\n";
 }
@@ -90,18 +91,20 @@ BOOST_AUTO_TEST_CASE(current_drifts_the_vehicle_and_a_killed_app_is_reported_awo
   Observer obs(db.port());
   TestProcess watch("uProcessWatch", {mission.path});
   TestProcess sim("uSimMarineV22", {mission.path});
-  auto current = std::make_unique<TestProcess>("uSimCurrent", std::vector<std::string>{mission.path});
+  auto current =
+      std::make_unique<TestProcess>("uSimCurrent", std::vector<std::string>{mission.path});
 
   // The current reaches the simulator: an idle vehicle drifts east.
-  const bool drifted = obs.waitFor(
-      [&] { return obs.numbers.count("NAV_X") && obs.numbers["NAV_X"] > 3; }, 30);
+  const bool drifted =
+      obs.waitFor([&] { return obs.numbers.count("NAV_X") && obs.numbers["NAV_X"] > 3; }, 30);
   BOOST_TEST_MESSAGE("uSimCurrent: " << current->output() << current->errorOutput());
   BOOST_REQUIRE_MESSAGE(drifted, "NAV_X " << obs.latest["NAV_X"]);
   BOOST_TEST(obs.latest["DRIFT_VECTOR"] == "90, 0.5");
   BOOST_TEST(obs.latest["USC_CFIELD_SUMMARY"] == "samples=1,radius=unlimited");
   BOOST_TEST(std::abs(obs.numbers["NAV_Y"]) < 0.5);
 
-  BOOST_REQUIRE(obs.waitFor([&] { return obs.sawEvent("Process [uSimCurrent] is noted to be present."); }, 20));
+  BOOST_REQUIRE(obs.waitFor(
+      [&] { return obs.sawEvent("Process [uSimCurrent] is noted to be present."); }, 20));
   BOOST_REQUIRE(obs.waitForValue("PROC_WATCH_SUMMARY", "All Present", 20));
   BOOST_TEST(obs.sawEvent("Process [uSimMarineV22] is noted to be present."));
 

@@ -46,11 +46,11 @@ BOOST_AUTO_TEST_CASE(presence_death_and_resurrection_in_the_documented_texts) {
   for (auto& p : patterns("uXMS*", false)) w.addNoWatch(p);
   BOOST_TEST(!w.clientsSeen());
   auto ev = w.updateClients("pHelmIvP,uSimMarine,uProcessWatch,uXMS_845,pMarinePID,");
-  BOOST_TEST(texts(ev) == (std::vector<std::string>{
-                              "Process [pHelmIvP] is noted to be present.",
-                              "Process [uSimMarine] is noted to be present.",
-                              "Process [pMarinePID] is noted to be present."}),
-             boost::test_tools::per_element());
+  BOOST_TEST(
+      texts(ev) == (std::vector<std::string>{"Process [pHelmIvP] is noted to be present.",
+                                             "Process [uSimMarine] is noted to be present.",
+                                             "Process [pMarinePID] is noted to be present."}),
+      boost::test_tools::per_element());
   BOOST_TEST(w.summary() == "All Present");
   BOOST_TEST(w.updateClients("pHelmIvP,uSimMarine,pMarinePID").empty());  // no change
   ev = w.updateClients("pHelmIvP");

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE uprocesswatch_app
 #include <boost/test/unit_test.hpp>
-
 #include <chrono>
 #include <cstdlib>
 
@@ -54,8 +53,9 @@ BOOST_AUTO_TEST_CASE(delta_mission_block_is_accepted_and_watches_the_antler_list
              "pMarineViewer(1/0),pHelmIvP(1/0),uTimerScript(1/0)");
   std::string text = report(app);
   BOOST_TEST(has(text, "Summary: All Present"), text);
-  BOOST_TEST(has(text, "Antler List: pLogger,uSimMarine,pNodeReporter,pMarinePID,"
-                       "pMarineViewer,pHelmIvP,uTimerScript"),
+  BOOST_TEST(has(text,
+                 "Antler List: pLogger,uSimMarine,pNodeReporter,pMarinePID,"
+                 "pMarineViewer,pHelmIvP,uTimerScript"),
              text);
   BOOST_TEST(has(text, "Noted to be present: [pHelmIvP]"), text);
   BOOST_TEST(!has(text, "uXMS_12"), text);  // nowatch = uXMS*
@@ -72,8 +72,9 @@ BOOST_AUTO_TEST_CASE(delta_mission_block_is_accepted_and_watches_the_antler_list
   BOOST_TEST(has(text, "EXCUSED"), text);
   BOOST_TEST(has(text, "MISSING"), text);
 
-  comms.Deliver("DB_CLIENTS", "pLogger,uSimMarine,pNodeReporter,pMarinePID,pMarineViewer,"
-                              "pHelmIvP,");
+  comms.Deliver("DB_CLIENTS",
+                "pLogger,uSimMarine,pNodeReporter,pMarinePID,pMarineViewer,"
+                "pHelmIvP,");
   app.Step();
   BOOST_TEST(values(comms, "PROC_WATCH_SUMMARY").back() == "All Present");
   BOOST_TEST(values(comms, "PROC_WATCH_EVENT").back() ==

@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE usimcurrent_app
 #include <boost/test/unit_test.hpp>
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -60,8 +59,7 @@ BOOST_AUTO_TEST_CASE(posts_the_drift_at_the_vehicle_position) {
   comms.Deliver("NAV_X", 50.0);
   app.Step();
   BOOST_TEST(comms.PostedTo("DRIFT_VECTOR").back().GetString() == "45, 0.7071");
-  BOOST_TEST(report(app).find("DRIFT_VECTOR:       45, 0.7071") != std::string::npos,
-             report(app));
+  BOOST_TEST(report(app).find("DRIFT_VECTOR:       45, 0.7071") != std::string::npos, report(app));
 }
 
 BOOST_AUTO_TEST_CASE(file_is_found_next_to_the_mission_and_can_be_inactive) {
