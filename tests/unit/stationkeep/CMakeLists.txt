@@ -3,3 +3,4 @@ moos_unit_test(test_stationkeep_core SOURCES test_stationkeep_core.cpp LIBS stat
 moos_unit_test(test_stationkeep_behavior SOURCES test_stationkeep_behavior.cpp LIBS behavior_test_helm
                LABELS unit ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}")
 add_dependencies(test_stationkeep_behavior BHV_StationKeep)
+add_dependencies(test_stationkeep_behavior BHV_ConstantHeading)

@@ -80,6 +80,37 @@ BOOST_AUTO_TEST_CASE(updates_move_the_station_point_and_switch_center_activate) 
   BOOST_CHECK_EQUAL(r.decision["course"], 180);
 }
 
+// On station the course is left to others: a low-priority ConstantHeading decides it,
+// while off station the station point's course wins.
+BOOST_AUTO_TEST_CASE(no_heading_preference_on_station) {
+  Helm h(
+      "Behavior = BHV_StationKeep\n{\n name = sk\n station_pt = 0,0\n pwt = 100\n}\n"
+      "Behavior = BHV_ConstantHeading\n{\n name = hdg\n heading = 123\n pwt = 10\n"
+      " duration = no-time-limit\n}\n",
+      charlie());
+  for (const auto& p : h.problems()) BOOST_ERROR(p);
+  auto r = h.stepAt(1, 1);
+  BOOST_REQUIRE(r.decided);
+  BOOST_CHECK_EQUAL(r.decision["course"], 123);
+  BOOST_CHECK_EQUAL(r.decision["speed"], 0);
+  r = h.stepAt(-30, 0);
+  BOOST_REQUIRE(r.decided);
+  BOOST_CHECK_EQUAL(r.decision["course"], 90);
+  BOOST_CHECK_CLOSE(r.decision["speed"], 2.5, 1e-6);
+}
+
+BOOST_AUTO_TEST_CASE(present_position_update_fixes_the_point_once) {
+  auto h = stationAtOrigin(" updates = STATION_UPDATES\n");
+  h->stepAt(50, 50);
+  h->mail("STATION_UPDATES", "station_pt=present_position");
+  auto r = h->stepAt(-20, 7);
+  BOOST_CHECK_EQUAL(r.decision["speed"], 0);
+  BOOST_CHECK(lastPost(r, "VIEW_POLYGON", "_inner").find("pts={-16,7:") != std::string::npos);
+  r = h->stepAt(-20, 37);  // 30 m north of the point taken: back south at transit speed
+  BOOST_CHECK_EQUAL(r.decision["course"], 180);
+  BOOST_CHECK_CLOSE(r.decision["speed"], 2.5, 1e-6);
+}
+
 BOOST_AUTO_TEST_CASE(no_station_point_warns_and_stays_inactive) {
   Helm h("Behavior = BHV_StationKeep\n{\n name = sk\n}\n", charlie());
   BOOST_REQUIRE(h.problems().empty());
