@@ -142,8 +142,8 @@ void LoiterEngine::update(double osx, double osy) {
   // holds until arrival: close to the boundary the best entry keeps moving to the next
   // vertex ahead, and the vehicle would chase it round without ever arriving.
   if (m_acquire && (!stable_zone || !m_approach_chosen)) {
-    const unsigned int j = (m_internal && !stable_zone) ? approachInternal(osx, osy)
-                                                        : approachExternal(osx, osy);
+    const unsigned int j =
+        (m_internal && !stable_zone) ? approachInternal(osx, osy) : approachExternal(osx, osy);
     if (j != m_engine.getCurrIndex()) m_engine.setCurrIndex(j);
     m_approach_chosen = true;
   }
@@ -162,8 +162,7 @@ void LoiterEngine::update(double osx, double osy) {
   }
 }
 
-bool LoiterEngine::bestClockwise(const XYPolygon& poly, double osx, double osy,
-                                 double heading) {
+bool LoiterEngine::bestClockwise(const XYPolygon& poly, double osx, double osy, double heading) {
   // Compass frame (x east, y north): a heading that turns the vehicle's bearing from the
   // centre clockwise has a negative cross product with the radius vector.
   const double rx = osx - poly.get_centroid_x();

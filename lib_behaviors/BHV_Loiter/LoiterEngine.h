@@ -66,8 +66,8 @@ class LoiterEngine {
   double m_spiral_factor = 0;
 
   bool m_acquire = true;
-  bool m_stable_once = false;  // reached the polygon since acquisition started over
-  bool m_internal = false;     // inside the polygon at the last update
+  bool m_stable_once = false;      // reached the polygon since acquisition started over
+  bool m_internal = false;         // inside the polygon at the last update
   bool m_approach_chosen = false;  // an approach vertex was picked in this acquisition
   unsigned int m_capture_hits = 0;
   unsigned int m_nonmono_hits = 0;

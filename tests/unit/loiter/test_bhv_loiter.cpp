@@ -108,9 +108,9 @@ BOOST_AUTO_TEST_CASE(charlie_block_loiters_counter_clockwise) {
   BOOST_CHECK_CLOSE(h.last.decision["speed"], 1.3, 1e-6);
   BOOST_CHECK_EQUAL(h.post("LOITER_MODE"), "acquiring_external");
   BOOST_CHECK_EQUAL(h.post("LOITER_ACQUIRE"), "1");
-  BOOST_CHECK(std::regex_match(
-      h.post("LOITER_REPORT"),
-      std::regex("index=[0-5],capture_hits=0,nonmono_hits=0,acquire_mode=true")));
+  BOOST_CHECK(
+      std::regex_match(h.post("LOITER_REPORT"),
+                       std::regex("index=[0-5],capture_hits=0,nonmono_hits=0,acquire_mode=true")));
   // The course points at the vertex the behavior names.
   const XYPolygon poly = string_to_poly("format=radial, x=0, y=-75, radius=40, pts=6, snap=1");
   const unsigned int i = std::stoul(h.post("LOITER_INDEX"));

@@ -92,10 +92,9 @@ BOOST_AUTO_TEST_CASE(external_acquisition_enters_on_the_tangent_side) {
     BOOST_CHECK((sim.modes == std::vector<std::string>{"acquiring_external", "stable"}));
     const auto& p = e.getPolygon();
     const double prev = bearingFromCenter(e, sim.visits[0]) - (clockwise ? 60 : -60);
-    BOOST_CHECK_CLOSE(angle360(prev),
-                      angle360(relAng(p.get_centroid_x(), p.get_centroid_y(), entry.x(),
-                                      entry.y())),
-                      1);
+    BOOST_CHECK_CLOSE(
+        angle360(prev),
+        angle360(relAng(p.get_centroid_x(), p.get_centroid_y(), entry.x(), entry.y())), 1);
   }
 }
 
@@ -230,8 +229,7 @@ BOOST_AUTO_TEST_CASE(best_direction_follows_the_heading_about_the_centre) {
 BOOST_AUTO_TEST_CASE(guide_polygon_forms_are_the_same_polygon) {
   // §26.3.1: the vertex list and the radial format give the same hexagon; the older
   // "radial::" form (Listing 26.12, Delta) parses too.
-  const XYPolygon a =
-      string_to_poly("20,-40:40,-75:20,-110:-20,-110:-40,-75:-20,-40:label,Lima");
+  const XYPolygon a = string_to_poly("20,-40:40,-75:20,-110:-20,-110:-40,-75:-20,-40:label,Lima");
   const XYPolygon b = string_to_poly(kLima);
   BOOST_REQUIRE_EQUAL(a.size(), 6u);
   BOOST_REQUIRE_EQUAL(b.size(), 6u);
