@@ -15,8 +15,6 @@ class UProcessWatch : public AppCastingMOOSApp {
  public:
   UProcessWatch();
 
-  const ProcessWatch& watch() const { return m_watch; }
-
  protected:
   bool OnStartUp() override;
   bool OnConnectToServer() override;
