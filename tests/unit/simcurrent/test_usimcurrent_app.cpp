@@ -31,17 +31,26 @@ struct FieldFile {
 std::string missionWith(const std::string& block_lines) {
   return "TERM_REPORTING = false\nProcessConfig = uSimCurrent\n{\n" + block_lines + "}\n";
 }
+
+// The app started on a field file with the given text, connected.
+struct StartedOnField {
+  explicit StartedOnField(const std::string& field_text) : file(field_text) {
+    const std::string mission = missionWith("  current_field = " + file.path() + "\n");
+    BOOST_REQUIRE(app.StartUp("uSimCurrent", MissionFile::fromString(mission, "a.moos"), comms));
+    comms.Connect();
+  }
+  FieldFile file;
+  USimCurrent app;
+  InProcessComms comms{"uSimCurrent"};
+};
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(posts_the_drift_at_the_vehicle_position) {
-  FieldFile file("0,0,90,1\n100,0,0,1\n");
-  const std::string mission = missionWith("  current_field = " + file.path() + "\n");
-  USimCurrent app;
-  InProcessComms comms("uSimCurrent");
-  BOOST_REQUIRE(app.StartUp("uSimCurrent", MissionFile::fromString(mission, "a.moos"), comms));
+  StartedOnField run("0,0,90,1\n100,0,0,1\n");
+  USimCurrent& app = run.app;
+  InProcessComms& comms = run.comms;
   BOOST_TEST(app.GetAppCast().getConfigWarningCount() == 0u);
   BOOST_TEST(app.fieldLoaded());
-  comms.Connect();
   app.Step();
   BOOST_TEST(comms.Subscriptions().has("NAV_X"));
   BOOST_TEST(comms.Subscriptions().has("NAV_Y"));
@@ -82,12 +91,9 @@ BOOST_AUTO_TEST_CASE(file_is_found_next_to_the_mission_and_can_be_inactive) {
 }
 
 BOOST_AUTO_TEST_CASE(vehicle_outside_the_field_gets_zero_drift) {
-  FieldFile file("radius = 5\n0,0,180,0.2\n");
-  const std::string mission = missionWith("  current_field = " + file.path() + "\n");
-  USimCurrent app;
-  InProcessComms comms("uSimCurrent");
-  BOOST_REQUIRE(app.StartUp("uSimCurrent", MissionFile::fromString(mission, "a.moos"), comms));
-  comms.Connect();
+  StartedOnField run("radius = 5\n0,0,180,0.2\n");
+  USimCurrent& app = run.app;
+  InProcessComms& comms = run.comms;
   comms.Deliver("NAV_X", 1.0);
   comms.Deliver("NAV_Y", 0.0);
   app.Step();
