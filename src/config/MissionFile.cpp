@@ -113,7 +113,11 @@ void MissionFile::parse(const std::string& text) {
     std::string line = stripBlankEnds(stripComment(raw));
     expandDefines(line, defines, number, true);
     if (line.empty()) continue;
-    valid_lines_.push_back(line);
+    // The line with its quotes, as written less the comment: what a drone's apps must read
+    // (validLines), and the quoted form of a parameter's value.
+    std::string kept = stripBlankEnds(stripCommentKeepQuotes(raw));
+    expandDefines(kept, defines, number, false);
+    valid_lines_.push_back(kept);
 
     if (expect_brace) {
       expect_brace = false;
@@ -152,8 +156,6 @@ void MissionFile::parse(const std::string& text) {
                             open->name + ", got '" + line + "'");
       continue;
     }
-    std::string kept = stripBlankEnds(stripCommentKeepQuotes(raw));
-    expandDefines(kept, defines, number, false);
     const size_t kept_eq = kept.find('=');
     ConfigParam p{stripBlankEnds(line.substr(0, eq)), stripBlankEnds(line.substr(eq + 1)),
                   number,

@@ -44,8 +44,8 @@ class MissionFile {
   // Names of all ProcessConfig blocks, in file order.
   std::vector<std::string> blockNames() const;
 
-  // Every line that holds something, in file order, as the reader saw it: comment removed,
-  // ${} expanded, blank ends stripped (pAntler's primary sends these to its drones).
+  // Every line that holds something, in file order: comment removed, ${} expanded, blank
+  // ends stripped, double quotes kept (pAntler's primary sends these to its drones).
   const std::vector<std::string>& validLines() const { return valid_lines_; }
 
   // "file:line: message" for each syntax problem found while reading.

@@ -29,6 +29,7 @@ ProcessConfig = ANTLER
 }
 ProcessConfig = ${VEH}
 {
+  event = var=X, val="99 // not a comment", time=1   // a comment
 }
 )";
 
@@ -57,6 +58,7 @@ BOOST_AUTO_TEST_CASE(the_thinned_mission_has_the_filter_line_and_only_valid_line
              "}\n"
              "ProcessConfig = abe\n"
              "{\n"
+             "event = var=X, val=\"99 // not a comment\", time=1\n"
              "}\n");
   BOOST_TEST(thinnedMissionFile({}, {"A = 1"}) == "ANTLERFILTER:\nA = 1\n");
 }
@@ -84,6 +86,11 @@ BOOST_AUTO_TEST_CASE(the_round_trip_reads_back_as_the_same_antler_block) {
   BOOST_REQUIRE(c.launches.size() == 4u);
   BOOST_TEST(c.launches[2].run.moos_name == "pFakeB_2");
   BOOST_TEST(c.launches[2].run.antler_id == "DRONE1");
+  // A drone's app reads its quoted values as the primary's would.
+  std::vector<ConfigParam> abe = MissionFile::fromString(m.text).block("abe");
+  BOOST_REQUIRE(abe.size() == 1u);
+  BOOST_TEST(abe[0].quoted_value == mission.block("abe")[0].quoted_value);
+  BOOST_TEST(abe[0].value == mission.block("abe")[0].value);
 }
 
 BOOST_AUTO_TEST_CASE(the_filter_only_grows) {
