@@ -69,7 +69,9 @@ bool BHV_StationKeep::setParam(std::string param, std::string value) {
       m_hibernation_radius = v;
     return true;
   }
-  if (param == "visual_hints") return m_hints.set(value) || refuse("name=value pairs");
+  // §35.7's own example spells it `visual_hint`.
+  if (param == "visual_hints" || param == "visual_hint")
+    return m_hints.set(value) || refuse("name=value pairs");
   return false;
 }
 

@@ -19,8 +19,7 @@ bool PassiveStationKeep::rangeChange(double& change) const {
   return true;
 }
 
-PassiveStationKeep::Mode PassiveStationKeep::update(double time, double range,
-                                                    double inner_radius,
+PassiveStationKeep::Mode PassiveStationKeep::update(double time, double range, double inner_radius,
                                                     double hibernation_radius) {
   if (m_mode == Mode::Hibernating) {
     if (range <= hibernation_radius) return m_mode;
@@ -28,8 +27,7 @@ PassiveStationKeep::Mode PassiveStationKeep::update(double time, double range,
   }
   m_history.emplace_back(time, range);
   // Keep the newest entry that is at least kHistorySecs old as the comparison base.
-  while (m_history.size() > 1 && time - m_history[1].first >= kHistorySecs)
-    m_history.pop_front();
+  while (m_history.size() > 1 && time - m_history[1].first >= kHistorySecs) m_history.pop_front();
 
   if (range <= inner_radius) {
     m_mode = Mode::Hibernating;

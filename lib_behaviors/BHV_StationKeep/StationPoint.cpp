@@ -9,8 +9,7 @@ void StationPoint::setCenterActivate(bool v) {
   m_center_activate = v;
 }
 
-std::optional<std::pair<double, double>> StationPoint::update(double time, double osx,
-                                                              double osy) {
+std::optional<std::pair<double, double>> StationPoint::update(double time, double osx, double osy) {
   if (m_take_present) {
     m_fixed = std::make_pair(osx, osy);
     m_take_present = false;

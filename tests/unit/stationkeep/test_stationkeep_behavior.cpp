@@ -22,8 +22,7 @@ Helm::Options charlie() {
 // A StationKeep named sk at (0,0) with the extra parameter lines, configured cleanly.
 std::unique_ptr<Helm> stationAtOrigin(const std::string& extra = "") {
   auto h = std::make_unique<Helm>(
-      "Behavior = BHV_StationKeep\n{\n name = sk\n station_pt = 0,0\n" + extra + "}\n",
-      charlie());
+      "Behavior = BHV_StationKeep\n{\n name = sk\n station_pt = 0,0\n" + extra + "}\n", charlie());
   for (const auto& p : h->problems()) BOOST_ERROR(p);
   return h;
 }
@@ -121,13 +120,18 @@ BOOST_AUTO_TEST_CASE(no_station_point_warns_and_stays_inactive) {
 }
 
 BOOST_AUTO_TEST_CASE(passive_mode_hibernates_and_reseeks) {
-  auto hp = stationAtOrigin(" hibernation_radius = 25\n visual_hints = edge_color = khaki\n");
+  auto hp = stationAtOrigin(
+      " hibernation_radius = 25\n visual_hints = edge_color = khaki\n"
+      " visual_hint = vertex_size=3, edge_size=2\n");
   Helm& h = *hp;
   auto r = h.stepAt(0, -30);
   BOOST_CHECK_EQUAL(lastPost(r, "PSKEEP_MODE"), "SEEKING_STATION");
   BOOST_CHECK_CLOSE(r.decision["speed"], 2.5, 1e-6);
   BOOST_CHECK(lastPost(r, "VIEW_POLYGON", "_hibernation").find("pts={25,0:") != std::string::npos);
-  BOOST_CHECK(lastPost(r, "VIEW_POLYGON", "_outer").find("edge_color=khaki") != std::string::npos);
+  const std::string outer = lastPost(r, "VIEW_POLYGON", "_outer");
+  BOOST_CHECK(outer.find("edge_color=khaki") != std::string::npos);
+  BOOST_CHECK(outer.find("vertex_size=3") != std::string::npos);
+  BOOST_CHECK(outer.find("edge_size=2") != std::string::npos);
   r = h.stepAt(0, -3);  // inside the inner radius
   BOOST_CHECK_EQUAL(lastPost(r, "PSKEEP_MODE"), "HIBERNATING");
   // Drifting out to 20 m (between outer and hibernation radius): still hibernating, speed 0

@@ -106,7 +106,7 @@ BOOST_AUTO_TEST_CASE(passive_reaching_inner_hibernates_until_beyond_hibernation_
   m.reset();
   BOOST_CHECK(m.update(0, 30, 4, 20) == Mode::SeekingStation);
   BOOST_CHECK(m.update(1, 10, 4, 20) == Mode::SeekingStation);
-  BOOST_CHECK(m.update(2, 4, 4, 20) == Mode::Hibernating);  // inner radius reached
+  BOOST_CHECK(m.update(2, 4, 4, 20) == Mode::Hibernating);   // inner radius reached
   BOOST_CHECK(m.update(3, 12, 4, 20) == Mode::Hibernating);  // drifting
   BOOST_CHECK(m.update(4, 20, 4, 20) == Mode::Hibernating);  // not yet beyond
   BOOST_CHECK(m.update(5, 20.5, 4, 20) == Mode::SeekingStation);
@@ -119,9 +119,11 @@ BOOST_AUTO_TEST_CASE(stale_progress_after_initial_progress_hibernates) {
   m.reset();
   double t = 0;
   // Opening range at first (pointed away): no stale verdict before initial progress.
-  for (double r = 30; r <= 42; r += 1, t += 1) BOOST_CHECK(m.update(t, r, 4, 25) == Mode::SeekingStation);
+  for (double r = 30; r <= 42; r += 1, t += 1)
+    BOOST_CHECK(m.update(t, r, 4, 25) == Mode::SeekingStation);
   // Closing for over ten seconds: initial progress.
-  for (double r = 42; r >= 26; r -= 1, t += 1) BOOST_CHECK(m.update(t, r, 4, 25) == Mode::SeekingStation);
+  for (double r = 42; r >= 26; r -= 1, t += 1)
+    BOOST_CHECK(m.update(t, r, 4, 25) == Mode::SeekingStation);
   // Equilibrium: the range stops shrinking. Stale once ten seconds of history show no gain.
   Mode mode = Mode::SeekingStation;
   const double stalled_from = t;
@@ -133,5 +135,6 @@ BOOST_AUTO_TEST_CASE(stale_progress_after_initial_progress_hibernates) {
 BOOST_AUTO_TEST_CASE(no_stale_verdict_without_initial_progress) {
   PassiveStationKeep m;
   m.reset();
-  for (double t = 0; t < 40; t += 1) BOOST_CHECK(m.update(t, 30 + t, 4, 25) == Mode::SeekingStation);
+  for (double t = 0; t < 40; t += 1)
+    BOOST_CHECK(m.update(t, 30 + t, 4, 25) == Mode::SeekingStation);
 }
