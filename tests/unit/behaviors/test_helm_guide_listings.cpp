@@ -128,3 +128,15 @@ BOOST_AUTO_TEST_CASE(alder_echo_kilo_listings_parse) {
   BOOST_REQUIRE_EQUAL(problems.size(), 1u);
   BOOST_CHECK(problems[0].find("unknown behavior type: BHV_TestFailure") != std::string::npos);
 }
+
+// StationKeep: the chapter's example block (Listing 35.15, every parameter with its
+// default and the visual hints) and Charlie's block as ch. 17 prints it (Listing 17.2).
+BOOST_AUTO_TEST_CASE(stationkeep_listings_35_15_and_17_2) {
+  auto f = parse(guideListing(8398, 8428));
+  BOOST_REQUIRE_EQUAL(f.behaviors.size(), 1u);
+  BOOST_CHECK_EQUAL(f.behaviors[0].params.size(), 18u);
+  BOOST_CHECK(configure(f).empty());
+  f = parse(guideListing(5661, 5679));
+  BOOST_REQUIRE_EQUAL(f.behaviors.size(), 1u);
+  BOOST_CHECK(configure(f).empty());
+}
