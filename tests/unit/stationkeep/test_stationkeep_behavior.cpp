@@ -70,6 +70,12 @@ BOOST_AUTO_TEST_CASE(updates_move_the_station_point_and_switch_center_activate) 
   BOOST_REQUIRE(r.decided);
   BOOST_CHECK_EQUAL(r.decision["course"], 180);
   BOOST_CHECK_CLOSE(r.decision["speed"], 2.5, 1e-6);
+  // A bad value in an update is reported and changes nothing.
+  h.mail("STATION_UPDATES", "inner_radius=-1");
+  r = h.stepAt(45, -100);
+  BOOST_CHECK_EQUAL(lastPost(r, "BHV_WARNING"),
+                    "Faulty update for behavior: SK. Bad parameter(s): inner_radius.");
+  BOOST_CHECK_CLOSE(r.decision["speed"], 2.5, 1e-6);
   // Switching center_activate on keeps station where the vehicle is now.
   h.mail("STATION_UPDATES", "center_activate=true");
   r = h.stepAt(45, -100);
