@@ -1,8 +1,8 @@
 #include "BHV_StationKeep.h"
 
-#include <algorithm>
 #include <cmath>
 #include <optional>
+#include <tuple>
 
 #include "AngleUtils.h"
 #include "BuildUtils.h"
@@ -100,9 +100,7 @@ IvPFunction* BHV_StationKeep::onRunState() {
 
   double speed = m_speed.desiredSpeed(range);
   if (passive()) {
-    // A hibernation radius inside the inner one would seek while already on station.
-    const double hib = std::max(m_hibernation_radius, m_speed.inner_radius);
-    const auto mode = m_passive.update(now, range, m_speed.inner_radius, hib);
+    const auto mode = m_passive.update(now, range, m_speed.inner_radius, hibernationRadius());
     postMessage("PSKEEP_MODE", PassiveStationKeep::modeName(mode));
     if (mode == PassiveStationKeep::Mode::Hibernating) speed = 0;
   }
@@ -142,7 +140,7 @@ void BHV_StationKeep::postCircle(const std::string& tag, double radius, bool act
 void BHV_StationKeep::postCircles(bool active) {
   postCircle("inner", m_speed.inner_radius, active);
   postCircle("outer", m_speed.outer_radius, active);
-  if (passive()) postCircle("hibernation", m_hibernation_radius, active);
+  if (passive()) postCircle("hibernation", hibernationRadius(), active);
   m_circles_shown = active;
 }
 

@@ -23,6 +23,11 @@ class BHV_StationKeep : public IvPBehavior {
 
  private:
   bool passive() const { return m_hibernation_radius > 0; }
+  // A hibernation radius inside the inner one would seek while already on station.
+  double hibernationRadius() const {
+    return m_hibernation_radius > m_speed.inner_radius ? m_hibernation_radius
+                                                       : m_speed.inner_radius;
+  }
   IvPFunction* buildFunction(double osx, double osy, double sx, double sy, double speed);
   // The inner, outer and (passive mode) hibernation circles, erased when !active.
   void postCircles(bool active);
