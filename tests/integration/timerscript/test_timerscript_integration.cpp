@@ -91,3 +91,29 @@ BOOST_AUTO_TEST_CASE(pokes_arrive_at_the_warped_and_delayed_times_then_the_app_q
   BOOST_TEST(WIFEXITED(*status));
   BOOST_TEST(WEXITSTATUS(*status) == 0);
 }
+
+// The cue variables over the wire: a paused script with its only event far ahead posts it
+// once forwarded to it and unpaused, and a status shows the pause.
+BOOST_AUTO_TEST_CASE(forward_and_unpause_cues_from_another_client_release_the_event) {
+  MOOSDBProcess db({"--moos_time_warp=" + std::to_string(kWarp)});
+  TempFile mission{writeMission(db,
+                                "  AppTick = 20\n  paused = true\n"
+                                "  event = var=LATE, val=\"came\", time=100000\n")};
+  WireTestClient watch(db.port());
+  watch.handshake("uWatch");
+  watch.registerVar("UTS_STATUS");
+  watch.registerVar("LATE");
+  TestProcess app("uTimerScript", {mission.path});
+  auto mail = watch.collect([](const CMOOSMsg& m) { return m.GetKey() == "UTS_STATUS"; }, 10);
+  BOOST_REQUIRE(!mail.empty());
+  BOOST_TEST(mail.back().GetString().find("paused=true") != std::string::npos);
+
+  watch.notify("UTS_FORWARD", 0.0);
+  watch.notify("UTS_PAUSE", "false");
+  mail = watch.collect([](const CMOOSMsg& m) { return m.GetKey() == "LATE"; }, 10);
+  auto late = std::find_if(mail.begin(), mail.end(),
+                           [](const CMOOSMsg& m) { return m.GetKey() == "LATE"; });
+  BOOST_REQUIRE(late != mail.end());
+  BOOST_TEST(late->GetString() == "came");
+  BOOST_TEST(app.running());  // no quit event: the app stays
+}
