@@ -31,7 +31,8 @@ UTimerScript::UTimerScript() {
       return parseRangeParam(what, v, positive, target, why);
     };
   };
-  const std::string rand_var_form = "varname=<name>, min=<v>, max=<v>, key=<at_start|at_reset|at_post>";
+  const std::string rand_var_form =
+      "varname=<name>, min=<v>, max=<v>, key=<at_start|at_reset|at_post>";
   Params()
       .add("event", "var=<VAR>, val=<value>[, time=<t>|<lo>:<hi>] | quit", "none",
            "an event of the script (repeatable)", event, true)

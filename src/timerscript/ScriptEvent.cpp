@@ -55,7 +55,8 @@ std::optional<ScriptEvent> ScriptEvent::parse(const std::string& text, std::stri
       }
       event.amount = static_cast<int>(amount);
     } else {
-      why = "unknown event field '" + stripBlankEnds(field) + "' (expected var=, val=, time=, amt= or quit)";
+      why = "unknown event field '" + stripBlankEnds(field) +
+            "' (expected var=, val=, time=, amt= or quit)";
       return std::nullopt;
     }
   }

@@ -222,7 +222,8 @@ BOOST_AUTO_TEST_CASE(random_times_are_reproducible_with_a_seed_and_shuffle_redra
 }
 
 BOOST_AUTO_TEST_CASE(random_vars_redrawn_by_key) {
-  auto config = script({"var=R, val=\"$[P],$[S],$[Q]\", time=0", "var=R, val=\"$[P],$[S],$[Q]\", time=0"});
+  const std::string event = "var=R, val=\"$[P],$[S],$[Q]\", time=0";
+  auto config = script({event, event});
   config.rand_vars = {randomVar("varname=P, min=0, max=1000, key=at_post"),
                       randomVar("varname=S, min=0, max=1000, key=at_start"),
                       randomVar("varname=Q, min=0, max=1000, key=at_reset")};

@@ -107,7 +107,7 @@ BOOST_AUTO_TEST_CASE(simple_script_posts_then_quits_after_its_own_exit_post) {
                             MissionFile::fromString(mission("  event = var=MOOS_MANUAL_OVERRIDE, "
                                                             "val=false\n  event = var=DEPLOY, "
                                                             "val=true\n  event = var=IX, val=3\n"
-                                                            "  event = var=S, val=\"99\"  // a note\n"
+                                                            "  event = var=S, val=\"99\" // note\n"
                                                             "  event = var=L, val=\"a, b\"\n"
                                                             "  event = quit\n"),
                                                     "a.moos"),
