@@ -1,17 +1,26 @@
 #include "PluginHelm.h"
 
 #include <cstdlib>
+#include <stdexcept>
 
 #include "BehaviorFileReader.h"
 #include "BehaviorLibraryLoader.h"
 
+IvPDomain courseSpeedDomain(unsigned int speed_points, bool optional_depth) {
+  IvPDomain domain;
+  domain.addDomain("course", 0, 359, 360);
+  domain.addDomain("speed", 0, 4, speed_points);
+  if (optional_depth) domain.addDomain("depth", 0, 500, 501, true);
+  return domain;
+}
+
 PluginHelm::PluginHelm(const std::string& bhv, const IvPDomain& domain,
                        const std::string& ownship) {
-  // Libraries of behaviors that are not built for this test may be stale or missing; a
-  // behavior the test needs and lacks shows up as a configuration problem.
-  LibraryLoadReport report;
   const char* dirs = std::getenv("IVP_BEHAVIOR_DIRS");
-  if (dirs) loadBehaviorDirectory(dirs, m_registry, report);
+  if (!dirs) throw std::runtime_error("IVP_BEHAVIOR_DIRS is not set");
+  LibraryLoadReport report;
+  loadBehaviorDirectory(dirs, m_registry, report);
+  m_load_errors = report.errors;
   HelmOptions options;
   options.domain = domain;
   options.start_in_drive = true;
@@ -37,9 +46,18 @@ HelmIterationResult PluginHelm::step(double dt) {
   return m_engine->iterate(m_now);
 }
 
-std::string lastPost(const HelmIterationResult& result, const std::string& var) {
+HelmIterationResult PluginHelm::stepAt(double x, double y, double dt) {
+  m_now += dt;
+  mail("NAV_X", x);
+  mail("NAV_Y", y);
+  return m_engine->iterate(m_now);
+}
+
+std::string lastPost(const HelmIterationResult& result, const std::string& var,
+                     const std::string& contains) {
   std::string value;
   for (const auto& post : result.posts)
-    if (post.var == var) value = post.valueText();
+    if (post.var == var && post.valueText().find(contains) != std::string::npos)
+      value = post.valueText();
   return value;
 }

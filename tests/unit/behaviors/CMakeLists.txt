@@ -1,4 +1,4 @@
-moos_unit_test(test_builtin_behaviors SOURCES test_builtin_behaviors.cpp LIBS helm LABELS unit
+moos_unit_test(test_builtin_behaviors SOURCES test_builtin_behaviors.cpp LIBS helm_test_support LABELS unit
                ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}")
 add_dependencies(test_builtin_behaviors behaviors)
 moos_unit_test(test_waypoint_engine SOURCES test_waypoint_engine.cpp

@@ -10,42 +10,18 @@
 #include "BehaviorFileReader.h"
 #include "BehaviorLibraryLoader.h"
 #include "HelmEngine.h"
+#include "PluginHelm.h"
 
 namespace {
 
-// A helm in DRIVE over course x speed x depth, with this build's behavior libraries.
-struct Helm {
-  BehaviorRegistry registry;
-  std::unique_ptr<HelmEngine> engine;
-  double now = 0;
-
-  explicit Helm(const std::string& bhv, unsigned int speed_points = 21) {
-    LibraryLoadReport report;
-    const char* dirs = std::getenv("IVP_BEHAVIOR_DIRS");
-    BOOST_REQUIRE(dirs);
-    loadBehaviorDirectory(dirs, registry, report);
-    const std::string first_error = report.errors.empty() ? "" : report.errors.front();
-    BOOST_REQUIRE_MESSAGE(report.errors.empty(), first_error);
-    HelmOptions o;
-    o.domain.addDomain("course", 0, 359, 360);
-    o.domain.addDomain("speed", 0, 4, speed_points);
-    o.domain.addDomain("depth", 0, 500, 501, true);
-    o.start_in_drive = true;
-    o.ownship = "alpha";
-    engine = std::make_unique<HelmEngine>(o, registry);
-    BehaviorFile file;
-    BehaviorFileReader(file).readText(bhv, "b.bhv");
-    engine->configure(file);
-    for (const auto& p : engine->getConfigProblems()) BOOST_ERROR(p);
-  }
-  HelmIterationResult step() { return engine->iterate(++now); }
-  void mail(const std::string& var, double v) {
-    engine->setCurrTime(now);
-    engine->handleMail(var, v);
-  }
-  void mail(const std::string& var, const std::string& v) {
-    engine->setCurrTime(now);
-    engine->handleMail(var, v);
+// A helm in DRIVE over course x speed x depth, with this build's behavior libraries, all of
+// which load, configured cleanly.
+struct Helm : PluginHelm {
+  explicit Helm(const std::string& bhv, unsigned int speed_points = 21)
+      : PluginHelm(bhv, courseSpeedDomain(speed_points, true)) {
+    const std::string first_error = loadErrors().empty() ? "" : loadErrors().front();
+    BOOST_REQUIRE_MESSAGE(loadErrors().empty(), first_error);
+    for (const auto& p : problems()) BOOST_ERROR(p);
   }
 };
 
@@ -94,7 +70,7 @@ BOOST_AUTO_TEST_CASE(constant_heading_complete_thresh_and_default_duration) {
   h.mail("NAV_HEADING", 88.0);
   r = h.step();
   BOOST_CHECK((postsOf(r, "TURNED") == std::vector<std::string>{"true"}));
-  BOOST_CHECK(h.engine->getBehaviorNames().empty());
+  BOOST_CHECK(h.engine().getBehaviorNames().empty());
 }
 
 BOOST_AUTO_TEST_CASE(constant_depth) {
@@ -142,7 +118,7 @@ BOOST_AUTO_TEST_CASE(timer_flags_and_times) {
   h.step();
   r = h.step();  // t=5: 3 s of running
   BOOST_CHECK((postsOf(r, "WAITED") == std::vector<std::string>{"true"}));
-  BOOST_CHECK(h.engine->getBehaviorNames().empty());
+  BOOST_CHECK(h.engine().getBehaviorNames().empty());
 
   Helm u(
       "Behavior = BHV_Timer\n{\n name = t\n duration = 100\n updates = TIMER_UPDATES\n"
@@ -178,7 +154,7 @@ bool contains(const std::vector<std::string>& values, const std::string& part) {
 // simulated vehicle around the survey polygon and home, as its conditions and flags say.
 BOOST_AUTO_TEST_CASE(alpha_mission_flies_survey_then_returns) {
   Helm h(readFixture("s1_alpha/alpha.bhv"), 41);
-  const auto regs = h.engine->getRegistrations();
+  const auto regs = h.engine().getRegistrations();
   const std::set<std::string> registered(regs.begin(), regs.end());
   double x = 0, y = -20, heading = 0;
   auto navMail = [&] {
@@ -241,5 +217,5 @@ BOOST_AUTO_TEST_CASE(alpha_mission_flies_survey_then_returns) {
   BOOST_CHECK(summary[0].rfind("speed=1.2,time=", 0) == 0);
   BOOST_CHECK_EQUAL(prev_flags.size(), 6u);  // wptflag_on_start, then 5 points
   BOOST_CHECK_EQUAL(cinfo.size(), 1u);
-  BOOST_CHECK(h.engine->getConfigProblems().empty());
+  BOOST_CHECK(h.engine().getConfigProblems().empty());
 }

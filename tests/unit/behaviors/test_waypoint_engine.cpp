@@ -160,21 +160,13 @@ struct WaypointHelm : PluginHelm {
             "Behavior = BHV_Waypoint\n{\n name = wpt\n speed = 2\n capture_radius = 1\n"
             " slip_radius = 2\n" +
                 params + "}\n",
-            courseSpeed()) {}
-  static IvPDomain courseSpeed() {
-    IvPDomain d;
-    d.addDomain("course", 0, 359, 360);
-    d.addDomain("speed", 0, 4, 21);
-    return d;
-  }
+            courseSpeedDomain(21)) {}
   // Ownship at (x, y), then one iteration a second later; the posts whose names start
   // with `prefix`, by variable.
   std::map<std::string, double> stepAt(double x, double y, const std::string& prefix) {
-    mail("NAV_X", x);
-    mail("NAV_Y", y);
     mail("NAV_HEADING", 0.0);
     std::map<std::string, double> out;
-    for (const auto& p : step().posts)
+    for (const auto& p : PluginHelm::stepAt(x, y).posts)
       if (p.var.rfind(prefix, 0) == 0) out[p.var] = std::atof(p.valueText().c_str());
     return out;
   }

@@ -21,21 +21,13 @@ struct LoiterHelm {
   HelmIterationResult last;
   std::map<std::string, std::string> latest;  // the helm posts only changes
 
-  static IvPDomain courseSpeed() {
-    IvPDomain domain;
-    domain.addDomain("course", 0, 359, 360);
-    domain.addDomain("speed", 0, 4, 41);
-    return domain;
-  }
-  explicit LoiterHelm(const std::string& bhv) : helm(bhv, courseSpeed(), "charlie") {}
+  explicit LoiterHelm(const std::string& bhv) : helm(bhv, courseSpeedDomain(), "charlie") {}
   const std::vector<std::string>& problems() const { return helm.problems(); }
   void mail(const std::string& var, const std::string& v) { helm.mail(var, v); }
   // One helm iteration at the present pose, then one second of travel.
   HelmIterationResult& step() {
-    helm.mail("NAV_X", x);
-    helm.mail("NAV_Y", y);
     helm.mail("NAV_HEADING", heading);
-    last = helm.step();
+    last = helm.stepAt(x, y);
     for (const auto& p : last.posts) latest[p.var] = p.valueText();
     if (last.decided) {
       heading = last.decision["course"];

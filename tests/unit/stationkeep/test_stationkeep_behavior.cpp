@@ -7,29 +7,19 @@
 #include <memory>
 #include <utility>
 
-#include "BehaviorTestHelm.h"
+#include "PluginHelm.h"
 
 namespace {
 
-using Helm = BehaviorTestHelm;
-
-Helm::Options charlie() {
-  Helm::Options o;
-  o.ownship = "charlie";
-  return o;
-}
+using Helm = PluginHelm;
 
 // A StationKeep named sk at (0,0) with the extra parameter lines, configured cleanly.
 std::unique_ptr<Helm> stationAtOrigin(const std::string& extra = "") {
   auto h = std::make_unique<Helm>(
-      "Behavior = BHV_StationKeep\n{\n name = sk\n station_pt = 0,0\n" + extra + "}\n", charlie());
+      "Behavior = BHV_StationKeep\n{\n name = sk\n station_pt = 0,0\n" + extra + "}\n",
+      courseSpeedDomain(), "charlie");
   for (const auto& p : h->problems()) BOOST_ERROR(p);
   return h;
-}
-
-std::string lastPost(const HelmIterationResult& r, const std::string& var,
-                     const std::string& contains = "") {
-  return Helm::lastPost(r, var, contains);
 }
 
 }  // namespace
@@ -92,7 +82,7 @@ BOOST_AUTO_TEST_CASE(no_heading_preference_on_station) {
       "Behavior = BHV_StationKeep\n{\n name = sk\n station_pt = 0,0\n pwt = 100\n}\n"
       "Behavior = BHV_ConstantHeading\n{\n name = hdg\n heading = 123\n pwt = 10\n"
       " duration = no-time-limit\n}\n",
-      charlie());
+      courseSpeedDomain(), "charlie");
   for (const auto& p : h.problems()) BOOST_ERROR(p);
   auto r = h.stepAt(1, 1);
   BOOST_REQUIRE(r.decided);
@@ -117,7 +107,7 @@ BOOST_AUTO_TEST_CASE(present_position_update_fixes_the_point_once) {
 }
 
 BOOST_AUTO_TEST_CASE(no_station_point_warns_and_stays_inactive) {
-  Helm h("Behavior = BHV_StationKeep\n{\n name = sk\n}\n", charlie());
+  Helm h("Behavior = BHV_StationKeep\n{\n name = sk\n}\n", courseSpeedDomain(), "charlie");
   BOOST_REQUIRE(h.problems().empty());
   const auto r = h.stepAt(0, 0);
   BOOST_CHECK(!r.decided);
@@ -191,7 +181,7 @@ BOOST_AUTO_TEST_CASE(charlie_block_center_activates_with_swing_time) {
     if (inside && line.find('}') != std::string::npos) break;
   }
   BOOST_REQUIRE(block.find("swing_time = 10") != std::string::npos);
-  Helm h(block, charlie());
+  Helm h(block, courseSpeedDomain(), "charlie");
   BOOST_REQUIRE_MESSAGE(h.problems().empty(), h.problems().front());
   auto r = h.stepAt(100, 100);
   BOOST_CHECK(!r.decided);  // MODE is not STATION-KEEPING: idle
