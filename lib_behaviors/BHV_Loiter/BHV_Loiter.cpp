@@ -7,6 +7,7 @@
 #include "CourseSpeedCoupling.h"
 #include "MBUtils.h"
 #include "OwnshipPosition.h"
+#include "ViewPointMarker.h"
 #include "XYFormatUtils.h"
 #include "ZAIC_PEAK.h"
 
@@ -121,11 +122,9 @@ void BHV_Loiter::activate(double osx, double osy) {
 }
 
 IvPFunction* BHV_Loiter::onRunState() {
-  const std::optional<XYPoint> os = ownshipPosition(m_info_buffer);
-  if (!os) {
-    postWMessage("No ownship X/Y info in info_buffer.");
-    return nullptr;
-  }
+  const std::optional<XYPoint> os =
+      ownshipPosition(m_info_buffer, [this](const std::string& w) { postWMessage(w); });
+  if (!os) return nullptr;
   const double osx = os->x();
   const double osy = os->y();
   if (m_engine.empty()) {
@@ -179,11 +178,8 @@ void BHV_Loiter::postViewPolygon() {
 }
 
 void BHV_Loiter::postViewPoint(bool active) {
-  XYPoint next = m_engine.empty() ? XYPoint(0, 0) : m_engine.getTarget();
-  next.set_label(m_us_name + "'s nextpt");
-  next.set_type("loiter");
-  next.set_source(m_descriptor);
-  next.set_active(active);
+  XYPoint next = viewPointMarker(m_engine.empty() ? XYPoint(0, 0) : m_engine.getTarget(),
+                                 m_us_name, "nextpt", "loiter", m_descriptor, active);
   m_hints.apply(next, "nextpt_");
   postMessage("VIEW_POINT", next.get_spec());
 }

@@ -82,11 +82,9 @@ IvPFunction* BHV_StationKeep::onRunState() {
     m_passive.reset();
     m_activated = true;
   }
-  const std::optional<XYPoint> os = ownshipPosition(m_info_buffer);
-  if (!os) {
-    postWMessage("No ownship X/Y info in info_buffer.");
-    return nullptr;
-  }
+  const std::optional<XYPoint> os =
+      ownshipPosition(m_info_buffer, [this](const std::string& w) { postWMessage(w); });
+  if (!os) return nullptr;
   const double osx = os->x();
   const double osy = os->y();
   const auto station = m_station.update(now, osx, osy);

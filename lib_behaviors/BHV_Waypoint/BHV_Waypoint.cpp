@@ -8,7 +8,9 @@
 #include "GeomUtils.h"
 #include "MBUtils.h"
 #include "OF_Coupler.h"
+#include "OwnshipPosition.h"
 #include "TrackLine.h"
+#include "ViewPointMarker.h"
 #include "XYFormatUtils.h"
 #include "ZAIC_PEAK.h"
 
@@ -22,14 +24,7 @@ bool BHV_Waypoint::setParam(std::string param, std::string value) {
   param = tolower(stripBlankEnds(param));
   value = stripBlankEnds(value);
   if (param == "points" || param == "polygon" || param == "point") return setPoints(param, value);
-  if (param == "speed") {
-    double speed = 0;
-    if (!setNonNegDoubleOnString(speed, value) || !std::isfinite(speed)) return false;
-    m_speed = speed;
-    return true;
-  }
-  if (param == "speed_alt") return setDoubleOnString(m_speed_alt, value);
-  if (param == "use_alt_speed") return setBooleanOnString(m_use_alt_speed, value);
+  if (const auto speed_ok = m_speed.setParam(param, value)) return *speed_ok;
   if (param == "capture_radius" || param == "radius") {
     double r = 0;
     if (!setNonNegDoubleOnString(r, value)) return false;
@@ -129,21 +124,14 @@ bool BHV_Waypoint::setPoints(const std::string& param, const std::string& value)
   return true;
 }
 
-double BHV_Waypoint::cruiseSpeed() const {
-  return (m_use_alt_speed && m_speed_alt >= 0) ? m_speed_alt : m_speed;
-}
-
 std::string BHV_Waypoint::suffixed(const std::string& var) const { return var + m_post_suffix; }
 
 IvPFunction* BHV_Waypoint::onRunState() {
-  bool okx = false;
-  bool oky = false;
-  const double osx = getBufferDoubleVal("NAV_X", okx);
-  const double osy = getBufferDoubleVal("NAV_Y", oky);
-  if (!okx || !oky) {
-    postWMessage("No ownship X/Y info in info_buffer.");
-    return nullptr;
-  }
+  const std::optional<XYPoint> os =
+      ownshipPosition(m_info_buffer, [this](const std::string& w) { postWMessage(w); });
+  if (!os) return nullptr;
+  const double osx = os->x();
+  const double osy = os->y();
   if (m_engine.empty()) {
     postWMessage("No waypoints given.");
     return nullptr;
@@ -203,7 +191,7 @@ IvPFunction* BHV_Waypoint::onRunState() {
 void BHV_Waypoint::postStatus(double osx, double osy) {
   const XYPoint next = m_engine.getPoint();
   const double dist = distPointToPoint(osx, osy, next.x(), next.y());
-  const double speed = cruiseSpeed();
+  const double speed = m_speed.get();
   const std::string eta = speed > 0 ? doubleToString(dist / speed, 0) : "inf";
   postMessage(suffixed(m_status_var), "vname=" + m_us_name + ",behavior-name=" + m_descriptor +
                                           ",index=" + uintToString(m_engine.getCurrIndex()) +
@@ -237,7 +225,7 @@ std::string BHV_Waypoint::expandMacros(std::string text) const {
   const std::pair<const char*, double> macros[] = {
       {"OSX", m_osx},   {"OSY", m_osy},        {"NX", next.x()},
       {"NY", next.y()}, {"PX", m_reached.x()}, {"PY", m_reached.y()},
-      {"X", m_osx},     {"Y", m_osy},          {"SPEED", cruiseSpeed()}};
+      {"X", m_osx},     {"Y", m_osy},          {"SPEED", m_speed.get()}};
   for (const auto& [name, v] : macros) {
     const std::string value = doubleToStringX(v, 2);
     text = findReplace(text, std::string("$[") + name + "]", value);
@@ -247,20 +235,14 @@ std::string BHV_Waypoint::expandMacros(std::string text) const {
 }
 
 void BHV_Waypoint::postViewPoints(bool active, const XYPoint& steer) {
-  XYPoint next = m_engine.empty() ? XYPoint(0, 0) : m_engine.getPoint();
-  next.set_label(m_us_name + "'s nextpt");
-  next.set_type("waypoint");
-  next.set_source(m_descriptor);
-  next.set_active(active);
+  XYPoint next = viewPointMarker(m_engine.empty() ? XYPoint(0, 0) : m_engine.getPoint(),
+                                 m_us_name, "nextpt", "waypoint", m_descriptor, active);
   m_hints.apply(next, "nextpt_");
   postMessage("VIEW_POINT", next.get_spec());
   // The steering point only helps when it is visibly apart from the waypoint.
-  XYPoint track = steer.valid() ? steer : next;
-  const bool show = active && distPointToPoint(track.x(), track.y(), next.x(), next.y()) > 5;
-  track.set_label(m_us_name + "'s trackpt");
-  track.set_type("waypoint");
-  track.set_source(m_descriptor);
-  track.set_active(show);
+  const XYPoint& at = steer.valid() ? steer : next;
+  const bool show = active && distPointToPoint(at.x(), at.y(), next.x(), next.y()) > 5;
+  const XYPoint track = viewPointMarker(at, m_us_name, "trackpt", "waypoint", m_descriptor, show);
   postMessage("VIEW_POINT", track.get_spec(), "trackpt");
 }
 
@@ -273,7 +255,7 @@ void BHV_Waypoint::onIdleState() {
 void BHV_Waypoint::onCompleteState() { postViewPoints(false); }
 
 IvPFunction* BHV_Waypoint::buildFunction(double osx, double osy, const XYPoint& steer) {
-  const double speed = cruiseSpeed();
+  const double speed = m_speed.get();
   ZAIC_PEAK spd(subDomain(m_domain, "speed"), "speed");
   spd.setParams(speed, speed / 2, 1.6, 20, 0, 100);
   ZAIC_PEAK crs(subDomain(m_domain, "course"), "course");

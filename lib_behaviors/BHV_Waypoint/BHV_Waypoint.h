@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "CruiseSpeed.h"
 #include "IvPBehavior.h"
 #include "LegEfficiency.h"
 #include "VarDataPair.h"
@@ -27,7 +28,6 @@ class BHV_Waypoint : public IvPBehavior {
 
  private:
   bool setPoints(const std::string& param, const std::string& value);
-  double cruiseSpeed() const;
   void postStatus(double osx, double osy);
   void postEventFlags(const std::vector<VarDataPair>& flags);
   void postViewPoints(bool active, const XYPoint& steer = XYPoint());
@@ -36,9 +36,7 @@ class BHV_Waypoint : public IvPBehavior {
   void postEfficiency(const LegEfficiency::Report& r);
 
   WaypointEngine m_engine;
-  double m_speed = 0;
-  double m_speed_alt = -1;
-  bool m_use_alt_speed = false;
+  CruiseSpeed m_speed;
   double m_lead = -1;
   double m_lead_damper = -1;
   bool m_lead_to_start = false;

@@ -9,3 +9,10 @@ std::optional<XYPoint> ownshipPosition(const InfoBuffer* buffer) {
   if (!okx || !oky) return std::nullopt;
   return XYPoint(x, y);
 }
+
+std::optional<XYPoint> ownshipPosition(const InfoBuffer* buffer,
+                                       const std::function<void(const std::string&)>& warn) {
+  std::optional<XYPoint> position = ownshipPosition(buffer);
+  if (!position) warn("No ownship X/Y info in info_buffer.");
+  return position;
+}
