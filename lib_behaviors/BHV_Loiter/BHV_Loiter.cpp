@@ -195,10 +195,9 @@ IvPFunction* BHV_Loiter::buildFunction(double osx, double osy) {
   const XYPoint next = m_engine.getTarget();
   const double speed = m_speed.get();
   ZAIC_PEAK spd(subDomain(m_domain, "speed"), "speed");
-  spd.setParams(speed, speed / 2, 1.6, 20, 0, 100);
+  setCruiseSpeedPeak(spd, speed);
   ZAIC_PEAK crs(subDomain(m_domain, "course"), "course");
-  crs.setParams(relAng(osx, osy, next.x(), next.y()), 0, 180, 50, 0, 100);
-  crs.setValueWrap(true);
+  setTransitCoursePeak(crs, relAng(osx, osy, next.x(), next.y()));
   std::string warnings;
   IvPFunction* ipf = coupleCourseSpeed(crs, spd, 50, warnings);
   if (!ipf) postWMessage("ZAIC problems: " + warnings);

@@ -5,6 +5,7 @@
 
 #include "AngleUtils.h"
 #include "BuildUtils.h"
+#include "CourseSpeedCoupling.h"
 #include "GeomUtils.h"
 #include "MBUtils.h"
 #include "OF_Coupler.h"
@@ -257,10 +258,9 @@ void BHV_Waypoint::onCompleteState() { postViewPoints(false); }
 IvPFunction* BHV_Waypoint::buildFunction(double osx, double osy, const XYPoint& steer) {
   const double speed = m_speed.get();
   ZAIC_PEAK spd(subDomain(m_domain, "speed"), "speed");
-  spd.setParams(speed, speed / 2, 1.6, 20, 0, 100);
+  setCruiseSpeedPeak(spd, speed);
   ZAIC_PEAK crs(subDomain(m_domain, "course"), "course");
-  crs.setParams(relAng(osx, osy, steer.x(), steer.y()), 0, 180, 50, 0, 100);
-  crs.setValueWrap(true);
+  setTransitCoursePeak(crs, relAng(osx, osy, steer.x(), steer.y()));
   bool okh = false;
   const double heading = getBufferDoubleVal("NAV_HEADING", okh);
   if (okh) {

@@ -15,3 +15,12 @@ IvPFunction* coupleCourseSpeed(ZAIC_PEAK& crs, ZAIC_PEAK& spd, double crs_pct,
   OF_Coupler coupler;
   return coupler.couple(crs_ipf, spd_ipf, crs_pct, 100 - crs_pct);
 }
+
+void setCruiseSpeedPeak(ZAIC_PEAK& spd, double speed) {
+  spd.setParams(speed, speed / 2, 1.6, 20, 0, 100);
+}
+
+void setTransitCoursePeak(ZAIC_PEAK& crs, double course) {
+  crs.setParams(course, 0, 180, 50, 0, 100);
+  crs.setValueWrap(true);
+}
