@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <boost/test/unit_test.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -178,6 +179,60 @@ std::vector<LogEntry> readLog(const std::string& alog, const std::vector<std::st
     out.push_back(e);
   }
   return out;
+}
+
+double dist(Point a, Point b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+std::vector<Point> track(const std::vector<LogEntry>& log) {
+  std::vector<Point> out;
+  bool have_x = false;
+  double x = 0;
+  for (const LogEntry& e : log) {
+    if (e.var == "NAV_X") {
+      x = std::stod(e.val);
+      have_x = true;
+    } else if (e.var == "NAV_Y" && have_x) {
+      out.push_back({x, std::stod(e.val)});
+    }
+  }
+  return out;
+}
+
+void noBehaviorErrors(const std::vector<LogEntry>& log, double until) {
+  for (const LogEntry& e : log)
+    if (e.var == "BHV_ERROR" && e.time < until) BOOST_ERROR("BHV_ERROR: " << e.val);
+}
+
+FixtureRun::FixtureRun(const std::string& mission, const std::string& warp)
+    : moos_file(copyFixtureMission(mission, dir.path, {"pMarineViewer"})),
+      port(freePort()),
+      antler(startAntler(dir.path, moos_file, warp, port,
+                         mission + "_" + std::to_string(getpid()))),
+      guard{*antler},
+      op(connectTo(port, "fixture_test_operator")) {}
+
+void FixtureRun::deploy() {
+  op->registerVar("IVPHELM_STATE");
+  BOOST_REQUIRE_MESSAGE(waitFor(*op, [](const CMOOSMsg& m) {
+    return m.GetKey() == "IVPHELM_STATE" && m.GetString() == "PARK";
+  }, 30), "the helm never reported PARK");
+  poke(launched(), {"DEPLOY=true", "MOOS_MANUAL_OVERRIDE=false", "RETURN=false"});
+}
+
+bool FixtureRun::waitForValue(const std::string& var, const std::string& value,
+                              double timeout_s) {
+  op->registerVar(var);
+  return waitFor(*op, [&](const CMOOSMsg& m) {
+    return m.GetKey() == var && m.GetAsString() == value;
+  }, timeout_s);
+}
+
+std::vector<LogEntry> FixtureRun::finish(const std::vector<std::string>& vars) {
+  op.reset();
+  antler->stop(15, 15);
+  const std::string alog = findAlog(dir.path);
+  BOOST_REQUIRE_MESSAGE(!alog.empty(), "no .alog in " << dir.path);
+  return readLog(alog, vars);
 }
 
 }  // namespace mission_test

@@ -68,4 +68,34 @@ std::string findAlog(const std::string& dir);
 // The log's entries for `vars`, sorted by time, read with our aloggrep.
 std::vector<LogEntry> readLog(const std::string& alog, const std::vector<std::string>& vars);
 
+struct Point {
+  double x = 0, y = 0;
+};
+double dist(Point a, Point b);
+// The vehicle's track from the log's NAV_X/NAV_Y pairs.
+std::vector<Point> track(const std::vector<LogEntry>& log);
+// Fails the test for each BHV_ERROR in the log before `until` (log time).
+void noBehaviorErrors(const std::vector<LogEntry>& log, double until = 1e300);
+
+// One fixture mission launched headless in a scratch folder (viewer left out) on a free
+// port and its own community, with an operator connection to its DB.
+struct FixtureRun {
+  FixtureRun(const std::string& mission, const std::string& warp);
+
+  // The helm is up and parked, then the viewer's DEPLOY button.
+  void deploy();
+  // The copy pAntler launched from, with its overloads (port, community, warp).
+  std::string launched() const { return dir.path + "/" + moos_file + "++"; }
+  bool waitForValue(const std::string& var, const std::string& value, double timeout_s);
+  // Ends the run (pAntler stops every app, pLogger closes its file) and reads the log.
+  std::vector<LogEntry> finish(const std::vector<std::string>& vars);
+
+  TempDir dir;
+  std::string moos_file;
+  int port;
+  std::unique_ptr<moos::test::TestProcess> antler;
+  StopGuard guard;
+  std::unique_ptr<moos::test::WireTestClient> op;
+};
+
 }  // namespace mission_test

@@ -32,10 +32,6 @@ using namespace mission_test;
 
 namespace {
 
-struct Point {
-  double x = 0, y = 0;
-};
-
 Point parsePoint(const std::string& s) {
   Point p;
   const auto comma = s.find(',');
@@ -44,8 +40,6 @@ Point parsePoint(const std::string& s) {
   p.y = std::stod(s.substr(comma + 1));
   return p;
 }
-
-double dist(Point a, Point b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 const std::vector<std::string> kSurvey = {"60,-40", "60,-160", "150,-160", "180,-100",
                                           "150,-40"};
@@ -202,44 +196,27 @@ BOOST_AUTO_TEST_CASE(alpha_return_mid_survey) {
 // deployed as the fixture log was (uPokeDB once the helm reports PARK); the end is the return
 // behavior's endflag MISSION = complete.
 BOOST_AUTO_TEST_CASE(alpha_fixture_files) {
-  TempDir dir;
-  const std::string moos_file = copyFixtureMission("s1_alpha", dir.path, {"pMarineViewer"});
-  const int port = freePort();
-  const std::string community = "alpha_fixture_" + std::to_string(getpid());
-  auto antler = startAntler(dir.path, moos_file, "20", port, community);
-  StopGuard guard{*antler};
-  auto c = connectTo(port, "alpha_test_commander");
-  c->registerVar("IVPHELM_STATE");
-  c->registerVar("MISSION");
-  BOOST_REQUIRE_MESSAGE(waitFor(*c, [](const CMOOSMsg& m) {
-    return m.GetKey() == "IVPHELM_STATE" && m.GetString() == "PARK";
-  }, 30), "the helm never reported PARK");
-  poke(dir.path + "/alpha.moos++", {"DEPLOY=true", "MOOS_MANUAL_OVERRIDE=false", "RETURN=false"});
-  const bool complete = waitFor(*c, [](const CMOOSMsg& m) {
-    return m.GetKey() == "MISSION" && m.GetString() == "complete";
-  }, 200);
-  c.reset();
-  antler->stop(15, 15);
+  FixtureRun run("s1_alpha", "20");
+  run.deploy();
+  const bool complete = run.waitForValue("MISSION", "complete", 200);
+  const auto log = run.finish({"PREV", "NAV_X", "NAV_Y", "IVPHELM_STATE", "BHV_ERROR", "MISSION"});
   BOOST_REQUIRE_MESSAGE(complete, "MISSION = complete never came");
 
-  const std::string alog = findAlog(dir.path);
-  BOOST_REQUIRE(!alog.empty());
   // The fixture's survey posts PREV = $(PX),$(PY) at each waypoint (and once at the start,
   // wptflag_on_start), and the return behavior heads for (0,-20).
   std::vector<std::string> reached;
-  Point last_nav{1e9, 1e9};
+  std::vector<LogEntry> until_complete;  // the state at completion
   std::string helm_state;
-  bool have_x = false;
-  double nav_x = 0;
-  for (const LogEntry& e : readLog(alog, {"PREV", "NAV_X", "NAV_Y", "IVPHELM_STATE", "BHV_ERROR",
-                                       "MISSION"})) {
+  for (const LogEntry& e : log) {
+    if (e.var == "MISSION") break;
+    until_complete.push_back(e);
     if (e.var == "PREV") reached.push_back(e.val);
-    else if (e.var == "NAV_X") nav_x = std::stod(e.val), have_x = true;
-    else if (e.var == "NAV_Y" && have_x) last_nav = Point{nav_x, std::stod(e.val)};
     else if (e.var == "IVPHELM_STATE") helm_state = e.val;
-    else if (e.var == "BHV_ERROR") BOOST_ERROR("BHV_ERROR: " << e.val);
-    else if (e.var == "MISSION") break;  // the state at completion
   }
+  noBehaviorErrors(until_complete);
+  const std::vector<Point> t = track(until_complete);
+  BOOST_REQUIRE(!t.empty());
+  const Point last_nav = t.back();
   // Drop the start-up post (the vehicle's own start, before any waypoint was reached).
   std::vector<std::string> hits;
   for (const std::string& r : reached)

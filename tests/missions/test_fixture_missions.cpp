@@ -19,77 +19,12 @@ using namespace mission_test;
 
 namespace {
 
-struct Point {
-  double x = 0, y = 0;
-};
-
-double dist(Point a, Point b) { return std::hypot(a.x - b.x, a.y - b.y); }
-
-// The vehicle's track from the log's NAV_X/NAV_Y pairs.
-std::vector<Point> track(const std::vector<LogEntry>& log) {
-  std::vector<Point> out;
-  bool have_x = false;
-  double x = 0;
-  for (const LogEntry& e : log) {
-    if (e.var == "NAV_X") {
-      x = std::stod(e.val);
-      have_x = true;
-    } else if (e.var == "NAV_Y" && have_x) {
-      out.push_back({x, std::stod(e.val)});
-    }
-  }
-  return out;
-}
-
 // Index in `t` from `from` on of the first point within `radius` of `p`, or t.size().
 size_t firstNear(const std::vector<Point>& t, size_t from, Point p, double radius) {
   for (size_t i = from; i < t.size(); ++i)
     if (dist(t[i], p) <= radius) return i;
   return t.size();
 }
-
-// One fixture mission launched headless in a scratch folder, with an operator connection.
-struct FixtureRun {
-  FixtureRun(const std::string& mission, const std::string& warp)
-      : moos_file(copyFixtureMission(mission, dir.path, {"pMarineViewer"})),
-        port(freePort()),
-        antler(startAntler(dir.path, moos_file, warp, port,
-                           mission + "_" + std::to_string(getpid()))),
-        guard{*antler},
-        op(connectTo(port, "fixture_test_operator")) {}
-
-  // The helm is up and parked, then the viewer's DEPLOY button.
-  void deploy() {
-    op->registerVar("IVPHELM_STATE");
-    BOOST_REQUIRE_MESSAGE(waitFor(*op, [](const CMOOSMsg& m) {
-      return m.GetKey() == "IVPHELM_STATE" && m.GetString() == "PARK";
-    }, 30), "the helm never reported PARK");
-    poke(launched(), {"DEPLOY=true", "MOOS_MANUAL_OVERRIDE=false", "RETURN=false"});
-  }
-  // The copy pAntler launched from, with its overloads (port, community, warp).
-  std::string launched() const { return dir.path + "/" + moos_file + "++"; }
-  bool waitForValue(const std::string& var, const std::string& value, double timeout_s) {
-    op->registerVar(var);
-    return waitFor(*op, [&](const CMOOSMsg& m) {
-      return m.GetKey() == var && m.GetAsString() == value;
-    }, timeout_s);
-  }
-  // Ends the run (pAntler stops every app, pLogger closes its file) and reads the log.
-  std::vector<LogEntry> finish(const std::vector<std::string>& vars) {
-    op.reset();
-    antler->stop(15, 15);
-    const std::string alog = findAlog(dir.path);
-    BOOST_REQUIRE_MESSAGE(!alog.empty(), "no .alog in " << dir.path);
-    return readLog(alog, vars);
-  }
-
-  TempDir dir;
-  std::string moos_file;
-  int port;
-  std::unique_ptr<moos::test::TestProcess> antler;
-  StopGuard guard;
-  std::unique_ptr<moos::test::WireTestClient> op;
-};
 
 // The vehicle as the DB reports it, folded from NAV_* mail as it arrives.
 struct NavWatch {
@@ -110,12 +45,6 @@ struct NavWatch {
     for (const char* v : {"NAV_X", "NAV_Y", "NAV_DEPTH", "DB_TIME"}) c.registerVar(v);
   }
 };
-
-// No behavior error up to `until` (log time).
-void noBehaviorErrors(const std::vector<LogEntry>& log, double until = 1e300) {
-  for (const LogEntry& e : log)
-    if (e.var == "BHV_ERROR" && e.time < until) BOOST_ERROR("BHV_ERROR: " << e.val);
-}
 
 }  // namespace
 
