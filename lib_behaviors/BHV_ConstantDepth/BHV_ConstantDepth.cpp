@@ -6,8 +6,9 @@ namespace {
 class BHV_ConstantDepth : public ConstantValueBehavior {
  public:
   explicit BHV_ConstantDepth(IvPDomain domain)
-      : ConstantValueBehavior(domain, ConstantValueSpec{"depth", "depth", "NAV_DEPTH",
-                                                        "depth_mismatch_var", 3, 100, 50, false}) {
+      : ConstantValueBehavior(
+            domain, ConstantValueSpec{"depth", "depth", "NAV_DEPTH", "depth_mismatch_var", 3, 100,
+                                      50, false, true}) {
     IvPBehavior::setParam("name", "const_depth");
   }
 };

@@ -18,7 +18,7 @@
 BHV_Waypoint::BHV_Waypoint(IvPDomain domain) : IvPBehavior(domain) {
   IvPBehavior::setParam("name", "waypoint");
   m_domain = subDomain(m_domain, "course,speed");
-  addInfoVars("NAV_X, NAV_Y, NAV_HEADING");
+  addInfoVars("NAV_X, NAV_Y, NAV_HEADING, NAV_SPEED");
 }
 
 bool BHV_Waypoint::setParam(std::string param, std::string value) {
@@ -87,6 +87,8 @@ bool BHV_Waypoint::setParam(std::string param, std::string value) {
   }
   if (param == "wpt_status_var") return setNonWhiteVarOnString(m_status_var, value);
   if (param == "wpt_index_var") return setNonWhiteVarOnString(m_index_var, value);
+  if (param == "wpt_dist_to_prev") return setNonWhiteVarOnString(m_dist_to_prev_var, value);
+  if (param == "wpt_dist_to_next") return setNonWhiteVarOnString(m_dist_to_next_var, value);
   if (param == "wptflag" || param == "cycleflag") {
     auto flag = VarDataPair::parseFlag(value);
     if (!flag) return false;
@@ -127,6 +129,19 @@ bool BHV_Waypoint::setPoints(const std::string& param, const std::string& value)
 
 std::string BHV_Waypoint::suffixed(const std::string& var) const { return var + m_post_suffix; }
 
+void BHV_Waypoint::startRoute(double osx, double osy) {
+  // The first leg starts where the vehicle is when the behavior first runs.
+  m_engine.setPrevPoint(osx, osy);
+  m_first_run = false;
+  m_reached = m_next = m_engine.getPoint();
+  m_odo = 0;
+  m_efficiency.abandonLeg();
+  XYSegList points = m_engine.getSegList();
+  points.set_label(m_us_name + "_" + m_descriptor);
+  m_hints.apply(points);
+  postMessage("VIEW_SEGLIST", points.get_spec());
+}
+
 IvPFunction* BHV_Waypoint::onRunState() {
   const std::optional<XYPoint> os =
       ownshipPosition(m_info_buffer, [this](const std::string& w) { postWMessage(w); });
@@ -139,42 +154,48 @@ IvPFunction* BHV_Waypoint::onRunState() {
   }
   m_osx = osx;
   m_osy = osy;
-  if (m_first_run) {
-    // The first leg starts where the vehicle is when the behavior first runs.
-    m_engine.setPrevPoint(osx, osy);
-    m_reached = XYPoint(osx, osy);
-    m_first_run = false;
-    XYSegList points = m_engine.getSegList();
-    points.set_label(m_us_name + "_" + m_descriptor);
-    m_hints.apply(points);
-    postMessage("VIEW_SEGLIST", points.get_spec());
-    if (m_wptflag_on_start) postEventFlags(m_wpt_flags);
-  }
+  const bool starting = m_first_run;
+  if (starting) startRoute(osx, osy);
+  if (m_odo_from) m_odo += distPointToPoint(m_odo_from->x(), m_odo_from->y(), osx, osy);
+  m_odo_from = XYPoint(osx, osy);
 
-  const double now = getBufferCurrTime();
-  if (m_measure_efficiency) m_efficiency.update(osx, osy, now);
   const auto status = m_engine.setNextWaypoint(osx, osy);
-  if (status == WaypointEngine::Status::Advanced || status == WaypointEngine::Status::Cycled ||
-      status == WaypointEngine::Status::Completed) {
+  using Status = WaypointEngine::Status;
+  const bool completed = status == Status::Completed;
+  const bool arrived = status == Status::Advanced || status == Status::Cycled || completed;
+  if (arrived) {
     m_reached = m_engine.getPrevPoint();
-    postEventFlags(m_wpt_flags);
-    if (m_measure_efficiency) postEfficiency(m_efficiency.finishLeg(osx, osy, now));
+    m_next = completed ? m_reached : m_engine.getPoint();
+    if (m_measure_efficiency) {
+      const auto report =
+          m_efficiency.arrival(osx, osy, getBufferCurrTime(), m_odo, m_speed.configured());
+      if (report) postEfficiency(*report);
+    }
+    m_odo = 0;
   }
-  if (status == WaypointEngine::Status::Cycled || status == WaypointEngine::Status::Completed) {
-    postEventFlags(m_cycle_flags);
-    postMessage(suffixed("CYCLE_INDEX"), static_cast<double>(m_engine.getCycles()));
-  }
-  if (status == WaypointEngine::Status::Cycled) {
-    postMessage(suffixed(m_status_var), "behavior-name=" + m_descriptor + ",cycled", "repeatable");
-  }
-  if (status == WaypointEngine::Status::Completed) {
+  postMessage(suffixed("WPT_ODO"), m_odo);
+  if (starting && m_wptflag_on_start) postFlagList(m_wpt_flags);
+
+  if (completed) {
+    // The original's order: the status, the cycle flags, the end flags, then the waypoint
+    // flags of the last point.
     postMessage(suffixed(m_status_var), "behavior-name=" + m_descriptor + ",completed",
                 "repeatable");
+    postFlagList(m_cycle_flags);
+    setComplete();
+    postFlagList(m_wpt_flags);
+    postMessage(suffixed("CYCLE_INDEX"), static_cast<double>(m_engine.getCycles()));
     m_engine.reset();
     m_first_run = true;
-    setComplete();
+    m_odo_from.reset();
     postViewPoints(false);
     return nullptr;
+  }
+  if (arrived) postFlagList(m_wpt_flags);
+  if (status == Status::Cycled) {
+    postFlagList(m_cycle_flags);
+    postMessage(suffixed("CYCLE_INDEX"), static_cast<double>(m_engine.getCycles()));
+    postMessage(suffixed(m_status_var), "behavior-name=" + m_descriptor + ",cycled", "repeatable");
   }
 
   const XYPoint next = m_engine.getPoint();
@@ -192,8 +213,10 @@ IvPFunction* BHV_Waypoint::onRunState() {
 void BHV_Waypoint::postStatus(double osx, double osy) {
   const XYPoint next = m_engine.getPoint();
   const double dist = distPointToPoint(osx, osy, next.x(), next.y());
-  const double speed = m_speed.get();
-  const std::string eta = speed > 0 ? doubleToString(dist / speed, 0) : "inf";
+  // The estimate is at the vehicle's present speed, as the original's (inf when stopped).
+  bool ok = false;
+  const double speed = getBufferDoubleVal("NAV_SPEED", ok);
+  const std::string eta = (ok && speed > 0) ? doubleToString(dist / speed, 0) : "inf";
   postMessage(suffixed(m_status_var), "vname=" + m_us_name + ",behavior-name=" + m_descriptor +
                                           ",index=" + uintToString(m_engine.getCurrIndex()) +
                                           ",hits=" + uintToString(m_engine.getCaptureHits()) + "/" +
@@ -201,34 +224,31 @@ void BHV_Waypoint::postStatus(double osx, double osy) {
                                           ",cycles=" + uintToString(m_engine.getCycles()) +
                                           ",dist=" + doubleToString(dist, 0) + ",eta=" + eta);
   postMessage(suffixed(m_index_var), static_cast<double>(m_engine.getCurrIndex()));
-}
-
-void BHV_Waypoint::postEfficiency(const LegEfficiency::Report& r) {
-  const std::pair<const char*, double> posts[] = {
-      {"WPT_EFF_DIST_LEG", r.leg_dist},  {"WPT_EFF_TIME_LEG", r.leg_time},
-      {"WPT_EFFICIENCY_LEG", r.leg_eff}, {"WPT_EFF_DIST_ALL", r.all_dist},
-      {"WPT_EFF_TIME_ALL", r.all_time},  {"WPT_EFFICIENCY_SUM", r.all_eff}};
-  for (const auto& [var, value] : posts) postMessage(suffixed(var), value, "repeatable");
-}
-
-void BHV_Waypoint::postEventFlags(const std::vector<VarDataPair>& flags) {
-  for (const VarDataPair& flag : flags) {
-    if (flag.is_string) {
-      postMessage(flag.var, expandMacros(flag.sval), "repeatable");
-    } else {
-      postMessage(flag.var, flag.dval, "repeatable");
-    }
+  if (!m_dist_to_next_var.empty()) postMessage(m_dist_to_next_var, dist);
+  if (!m_dist_to_prev_var.empty()) {
+    const XYPoint& prev = m_engine.getPrevPoint();
+    postMessage(m_dist_to_prev_var, distPointToPoint(osx, osy, prev.x(), prev.y()));
   }
 }
 
+void BHV_Waypoint::postEfficiency(const LegEfficiency::Report& r) {
+  const std::string who = "vname=" + m_us_name + ", bhv_name=" + m_descriptor + ", ";
+  postMessage(suffixed("WPT_EFF_SUMM_LEG"), who + r.leg.summary(), "repeatable");
+  postMessage(suffixed("WPT_EFF_SUMM_ALL"), who + r.all.summary(), "repeatable");
+  const std::pair<const char*, double> ratios[] = {{"WPT_EFF_DIST_ALL", r.all.effDist()},
+                                                   {"WPT_EFF_TIME_ALL", r.all.effTime()},
+                                                   {"WPT_EFF_DIST_LEG", r.leg.effDist()},
+                                                   {"WPT_EFF_TIME_LEG", r.leg.effTime()}};
+  for (const auto& [var, value] : ratios) postMessage(suffixed(var), value, "repeatable");
+}
+
 std::string BHV_Waypoint::expandMacros(std::string text) const {
-  const XYPoint next = m_engine.empty() ? XYPoint(0, 0) : m_engine.getPoint();
   const std::pair<const char*, double> macros[] = {
-      {"OSX", m_osx},   {"OSY", m_osy},        {"NX", next.x()},
-      {"NY", next.y()}, {"PX", m_reached.x()}, {"PY", m_reached.y()},
-      {"X", m_osx},     {"Y", m_osy},          {"SPEED", m_speed.get()}};
+      {"OSX", m_osx},       {"OSY", m_osy},        {"NX", m_next.x()},
+      {"NY", m_next.y()},   {"PX", m_reached.x()}, {"PY", m_reached.y()},
+      {"X", m_reached.x()}, {"Y", m_reached.y()},  {"SPEED", m_speed.configured()}};
   for (const auto& [name, v] : macros) {
-    const std::string value = doubleToStringX(v, 2);
+    const std::string value = doubleToStringX(v, 3);
     text = findReplace(text, std::string("$[") + name + "]", value);
     text = findReplace(text, std::string("$(") + name + ")", value);
   }
@@ -236,8 +256,8 @@ std::string BHV_Waypoint::expandMacros(std::string text) const {
 }
 
 void BHV_Waypoint::postViewPoints(bool active, const XYPoint& steer) {
-  XYPoint next = viewPointMarker(m_engine.empty() ? XYPoint(0, 0) : m_engine.getPoint(),
-                                 m_us_name, "nextpt", "waypoint", m_descriptor, active);
+  XYPoint next = viewPointMarker(m_engine.empty() ? XYPoint(0, 0) : m_engine.getPoint(), m_us_name,
+                                 "nextpt", "waypoint", m_descriptor, active);
   m_hints.apply(next, "nextpt_");
   postMessage("VIEW_POINT", next.get_spec());
   // The steering point only helps when it is visibly apart from the waypoint.
@@ -248,8 +268,10 @@ void BHV_Waypoint::postViewPoints(bool active, const XYPoint& steer) {
 }
 
 void BHV_Waypoint::onIdleState() {
-  // Travel while idle is none of this behavior's doing: the leg restarts when it runs again.
+  // Travel while idle is none of this behavior's doing: neither the odometer nor the leg
+  // being measured counts it.
   m_efficiency.abandonLeg();
+  m_odo_from.reset();
   if (!m_engine.empty()) postViewPoints(false);
 }
 

@@ -4,6 +4,7 @@
 // coupled ZAIC_PEAKs.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,14 +23,16 @@ class BHV_Waypoint : public IvPBehavior {
   IvPFunction* onRunState() override;
   void onIdleState() override;
   void onCompleteState() override;
-  // Adds SPEED and the position macros X, Y (ownship, also OSX, OSY), NX, NY (next
-  // waypoint), PX, PY (the one just reached), in $[..] and $(..) forms.
+  // Adds the original's macros, in $[..] and $(..) forms: SPEED (the `speed` parameter,
+  // not the alternative), OSX, OSY (ownship), X, Y and PX, PY (the waypoint just reached;
+  // before any, the first one), NX, NY (the waypoint now headed for; after the last, the
+  // last).
   std::string expandMacros(std::string text) const override;
 
  private:
   bool setPoints(const std::string& param, const std::string& value);
+  void startRoute(double osx, double osy);
   void postStatus(double osx, double osy);
-  void postEventFlags(const std::vector<VarDataPair>& flags);
   void postViewPoints(bool active, const XYPoint& steer = XYPoint());
   IvPFunction* buildFunction(double osx, double osy, const XYPoint& steer);
   std::string suffixed(const std::string& var) const;
@@ -44,6 +47,8 @@ class BHV_Waypoint : public IvPBehavior {
   std::string m_post_suffix;
   std::string m_status_var = "WPT_STAT";
   std::string m_index_var = "WPT_INDEX";
+  std::string m_dist_to_prev_var;  // wpt_dist_to_prev: ownship to the leg's start, each run
+  std::string m_dist_to_next_var;  // wpt_dist_to_next: ownship to the waypoint headed for
   std::vector<VarDataPair> m_wpt_flags;
   std::vector<VarDataPair> m_cycle_flags;
   VisualHints m_hints;
@@ -55,5 +60,9 @@ class BHV_Waypoint : public IvPBehavior {
   bool m_first_run = true;
   double m_osx = 0;
   double m_osy = 0;
-  XYPoint m_reached;  // the waypoint reached last, for the $[PX] $[PY] macros
+  // Odometry since the last arrival (WPT_ODO); no last position while not running.
+  double m_odo = 0;
+  std::optional<XYPoint> m_odo_from;
+  XYPoint m_reached;  // $[X] $[Y] $[PX] $[PY]
+  XYPoint m_next;     // $[NX] $[NY]
 };

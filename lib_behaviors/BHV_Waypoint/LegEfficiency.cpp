@@ -3,45 +3,36 @@
 #include <algorithm>
 #include <cmath>
 
-namespace {
-double percent(double straight, double travelled) {
-  // A leg with no travel (reached where it started) wasted nothing.
-  if (travelled <= 0) return 100;
-  return std::min(100.0, 100 * straight / travelled);
-}
-}  // namespace
+#include "MBUtils.h"
 
-void LegEfficiency::startLeg(double x, double y, double time) {
-  m_started = true;
-  m_start_x = m_last_x = x;
-  m_start_y = m_last_y = y;
-  m_start_time = time;
-  m_leg_dist = 0;
+std::string LegEfficiency::Measure::summary() const {
+  return "linear_dist=" + doubleToStringX(linear_dist, 1) +
+         ", odo_dist=" + doubleToStringX(odo_dist, 1) +
+         ", efficiency_dist=" + doubleToStringX(effDist(), 3) +
+         ", linear_time=" + doubleToStringX(linear_time, 1) +
+         ", odo_time=" + doubleToStringX(odo_time, 1) +
+         ", efficiency_time=" + doubleToStringX(effTime(), 3);
 }
 
-void LegEfficiency::update(double x, double y, double time) {
-  if (!m_started) {
-    startLeg(x, y, time);
-    return;
+std::optional<LegEfficiency::Report> LegEfficiency::arrival(double x, double y, double time,
+                                                            double odo, double speed) {
+  std::optional<Report> out;
+  if (m_started) {
+    Report r;
+    r.leg.linear_dist = std::hypot(x - m_x, y - m_y);
+    r.leg.odo_dist = odo;
+    r.leg.linear_time = speed > 0 ? r.leg.linear_dist / speed : 0;
+    r.leg.odo_time = std::max(0.0, time - m_time);
+    m_all.linear_dist += r.leg.linear_dist;
+    m_all.odo_dist += r.leg.odo_dist;
+    m_all.linear_time += r.leg.linear_time;
+    m_all.odo_time += r.leg.odo_time;
+    r.all = m_all;
+    out = r;
   }
-  m_leg_dist += std::hypot(x - m_last_x, y - m_last_y);
-  m_last_x = x;
-  m_last_y = y;
-}
-
-LegEfficiency::Report LegEfficiency::finishLeg(double x, double y, double time) {
-  update(x, y, time);
-  const double straight = std::hypot(x - m_start_x, y - m_start_y);
-  Report r;
-  r.leg_dist = m_leg_dist;
-  r.leg_time = std::max(0.0, time - m_start_time);
-  r.leg_eff = percent(straight, m_leg_dist);
-  m_all_dist += m_leg_dist;
-  m_all_time += r.leg_time;
-  m_all_straight += straight;
-  r.all_dist = m_all_dist;
-  r.all_time = m_all_time;
-  r.all_eff = percent(m_all_straight, m_all_dist);
-  startLeg(x, y, time);
-  return r;
+  m_started = true;
+  m_x = x;
+  m_y = y;
+  m_time = time;
+  return out;
 }

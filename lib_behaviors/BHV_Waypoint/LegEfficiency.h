@@ -1,39 +1,43 @@
-// The leg-by-leg efficiency of BHV_Waypoint (`efficiency_measure = all`, guide ch. 23.1): for
-// every leg, from where the leg started to where its waypoint was reached, how far and how
-// long the vehicle travelled, and the straight-line distance between those two places as a
-// percentage of the distance travelled (100 = a perfectly straight leg). Totals add up all
-// legs measured so far. The guide names no formats: this is our choice (docs/helm.md).
+// The leg-by-leg efficiency of BHV_Waypoint (`efficiency_measure = all`), as the original
+// reports it: a leg runs from one waypoint arrival to the next, so the first report comes
+// at the second arrival. For each leg, the straight line between the vehicle's two arrival
+// positions (linear) against the distance it actually covered (odometry), and the time the
+// straight line would take at the configured speed against the time the leg took; each
+// efficiency is linear / actual (1 = perfect). Totals add every leg reported so far.
 #pragma once
+
+#include <optional>
+#include <string>
 
 class LegEfficiency {
  public:
+  struct Measure {
+    double linear_dist = 0;  // m between the two arrival positions
+    double odo_dist = 0;     // m travelled
+    double linear_time = 0;  // s: linear_dist at the configured speed
+    double odo_time = 0;     // s the leg took
+    double effDist() const { return odo_dist > 0 ? linear_dist / odo_dist : 1; }
+    double effTime() const { return odo_time > 0 ? linear_time / odo_time : 1; }
+    // "linear_dist=117.6, odo_dist=122, efficiency_dist=0.964, linear_time=39.2, ..."
+    std::string summary() const;
+  };
   struct Report {
-    double leg_dist = 0;   // metres travelled on the leg just finished
-    double leg_time = 0;   // seconds it took
-    double leg_eff = 100;  // straight-line / travelled, in percent
-    double all_dist = 0;   // the same over every finished leg
-    double all_time = 0;
-    double all_eff = 100;
+    Measure leg;
+    Measure all;
   };
 
-  // A leg starts here (the first position the behavior runs at, or after a pause: the
-  // distance covered while the behavior did not run is not counted).
-  void startLeg(double x, double y, double time);
-  // Drops the leg in progress; the next update() starts a new one. Totals are kept.
+  // A waypoint was reached at (x, y) at `time`, `odo` metres after the previous arrival,
+  // with `speed` the configured speed. The report of the leg that ends here, if one began
+  // at a previous arrival.
+  std::optional<Report> arrival(double x, double y, double time, double odo, double speed);
+  // The vehicle stopped being driven by the behavior: the next arrival starts a new leg.
+  // Totals are kept.
   void abandonLeg() { m_started = false; }
-  bool legStarted() const { return m_started; }
-  // One position report while the behavior runs; starts a leg if none is in progress.
-  void update(double x, double y, double time);
-  // The waypoint was reached at (x, y): closes the leg, adds it to the totals and starts
-  // the next leg there.
-  Report finishLeg(double x, double y, double time);
   // Forgets everything, totals included.
   void clear() { *this = LegEfficiency(); }
 
  private:
   bool m_started = false;
-  double m_start_x = 0, m_start_y = 0, m_start_time = 0;
-  double m_last_x = 0, m_last_y = 0;
-  double m_leg_dist = 0;
-  double m_all_dist = 0, m_all_time = 0, m_all_straight = 0;
+  double m_x = 0, m_y = 0, m_time = 0;
+  Measure m_all;
 };

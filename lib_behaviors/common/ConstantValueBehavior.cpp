@@ -43,10 +43,17 @@ std::optional<double> ConstantValueBehavior::mismatch() const {
   return delta;
 }
 
+void ConstantValueBehavior::postMismatch() {
+  if (m_mismatch_var.empty()) return;
+  if (const auto delta = mismatch()) postMessage(m_mismatch_var, *delta);
+}
+
+void ConstantValueBehavior::onIdleState() {
+  if (m_spec.mismatch_while_idle) postMismatch();
+}
+
 IvPFunction* ConstantValueBehavior::onRunState() {
-  if (!m_mismatch_var.empty()) {
-    if (const auto delta = mismatch()) postMessage(m_mismatch_var, *delta);
-  }
+  postMismatch();
   ZAIC_PEAK zaic(m_domain, m_spec.domain_var);
   zaic.setSummit(m_desired);
   zaic.setPeakWidth(m_spec.peakwidth);

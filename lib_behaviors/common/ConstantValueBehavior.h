@@ -16,6 +16,9 @@ struct ConstantValueSpec {
   double basewidth = 0;
   double summitdelta = 0;
   bool wrap = false;  // headings: distances wrap around 360
+  // Also post the mismatch while idle. The original's ConstantDepth does (the guide says
+  // "only when running"); missions pick their first mode from it.
+  bool mismatch_while_idle = false;
 };
 
 class ConstantValueBehavior : public IvPBehavior {
@@ -23,6 +26,7 @@ class ConstantValueBehavior : public IvPBehavior {
   ConstantValueBehavior(IvPDomain domain, ConstantValueSpec spec);
   bool setParam(std::string param, std::string value) override;
   IvPFunction* onRunState() override;
+  void onIdleState() override;
 
  protected:
   // Desired minus observed (wrapped into (-180, 180] for headings); nullopt until the
@@ -30,6 +34,8 @@ class ConstantValueBehavior : public IvPBehavior {
   std::optional<double> mismatch() const;
 
  private:
+  void postMismatch();
+
   ConstantValueSpec m_spec;
   double m_desired = 0;
   std::string m_mismatch_var;

@@ -12,6 +12,9 @@ class CruiseSpeed {
   std::optional<bool> setParam(const std::string& param, const std::string& value);
   // speed_alt while use_alt_speed is true and speed_alt is set (non-negative), else speed.
   double get() const { return (m_use_alt && m_alt >= 0) ? m_alt : m_speed; }
+  // The `speed` parameter itself, whatever the alternative: what the original's $[SPEED]
+  // macro and its efficiency measure use.
+  double configured() const { return m_speed; }
 
  private:
   double m_speed = 0;

@@ -239,9 +239,27 @@ bool IvPBehavior::domainUsable() const {
 
 void IvPBehavior::postFlags(const std::string& flag_type) {
   auto it = m_flags.find(flag_type);
-  if (it == m_flags.end()) return;
-  for (VarDataPair flag : it->second) {
-    if (flag.is_string) flag.sval = expandMacros(flag.sval);
+  if (it != m_flags.end()) postFlagList(it->second);
+}
+
+void IvPBehavior::postFlagList(const std::vector<VarDataPair>& flags) {
+  for (size_t i = 0; i < flags.size(); ++i) {
+    // Of several flags on one variable only the last is posted, as the original does
+    // (alpha.bhv's three INFO activeflags post INFO = BHV_Waypoint alone).
+    bool overridden = false;
+    for (size_t j = i + 1; j < flags.size() && !overridden; ++j)
+      overridden = flags[j].var == flags[i].var;
+    if (overridden) continue;
+    VarDataPair flag = flags[i];
+    if (flag.is_string) {
+      const std::string expanded = expandMacros(flag.sval);
+      // A value that is a number once expanded goes out as one (CRUISE_SPD = $[SPEED]
+      // arrives as the double 3 in the original's logs).
+      if (expanded != flag.sval && isNumber(expanded, false))
+        flag = VarDataPair::make(flag.var, std::strtod(expanded.c_str(), nullptr), flag.key);
+      else
+        flag.sval = expanded;
+    }
     addMessage(flag);
   }
 }

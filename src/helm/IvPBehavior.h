@@ -97,6 +97,10 @@ class IvPBehavior {
   // Says why setParam() is about to refuse a pair; the helm adds it to the problem it
   // reports ("file:line: param = value (why)").
   void setParamError(std::string why) { m_param_error = std::move(why); }
+  // Posts flags as the helm posts a flag type: macros expanded (a value that becomes a
+  // number is posted as a double), and of several flags on one variable only the last.
+  // For a behavior's own flag lists (the Waypoint's wptflag, cycleflag).
+  void postFlagList(const std::vector<VarDataPair>& flags);
 
   std::string getBufferStringVal(std::string var, bool& ok) const;
   double getBufferDoubleVal(std::string var, bool& ok) const;

@@ -61,3 +61,10 @@ std::string lastPost(const HelmIterationResult& result, const std::string& var,
       value = post.valueText();
   return value;
 }
+
+std::vector<std::string> postsOf(const HelmIterationResult& result, const std::string& var) {
+  std::vector<std::string> out;
+  for (const auto& post : result.posts)
+    if (post.var == var) out.push_back(post.valueText());
+  return out;
+}

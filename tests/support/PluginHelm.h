@@ -46,6 +46,8 @@ class PluginHelm {
   double m_now = 0;
 };
 
+// Every value posted to `var` in the iteration, in order, as text.
+std::vector<std::string> postsOf(const HelmIterationResult& result, const std::string& var);
 // The last value posted to `var` in the iteration that contains `contains`, "" if none.
 std::string lastPost(const HelmIterationResult& result, const std::string& var,
                      const std::string& contains = "");

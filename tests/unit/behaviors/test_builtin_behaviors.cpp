@@ -25,13 +25,6 @@ struct Helm : PluginHelm {
   }
 };
 
-std::vector<std::string> postsOf(const HelmIterationResult& r, const std::string& var) {
-  std::vector<std::string> out;
-  for (const auto& p : r.posts)
-    if (p.var == var) out.push_back(p.valueText());
-  return out;
-}
-
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(constant_heading_and_speed_drive) {
@@ -212,10 +205,13 @@ BOOST_AUTO_TEST_CASE(alpha_mission_flies_survey_then_returns) {
   BOOST_CHECK(contains(stat, "vname=alpha,behavior-name=waypt_survey,index=0,hits=0/0,"));
   BOOST_CHECK(contains(stat, "behavior-name=waypt_survey,completed"));
   BOOST_CHECK(contains(stat, "behavior-name=waypt_return,completed"));
-  BOOST_CHECK((info == std::vector<std::string>{"alpha", "waypt_survey", "BHV_Waypoint"}));
+  // The original posts the last of the three INFO activeflags, $[SPEED] as the `speed`
+  // parameter (3, though speed_alt drives), and PREV on start and on each new point (the
+  // first arrival repeats the start's value, which is not posted again).
+  BOOST_CHECK((info == std::vector<std::string>{"BHV_Waypoint"}));
   BOOST_REQUIRE(!summary.empty());
-  BOOST_CHECK(summary[0].rfind("speed=1.2,time=", 0) == 0);
-  BOOST_CHECK_EQUAL(prev_flags.size(), 6u);  // wptflag_on_start, then 5 points
+  BOOST_CHECK(summary[0].rfind("speed=3,time=", 0) == 0);
+  BOOST_CHECK_EQUAL(prev_flags.size(), 5u);
   BOOST_CHECK_EQUAL(cinfo.size(), 1u);
   BOOST_CHECK(h.engine().getConfigProblems().empty());
 }

@@ -268,3 +268,24 @@ BOOST_AUTO_TEST_CASE(plugin_functions) {
   BOOST_CHECK_LT(deep, best);
   BOOST_CHECK_LT(slow, best);
 }
+
+// The original's ConstantDepth posts depth_mismatch_var while idle too (the guide says only
+// while running), so a mission can pick its first mode from it before the behavior runs.
+BOOST_AUTO_TEST_CASE(constant_depth_mismatch_posted_while_idle) {
+  PluginHelm h(
+      "Behavior = BHV_ConstantDepth\n{\n name = cd\n condition = GO = true\n depth = 20\n"
+      " duration = no-time-limit\n depth_mismatch_var = DEPTH_DIFF\n}\n",
+      depthDomain(false));
+  BOOST_REQUIRE_MESSAGE(h.problems().empty(), h.problems().front());
+  h.mail("NAV_DEPTH", 5.0);
+  auto r = h.step();
+  BOOST_CHECK(!r.decided);  // idle: no function
+  BOOST_CHECK_EQUAL(lastPost(r, "DEPTH_DIFF"), "15");
+  h.mail("NAV_DEPTH", 8.0);
+  BOOST_CHECK_EQUAL(lastPost(h.step(), "DEPTH_DIFF"), "12");
+  h.mail("GO", "true");
+  h.mail("NAV_DEPTH", 9.0);
+  r = h.step();
+  BOOST_CHECK(r.decided);
+  BOOST_CHECK_EQUAL(lastPost(r, "DEPTH_DIFF"), "11");
+}
