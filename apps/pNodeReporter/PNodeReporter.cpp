@@ -24,6 +24,7 @@ PNodeReporter::PNodeReporter() {
       "NODE_REPORT_LOCAL summary (an AIS-like report) each iteration.");
   declareParams();
   declareInterface();
+  PostPidOnConnect();  // the original pNodeReporter posts PNODEREPORTER_PID
 }
 
 void PNodeReporter::declareParams() {

@@ -1,19 +1,20 @@
 // An appcast (users guide ch. 89-91): an app's status report made of configuration
 // warnings, run warnings (each with a count), free-form message lines and time-stamped
 // events. It renders to the terminal text that apps print and uMAC shows, and serialises to
-// the one-line string published as APPCAST (format in docs/moosapp.md).
+// the one-line string published as APPCAST, in the original's form so that the original's
+// viewers read ours and ours read theirs (format in docs/moosapp.md).
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 class AppCast {
  public:
   struct Event {
-    double time = 0;  // seconds since the app started
+    std::optional<double> time;  // seconds since the app started; none: reported before
     std::string text;
     bool operator==(const Event&) const = default;
   };
@@ -47,17 +48,19 @@ class AppCast {
   void addRunWarning(const std::string& text);
   // Removes a run warning (e.g. a missing process came back). False if absent.
   bool retractRunWarning(const std::string& text);
-  // Newest first; beyond max_events the oldest are dropped.
+  // Newest first; beyond max_events the oldest are dropped. A negative time (an event from
+  // before the app's clock started) is kept without a time, as the original shows it.
   void addEvent(const std::string& text, double time);
   void setMessages(const std::string& text) { messages_ = text; }
 
   const std::vector<std::string>& getConfigWarnings() const { return config_warnings_; }
-  const std::vector<RunWarning>& getRunWarnings() const { return run_warnings_; }
+  // In text order, as the original keeps them.
+  std::vector<RunWarning> getRunWarnings() const;
   const std::vector<Event>& getEvents() const { return events_; }  // newest first
   const std::string& getMessages() const { return messages_; }
   size_t getConfigWarningCount() const { return config_warnings_.size(); }
-  // Total run warnings reported (repeats included) and still standing.
-  unsigned getRunWarningCount() const;
+  // Run warnings reported (repeats included) and still standing.
+  unsigned getRunWarningCount() const { return run_warning_total_; }
   // Events reported over the app's life (shown in "Most Recent Events (N):").
   unsigned getEventCount() const { return events_total_; }
 
@@ -66,7 +69,7 @@ class AppCast {
   // The header line alone: "<proc> <node>   <cfg>/<run>(<iter>)" padded to the bar width.
   std::string getHeaderLine() const;
 
-  // One-line wire form, and its inverse (nothing on malformed input).
+  // The original's one-line wire form, and its inverse (nothing on malformed input).
   std::string serialize() const;
   static std::optional<AppCast> fromString(const std::string& text);
 
@@ -79,8 +82,9 @@ class AppCast {
   size_t max_events_ = 8;
   size_t max_run_warnings_ = 10;
   unsigned events_total_ = 0;
+  unsigned run_warning_total_ = 0;
   std::vector<std::string> config_warnings_;
-  std::vector<RunWarning> run_warnings_;
+  std::map<std::string, unsigned> run_warnings_;  // text -> count
   std::vector<Event> events_;
   std::string messages_;
 };

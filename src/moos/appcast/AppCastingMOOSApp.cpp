@@ -22,8 +22,12 @@ AppCastingMOOSApp::AppCastingMOOSApp() {
       .publishes("APPCAST", "this app's appcast, when requested")
       .publishes("<APP>_ITER_GAP", "time between iterations / scheduled interval")
       .publishes("<APP>_ITER_LEN", "time spent in an iteration / scheduled interval")
-      .publishes("<APP>_PID", "process id, once per connection")
       .publishes("<APP>_STATUS", "app status every 2 s");
+}
+
+void AppCastingMOOSApp::PostPidOnConnect() {
+  post_pid_ = true;
+  Interface().publishes("<APP>_PID", "process id, once per connection");
 }
 
 void AppCastingMOOSApp::OnConfigWarning(const std::string& warning) {
@@ -86,7 +90,7 @@ bool AppCastingMOOSApp::Iterate() {
     double freq = GetAppFreq();
     if (freq > 0 && last_iterate_start_ > 0)
       Notify(IterVarPrefix() + "_ITER_GAP", (iterate_start_ - last_iterate_start_) * freq);
-    if (!pid_posted_) pid_posted_ = Notify(IterVarPrefix() + "_PID", double(getpid()));
+    if (post_pid_ && !pid_posted_) pid_posted_ = Notify(IterVarPrefix() + "_PID", double(getpid()));
   }
   last_iterate_start_ = iterate_start_;
   return true;

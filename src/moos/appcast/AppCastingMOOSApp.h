@@ -5,7 +5,8 @@
 //
 // It answers APPCAST_REQ, posts APPCAST on demand, prints the same report on the terminal
 // (unless TERM_REPORTING = false or stdout is not a terminal), at most once per
-// term_report_interval real seconds, and posts <APP>_ITER_GAP, <APP>_ITER_LEN and <APP>_PID.
+// term_report_interval real seconds, and posts <APP>_ITER_GAP and <APP>_ITER_LEN
+// (<APP>_PID too for apps that ask for it with PostPidOnConnect()).
 // Unknown or bad configuration lines become configuration warnings in the appcast.
 #pragma once
 
@@ -43,6 +44,10 @@ class AppCastingMOOSApp : public CMOOSApp {
   void reportRunWarning(const std::string& text);
   void retractRunWarning(const std::string& text);
 
+  // Post <APP>_PID once per connection. The original's framework does not; some of its
+  // apps do (pHelmIvP, pNodeReporter), and tools such as uMemWatch read it.
+  void PostPidOnConnect();
+
   const AppCast& GetAppCast() const { return m_ac; }
   // Builds the appcast as PostReport does (buildReport() included); nothing if
   // buildReport() declined.
@@ -72,6 +77,9 @@ class AppCastingMOOSApp : public CMOOSApp {
   double last_report_real_time_ = -1;
   double iterate_start_ = 0;
   double last_iterate_start_ = 0;
-  int startup_casts_ = 3;  // first appcasts are published unasked so viewers find the app
+  // The first appcast is published unasked so viewers find the app; the original's logs
+  // show exactly one such appcast per app (iteration 1).
+  int startup_casts_ = 1;
+  bool post_pid_ = false;
   bool pid_posted_ = false;
 };

@@ -13,3 +13,6 @@ moos_unit_test(test_appcast_request SOURCES test_appcast_request.cpp LIBS moos_a
                LABELS "unit;moosapp")
 moos_unit_test(test_appcasting_app SOURCES test_appcasting_app.cpp LIBS moos_appcast
                LABELS "unit;moosapp")
+# The original's APPCAST values (../shared samples and fixture logs) through our codec.
+moos_unit_test(test_appcast_originals SOURCES test_appcast_originals.cpp
+               LIBS moos_appcast Boost::iostreams NEEDS_SHARED LABELS "unit;moosapp")

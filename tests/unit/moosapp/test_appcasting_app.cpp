@@ -1,4 +1,6 @@
 #define BOOST_TEST_MODULE appcasting_app
+#include <unistd.h>
+
 #include <boost/test/unit_test.hpp>
 
 #include "AppCastingMOOSApp.h"
@@ -71,10 +73,12 @@ BOOST_AUTO_TEST_CASE(appcast_published_only_on_request) {
   comms.Connect();
   app.Step();
   BOOST_CHECK(comms.Subscriptions().has("APPCAST_REQ"));
-  // The first appcasts go out unasked, so viewers discover the app.
-  BOOST_CHECK_EQUAL(casts(comms).size(), 1u);
-  runStartupCasts(app, comms);
-  app.Step();
+  // The first appcast goes out unasked, so viewers discover the app; only that one, as
+  // the original's logs show.
+  BOOST_REQUIRE_EQUAL(casts(comms).size(), 1u);
+  BOOST_CHECK_EQUAL(casts(comms)[0].getIteration(), 1u);
+  comms.ClearPosted();
+  for (int i = 0; i < 6; ++i) app.Step();
   BOOST_CHECK(casts(comms).empty());
 
   comms.Deliver("APPCAST_REQ",
@@ -129,10 +133,21 @@ BOOST_AUTO_TEST_CASE(iteration_variables_and_pid) {
   comms.Connect();
   app.Step();
   app.Step();
-  BOOST_CHECK_EQUAL(comms.PostedTo("PCAST_PID").size(), 1u);
   BOOST_CHECK_EQUAL(comms.PostedTo("PCAST_ITER_GAP").size(), 1u);  // not on the first one
   BOOST_CHECK_EQUAL(comms.PostedTo("PCAST_ITER_LEN").size(), 2u);
   BOOST_CHECK_GE(comms.PostedTo("PCAST_ITER_LEN")[0].GetDouble(), 0);
+  // Like the original's framework, no <APP>_PID unless the app asks for it.
+  BOOST_CHECK(comms.PostedTo("PCAST_PID").empty());
+
+  CastApp with_pid;
+  with_pid.PostPidOnConnect();
+  InProcessComms comms2("pCast", "alpha");
+  BOOST_REQUIRE(with_pid.StartUp("pCast", MissionFile::fromString(kMission, "c.moos"), comms2));
+  comms2.Connect();
+  with_pid.Step();
+  with_pid.Step();
+  BOOST_REQUIRE_EQUAL(comms2.PostedTo("PCAST_PID").size(), 1u);
+  BOOST_CHECK_EQUAL(comms2.PostedTo("PCAST_PID")[0].GetDouble(), double(getpid()));
 }
 
 BOOST_AUTO_TEST_CASE(events_and_unhandled_lines) {
