@@ -242,6 +242,32 @@ BOOST_AUTO_TEST_CASE(wildcard_register_sends_existing_in_name_order_and_unregist
   BOOST_TEST(f.take(sub).empty());
 }
 
+// What the original does (spec §7.3, §7.5, vectors 03 and 07): a wildcard registration
+// subscribes every existing match and sends its current value with the stamp it was
+// posted with; a later REGISTER of one of them sends it again, old stamp and all. The
+// original's pLogger registers each variable by name and re-registers them all when a new
+// one appears, which is why its logs repeat old values (../shared/fixtures/logs/README.md).
+BOOST_AUTO_TEST_CASE(wildcard_and_later_register_both_send_the_old_value_with_its_stamp) {
+  Fixture f;
+  auto sub = f.connect("sub"), a = f.connect("a");
+  const double posted_at = f.clock;
+  f.send(a, {f.notify("a", "OLD", 7.0)});
+  f.clock += 30;
+  f.send(sub, {f.wild(MOOS_WILDCARD_REGISTER, "sub", "*", "*")});
+  auto first = f.takeKey(sub, "OLD");
+  BOOST_REQUIRE_EQUAL(first.size(), 1u);
+  BOOST_TEST(first[0].GetTime() == posted_at);
+  BOOST_TEST(first[0].GetMsgID() == MOOS_ID_LIBRARY);
+  BOOST_TEST(first[0].GetDouble() == 7.0);
+  f.clock += 30;
+  f.send(sub, {f.reg("sub", "OLD")});
+  auto again = f.takeKey(sub, "OLD");
+  BOOST_REQUIRE_EQUAL(again.size(), 1u);
+  BOOST_TEST(again[0].GetTime() == posted_at);
+  f.send(a, {f.notify("a", "OLD", 8.0)});  // subscribed both ways, delivered once
+  BOOST_TEST(f.takeKey(sub, "OLD").size() == 1u);
+}
+
 BOOST_AUTO_TEST_CASE(wildcard_interval) {
   Fixture f;
   auto sub = f.connect("sub"), a = f.connect("a");
