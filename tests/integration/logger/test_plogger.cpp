@@ -309,6 +309,44 @@ BOOST_AUTO_TEST_CASE(known_stream_is_logged_exactly) {
   check(excluded, xs);
 }
 
+// A value posted before pLogger started reaches it with its old stamp when pLogger
+// subscribes (the MOOSDB sends current values on registration, as the original does), and
+// is logged at its negative time: the original's logs hold such lines too (the first line
+// of ../shared/fixtures/logs/alpha_warp10/alpha_warp10.alog is "-1.11114 APPCAST uQueryDB",
+// s3_charlie's log has a hundred of them), and its tools read them (alogrm keeps that line).
+BOOST_AUTO_TEST_CASE(value_from_before_the_log_start_is_logged_at_its_negative_time) {
+  TempDir dir;
+  MOOSDBProcess db;
+  WireTestClient early(db.port());
+  BOOST_REQUIRE(early.handshake("uEarly").GetMsgType() == MOOS_WELCOME);
+  CMOOSMsg old = early.makeNotify("EARLY_NOTE", std::string("posted before pLogger"));
+  old.m_dfTime -= 5;  // as if posted five seconds before pLogger started
+  early.send({old});
+  barrier(early);
+
+  writeFile(dir.path / "m.moos", "ServerPort = " + std::to_string(db.port()) +
+                                     "\nProcessConfig = pLogger\n{\n  File = LOG_EARLY\n"
+                                     "  FileTimeStamp = false\n  WildCardLogging = true\n}\n");
+  Logger logger(dir, (dir.path / "m.moos").string());
+  BOOST_REQUIRE_MESSAGE(waitUntilLogging(early, dir.path, "LOG_EARLY"), logger.process->output());
+  const int status = logger.process->stop(SIGTERM, 15);
+  BOOST_TEST(WIFEXITED(status));
+
+  const std::string alog = readFile(dir.path / "LOG_EARLY" / "LOG_EARLY.alog");
+  const double start = logStart(alog);
+  std::vector<std::string> found;
+  for (const std::string& l : lines(alog))
+    if (l.find(" EARLY_NOTE ") != std::string::npos) found.push_back(l);
+  BOOST_REQUIRE_EQUAL(found.size(), 1u);
+  const Entry e = parseEntry(found[0]);
+  BOOST_TEST(e.src == "uEarly");
+  BOOST_TEST(e.value == "posted before pLogger");
+  BOOST_TEST(std::fabs(e.time - (old.GetTime() - start)) < 2e-5);
+  BOOST_TEST(e.time < -4.9);
+  BOOST_TEST(std::regex_search(found[0], std::regex(R"(^-\d+\.\d{5} +EARLY_NOTE +uEarly )")),
+             found[0]);
+}
+
 BOOST_AUTO_TEST_CASE(sigint_also_loses_nothing) {
   TempDir dir;
   MOOSDBProcess db;
