@@ -1,15 +1,60 @@
-# moos_unit_test(<name> SOURCES <files...> LIBS <targets...> [LABELS <labels...>])
-# One Boost.Test executable per call, registered with CTest under its own name.
-function(moos_unit_test name)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS;ENV" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} Boost::unit_test_framework project_warnings)
-  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK)
-  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  add_test(NAME ${name} COMMAND ${name} --color_output=no --log_level=warning)
+# How tests are registered with CTest. Every test gets the same environment
+# (MOOSIVP_BIN, MOOSIVP_SOURCE, MOOSIVP_SHARED), so a test finds the programs it runs, the
+# project's own files and the shared fixtures the same way wherever it was built.
+#
+# MOOSIVP_SHARED_DIR is the folder of specs and real files of the original system that sits
+# beside a checkout in CI (../shared). A clone without it still builds and tests: every test
+# registered with NEEDS_SHARED then exits with SKIP_RETURN_CODE and says which folder is missing.
+set(MOOSIVP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
+    "Shared specs and fixtures of the original system (optional; tests that read it skip without it)")
+set(MOOSIVP_TEST_ENV
+    "MOOSIVP_BIN=${CMAKE_BINARY_DIR}/bin;MOOSIVP_SOURCE=${CMAKE_SOURCE_DIR};MOOSIVP_SHARED=${MOOSIVP_SHARED_DIR}")
+set(MOOSIVP_SKIP_RETURN_CODE 77)
+
+# Boost.Test, linked dynamically, for every test executable.
+add_library(moos_boost_test INTERFACE)
+target_link_libraries(moos_boost_test INTERFACE Boost::unit_test_framework)
+target_compile_definitions(moos_boost_test INTERFACE BOOST_TEST_DYN_LINK)
+
+# moos_add_test(<name> COMMAND <target-or-program> [args...] [NEEDS_SHARED]
+#               [TIMEOUT <s>] [LABELS <labels...>] [ENV <VAR=value...>])
+function(moos_add_test name)
+  cmake_parse_arguments(T "NEEDS_SHARED" "TIMEOUT" "COMMAND;LABELS;ENV" ${ARGN})
+  list(POP_FRONT T_COMMAND program)
+  if(TARGET ${program})
+    set(program $<TARGET_FILE:${program}>)
+  endif()
+  if(T_NEEDS_SHARED)
+    add_test(NAME ${name} COMMAND ${CMAKE_SOURCE_DIR}/cmake/needs-shared.sh
+             ${MOOSIVP_SHARED_DIR} ${program} ${T_COMMAND})
+  else()
+    add_test(NAME ${name} COMMAND ${program} ${T_COMMAND})
+  endif()
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
   set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}"
-    ENVIRONMENT "MOOSIVP_BIN=${CMAKE_BINARY_DIR}/bin;MOOSIVP_SOURCE=${CMAKE_SOURCE_DIR};MOOSIVP_SHARED=${CMAKE_SOURCE_DIR}/../shared;${T_ENV}")
+    SKIP_RETURN_CODE ${MOOSIVP_SKIP_RETURN_CODE} ENVIRONMENT "${MOOSIVP_TEST_ENV};${T_ENV}")
+endfunction()
+
+# moos_unit_test(<name> SOURCES <files...> LIBS <targets...> [NEEDS_SHARED]
+#                [TIMEOUT <s>] [LABELS <labels...>] [ENV <VAR=value...>])
+# One Boost.Test executable per call, registered with CTest under its own name. A test
+# executable that reads ../shared holds only cases that do (NEEDS_SHARED), so a clone without
+# the folder still runs every other case.
+function(moos_unit_test name)
+  cmake_parse_arguments(T "NEEDS_SHARED" "TIMEOUT" "SOURCES;LIBS;LABELS;ENV" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} moos_boost_test project_warnings)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  set(shared_flag)
+  if(T_NEEDS_SHARED)
+    set(shared_flag NEEDS_SHARED)
+  endif()
+  set(timeout_arg)
+  if(T_TIMEOUT)
+    set(timeout_arg TIMEOUT ${T_TIMEOUT})
+  endif()
+  moos_add_test(${name} COMMAND ${name} --color_output=no --log_level=warning ${shared_flag}
+                ${timeout_arg} LABELS ${T_LABELS} ENV ${T_ENV})
 endfunction()

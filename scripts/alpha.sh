@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The Alpha mission (guide ch. 3), headless, at MOOSTimeWarp 20: installs what is missing
-# and builds (scripts/setup.sh), runs missions/s1_alpha in a temporary folder on a free port,
+# and builds only what the mission runs (scripts/setup.sh alpha), runs missions/s1_alpha in a temporary folder on a free port,
 # then reads the .alog with aloggrep and prints the grade pMissionEval gave, each waypoint
 # hit (the point, where the vehicle was, how far) and the arrival home.
 # Exit status 0 on PASS. Usage: scripts/alpha.sh [WARP]  (default 20)
@@ -11,7 +11,7 @@ warp=${1:-20}
 setup_log=$(mktemp)
 if [ -n "${ALPHA_SKIP_SETUP:-}" ]; then
   :  # ALPHA_SKIP_SETUP=1: use the build as it is
-elif ! scripts/setup.sh >"$setup_log" 2>&1; then
+elif ! scripts/setup.sh alpha >"$setup_log" 2>&1; then
   tail -40 "$setup_log"; echo "alpha: set-up failed (full log: $setup_log)"; exit 1
 fi
 rm -f "$setup_log"

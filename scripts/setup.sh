@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # One-time and every-time set-up: installs the Debian packages the project needs when any is
-# missing (as root, with apt-get), then configures and builds everything into build/.
+# missing (as root, with apt-get), then configures and builds into build/.
+# Usage: scripts/setup.sh [TARGET...]   (default: everything; `alpha` is what the Alpha
+# mission runs, see missions/CMakeLists.txt)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -24,4 +26,4 @@ fi
 
 build_type=${BUILD_TYPE:-Release}
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$build_type" >/dev/null
-cmake --build build -j"$(nproc)"
+cmake --build build -j"$(nproc)" ${1:+--target "$@"}

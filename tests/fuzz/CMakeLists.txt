@@ -20,7 +20,7 @@ set(FUZZ_LIB_SOURCES
 set(FUZZ_CORPUS ${CMAKE_CURRENT_BINARY_DIR}/seed_corpus)
 add_custom_command(OUTPUT ${FUZZ_CORPUS}/seed0000
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_seed_corpus.py
-          ${CMAKE_SOURCE_DIR}/../shared/spec/moos-wire-vectors ${FUZZ_CORPUS}
+          ${MOOSIVP_SHARED_DIR}/spec/moos-wire-vectors ${FUZZ_CORPUS}
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_seed_corpus.py
   COMMENT "Seed corpus from the wire vectors")
 

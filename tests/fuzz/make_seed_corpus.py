@@ -2,12 +2,20 @@
 """Writes every packet of the golden wire vectors as one seed file, for the fuzz targets.
 
 usage: make_seed_corpus.py <vector dir> <corpus dir>
+
+The vectors live in the shared folder beside the checkout, which a clone on its own lacks:
+then the corpus holds one empty seed and the fuzzers start from nothing (slower to reach
+deep paths in their short CTest runs, but still fuzzing).
 """
 import os
 import sys
 
 src, dst = sys.argv[1], sys.argv[2]
 os.makedirs(dst, exist_ok=True)
+if not os.path.isdir(src):
+    open(os.path.join(dst, "seed0000"), "wb").close()
+    print("no wire vectors at %s: the fuzzers start from an empty seed" % src)
+    sys.exit(0)
 n = 0
 for name in sorted(os.listdir(src)):
     if not name.endswith(".hex"):

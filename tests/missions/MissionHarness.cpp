@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <cstdlib>
@@ -84,8 +85,8 @@ std::string copyFixtureMission(const std::string& mission, const std::string& di
     while (std::getline(in, line)) {
       bool drop = false;
       for (const std::string& program : left_out)
-        drop = drop || (line.find("Run") != std::string::npos &&
-                        line.find(program) != std::string::npos);
+        drop = drop ||
+               (line.find("Run") != std::string::npos && line.find(program) != std::string::npos);
       if (!drop) out << line << "\n";
     }
   }
@@ -98,10 +99,9 @@ std::unique_ptr<TestProcess> startAntler(const std::string& dir, const std::stri
                                          const std::string& community) {
   return std::make_unique<TestProcess>(
       "/bin/sh", std::vector<std::string>{
-                     "-c", "cd '" + dir + "' && exec '" + moos::test::binaryPath("pAntler") +
-                               "' " + moos_file + " --MOOSTimeWarp=" + warp +
-                               " --ServerPort=" + std::to_string(port) +
-                               " --Community=" + community});
+                     "-c", "cd '" + dir + "' && exec '" + moos::test::binaryPath("pAntler") + "' " +
+                               moos_file + " --MOOSTimeWarp=" + warp + " --ServerPort=" +
+                               std::to_string(port) + " --Community=" + community});
 }
 
 std::unique_ptr<WireTestClient> connectTo(int port, const std::string& name) {
@@ -183,6 +183,35 @@ std::vector<LogEntry> readLog(const std::string& alog, const std::vector<std::st
 
 double dist(Point a, Point b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
+Point parsePoint(const std::string& s) {
+  Point p;
+  const auto comma = s.find(',');
+  BOOST_REQUIRE_MESSAGE(comma != std::string::npos, "not a point: " << s);
+  p.x = std::stod(s.substr(0, comma));
+  p.y = std::stod(s.substr(comma + 1));
+  return p;
+}
+
+std::string launchScript(const std::string& mission) {
+  return sourceDir() + "/missions/" + mission + "/launch.sh";
+}
+
+std::string runLaunch(const std::string& mission, const std::string& dir, const std::string& warp,
+                      double timeout_s, const std::vector<std::string>& extra) {
+  std::vector<std::string> args{launchScript(mission), warp, "--nogui", "--dir=" + dir};
+  args.insert(args.end(), extra.begin(), extra.end());
+  TestProcess launch("/bin/bash", args);
+  StopGuard guard{launch};
+  auto status = launch.waitExit(timeout_s);
+  BOOST_REQUIRE_MESSAGE(status.has_value(), mission << "/launch.sh " << warp << " did not end in "
+                                                    << timeout_s << " s");
+  const std::string out = launch.output();
+  BOOST_TEST_MESSAGE(out);
+  BOOST_CHECK_MESSAGE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0,
+                      mission << "/launch.sh " << warp << ": " << out << launch.errorOutput());
+  return out;
+}
+
 std::vector<Point> track(const std::vector<LogEntry>& log) {
   std::vector<Point> out;
   bool have_x = false;
@@ -198,6 +227,54 @@ std::vector<Point> track(const std::vector<LogEntry>& log) {
   return out;
 }
 
+const std::vector<std::string> kGradedRunVars = {
+    "WPT_HIT",        "WPT_HIT_POS", "RETURN_HOME_POS", "IVPHELM_STATE",
+    "MISSION_RESULT", "BHV_ERROR",   "RETURN",          "DEPLOY"};
+
+void checkGradedRun(const std::vector<LogEntry>& log, const std::vector<std::string>& expected,
+                    size_t expected_homecomings) {
+  std::vector<std::string> hits;
+  std::string last_hit;
+  size_t homecomings = 0;
+  std::vector<double> home_times;
+  for (const LogEntry& e : log)
+    if (e.var == "RETURN_HOME_POS") home_times.push_back(e.time);
+  std::string helm_state, result;
+  for (const LogEntry& e : log) {
+    if (e.var == "WPT_HIT") {
+      last_hit = e.val;
+      hits.push_back(e.val);
+    } else if (e.var == "WPT_HIT_POS") {
+      BOOST_REQUIRE(!last_hit.empty());
+      const double d = dist(parsePoint(last_hit), parsePoint(e.val));
+      BOOST_TEST_MESSAGE("hit " << hits.size() << ": " << last_hit << " at " << e.val);
+      BOOST_CHECK_MESSAGE(d <= 10.0 + 1e-6, "hit " << hits.size() << " (" << last_hit << ") " << d
+                                                   << " m away (slip radius 10)");
+    } else if (e.var == "RETURN_HOME_POS") {
+      ++homecomings;
+      const double d = dist(Point{0, 0}, parsePoint(e.val));
+      BOOST_CHECK_MESSAGE(d <= 8.0 + 1e-6, "home at " << e.val << ", " << d << " m from (0,0)");
+    } else if (e.var == "IVPHELM_STATE") {
+      helm_state = e.val;
+    } else if (e.var == "MISSION_RESULT") {
+      result = e.val;
+    } else if (e.var == "BHV_ERROR") {
+      // In the iteration where the return completes, a mission whose depth behaviors run in
+      // every mode decides depth alone (the completed waypoint posts no function), and the
+      // helm reports the missing course and speed, as the original does (guide 18.7).
+      const bool completion_artifact =
+          e.val.rfind("MissingDecVars", 0) == 0 &&
+          std::any_of(home_times.begin(), home_times.end(),
+                      [&](double t) { return std::fabs(e.time - t) < 0.5; });
+      if (!completion_artifact) BOOST_ERROR("BHV_ERROR: " << e.val);
+    }
+  }
+  BOOST_TEST(hits == expected, boost::test_tools::per_element());
+  BOOST_TEST(homecomings == expected_homecomings);
+  BOOST_TEST(helm_state == "DRIVE");
+  BOOST_TEST(result == "pass");
+}
+
 void noBehaviorErrors(const std::vector<LogEntry>& log, double until) {
   for (const LogEntry& e : log)
     if (e.var == "BHV_ERROR" && e.time < until) BOOST_ERROR("BHV_ERROR: " << e.val);
@@ -206,25 +283,28 @@ void noBehaviorErrors(const std::vector<LogEntry>& log, double until) {
 FixtureRun::FixtureRun(const std::string& mission, const std::string& warp)
     : moos_file(copyFixtureMission(mission, dir.path, {"pMarineViewer"})),
       port(freePort()),
-      antler(startAntler(dir.path, moos_file, warp, port,
-                         mission + "_" + std::to_string(getpid()))),
+      antler(
+          startAntler(dir.path, moos_file, warp, port, mission + "_" + std::to_string(getpid()))),
       guard{*antler},
       op(connectTo(port, "fixture_test_operator")) {}
 
 void FixtureRun::deploy() {
   op->registerVar("IVPHELM_STATE");
-  BOOST_REQUIRE_MESSAGE(waitFor(*op, [](const CMOOSMsg& m) {
-    return m.GetKey() == "IVPHELM_STATE" && m.GetString() == "PARK";
-  }, 30), "the helm never reported PARK");
+  BOOST_REQUIRE_MESSAGE(waitFor(
+                            *op,
+                            [](const CMOOSMsg& m) {
+                              return m.GetKey() == "IVPHELM_STATE" && m.GetString() == "PARK";
+                            },
+                            30),
+                        "the helm never reported PARK");
   poke(launched(), {"DEPLOY=true", "MOOS_MANUAL_OVERRIDE=false", "RETURN=false"});
 }
 
-bool FixtureRun::waitForValue(const std::string& var, const std::string& value,
-                              double timeout_s) {
+bool FixtureRun::waitForValue(const std::string& var, const std::string& value, double timeout_s) {
   op->registerVar(var);
-  return waitFor(*op, [&](const CMOOSMsg& m) {
-    return m.GetKey() == var && m.GetAsString() == value;
-  }, timeout_s);
+  return waitFor(
+      *op, [&](const CMOOSMsg& m) { return m.GetKey() == var && m.GetAsString() == value; },
+      timeout_s);
 }
 
 std::vector<LogEntry> FixtureRun::finish(const std::vector<std::string>& vars) {

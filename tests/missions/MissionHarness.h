@@ -15,8 +15,8 @@
 
 namespace mission_test {
 
-std::string env(const char* name);  // "" when unset
-std::string sourceDir();           // $MOOSIVP_SOURCE
+std::string env(const char* name);                   // "" when unset
+std::string sourceDir();                             // $MOOSIVP_SOURCE
 std::string fixtureDir(const std::string& mission);  // $MOOSIVP_SHARED/fixtures/missions/<m>
 
 // A fresh folder under the system's temporary directory, removed at the end of the test
@@ -55,6 +55,13 @@ std::unique_ptr<moos::test::WireTestClient> connectTo(int port, const std::strin
 // runs out; true if it held.
 bool waitFor(moos::test::WireTestClient& c, const std::function<bool(const CMOOSMsg&)>& done,
              double timeout_s);
+// One of our missions, missions/<mission>/launch.sh WARP --nogui --dir=DIR [extra...], run
+// to its end (the grade): the test fails unless it exits 0 (pass) within `timeout_s`.
+// Returns what it printed.
+std::string runLaunch(const std::string& mission, const std::string& dir, const std::string& warp,
+                      double timeout_s, const std::vector<std::string>& extra = {});
+std::string launchScript(const std::string& mission);  // $MOOSIVP_SOURCE/missions/<m>/launch.sh
+
 // Pokes through uPokeDB with the mission file, as a user would: its time stamps follow the
 // mission's warp (a client stamping unwarped time would be ignored as stale).
 void poke(const std::string& mission_file, const std::vector<std::string>& pairs);
@@ -72,8 +79,16 @@ struct Point {
   double x = 0, y = 0;
 };
 double dist(Point a, Point b);
+Point parsePoint(const std::string& s);  // "x,y"; fails the test on anything else
 // The vehicle's track from the log's NAV_X/NAV_Y pairs.
 std::vector<Point> track(const std::vector<LogEntry>& log);
+// The grading flags of our missions (missions/*.bhv): WPT_HIT (the point) then, where the
+// mission posts it, WPT_HIT_POS (the vehicle) per arrival, RETURN_HOME_POS per arrival home.
+// Checks the arrivals' order, each within the slip radius (10 m), home within 8 m of (0,0),
+// the helm in DRIVE, pMissionEval's pass and no BHV_ERROR.
+extern const std::vector<std::string> kGradedRunVars;
+void checkGradedRun(const std::vector<LogEntry>& log, const std::vector<std::string>& expected,
+                    size_t expected_homecomings);
 // Fails the test for each BHV_ERROR in the log before `until` (log time).
 void noBehaviorErrors(const std::vector<LogEntry>& log, double until = 1e300);
 

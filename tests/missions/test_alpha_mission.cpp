@@ -6,12 +6,11 @@
 // radius, the vehicle back home within the return behavior's radius, the helm in DRIVE and
 // no BHV_ERROR.
 #define BOOST_TEST_MODULE alpha_mission
-#include <boost/test/unit_test.hpp>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -32,17 +31,7 @@ using namespace mission_test;
 
 namespace {
 
-Point parsePoint(const std::string& s) {
-  Point p;
-  const auto comma = s.find(',');
-  BOOST_REQUIRE_MESSAGE(comma != std::string::npos, "not a point: " << s);
-  p.x = std::stod(s.substr(0, comma));
-  p.y = std::stod(s.substr(comma + 1));
-  return p;
-}
-
-const std::vector<std::string> kSurvey = {"60,-40", "60,-160", "150,-160", "180,-100",
-                                          "150,-40"};
+const std::vector<std::string> kSurvey = {"60,-40", "60,-160", "150,-160", "180,-100", "150,-40"};
 
 std::vector<std::string> twice(const std::vector<std::string>& pts) {
   std::vector<std::string> v = pts;
@@ -50,74 +39,15 @@ std::vector<std::string> twice(const std::vector<std::string>& pts) {
   return v;
 }
 
-// Our mission: WPT_HIT (the point) then WPT_HIT_POS (the vehicle) per arrival;
-// RETURN_HOME_POS per arrival home. Checks the order, the radii, home, DRIVE, no error.
-void checkOurMission(const std::vector<LogEntry>& log, const std::vector<std::string>& expected,
-                     size_t expected_homecomings) {
-  std::vector<std::string> hits;
-  std::string last_hit;
-  size_t homecomings = 0;
-  std::string helm_state, result;
-  for (const LogEntry& e : log) {
-    if (e.var == "WPT_HIT") {
-      last_hit = e.val;
-      hits.push_back(e.val);
-    } else if (e.var == "WPT_HIT_POS") {
-      BOOST_REQUIRE(!last_hit.empty());
-      const double d = dist(parsePoint(last_hit), parsePoint(e.val));
-      BOOST_TEST_MESSAGE("hit " << hits.size() << ": " << last_hit << " at " << e.val);
-      BOOST_CHECK_MESSAGE(d <= 10.0 + 1e-6, "hit " << hits.size() << " (" << last_hit
-                                                  << ") " << d << " m away (slip radius 10)");
-    } else if (e.var == "RETURN_HOME_POS") {
-      ++homecomings;
-      const double d = dist(Point{0, 0}, parsePoint(e.val));
-      BOOST_CHECK_MESSAGE(d <= 8.0 + 1e-6, "home at " << e.val << ", " << d << " m from (0,0)");
-    } else if (e.var == "IVPHELM_STATE") {
-      helm_state = e.val;
-    } else if (e.var == "MISSION_RESULT") {
-      result = e.val;
-    } else if (e.var == "BHV_ERROR") {
-      BOOST_ERROR("BHV_ERROR: " << e.val);
-    }
-  }
-  BOOST_TEST(hits == expected, boost::test_tools::per_element());
-  BOOST_TEST(homecomings == expected_homecomings);
-  BOOST_TEST(helm_state == "DRIVE");
-  BOOST_TEST(result == "pass");
-}
-
-const std::vector<std::string> kOurVars = {"WPT_HIT",       "WPT_HIT_POS",    "RETURN_HOME_POS",
-                                           "IVPHELM_STATE", "MISSION_RESULT", "BHV_ERROR",
-                                           "RETURN",        "DEPLOY"};
-
-std::string launchScript() { return sourceDir() + "/missions/s1_alpha/launch.sh"; }
-
-// Runs launch.sh WARP in `dir` to its end; returns its output.
-std::string runLaunch(const std::string& dir, const std::string& warp, double timeout_s,
-                      const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> args{launchScript(), warp, "--nogui", "--dir=" + dir};
-  args.insert(args.end(), extra.begin(), extra.end());
-  TestProcess launch("/bin/bash", args);
-  StopGuard guard{launch};
-  auto status = launch.waitExit(timeout_s);
-  BOOST_REQUIRE_MESSAGE(status.has_value(), "launch.sh " << warp << " did not end in "
-                                                         << timeout_s << " s");
-  const std::string out = launch.output();
-  BOOST_TEST_MESSAGE(out);
-  BOOST_CHECK_MESSAGE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0,
-                      "launch.sh " << warp << ": " << out << launch.errorOutput());
-  return out;
-}
-
 void runOurAlpha(const std::string& warp, double timeout_s) {
   TempDir dir;
   const double start = MOOSLocalTime();
-  runLaunch(dir.path, warp, timeout_s);
+  runLaunch("s1_alpha", dir.path, warp, timeout_s);
   BOOST_TEST_MESSAGE("warp " << warp << ": " << MOOSLocalTime() - start << " s wall");
   const std::string alog = findAlog(dir.path);
   BOOST_REQUIRE_MESSAGE(!alog.empty(), "no .alog in " << dir.path);
   BOOST_TEST(slurp(dir.path + "/results.txt").find("grade=pass") != std::string::npos);
-  checkOurMission(readLog(alog, kOurVars), twice(kSurvey), 1);
+  checkGradedRun(readLog(alog, kGradedRunVars), twice(kSurvey), 1);
 }
 
 int portOf(const std::string& launch_output) {
@@ -138,11 +68,11 @@ BOOST_AUTO_TEST_CASE(alpha_warp100) { runOurAlpha("100", 120); }
 BOOST_AUTO_TEST_CASE(alpha_warp1_short) {
   TempDir dir;
   const std::string short_dir = sourceDir() + "/tests/missions/alpha_short";
-  runLaunch(dir.path, "1", 400,
+  runLaunch("s1_alpha", dir.path, "1", 400,
             {"--moos=" + short_dir + "/alpha.moos", "--bhv=" + short_dir + "/alpha.bhv"});
   const std::string alog = findAlog(dir.path);
   BOOST_REQUIRE_MESSAGE(!alog.empty(), "no .alog in " << dir.path);
-  checkOurMission(readLog(alog, kOurVars), {kSurvey[0], kSurvey[1]}, 1);
+  checkGradedRun(readLog(alog, kGradedRunVars), {kSurvey[0], kSurvey[1]}, 1);
 }
 
 // RETURN poked after the second waypoint: the vehicle goes home at once (no further
@@ -150,7 +80,7 @@ BOOST_AUTO_TEST_CASE(alpha_warp1_short) {
 // completes and brings the vehicle home a second time.
 BOOST_AUTO_TEST_CASE(alpha_return_mid_survey) {
   TempDir dir;
-  TestProcess launch("/bin/bash", {launchScript(), "20", "--nogui", "--dir=" + dir.path,
+  TestProcess launch("/bin/bash", {launchScript("s1_alpha"), "20", "--nogui", "--dir=" + dir.path,
                                    "--max_time=1500"});
   StopGuard guard{launch};
   BOOST_REQUIRE(launch.waitForOutput("port=", 10));
@@ -158,13 +88,21 @@ BOOST_AUTO_TEST_CASE(alpha_return_mid_survey) {
   auto c = connectTo(port, "alpha_test_commander");
   c->registerVar("WPT_INDEX");
   c->registerVar("ARRIVED_HOME");
-  BOOST_REQUIRE_MESSAGE(waitFor(*c, [](const CMOOSMsg& m) {
-    return m.GetKey() == "WPT_INDEX" && m.IsDouble() && m.GetDouble() == 2;
-  }, 120), "the survey never reached its third leg");
+  BOOST_REQUIRE_MESSAGE(waitFor(
+                            *c,
+                            [](const CMOOSMsg& m) {
+                              return m.GetKey() == "WPT_INDEX" && m.IsDouble() &&
+                                     m.GetDouble() == 2;
+                            },
+                            120),
+                        "the survey never reached its third leg");
   poke(dir.path + "/alpha.moos", {"RETURN=true"});
-  BOOST_REQUIRE_MESSAGE(waitFor(*c, [](const CMOOSMsg& m) {
-    return m.GetKey() == "ARRIVED_HOME" && m.GetString() == "true";
-  }, 120), "the vehicle did not come home after RETURN");
+  BOOST_REQUIRE_MESSAGE(
+      waitFor(
+          *c,
+          [](const CMOOSMsg& m) { return m.GetKey() == "ARRIVED_HOME" && m.GetString() == "true"; },
+          120),
+      "the vehicle did not come home after RETURN");
   // The grade waits for the next arrival home; DEPLOY again resumes.
   poke(dir.path + "/alpha.moos", {"ARRIVED_HOME=false", "DEPLOY=true"});
   c.reset();
@@ -174,8 +112,8 @@ BOOST_AUTO_TEST_CASE(alpha_return_mid_survey) {
 
   const std::string alog = findAlog(dir.path);
   BOOST_REQUIRE(!alog.empty());
-  const auto log = readLog(alog, kOurVars);
-  checkOurMission(log, twice(kSurvey), 2);
+  const auto log = readLog(alog, kGradedRunVars);
+  checkGradedRun(log, twice(kSurvey), 2);
   // Between the RETURN poke and the first arrival home: no waypoint of the survey.
   bool returning = false, home = false;
   size_t hits_before = 0;
@@ -210,8 +148,10 @@ BOOST_AUTO_TEST_CASE(alpha_fixture_files) {
   for (const LogEntry& e : log) {
     if (e.var == "MISSION") break;
     until_complete.push_back(e);
-    if (e.var == "PREV") reached.push_back(e.val);
-    else if (e.var == "IVPHELM_STATE") helm_state = e.val;
+    if (e.var == "PREV")
+      reached.push_back(e.val);
+    else if (e.var == "IVPHELM_STATE")
+      helm_state = e.val;
   }
   noBehaviorErrors(until_complete);
   const std::vector<Point> t = track(until_complete);

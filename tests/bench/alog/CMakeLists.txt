@@ -4,12 +4,10 @@ add_executable(bench_alog bench_alog.cpp)
 target_link_libraries(bench_alog PRIVATE alog project_warnings)
 add_custom_target(bench_alog_run
   COMMAND ${CMAKE_COMMAND} -E env MOOSIVP_BIN=${CMAKE_BINARY_DIR}/bin
-          MOOSIVP_SHARED=${CMAKE_SOURCE_DIR}/../shared $<TARGET_FILE:bench_alog>
+          MOOSIVP_SHARED=${MOOSIVP_SHARED_DIR} $<TARGET_FILE:bench_alog>
   DEPENDS bench_alog aloggrep alogscan alogclip
   USES_TERMINAL)
 
 # A 16 MB run keeps the benchmark itself working (label "bench", a few seconds).
-add_test(NAME bench_alog_smoke COMMAND bench_alog 16)
-set_tests_properties(bench_alog_smoke PROPERTIES LABELS bench TIMEOUT 120
-  ENVIRONMENT "MOOSIVP_BIN=${CMAKE_BINARY_DIR}/bin;MOOSIVP_SHARED=${CMAKE_SOURCE_DIR}/../shared")
+moos_add_test(bench_alog_smoke COMMAND bench_alog 16 NEEDS_SHARED LABELS bench TIMEOUT 120)
 add_dependencies(bench_alog aloggrep alogscan alogclip)

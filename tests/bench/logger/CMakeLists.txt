@@ -3,6 +3,4 @@ add_executable(plogger_bench plogger_bench.cpp)
 target_link_libraries(plogger_bench PRIVATE moos_test_support moos_wire project_warnings)
 add_dependencies(plogger_bench MOOSDB pLogger)
 # A short run keeps the benchmark working; the figures come from a full 60 s run.
-add_test(NAME plogger_bench_quick COMMAND plogger_bench --quick)
-set_tests_properties(plogger_bench_quick PROPERTIES TIMEOUT 120 LABELS "bench;logger"
-                     ENVIRONMENT "MOOSIVP_BIN=${CMAKE_BINARY_DIR}/bin")
+moos_add_test(plogger_bench_quick COMMAND plogger_bench --quick TIMEOUT 120 LABELS bench logger)

@@ -96,22 +96,6 @@ BOOST_AUTO_TEST_CASE(a_pause_beyond_an_int_is_the_longest_int) {
   BOOST_CHECK_EQUAL(c->ms_between_launches, std::numeric_limits<int>::max());
 }
 
-BOOST_AUTO_TEST_CASE(real_fixture_mission) {
-  std::string error;
-  const char* shared = std::getenv("MOOSIVP_SHARED");
-  BOOST_REQUIRE(shared);
-  auto m = MissionFile::load(std::string(shared) + "/fixtures/missions/s1_alpha/alpha.moos", error);
-  BOOST_REQUIRE_MESSAGE(m, error);
-  std::optional<AntlerConfig> c = AntlerConfig::fromMission(*m);
-  BOOST_REQUIRE(c);
-  BOOST_CHECK(c->problems.empty());
-  BOOST_CHECK_EQUAL(c->ms_between_launches, 200);
-  BOOST_REQUIRE_EQUAL(c->launches.size(), 9u);
-  BOOST_CHECK_EQUAL(c->launches.front().run.program, "MOOSDB");
-  BOOST_CHECK_EQUAL(c->launches[5].run.program, "pMarineViewer");  // tab-separated in the file
-  BOOST_CHECK_EQUAL(c->launches.back().run.program, "pRealm");
-}
-
 // ANTLER blocks assembled at random from Run-line fragments parse without crashing.
 BOOST_AUTO_TEST_CASE(random_blocks_never_crash) {
   const std::vector<std::string> pieces = {"Run = ",      "pA",     "@",

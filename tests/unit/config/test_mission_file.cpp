@@ -1,6 +1,5 @@
 #define BOOST_TEST_MODULE mission_file
 #include <boost/test/unit_test.hpp>
-
 #include <cstdlib>
 
 #include "MissionFile.h"
@@ -43,13 +42,15 @@ BOOST_AUTO_TEST_CASE(worked_example_of_the_reference_reader) {
 BOOST_AUTO_TEST_CASE(comments_and_environment) {
   setenv("MOOSIVP_TEST_HOME", "/home/x", 1);
   MissionFile f = MissionFile::fromString(
-      "// whole line\nurl = http://x.org\nhome = ${MOOSIVP_TEST_HOME}/y\nmissing = ${NOPE_NOT_SET}\n",
+      "// whole line\nurl = http://x.org\nhome = ${MOOSIVP_TEST_HOME}/y\nmissing = "
+      "${NOPE_NOT_SET}\n",
       "c.moos");
   BOOST_CHECK_EQUAL(f.global("url").value(), "http:");
   BOOST_CHECK_EQUAL(f.global("home").value(), "/home/x/y");
   BOOST_CHECK_EQUAL(f.global("missing").value(), "NOPE_NOT_SET");
   BOOST_REQUIRE_EQUAL(f.problems().size(), 1u);
-  BOOST_CHECK_EQUAL(f.problems()[0], "c.moos:4: no define: or environment value for ${NOPE_NOT_SET}");
+  BOOST_CHECK_EQUAL(f.problems()[0],
+                    "c.moos:4: no define: or environment value for ${NOPE_NOT_SET}");
 }
 
 BOOST_AUTO_TEST_CASE(syntax_errors_name_file_and_line) {
@@ -63,10 +64,12 @@ BOOST_AUTO_TEST_CASE(syntax_errors_name_file_and_line) {
   BOOST_REQUIRE_EQUAL(f.problems().size(), 3u);
   BOOST_CHECK_EQUAL(f.problems()[0],
                     "bad.moos:2: expected '{' to open the ProcessConfig block of pA (line 1)");
-  BOOST_CHECK_EQUAL(f.problems()[1],
-                    "bad.moos:6: expected 'parameter = value' in the block of pB, got 'what is this'");
-  BOOST_CHECK_EQUAL(f.problems()[2],
-                    "bad.moos:8: the block of pC is not closed with '}' before the end of the file");
+  BOOST_CHECK_EQUAL(
+      f.problems()[1],
+      "bad.moos:6: expected 'parameter = value' in the block of pB, got 'what is this'");
+  BOOST_CHECK_EQUAL(
+      f.problems()[2],
+      "bad.moos:8: the block of pC is not closed with '}' before the end of the file");
 }
 
 BOOST_AUTO_TEST_CASE(first_block_wins_and_values_keep_equals) {
@@ -84,16 +87,20 @@ BOOST_AUTO_TEST_CASE(missing_file_is_an_error_not_a_crash) {
   BOOST_CHECK_EQUAL(error, "cannot open mission file /nonexistent/x.moos");
 }
 
-BOOST_AUTO_TEST_CASE(real_alpha_mission_reads) {
-  const char* shared = std::getenv("MOOSIVP_SHARED");
-  std::string error;
-  auto f = MissionFile::load(std::string(shared ? shared : "../shared") +
-                                 "/fixtures/missions/s1_alpha/alpha.moos",
-                             error);
-  BOOST_REQUIRE_MESSAGE(f, error);
-  BOOST_CHECK(f->hasBlock("ANTLER"));
-  BOOST_CHECK(f->hasBlock("pHelmIvP"));
-  BOOST_CHECK(f->global("Community").has_value());
+// The project's own missions (missions/) read cleanly: every one has the blocks pAntler
+// and the helm need and the global community. (The original's files: the fixture tests.)
+BOOST_AUTO_TEST_CASE(our_missions_read) {
+  const char* source = std::getenv("MOOSIVP_SOURCE");
+  BOOST_REQUIRE(source);
+  for (const char* path : {"s1_alpha/alpha.moos", "s2_bravo/bravo.moos", "s3_charlie/charlie.moos",
+                           "s4_delta/delta.moos"}) {
+    std::string error;
+    auto f = MissionFile::load(std::string(source) + "/missions/" + path, error);
+    BOOST_REQUIRE_MESSAGE(f, error);
+    BOOST_CHECK_MESSAGE(f->hasBlock("ANTLER"), path);
+    BOOST_CHECK_MESSAGE(f->hasBlock("pHelmIvP"), path);
+    BOOST_CHECK_MESSAGE(f->global("Community").has_value(), path);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(a_define_that_refers_to_itself_is_reported_not_looped_on) {

@@ -103,36 +103,15 @@ BOOST_AUTO_TEST_CASE(vehicle_outside_the_field_gets_zero_drift) {
   BOOST_TEST(comms.PostedTo("DRIFT_VECTOR").back().GetString() == "0, 0");
 }
 
-BOOST_AUTO_TEST_CASE(missing_or_bad_field_file_is_a_config_warning) {
-  // The s2_bravo mission as shipped: its bravo.cfd is not among the fixtures.
-  const char* shared = std::getenv("MOOSIVP_SHARED");
-  BOOST_REQUIRE(shared);
-  std::string error;
-  auto mission =
-      MissionFile::load(std::string(shared) + "/fixtures/missions/s2_bravo/bravo.moos", error);
-  BOOST_REQUIRE_MESSAGE(mission, error);
+BOOST_AUTO_TEST_CASE(bad_field_file_and_unknown_parameter_are_config_warnings) {
+  FieldFile bad("0,0,90\n");
   USimCurrent app;
   InProcessComms comms("uSimCurrent");
-  BOOST_REQUIRE(app.StartUp("uSimCurrent", *mission, comms));
-  BOOST_TEST(!app.fieldLoaded());
-  const std::string text = report(app);
-  BOOST_TEST(app.GetAppCast().getConfigWarningCount() == 1u, text);
-  BOOST_TEST(text.find("current_field file not found: bravo.cfd") != std::string::npos, text);
-  comms.Connect();
-  comms.Deliver("NAV_X", 1.0);
-  comms.Deliver("NAV_Y", 1.0);
-  app.Step();
-  BOOST_TEST(comms.PostedTo("DRIFT_VECTOR").empty());
-  BOOST_TEST(comms.PostedTo("USC_CFIELD_SUMMARY").empty());
-
-  FieldFile bad("0,0,90\n");
-  USimCurrent app2;
-  InProcessComms comms2("uSimCurrent");
-  const std::string mission2 =
+  const std::string mission =
       missionWith("  current_field = " + bad.path() + "\n  current_feild = x\n");
-  BOOST_REQUIRE(app2.StartUp("uSimCurrent", MissionFile::fromString(mission2, "c.moos"), comms2));
-  const std::string text2 = report(app2);
-  BOOST_TEST(text2.find("line 1: expected x, y, heading, magnitude") != std::string::npos, text2);
-  BOOST_TEST(text2.find("holds no current samples") != std::string::npos, text2);
-  BOOST_TEST(text2.find("current_feild") != std::string::npos, text2);  // unknown parameter
+  BOOST_REQUIRE(app.StartUp("uSimCurrent", MissionFile::fromString(mission, "c.moos"), comms));
+  const std::string text = report(app);
+  BOOST_TEST(text.find("line 1: expected x, y, heading, magnitude") != std::string::npos, text);
+  BOOST_TEST(text.find("holds no current samples") != std::string::npos, text);
+  BOOST_TEST(text.find("current_feild") != std::string::npos, text);  // unknown parameter
 }

@@ -6,3 +6,5 @@ moos_unit_test(test_timerscript_engine SOURCES test_timerscript_engine.cpp LIBS 
                LABELS unit timerscript)
 moos_unit_test(test_utimerscript_app SOURCES test_utimerscript_app.cpp LIBS utimerscript_app
                LABELS unit timerscript)
+moos_unit_test(test_utimerscript_fixtures SOURCES test_utimerscript_fixtures.cpp
+               LIBS utimerscript_app NEEDS_SHARED LABELS unit timerscript)

@@ -1,0 +1,3 @@
+#!/usr/bin/env bash
+# The Charlie mission headless: ./launch.sh [WARP] [OPTIONS] (see --help, ../launch_mission.sh).
+exec "$(dirname "$0")/../launch_mission.sh" "$(dirname "$0")/charlie.moos" "$@"
