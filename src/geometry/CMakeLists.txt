@@ -21,4 +21,4 @@ add_library(geometry STATIC
   XYSeglr.cpp
   XYVector.cpp)
 target_include_directories(geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(geometry PUBLIC moos_util PRIVATE Boost::headers project_warnings)
+target_link_libraries(geometry PUBLIC moos_util PRIVATE project_warnings)

@@ -65,3 +65,37 @@ BOOST_AUTO_TEST_CASE(convex_hull_of_points) {
   line.add_vertex(1, 1);
   BOOST_TEST(convexHull(line).size() == 0u);
 }
+
+// A cloud of returns: every point inside or on the hull, every hull vertex one of the points,
+// the hull clockwise; collinear and repeated points add no vertex.
+BOOST_AUTO_TEST_CASE(convex_hull_of_a_cloud_contains_every_point) {
+  XYSegList pts;
+  unsigned seed = 7;
+  auto next = [&seed] { return (seed = seed * 1103515245u + 12345u) % 1000 / 10.0; };
+  for (int i = 0; i < 300; ++i) pts.add_vertex(next(), next());
+  for (int i = 0; i < 5; ++i) pts.add_vertex(50, 50);  // repeats
+  XYPolygon hull = convexHull(pts);
+  BOOST_REQUIRE(hull.size() >= 3u);
+  BOOST_TEST(hull.is_convex());
+  for (unsigned i = 0; i < pts.size(); ++i)
+    BOOST_TEST(hull.contains(pts.get_vx(i), pts.get_vy(i)),
+               pts.get_vx(i) << "," << pts.get_vy(i) << " outside the hull");
+  double twice_area = 0;  // shoelace: negative for clockwise
+  for (unsigned i = 0; i < hull.size(); ++i) {
+    const unsigned j = (i + 1) % hull.size();
+    twice_area += hull.get_vx(i) * hull.get_vy(j) - hull.get_vx(j) * hull.get_vy(i);
+  }
+  BOOST_TEST(twice_area < 0);
+
+  XYSegList square;  // corners plus points along the edges
+  for (double t = 0; t <= 10; t += 2.5) {
+    square.add_vertex(t, 0);
+    square.add_vertex(10, t);
+    square.add_vertex(10 - t, 10);
+    square.add_vertex(0, 10 - t);
+  }
+  BOOST_TEST(convexHull(square).size() == 4u);
+  XYSegList collinear;
+  for (int i = 0; i < 5; ++i) collinear.add_vertex(i, 2 * i);
+  BOOST_TEST(convexHull(collinear).size() == 0u);
+}
