@@ -1,8 +1,5 @@
 #include "XMS.h"
 
-#include <unistd.h>
-
-#include <cstdio>
 #include <iostream>
 
 #include "MBUtils.h"
@@ -130,7 +127,6 @@ bool XMS::OnStartUp() {
   scope_->setFallbackStartTime(MOOSTime());
   keys_ = std::make_unique<ConsoleKeys>(*scope_);
   input_ = std::make_unique<ConsoleInput>();
-  to_terminal_ = isatty(STDOUT_FILENO);
   return true;
 }
 
@@ -181,12 +177,11 @@ bool XMS::OnNewMail(MOOSMSG_LIST& mail) {
 
 bool XMS::ReportDue() const {
   if (key_redraw_) return true;
-  if (!IsConnected()) return false;  // nothing to show yet, and no community for the header
-  if (reports_ == 0) return true;    // even when paused, the first report shows the scope
+  if (!IsConnected()) return false;         // nothing to show yet, and no community for the header
+  if (screen_.written() == 0) return true;  // even when paused, the first report shows the scope
   const ScopeSettings& s = scope_->settings();
   if (s.refresh_mode == RefreshMode::Paused) return false;
-  if (last_report_real_ >= 0 && MOOSRealTime() - last_report_real_ < s.term_report_interval)
-    return false;
+  if (!screen_.intervalPassed(s.term_report_interval, MOOSRealTime())) return false;
   return s.refresh_mode == RefreshMode::Streaming || mail_changed_;
 }
 
@@ -221,17 +216,12 @@ bool XMS::buildReport() {
 void XMS::WriteReport() {
   mail_changed_ = false;
   key_redraw_ = false;
-  last_report_real_ = MOOSRealTime();
-  ++reports_;
   colors_in_report_ = true;
   std::optional<AppCast> cast = MakeAppCast();
   colors_in_report_ = false;
   if (!cast) return;
-  // On a terminal each report replaces the last; elsewhere reports follow one another.
-  std::fputs(to_terminal_ ? "\033[2J\033[H" : "\n", stdout);
-  std::fputs(cast->getFormattedString().c_str(), stdout);
-  std::fflush(stdout);
-  if (cl_.reports && reports_ >= *cl_.reports) RequestQuit();
+  screen_.write(cast->getFormattedString(), MOOSRealTime());
+  if (cl_.reports && screen_.written() >= *cl_.reports) RequestQuit();
 }
 
 void XMS::PrintHelp(std::ostream& out) const {

@@ -13,6 +13,7 @@
 #include "AppCastingMOOSApp.h"
 #include "ConsoleInput.h"
 #include "ConsoleKeys.h"
+#include "ReportScreen.h"
 #include "Scope.h"
 #include "XMSCommandLine.h"
 
@@ -48,9 +49,7 @@ class XMS : public AppCastingMOOSApp {
   bool mail_changed_ = true;  // the first report comes without waiting for mail
   bool awaiting_current_values_ = false;
   bool key_redraw_ = false;  // a key changed something: redraw now, whatever the mode
-  double last_report_real_ = -1;
-  unsigned reports_ = 0;
-  bool to_terminal_ = false;
+  ReportScreen screen_;
   bool print_reports_ = true;      // false with TERM_REPORTING = false (appcasts only)
   bool colors_in_report_ = false;  // the terminal gets colors, the published appcast not
 };
