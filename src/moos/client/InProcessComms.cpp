@@ -64,8 +64,12 @@ void InProcessComms::ClearPosted() {
 }
 
 bool InProcessComms::Post(CMOOSMsg& msg) {
-  if (msg.GetKey().empty()) return false;
   msg.SetSource(name_);
+  return PostKeepingSource(msg);
+}
+
+bool InProcessComms::PostKeepingSource(CMOOSMsg& msg) {
+  if (msg.GetKey().empty()) return false;
   if (msg.GetTime() < 0) msg.SetTime(MOOSTime());
   bool echo = false;
   {

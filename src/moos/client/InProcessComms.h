@@ -33,6 +33,7 @@ class InProcessComms : public MOOSComms {
 
   // MOOSComms
   bool Post(CMOOSMsg& msg) override;
+  bool PostKeepingSource(CMOOSMsg& msg) override;
   bool Register(const std::string& var, double interval = 0) override;
   bool Register(const std::string& var_pattern, const std::string& app_pattern,
                 double interval) override;

@@ -54,7 +54,7 @@ class MOOSAsyncCommClient::Impl {
   bool flush(double timeout_s);
   bool waitConnected(double timeout_s);
 
-  bool post(CMOOSMsg& msg, bool keep_id = false);
+  bool post(CMOOSMsg& msg, bool keep_id = false, bool keep_source = false);
   bool subscribe(CMOOSMsg msg, bool recorded);  // caller holds mutex_
   bool fetch(MOOSMSG_LIST& mail);
   bool hasMail() const {
@@ -89,8 +89,8 @@ class MOOSAsyncCommClient::Impl {
   void kickWrite();
   void heartbeat(uint64_t gen);
   void fail(uint64_t gen, const std::string& why);
-  void stamp(CMOOSMsg& m);  // caller holds mutex_
-  void requestKick();       // caller holds mutex_
+  void stamp(CMOOSMsg& m, bool keep_source = false);  // caller holds mutex_
+  void requestKick();                                 // caller holds mutex_
   void say(const std::string& text) const {
     if (!opt_.quiet) std::fprintf(stderr, "%s\n", text.c_str());
   }
@@ -189,8 +189,8 @@ bool MOOSAsyncCommClient::Impl::waitConnected(double timeout_s) {
   return connected_;
 }
 
-void MOOSAsyncCommClient::Impl::stamp(CMOOSMsg& m) {
-  m.m_sSrc = opt_.name;
+void MOOSAsyncCommClient::Impl::stamp(CMOOSMsg& m, bool keep_source) {
+  if (!keep_source) m.m_sSrc = opt_.name;
   if (m.m_nID != MOOS_ID_SERVER_REQUEST) m.m_nID = next_id_++;
   if (m.m_dfTime < 0) m.m_dfTime = MOOSTime();
 }
@@ -207,12 +207,12 @@ void MOOSAsyncCommClient::Impl::requestKick() {
   });
 }
 
-bool MOOSAsyncCommClient::Impl::post(CMOOSMsg& msg, bool keep_id) {
+bool MOOSAsyncCommClient::Impl::post(CMOOSMsg& msg, bool keep_id, bool keep_source) {
   if (msg.m_sKey.empty()) return false;
   std::unique_lock<std::mutex> lock(mutex_);
   if (!running_ || stopping_) return false;
   if (!keep_id) msg.m_nID = 0;  // any non-request id: stamp() numbers it
-  msg.m_sSrc = opt_.name;
+  if (!keep_source) msg.m_sSrc = opt_.name;
   size_t size = msg.GetSizeInBytesWhenSerialised();
   // A message no packet can carry would be refused by the DB again after every reconnect.
   if (size + moos::wire::kPacketHeaderSize + 128 > opt_.max_packet_bytes) return false;
@@ -228,7 +228,7 @@ bool MOOSAsyncCommClient::Impl::post(CMOOSMsg& msg, bool keep_id) {
     outbox_.pop_front();
     ++dropped_;
   }
-  stamp(msg);  // numbered only now, so ids follow outbox order among concurrent posters
+  stamp(msg, keep_source);  // numbered only now, so ids follow outbox order among posters
   outbox_.push_back(msg);
   outbox_bytes_ += size;
   requestKick();
@@ -636,6 +636,8 @@ size_t MOOSAsyncCommClient::GetDroppedOutboxCount() const {
 }
 
 bool MOOSAsyncCommClient::Post(CMOOSMsg& msg) { return impl_->post(msg); }
+
+bool MOOSAsyncCommClient::PostKeepingSource(CMOOSMsg& msg) { return impl_->post(msg, false, true); }
 
 bool MOOSAsyncCommClient::Register(const std::string& var, double interval) {
   std::lock_guard<std::mutex> lock(impl_->mutex_);

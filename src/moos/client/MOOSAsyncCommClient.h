@@ -67,6 +67,7 @@ class MOOSAsyncCommClient : public MOOSComms {
 
   // MOOSComms
   bool Post(CMOOSMsg& msg) override;
+  bool PostKeepingSource(CMOOSMsg& msg) override;
   bool Register(const std::string& var, double interval = 0) override;
   bool Register(const std::string& var_pattern, const std::string& app_pattern,
                 double interval) override;

@@ -18,6 +18,10 @@ class MOOSComms {
   // name), id and, when the time is unset (-1), MOOS time. Returns false if it refuses the
   // message (empty name, closed transport).
   virtual bool Post(CMOOSMsg& msg) = 0;
+  // As Post, but the message keeps the source it carries: pShare posts what arrives from
+  // another community under the app that wrote it there, as the original's
+  // Post(msg, true) does.
+  virtual bool PostKeepingSource(CMOOSMsg& msg) = 0;
 
   // Subscriptions are remembered by the transport and restored after a reconnect.
   virtual bool Register(const std::string& var, double interval = 0) = 0;
