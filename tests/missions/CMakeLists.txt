@@ -5,14 +5,10 @@
 # What every mission test shares (MissionHarness.h).
 add_library(mission_harness STATIC MissionHarness.cpp)
 target_include_directories(mission_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mission_harness PUBLIC moos_test_support Boost::unit_test_framework
+target_link_libraries(mission_harness PUBLIC moos_test_support moos_test_main
                       PRIVATE project_warnings)
-target_compile_definitions(mission_harness PUBLIC BOOST_TEST_DYN_LINK)
 
-add_executable(test_alpha_mission test_alpha_mission.cpp)
-target_link_libraries(test_alpha_mission PRIVATE mission_harness project_warnings)
-set_target_properties(test_alpha_mission PROPERTIES RUNTIME_OUTPUT_DIRECTORY
-                      ${CMAKE_BINARY_DIR}/tests)
+moos_test_executable(test_alpha_mission SOURCES test_alpha_mission.cpp LIBS mission_harness)
 add_dependencies(test_alpha_mission alpha)
 
 function(alpha_mission_test name case timeout)
@@ -27,10 +23,7 @@ alpha_mission_test(mission_alpha_return_mid_survey alpha_return_mid_survey 400)
 alpha_mission_test(mission_alpha_fixture_files alpha_fixture_files 300 NEEDS_SHARED)
 
 # The other fixture missions (Bravo, Charlie, Delta), one CTest test each.
-add_executable(test_fixture_missions test_fixture_missions.cpp)
-target_link_libraries(test_fixture_missions PRIVATE mission_harness project_warnings)
-set_target_properties(test_fixture_missions PROPERTIES RUNTIME_OUTPUT_DIRECTORY
-                      ${CMAKE_BINARY_DIR}/tests)
+moos_test_executable(test_fixture_missions SOURCES test_fixture_missions.cpp LIBS mission_harness)
 add_dependencies(test_fixture_missions alpha uSimMarine pMarinePID)
 function(fixture_mission_test name timeout)
   moos_add_test(mission_${name} COMMAND test_fixture_missions --run_test=${name}
@@ -42,10 +35,7 @@ fixture_mission_test(charlie 240)
 fixture_mission_test(delta 240)
 
 # Our Bravo-, Charlie- and Delta-like missions (missions/), and launch.sh's clean stop.
-add_executable(test_our_missions test_our_missions.cpp)
-target_link_libraries(test_our_missions PRIVATE mission_harness project_warnings)
-set_target_properties(test_our_missions PROPERTIES RUNTIME_OUTPUT_DIRECTORY
-                      ${CMAKE_BINARY_DIR}/tests)
+moos_test_executable(test_our_missions SOURCES test_our_missions.cpp LIBS mission_harness)
 add_dependencies(test_our_missions alpha behaviors)
 foreach(case bravo charlie delta launch_script_stops_its_mission_on_sigterm)
   moos_add_test(mission_our_${case} COMMAND test_our_missions --run_test=${case}

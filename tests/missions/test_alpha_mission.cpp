@@ -5,7 +5,6 @@
 // from the .alog, read with aloggrep: the waypoints hit in order within the capture or slip
 // radius, the vehicle back home within the return behavior's radius, the helm in DRIVE and
 // no BHV_ERROR.
-#define BOOST_TEST_MODULE alpha_mission
 #include <sys/wait.h>
 #include <unistd.h>
 

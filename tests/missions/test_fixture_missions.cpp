@@ -3,7 +3,6 @@
 // overloads port, community and warp on its own copy, and the test plays the operator
 // (the viewer's buttons are pokes). The verdict comes from the DB while it runs and from
 // the .alog afterwards.
-#define BOOST_TEST_MODULE fixture_missions
 #include <boost/test/unit_test.hpp>
 
 #include <unistd.h>

@@ -4,7 +4,6 @@
 // for: the modes' survey and return (Bravo), a full loiter turn then station keeping
 // (Charlie), the dive under the ceiling and the periodic surfacing (Delta). Also: a
 // launch.sh stopped by SIGTERM takes its whole mission down with it.
-#define BOOST_TEST_MODULE our_missions
 #include <dirent.h>
 #include <signal.h>
 #include <unistd.h>

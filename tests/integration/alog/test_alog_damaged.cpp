@@ -1,6 +1,5 @@
 // A log cut in the middle of a line (as a crash or a full disk leaves it): every tool
 // processes what is readable, names the first bad line on stderr and exits non-zero.
-#define BOOST_TEST_MODULE test_alog_damaged
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
 #include <filesystem>

@@ -1,6 +1,5 @@
 // The tools against logs written by the original MOOS-IvP, compared with the original
 // tools' outputs on the same files (../shared/fixtures/logs).
-#define BOOST_TEST_MODULE test_alog_fixtures
 #include <boost/test/unit_test.hpp>
 
 #include "ToolRun.h"

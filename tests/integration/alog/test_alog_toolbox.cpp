@@ -1,7 +1,6 @@
 // The rest of the toolbox run as a user runs it, on the fixture logs written by the
 // original MOOS-IvP (no original outputs exist for these tools, so the checks are the
 // documented behaviour).
-#define BOOST_TEST_MODULE test_alog_toolbox
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
 #include <sstream>

@@ -1,6 +1,5 @@
 // pAntler as a user runs it: a mission in a temporary folder, stand-in apps
 // (fake_moos_app under several names), signals, and checks by PID that nothing is left.
-#define BOOST_TEST_MODULE pantler
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>

@@ -1,7 +1,6 @@
 // Distributed pAntler (essentials.md §3.7) as a user runs it: our MOOSDB on a free port, a
 // primary whose mission keeps one stand-in app for itself and gives one to drone1, and the
 // headless drone `pAntler 127.0.0.1 PORT drone1` in its own working folder.
-#define BOOST_TEST_MODULE pantler_distributed
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
 #include <cstdlib>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE app_lifecycle
 #include <sys/wait.h>
 
 #include <algorithm>

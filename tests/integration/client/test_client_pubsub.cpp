@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE client_pubsub
 #include <boost/test/unit_test.hpp>
 #include <thread>
 

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE client_reconnect
 #include <atomic>
 #include <chrono>
 #include <thread>

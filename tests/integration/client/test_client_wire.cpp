@@ -1,6 +1,5 @@
 // The client against a scripted server speaking the wire protocol, to check what the
 // client sends and how it treats what it receives (spec §4.1, §6.1, §6.3, §9.1-9.2).
-#define BOOST_TEST_MODULE client_wire
 #include <sys/socket.h>
 #include <sys/time.h>
 

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE behavior_sdk
 #include <boost/test/unit_test.hpp>
 #include <filesystem>
 

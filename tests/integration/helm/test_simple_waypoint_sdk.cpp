@@ -1,7 +1,6 @@
 // The guide's SimpleWaypoint example (ch. 13), in simple_waypoint/, configured and built out
 // of tree against the build tree's SDK package, loaded by name and driven by a helm on the
 // guide's alder.bhv (Listing 13.8) with scripted navigation mail.
-#define BOOST_TEST_MODULE simple_waypoint_sdk
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <filesystem>

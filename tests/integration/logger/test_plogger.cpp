@@ -2,7 +2,6 @@
 // publishing a known stream, then SIGTERM/SIGINT. The files on disk must hold exactly
 // what was published (count, order, values, sources, binary payloads), in a folder named
 // as documented, with the mission file copied beside them.
-#define BOOST_TEST_MODULE plogger
 #include <signal.h>
 #include <stdlib.h>
 #include <sys/wait.h>

@@ -1,6 +1,5 @@
 // pAutoPoke, pMissionHash, pMissionEval and uMayFinish against a real MOOSDB, as a headless
 // mission's launch script runs them (guide ch. 65-67, 69).
-#define BOOST_TEST_MODULE mission_control
 #include <sys/wait.h>
 #include <unistd.h>
 

@@ -4,7 +4,6 @@
 // welcome, TIMING echoes shaped like the recorded ones, the recorded pushes and request
 // answers byte for byte), and the test checks the program does what a user would see with
 // the real DB, and that what it sends has the shape of what the real client sent.
-#define BOOST_TEST_MODULE clients_vs_recorded_db
 #include <sys/wait.h>
 
 #include <boost/test/unit_test.hpp>

@@ -1,6 +1,5 @@
 // Item 4 of issue 2: the MOOSDB survives every kind of bad peer by closing that connection
 // with a log line saying why, while a healthy publisher/subscriber pair keeps its service.
-#define BOOST_TEST_MODULE moosdb_bad_peers
 #include <boost/test/unit_test.hpp>
 #include <chrono>
 #include <fstream>

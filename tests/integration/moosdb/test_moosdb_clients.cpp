@@ -1,7 +1,6 @@
 // Client handling of a real MOOSDB process: many clients at once, duplicate names,
 // synchronous clients, TIMING echoes, silent-client time-out, time warp, server requests
 // and the DB_* variables.
-#define BOOST_TEST_MODULE moosdb_clients
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
 #include <chrono>

@@ -1,7 +1,6 @@
 // Publish/subscribe through a real MOOSDB process, seen only through the wire: values of
 // each type, large binaries, own posts echoed, the type lock, intervals, wildcards by
 // variable and by source, current value on REGISTER.
-#define BOOST_TEST_MODULE moosdb_delivery
 #include <boost/test/unit_test.hpp>
 
 #include <fstream>

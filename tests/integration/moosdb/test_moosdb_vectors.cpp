@@ -4,7 +4,6 @@
 // ids), packet for packet. Time stamps differ by nature; the DB_* variables describe a
 // different DB; the one documented deviation (docs/moosdb.md: wildcard unregister removes
 // the filter) is named where it applies.
-#define BOOST_TEST_MODULE moosdb_vectors
 #include <boost/test/unit_test.hpp>
 #include <sstream>
 

@@ -1,6 +1,5 @@
 // The nsplug program as launch scripts call it: run through a shell in the mission folder
 // (includes are relative to the working directory), stdin not a terminal.
-#define BOOST_TEST_MODULE nsplug_program
 #include <sys/wait.h>
 #include <unistd.h>
 

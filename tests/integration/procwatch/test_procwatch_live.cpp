@@ -1,7 +1,6 @@
 // A MOOSDB under time warp with uSimMarineV22, uSimCurrent and uProcessWatch as child
 // processes: the current drifts the idle vehicle east, and killing uSimCurrent turns
 // PROC_WATCH_SUMMARY from "All Present" into "AWOL: uSimCurrent" until it is restarted.
-#define BOOST_TEST_MODULE procwatch_live
 #include <boost/test/unit_test.hpp>
 #include <csignal>
 #include <cstdio>

@@ -1,6 +1,5 @@
 // uTimerScript as a mission runs it: a MOOSDB on a free port at MOOS time warp 10, the app
 // as a child process, a wire client watching what it posts (guide ch. 48).
-#define BOOST_TEST_MODULE timerscript_integration
 #include <sys/wait.h>
 #include <unistd.h>
 

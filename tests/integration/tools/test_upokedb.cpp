@@ -1,6 +1,5 @@
 // uPokeDB against a real MOOSDB (users guide ch. 56): every documented form of a poke, the
 // server given by a mission file or by --host/--port, and the before/after report.
-#define BOOST_TEST_MODULE upokedb
 #include <sys/wait.h>
 
 #include <boost/test/unit_test.hpp>

@@ -1,7 +1,6 @@
 // uXMS against a real MOOSDB (users guide ch. 53): its report read from a pipe (reports
 // follow one another on stdout when it is not a terminal) and from a pseudo-terminal with
 // keys typed into it.
-#define BOOST_TEST_MODULE uxms
 #include <sys/wait.h>
 
 #include <boost/test/unit_test.hpp>

@@ -1,7 +1,6 @@
 // uSimMarineV22 + pMarinePIDV22 + pNodeReporter against a real MOOSDB under time warp: the
 // helm's DESIRED_HEADING/SPEED are poked over the wire and the NAV_* postings must show the
 // vehicle turning onto the heading and moving at the speed, and the node reports follow.
-#define BOOST_TEST_MODULE sim_pid_loop
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <cstdio>

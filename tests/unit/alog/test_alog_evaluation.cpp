@@ -1,6 +1,5 @@
 // alogeval's evaluation of a log: a sequence graded from the entries as they come, reading
 // stops once the grade is settled, and the --verbose and --show_seq reports.
-#define BOOST_TEST_MODULE alog_evaluation
 #include <boost/test/unit_test.hpp>
 #include <sstream>
 

@@ -1,7 +1,6 @@
 // Every line of logs written by the original pLogger, re-rendered by our formatter, must
 // come out byte for byte the same: the header from its LOGSTART and path, each entry from
 // its parsed columns (as a double when the value is a 5-decimal number, else a string).
-#define BOOST_TEST_MODULE test_alog_format_fixtures
 #include <boost/test/unit_test.hpp>
 #include <cstdlib>
 #include <filesystem>

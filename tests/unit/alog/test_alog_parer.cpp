@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE test_alog_parer
 #include <boost/test/unit_test.hpp>
 
 #include "AlogParer.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE test_iter_gap_analyzer
 #include <boost/test/unit_test.hpp>
 #include <sstream>
 

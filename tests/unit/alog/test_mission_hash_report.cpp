@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE test_mission_hash_report
 #include <boost/test/unit_test.hpp>
 
 #include "AlogEntryLines.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE test_name_pattern
 #include <boost/test/unit_test.hpp>
 
 #include "NamePattern.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE test_tool_command_line
 #include <boost/test/unit_test.hpp>
 #include <string>
 

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE antler_command_line
 #include <boost/test/unit_test.hpp>
 
 #include "AntlerCommandLine.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE antler_config
 #include <boost/test/unit_test.hpp>
 #include <limits>
 #include <random>

@@ -1,5 +1,4 @@
 // The Antler block of the real Alpha mission file (../shared/fixtures), tabs and all.
-#define BOOST_TEST_MODULE antler_fixtures
 #include <boost/test/unit_test.hpp>
 #include <cstdlib>
 

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE child_command
 #include <boost/test/unit_test.hpp>
 
 #include "ChildCommand.h"

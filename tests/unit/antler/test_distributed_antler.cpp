@@ -1,5 +1,4 @@
 // Distributed Antler's formats and choices (essentials.md §3.7).
-#define BOOST_TEST_MODULE distributed_antler
 #include <boost/test/unit_test.hpp>
 
 #include "AntlerConfig.h"

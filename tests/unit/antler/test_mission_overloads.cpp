@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE mission_overloads
 #include <boost/test/unit_test.hpp>
 
 #include "MissionOverloads.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE run_line
 #include <boost/test/unit_test.hpp>
 
 #include "RunLine.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE helm_guide_listings
 #include <boost/test/unit_test.hpp>
 #include <cctype>
 #include <cstdlib>

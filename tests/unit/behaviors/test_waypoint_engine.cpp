@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE waypoint_engine
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <cstdlib>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE mission_file
 #include <boost/test/unit_test.hpp>
 #include <cstdlib>
 

@@ -1,6 +1,5 @@
 // Golden tests for nsplug: the worked examples of essentials.md §2.7 and the rules of
 // §2.1-§2.6, run through runNsplug() exactly as the program runs them.
-#define BOOST_TEST_MODULE nsplug
 #include <unistd.h>
 
 #include <boost/test/unit_test.hpp>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE depth_behaviors_helm
 #include <boost/test/unit_test.hpp>
 #include <cstdlib>
 #include <fstream>

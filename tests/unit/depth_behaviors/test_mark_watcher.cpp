@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE mark_watcher
 #include <boost/test/unit_test.hpp>
 
 #include "MarkWatcher.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE surface_cycle
 #include <boost/test/unit_test.hpp>
 
 #include "AscentProfile.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE moos_geodesy
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 

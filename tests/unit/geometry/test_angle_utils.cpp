@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE angle_utils
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE cpa
 #include <boost/test/unit_test.hpp>
 
 #include "CPA.h"

@@ -1,6 +1,5 @@
 // Random and mangled inputs to every geometry parser and to the node-report parser's
 // geometry-like cousins: they must return (invalid or valid) objects, never crash or hang.
-#define BOOST_TEST_MODULE format_robustness
 #include <boost/test/unit_test.hpp>
 #include <random>
 

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE geom_utils
 #include <boost/test/unit_test.hpp>
 
 #include "ConvexHull.h"

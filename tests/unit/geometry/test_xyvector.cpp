@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE xyvector
 #include <boost/test/unit_test.hpp>
 
 #include "XYFormatUtils.h"

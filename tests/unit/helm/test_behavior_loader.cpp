@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE behavior_loader
 #include <boost/test/unit_test.hpp>
 #include <cstdlib>
 #include <filesystem>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE helm_engine
 #include <boost/test/unit_test.hpp>
 
 #include "HelmTestSupport.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE info_buffer
 #include <boost/test/unit_test.hpp>
 
 #include "DuplicationFilter.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE mode_set
 #include <boost/test/unit_test.hpp>
 #include <cstdlib>
 

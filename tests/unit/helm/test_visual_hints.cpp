@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE visual_hints
 #include <boost/test/unit_test.hpp>
 
 #include "VisualHints.h"

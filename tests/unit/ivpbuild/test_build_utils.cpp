@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE build_utils
 #include <boost/test/unit_test.hpp>
 
 #include "BuildUtils.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE domain_strings
 #include <boost/test/unit_test.hpp>
 #include <random>
 

@@ -1,7 +1,6 @@
 // The users guide's IvPBuild listings (ch. 9-13), as printed apart from typos the guide's
 // PDF conversion introduced ("ZAIC.LEQ" for ZAIC_LEQ, missing semicolons). If this file
 // compiles, code written from the guide builds against our headers.
-#define BOOST_TEST_MODULE guide_listings
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <iostream>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE linear_fit
 #include <boost/test/unit_test.hpp>
 
 #include "LinearFit.h"

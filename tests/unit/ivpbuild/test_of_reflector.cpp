@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE of_reflector
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <memory>

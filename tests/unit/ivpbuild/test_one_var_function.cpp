@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE one_var_function
 #include <boost/test/unit_test.hpp>
 #include <memory>
 

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE zaic_vector
 #include <boost/test/unit_test.hpp>
 #include <memory>
 

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE ivp_box
 #include <boost/test/unit_test.hpp>
 
 #include "IvPBox.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE ivp_function_codec
 #include <boost/test/unit_test.hpp>
 #include <memory>
 #include <random>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE pdmap
 #include <boost/test/unit_test.hpp>
 
 #include "PDMap.h"

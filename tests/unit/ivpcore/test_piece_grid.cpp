@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE piece_grid
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
 #include <random>

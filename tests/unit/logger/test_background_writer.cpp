@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE test_background_writer
 #include <boost/test/unit_test.hpp>
 
 #include "BackgroundWriter.h"

@@ -1,7 +1,6 @@
 // CompressAlogs (essentials.md §4.2/§4.4): the .alog/.xlog become ROOT.alog.gz/ROOT.xlog.gz
 // holding exactly what the plain files would, as gzip that stays readable while pLogger
 // runs; the .ylog/.blog stay plain.
-#define BOOST_TEST_MODULE test_gzip_logs
 #include <boost/test/unit_test.hpp>
 #include <cstdlib>
 #include <filesystem>

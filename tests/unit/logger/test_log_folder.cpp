@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE test_log_folder
 #include <sys/stat.h>
 #include <unistd.h>
 

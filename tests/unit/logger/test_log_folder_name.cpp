@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE test_log_folder_name
 #include <boost/test/unit_test.hpp>
 
 #include "LogFolderName.h"

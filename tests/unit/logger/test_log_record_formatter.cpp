@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE test_log_record_formatter
 #include <boost/test/unit_test.hpp>
 
 #include "LogRecordFormatter.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE test_log_request
 #include <boost/test/unit_test.hpp>
 
 #include "LogRequest.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE test_log_session
 #include <boost/test/unit_test.hpp>
 #include <chrono>
 #include <filesystem>

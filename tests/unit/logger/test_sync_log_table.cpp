@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE test_sync_log_table
 #include <boost/test/unit_test.hpp>
 
 #include "SyncLogTable.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE test_wildcard_selector
 #include <boost/test/unit_test.hpp>
 
 #include "WildcardSelector.h"

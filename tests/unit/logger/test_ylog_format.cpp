@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE test_ylog_format
 #include <boost/test/unit_test.hpp>
 
 #include "YlogFormat.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE logic_condition
 #include <boost/test/unit_test.hpp>
 
 #include "LogicCondition.h"

@@ -1,6 +1,5 @@
 // LogicSequence as pMissionEval builds it (add(), from its configuration) and as alogeval
 // does (parse(), from a criteria file).
-#define BOOST_TEST_MODULE logic_sequence
 #include <boost/test/unit_test.hpp>
 #include <sstream>
 

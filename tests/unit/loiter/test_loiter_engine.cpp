@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE loiter_engine
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <vector>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE db_rw_summary
 #include <boost/test/unit_test.hpp>
 
 #include "DBRWSummary.h"

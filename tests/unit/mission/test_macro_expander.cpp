@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE macro_expander
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
 #include <map>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE pautopoke_app
 #include <boost/test/unit_test.hpp>
 
 #include "InProcessComms.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE pmissioneval_app
 #include <unistd.h>
 
 #include <boost/test/unit_test.hpp>

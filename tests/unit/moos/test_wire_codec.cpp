@@ -1,7 +1,6 @@
 // The codec's own rules: the banner, fields surviving encoding, the decoder's refusal of
 // damaged packets, single-value framing. (The real MOOSDB's captured bytes:
 // test_wire_vectors.)
-#define BOOST_TEST_MODULE wire_codec
 #include <boost/test/unit_test.hpp>
 #include <cstring>
 #include <string>

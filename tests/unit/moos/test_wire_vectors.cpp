@@ -1,7 +1,6 @@
 // The codec against the real MOOSDB's bytes: every packet of every capture in
 // ../shared/spec/moos-wire-vectors decodes to the annotated fields and re-encodes to the
 // identical bytes.
-#define BOOST_TEST_MODULE wire_vectors
 #include <boost/test/unit_test.hpp>
 #include <cstdlib>
 #include <cstring>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE appcast
 #include <boost/test/unit_test.hpp>
 
 #include "AppCast.h"

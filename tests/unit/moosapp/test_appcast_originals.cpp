@@ -2,7 +2,6 @@
 // values in ../shared/spec/original-samples and every APPCAST line in the fixture logs
 // (../shared/fixtures/logs, plain and gzipped) parse and serialise back byte for byte, and
 // an appcasting app of ours with a like report posts exactly the original's string.
-#define BOOST_TEST_MODULE appcast_originals
 #include <boost/iostreams/filter/gzip.hpp>
 #include <boost/iostreams/filtering_stream.hpp>
 #include <boost/test/unit_test.hpp>

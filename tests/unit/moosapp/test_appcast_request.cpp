@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE appcast_request
 #include <boost/test/unit_test.hpp>
 
 #include "AppCastRequest.h"

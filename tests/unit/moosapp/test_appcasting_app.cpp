@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE appcasting_app
 #include <unistd.h>
 
 #include <boost/test/unit_test.hpp>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE moos_app
 #include <unistd.h>
 
 #include <atomic>

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE param_table
 #include <boost/test/unit_test.hpp>
 
 #include "ParamTable.h"

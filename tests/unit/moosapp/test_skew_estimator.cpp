@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE skew_estimator
 #include <boost/test/unit_test.hpp>
 
 #include "SkewEstimator.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE byte_size
 #include <boost/test/unit_test.hpp>
 
 #include "ByteSize.h"

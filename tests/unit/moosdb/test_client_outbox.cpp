@@ -1,6 +1,5 @@
 // ClientOutbox: packets as the wire expects them, NULL-led synchronous replies, lead
 // messages, and held mail kept back for synchronous clients.
-#define BOOST_TEST_MODULE client_outbox
 #include <boost/test/unit_test.hpp>
 
 #include "ClientOutbox.h"

@@ -1,7 +1,6 @@
 // DBCore without sockets: admission, delivery, type lock, intervals, wildcard filters,
 // server requests, the DB_* variables, synchronous replies and the queue bound, all on a
 // fake clock.
-#define BOOST_TEST_MODULE db_core
 #include <boost/test/unit_test.hpp>
 
 #include "DBCore.h"

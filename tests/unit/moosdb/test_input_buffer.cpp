@@ -1,6 +1,5 @@
 // InputBuffer: units consumed from the head, room for a whole unit, no moves for a unit that
 // fits, shrinking only when empty.
-#define BOOST_TEST_MODULE input_buffer
 #include <boost/test/unit_test.hpp>
 #include <cstring>
 

@@ -1,6 +1,5 @@
 // PacketDecoder: the same verdicts as the strict codec, and reuse of its pool across
 // packets of different sizes.
-#define BOOST_TEST_MODULE packet_decoder
 #include <boost/test/unit_test.hpp>
 
 #include "PacketDecoder.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE node_record
 #include <boost/test/unit_test.hpp>
 
 #include "NodeRecord.h"

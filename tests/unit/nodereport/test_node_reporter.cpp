@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE node_reporter
 #include <boost/test/unit_test.hpp>
 
 #include "NodeReporter.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE platform_report
 #include <boost/test/unit_test.hpp>
 
 #include "MissionHashOdometer.h"

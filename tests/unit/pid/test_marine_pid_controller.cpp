@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE marine_pid_controller
 #include <boost/test/unit_test.hpp>
 
 #include "MarinePIDController.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE process_watch
 #include <boost/test/unit_test.hpp>
 
 #include "ProcessWatch.h"

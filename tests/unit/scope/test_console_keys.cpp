@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE console_keys
 #include <boost/test/unit_test.hpp>
 
 #include "ConsoleKeys.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE history_log
 #include <boost/test/unit_test.hpp>
 
 #include "HistoryLog.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE poke_command_line
 #include <boost/test/unit_test.hpp>
 #include <sstream>
 

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE scope
 #include <boost/test/unit_test.hpp>
 
 #include "Scope.h"

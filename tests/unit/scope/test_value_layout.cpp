@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE value_layout
 #include <boost/test/unit_test.hpp>
 
 #include "ValueLayout.h"

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE external_drift
 #include <boost/test/unit_test.hpp>
 
 #include "ExternalDrift.h"

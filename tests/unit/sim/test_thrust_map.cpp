@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE thrust_map
 #include <boost/test/unit_test.hpp>
 
 #include "ThrustMap.h"

@@ -1,5 +1,4 @@
 // uSimCurrent on the real s2_bravo mission file (../shared/fixtures).
-#define BOOST_TEST_MODULE usimcurrent_fixtures
 #include <boost/test/unit_test.hpp>
 #include <cstdlib>
 

@@ -1,6 +1,5 @@
 // BHV_StationKeep loaded as a plugin into a helm engine: the decisions and posts a user
 // sees for the guide's ch. 35 configurations and the Charlie mission's block.
-#define BOOST_TEST_MODULE stationkeep_behavior
 #include <boost/test/unit_test.hpp>
 #include <cstdlib>
 #include <fstream>

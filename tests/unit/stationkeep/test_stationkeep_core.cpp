@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE stationkeep_core
 #include <boost/test/unit_test.hpp>
 
 #include "PassiveStationKeep.h"

@@ -1,5 +1,4 @@
 // The uTimerScript engine on a fake clock: the test passes MOOS times to update().
-#define BOOST_TEST_MODULE timerscript_engine
 #include <boost/test/unit_test.hpp>
 
 #include "TimerScript.h"

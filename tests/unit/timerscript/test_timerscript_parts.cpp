@@ -1,5 +1,4 @@
 // Event lines, random variables, time ranges and value expansion of uTimerScript (ch. 48).
-#define BOOST_TEST_MODULE timerscript_parts
 #include <boost/test/unit_test.hpp>
 
 #include "ScriptEvent.h"

@@ -1,7 +1,6 @@
 // The uTimerScript app through InProcessComms: configuration, cue variables, posts and the quit
 // handshake. Timing is the engine's test; here events are at time 0 or reached by forwarding, so no
 // case waits on the clock.
-#define BOOST_TEST_MODULE utimerscript_app
 #include <boost/test/unit_test.hpp>
 #include <cstdlib>
 #include <regex>

@@ -1,6 +1,5 @@
 // uTimerScript on the real Charlie and Delta mission files (../shared/fixtures): their
 // scripts as shipped are accepted and post as the missions expect.
-#define BOOST_TEST_MODULE utimerscript_fixtures
 #include <boost/test/unit_test.hpp>
 #include <cstdlib>
 #include <regex>

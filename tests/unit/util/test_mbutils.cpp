@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE mbutils
 #include <boost/test/unit_test.hpp>
 
 #include "MBUtils.h"

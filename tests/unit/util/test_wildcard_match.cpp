@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE wildcard_match
 #include <boost/test/unit_test.hpp>
 
 #include "WildcardMatch.h"

@@ -1,7 +1,6 @@
 // The real missions' blocks (Alpha, Bravo, Charlie, Delta) for the three vehicle apps load
 // without a single configuration warning (compatibility promise 2: real .moos files work
 // unchanged).
-#define BOOST_TEST_MODULE alpha_blocks
 #include <boost/test/unit_test.hpp>
 #include <cstdlib>
 
