@@ -105,7 +105,7 @@ void PShare::PrintHelp(std::ostream& out) const {
       << "  pShare mission.moos --transport=tcpq://127.0.0.1:7700   (with pShareHub)\n";
 }
 
-bool PShare::readCommandLine() {
+void PShare::readCommandLine() {
   const AppCommandLine& cl = CommandLine();
   if (cl.flag("verbose")) verbose_ = true;
   if (auto v = cl.value("transport")) transport_text_ = *v;
@@ -114,16 +114,14 @@ bool PShare::readCommandLine() {
       // The original also skips the rest of its command line here.
       std::cerr << kBasePortError << "\n";
       reportConfigWarning(kBasePortError);
-      return false;
+      return;
     }
   }
   if (auto v = cl.value("multicast_address")) multicast_.address = *v;
   ShareRequestParser p(multicast_, systemResolver());
-  if (auto v = cl.value("o"))
-    if (!apply(p.shortOutputs(*v), "command line")) return false;
-  if (auto v = cl.value("i"))
-    if (!apply(p.shortInputs(*v), "command line")) return false;
-  return true;
+  const std::optional<std::string> o = cl.value("o"), i = cl.value("i");
+  if (o && !apply(p.shortOutputs(*o), "command line")) return;
+  if (i) apply(p.shortInputs(*i), "command line");
 }
 
 bool PShare::OnStartUp() {
@@ -153,15 +151,14 @@ bool PShare::OnStartUp() {
       });
 
   // Command-line shares first, then the block's lines in reverse order; the first error
-  // ends the processing of the rest, as in the original.
-  if (readCommandLine()) {
-    ShareRequestParser parser(multicast_, systemResolver());
-    bool ok = true;
-    for (auto it = output_lines_.rbegin(); ok && it != output_lines_.rend(); ++it)
-      ok = apply(parser.output(*it), "Output");
-    for (auto it = input_lines_.rbegin(); ok && it != input_lines_.rend(); ++it)
-      ok = apply(parser.input(*it), "Input");
-  }
+  // ends the processing of the rest of its list (command line or block), as in the original.
+  readCommandLine();
+  ShareRequestParser parser(multicast_, systemResolver());
+  bool ok = true;
+  for (auto it = output_lines_.rbegin(); ok && it != output_lines_.rend(); ++it)
+    ok = apply(parser.output(*it), "Output");
+  for (auto it = input_lines_.rbegin(); ok && it != input_lines_.rend(); ++it)
+    ok = apply(parser.input(*it), "Input");
   Register(cmd_var_, 0);
   std::cout << core_->routingTable() << std::flush;
   routing_changed_ = false;
@@ -266,11 +263,13 @@ bool PShare::Iterate() {
   const double now = MOOSTime();
   if (core_) {
     for (const std::string& e : core_->takeErrors()) reportRunWarning(e);
-    if (routing_changed_) {
+    const bool changed = routing_changed_;
+    if (changed) {
       std::cout << core_->routingTable() << std::flush;
       routing_changed_ = false;
     }
-    if (last_summary_ < 0 || now - last_summary_ >= kSummaryPeriod) {
+    // Once a second, and at once after a change so brokers see new routes without delay.
+    if (changed || last_summary_ < 0 || now - last_summary_ >= kSummaryPeriod) {
       postSummaries();
       last_summary_ = now;
     }

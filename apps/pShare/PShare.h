@@ -40,7 +40,7 @@ class PShare : public AppCastingMOOSApp {
   // Applies one parsed request; false (after reporting) on an error.
   bool apply(const ShareRequest& request, const std::string& context);
   void applyOutput(const ShareSpec& spec);
-  bool readCommandLine();
+  void readCommandLine();
   void handleCommand(const CMOOSMsg& msg);
   void routingChanged() { routing_changed_ = true; }
   void postSummaries();

@@ -1,5 +1,12 @@
 #include "InProcessTransport.h"
 
+namespace {
+
+// udpm instances hear everything on their group and port whatever their options (ttl...).
+std::string withoutOptions(const std::string& url) { return url.substr(0, url.find('?')); }
+
+}  // namespace
+
 std::shared_ptr<InProcessBus::Member> InProcessBus::join() {
   auto m = std::make_shared<Member>();
   std::lock_guard<std::mutex> lock(mutex_);
@@ -20,7 +27,8 @@ void InProcessBus::publish(const LcmEndpoint& to, std::string_view bytes) {
     {
       std::lock_guard<std::mutex> lock(m->mutex);
       for (const auto& s : m->subs)
-        wanted = wanted || (s.url == to.url && std::regex_match(to.channel, s.channel));
+        wanted =
+            wanted || (s.url == withoutOptions(to.url) && std::regex_match(to.channel, s.channel));
     }
     if (wanted && m->deliver) m->deliver(to.channel, bytes);
   }
@@ -44,6 +52,6 @@ bool InProcessTransport::publish(const LcmEndpoint& to, std::string_view bytes, 
 
 bool InProcessTransport::subscribe(const LcmEndpoint& what, std::string&) {
   std::lock_guard<std::mutex> lock(member_->mutex);
-  member_->subs.push_back({what.url, std::regex(what.channel)});
+  member_->subs.push_back({withoutOptions(what.url), std::regex(what.channel)});
   return true;
 }

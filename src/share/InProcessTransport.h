@@ -1,7 +1,7 @@
 // A transport without sockets for unit tests: every InProcessTransport on one
 // InProcessBus hears what any of them publishes (itself included, as udpm loops back),
-// when it subscribed to that URL and a matching channel. Delivery is synchronous, on the
-// publisher's thread.
+// when it subscribed to that URL (options such as ttl aside) and a matching channel. Delivery is
+// synchronous, on the publisher's thread.
 #pragma once
 
 #include <memory>
