@@ -13,7 +13,6 @@ namespace {
 // list field (message lines, warnings, events) joined by kItemSep.
 constexpr const char* kFieldSep = "!@#";
 constexpr const char* kItemSep = "!@";
-constexpr size_t kBarWidth = 67;
 
 std::string timeText(double t) {
   char buf[64];

@@ -27,6 +27,7 @@ class AppCast {
   static constexpr size_t kMaxConfigWarnings = 100;
   static constexpr size_t kMaxListSize = 100;  // cap for max_events / max_run_warnings
   static constexpr const char* kOtherRunWarnings = "Other Run Warnings";
+  static constexpr size_t kBarWidth = 67;  // the report's "====" bars; viewers align to it
 
   void setProcName(const std::string& name) { proc_ = name; }
   void setNodeName(const std::string& name) { node_ = name; }

@@ -1,0 +1,43 @@
+// uMAC: the terminal appcast viewer (users guide 90.3).
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "AppCommandLine.h"
+#include "ServerAddress.h"
+#include "SessionName.h"
+#include "UMAC.h"
+
+int main(int argc, char* argv[]) {
+  std::vector<std::string> args = {argv[0]};
+  ServerAddress server;
+  bool has_mission = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    std::string bad;
+    if (takeServerOption(arg, server, bad)) {
+      if (!bad.empty()) {
+        std::cerr << "uMAC: " << bad << "\n";
+        return 1;
+      }
+      continue;
+    }
+    has_mission = has_mission || isMissionFileName(arg);
+    args.push_back(arg);
+  }
+  const AppCommandLine cl = AppCommandLine::parse(args);
+  const bool info = cl.help || cl.example || cl.interface || cl.version;
+  if (!info && !has_mission && (!server.host || !server.port))
+    promptForServer(server, std::cin, std::cout);
+  if (server.host) args.push_back(hostArgument(*server.host));
+  if (server.port) args.push_back(portArgument(*server.port));
+  // Several viewers may watch one DB, which refuses a name twice (90.3.1).
+  if (cl.alias.empty() && !cl.options.count("moos_app_name") && !cl.variables.count("moos_name"))
+    args.push_back("--moos_name=" + randomSessionName("uMAC", 9999));
+
+  std::vector<char*> cargs;
+  for (std::string& a : args) cargs.push_back(a.data());
+  cargs.push_back(nullptr);
+  UMAC app;
+  return app.Main(static_cast<int>(args.size()), cargs.data(), "uMAC");
+}

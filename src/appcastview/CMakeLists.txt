@@ -1,0 +1,6 @@
+# What uMAC knows and shows, free of sockets and terminals so it is unit-tested on its own:
+# the tree of appcasts by node and app, key IDs, keys, the request policy, the screens.
+add_library(appcast_view STATIC AppCastTree.cpp ViewerIds.cpp MACKeys.cpp ViewerRequests.cpp
+                                MACReport.cpp)
+target_include_directories(appcast_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(appcast_view PUBLIC moos_appcast moos_scope moos_util PRIVATE project_warnings)
