@@ -99,14 +99,23 @@ ParamTable& ParamTable::add(const std::string& name, const std::string& type_tex
       {name, ParamType::Custom, type_text, default_text, doc, repeatable, std::move(handler)});
 }
 
+ParamTable& ParamTable::addKeyed(const std::string& name, const std::string& type_text,
+                                 const std::string& doc, KeyedHandler handler) {
+  ParamSpec spec{name, ParamType::Custom, type_text, "none", doc, true, nullptr};
+  spec.keyed = true;
+  spec.apply_keyed = std::move(handler);
+  return push(std::move(spec));
+}
+
 ParamTable& ParamTable::keepQuotes() {
   if (!specs_.empty()) specs_.back().keep_quotes = true;
   return *this;
 }
 
 const ParamSpec* ParamTable::find(const std::string& name) const {
+  const std::string family = name.substr(0, name.find(':'));
   for (const ParamSpec& s : specs_)
-    if (MOOSStrCmp(s.name, name)) return &s;
+    if (MOOSStrCmp(s.name, name) || (s.keyed && MOOSStrCmp(s.name, family))) return &s;
   return nullptr;
 }
 
@@ -133,9 +142,13 @@ std::vector<std::string> ParamTable::apply(const std::vector<ConfigParam>& block
     }
     std::string why;
     const std::string& value = spec->keep_quotes ? p.quoted_value : p.value;
-    if (!spec->apply || !spec->apply(value, why))
-      warnings.push_back(file.where(p.line) + ": bad value for '" + p.name + "': '" + value +
-                         "'" + (why.empty() ? "" : " (" + why + ")"));
+    const size_t colon = p.name.find(':');
+    const std::string member = colon == std::string::npos ? "" : p.name.substr(colon + 1);
+    const bool ok = spec->keyed ? spec->apply_keyed && spec->apply_keyed(member, value, why)
+                                : spec->apply && spec->apply(value, why);
+    if (!ok)
+      warnings.push_back(file.where(p.line) + ": bad value for '" + p.name + "': '" + value + "'" +
+                         (why.empty() ? "" : " (" + why + ")"));
   }
   return warnings;
 }
@@ -143,10 +156,10 @@ std::vector<std::string> ParamTable::apply(const std::vector<ConfigParam>& block
 std::string ParamTable::exampleLines() const {
   size_t width = 0;
   for (const ParamSpec& s : specs_)
-    width = std::max(width, s.name.size() + 3 + s.default_text.size());
+    width = std::max(width, s.shownName().size() + 3 + s.default_text.size());
   std::ostringstream out;
   for (const ParamSpec& s : specs_) {
-    std::string assign = s.name + " = " + s.default_text;
+    std::string assign = s.shownName() + " = " + s.default_text;
     out << "  " << assign << std::string(width - assign.size() + 2, ' ') << "// " << s.doc << "\n";
   }
   return out.str();
@@ -155,7 +168,7 @@ std::string ParamTable::exampleLines() const {
 std::string ParamTable::helpText() const {
   std::ostringstream out;
   for (const ParamSpec& s : specs_) {
-    out << "  " << s.name << "  (" << s.type_text;
+    out << "  " << s.shownName() << "  (" << s.type_text;
     if (!s.default_text.empty()) out << ", default " << s.default_text;
     if (s.repeatable) out << ", repeatable";
     out << ")\n      " << s.doc << "\n";

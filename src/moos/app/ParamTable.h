@@ -23,6 +23,12 @@ struct ParamSpec {
   // Applies one value; returns false with `why` set to refuse it.
   std::function<bool(const std::string& value, std::string& why)> apply;
   bool keep_quotes = false;  // gets ConfigParam::quoted_value (double quotes kept)
+  // Keyed: the entry also takes names `name:<key>` (pEchoVar's `flip:1 = ...`), and
+  // apply_keyed gets the key ("" for the bare name) in place of `apply`.
+  bool keyed = false;
+  std::function<bool(const std::string& key, const std::string& value, std::string& why)>
+      apply_keyed;
+  std::string shownName() const { return keyed ? name + ":<key>" : name; }
 };
 
 class ParamTable {
@@ -43,12 +49,17 @@ class ParamTable {
   ParamTable& add(const std::string& name, const std::string& type_text,
                   const std::string& default_text, const std::string& doc, Handler handler,
                   bool repeatable = false);
+  // A repeatable family of names `name:<key>`, each line applied with its key.
+  using KeyedHandler =
+      std::function<bool(const std::string& key, const std::string& value, std::string& why)>;
+  ParamTable& addKeyed(const std::string& name, const std::string& type_text,
+                       const std::string& doc, KeyedHandler handler);
 
   // The entry added last gets its values with their double quotes kept, for values whose
   // quotes protect commas or force a string type (uTimerScript's events).
   ParamTable& keepQuotes();
 
-  // Case-insensitive lookup.
+  // Case-insensitive lookup; `name:<key>` finds a keyed entry.
   const ParamSpec* find(const std::string& name) const;
   const std::vector<ParamSpec>& specs() const { return specs_; }
   bool empty() const { return specs_.empty(); }

@@ -17,6 +17,21 @@ double processCpuSeconds() {
 
 }  // namespace
 
+ProcessMemory readProcessMemory(const std::string& status_path) {
+  ProcessMemory m;
+  std::ifstream status(status_path);
+  std::string line;
+  while (std::getline(status, line)) {
+    std::istringstream in(line);
+    std::string key;
+    long kb = -1;
+    in >> key >> kb;
+    if (key == "VmRSS:") m.rss_kb = kb;
+    if (key == "VmHWM:") m.peak_kb = kb;
+  }
+  return m;
+}
+
 ProcessMonitor::Sample ProcessMonitor::sample() {
   Sample s;
   auto now = std::chrono::steady_clock::now();
@@ -28,15 +43,8 @@ ProcessMonitor::Sample ProcessMonitor::sample() {
   last_cpu_s_ = cpu;
   last_wall_ = now;
 
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line)) {
-    std::istringstream in(line);
-    std::string key;
-    long kb = -1;
-    in >> key >> kb;
-    if (key == "VmRSS:") s.memory_kb = kb;
-    if (key == "VmHWM:") s.memory_max_kb = kb;
-  }
+  const ProcessMemory m = readProcessMemory("/proc/self/status");
+  s.memory_kb = m.rss_kb;
+  s.memory_max_kb = m.peak_kb;
   return s;
 }

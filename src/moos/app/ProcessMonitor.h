@@ -3,6 +3,15 @@
 #pragma once
 
 #include <chrono>
+#include <string>
+
+// Resident and peak resident memory in kB from a /proc/<pid>/status file (-1 where it cannot
+// be read): an app's own status, and uMemWatch's view of other processes.
+struct ProcessMemory {
+  long rss_kb = -1;
+  long peak_kb = -1;
+};
+ProcessMemory readProcessMemory(const std::string& status_path);
 
 class ProcessMonitor {
  public:

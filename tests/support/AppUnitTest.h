@@ -1,0 +1,27 @@
+// For unit tests of AppCastingMOOSApp subclasses driven through InProcessComms: a mission
+// text holding one app block, the app's appcast as a user sees it (empty if the app declines
+// to build one), and a substring test that reads well in BOOST_TEST(contains(t, "..."), t).
+#pragma once
+
+#include <string>
+
+namespace moos::test {
+
+// No terminal reports, community alpha, `globals` lines, then `ProcessConfig = app { block }`.
+inline std::string blockMission(const std::string& app, const std::string& block,
+                                const std::string& globals = "") {
+  return "TERM_REPORTING = false\nCommunity = alpha\n" + globals + "ProcessConfig = " + app +
+         "\n{\n" + block + "}\n";
+}
+
+template <class App>
+std::string appcastText(App& app) {
+  auto cast = app.MakeAppCast();
+  return cast ? cast->getFormattedString() : "";
+}
+
+inline bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+}  // namespace moos::test
