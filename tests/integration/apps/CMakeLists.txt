@@ -5,11 +5,12 @@ target_include_directories(live_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(live_mission PUBLIC moos_test_support PRIVATE project_warnings)
 
 function(small_app_test name)
-  cmake_parse_arguments(T "" "" "APPS" ${ARGN})
-  moos_unit_test(${name} SOURCES ${name}.cpp LIBS live_mission
+  cmake_parse_arguments(T "" "" "APPS;LIBS" ${ARGN})
+  moos_unit_test(${name} SOURCES ${name}.cpp LIBS live_mission ${T_LIBS}
                  LABELS "integration;small_apps" TIMEOUT 120)
   add_dependencies(${name} MOOSDB ${T_APPS})
 endfunction()
 
 small_app_test(test_echovar_live APPS pEchoVar)
 small_app_test(test_deadman_live APPS pDeadManPost)
+small_app_test(test_searchgrid_live APPS pSearchGrid LIBS searchgrid)
