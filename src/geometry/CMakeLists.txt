@@ -9,6 +9,7 @@ add_library(geometry STATIC
   SnapValue.cpp
   SpecPairs.cpp
   XYCircle.cpp
+  XYCommsPulse.cpp
   XYFormatUtilsMisc.cpp
   XYFormatUtilsPoint.cpp
   XYFormatUtilsPoly.cpp
