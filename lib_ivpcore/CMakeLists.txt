@@ -7,10 +7,11 @@ add_library(ivpcore STATIC
   IvPDomainCodec.cpp
   IvPFunction.cpp
   IvPFunctionCodec.cpp
+  IvPFunctionPackets.cpp
   IvPProblem.cpp
   NumberText.cpp
   PDMap.cpp
   PieceGrid.cpp
   PieceIndex.cpp)
 target_include_directories(ivpcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ivpcore PRIVATE project_warnings)
+target_link_libraries(ivpcore PRIVATE moos_util project_warnings)

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <limits>
 
-PDMap::PDMap(const PDMap& other) : m_domain(other.m_domain), m_boxes(other.m_boxes) {
+PDMap::PDMap(const PDMap& other)
+    : m_domain(other.m_domain), m_boxes(other.m_boxes), m_grid_element(other.m_grid_element) {
   if (other.m_index) updateGrid();
 }
 
@@ -11,6 +12,7 @@ PDMap& PDMap::operator=(const PDMap& other) {
   if (this != &other) {
     m_domain = other.m_domain;
     m_boxes = other.m_boxes;
+    m_grid_element = other.m_grid_element;
     m_index.reset();
     if (other.m_index) updateGrid();
   }

@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "IvPBox.h"
@@ -48,6 +49,14 @@ class PDMap {
   double getMinWT() const;
   double getMaxWT() const;
 
+  // The grid element the original's uniform builders record with a function (the `G`
+  // section of its BHV_IPF text): the upper corner of one grid cell, in point indices per
+  // variable. Empty means one cell over the whole domain, which is what our builders imply.
+  // Our PieceIndex chooses its own cells; this only travels with the text form, so that a
+  // function read from the original's log is written back as it was.
+  void setGridElement(std::vector<int> upper) { m_grid_element = std::move(upper); }
+  const std::vector<int>& getGridElement() const { return m_grid_element; }
+
   // Checks that every box has the domain's dimension and lies inside the domain.
   bool checkBounds(std::string& why) const;
   // checkBounds, and, when the domain has at most max_points points, that every point is
@@ -57,5 +66,6 @@ class PDMap {
  private:
   IvPDomain m_domain;
   std::vector<IvPBox> m_boxes;
+  std::vector<int> m_grid_element;
   std::unique_ptr<PieceIndex> m_index;
 };
