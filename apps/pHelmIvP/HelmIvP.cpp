@@ -7,6 +7,7 @@
 #include "BehaviorFileReader.h"
 #include "BehaviorLibraryLoader.h"
 #include "HelmDomainLine.h"
+#include "HelmReport.h"
 #include "MBUtils.h"
 
 HelmIvP::HelmIvP() {
@@ -114,15 +115,20 @@ void HelmIvP::declareInterface() {
       .publishes("IVPHELM_SUMMARY", "iteration summary for uHelmScope (journaled)")
       .publishes("IVPHELM_DOMAIN", "the decision domain, once")
       .publishes("IVPHELM_MODESET", "the mode declarations, once")
-      .publishes("IVPHELM_STATEVARS", "the variables behavior conditions use")
+      .publishes("IVPHELM_STATEVARS", "the variables behavior conditions and flags use")
+      .publishes("IVPHELM_UPDATEVARS", "behavior=updates-variable for each behavior")
       .publishes("IVPHELM_LIFE_EVENT", "behavior spawn, death and abort events")
+      .publishes("IVPHELM_ITER", "the helm iteration, each DRIVE iteration")
+      .publishes("IVPHELM_BHV_ACTIVE, _RUNNING, _IDLE", "behaviors in each state, on change")
+      .publishes("IVPHELM_BHV_*_CNT, IVPHELM_BHV_CNT, _CNT_EVER", "behavior counts, on change")
       .publishes("DESIRED_<VAR>", "the decision per domain variable (course: DESIRED_HEADING)")
-      .publishes("HELM_IPF_COUNT", "IvP functions in this iteration's solve")
-      .publishes("CREATE_CPU", "seconds behaviors spent building functions")
-      .publishes("LOOP_CPU", "seconds for building and solving")
-      .publishes("BHV_IPF", "each active behavior's IvP function")
+      .publishes("IVPHELM_IPF_CNT", "IvP functions in this iteration's solve")
+      .publishes("IVPHELM_TOTAL_PCS_FORMED, _CACHED", "their pieces")
+      .publishes("IVPHELM_CREATE_CPU", "seconds behaviors spent building functions")
+      .publishes("IVPHELM_LOOP_CPU", "seconds for building and solving")
+      .publishes("BHV_IPF", "each active behavior's IvP function, in the original's packets")
       .publishes("BHV_WARNING", "behavior warnings")
-      .publishes("BHV_ERROR", "behavior errors (all-stop)")
+      .publishes("BHV_ERROR", "behavior errors (all-stop) and each MALCONFIG problem")
       .publishes("PLOGGER_CMD", "COPY_FILE_REQUEST for each behavior file");
 }
 
@@ -207,11 +213,11 @@ bool HelmIvP::OnNewMail(MOOSMSG_LIST& mail) {
 bool HelmIvP::Iterate() {
   AppCastingMOOSApp::Iterate();
   if (m_engine) {
-    m_last = m_engine->iterate(m_curr_time - m_start_time, m_curr_time);
-    for (const auto& post : m_last.posts) publish(post);
+    const HelmIterationResult result = m_engine->iterate(m_curr_time - m_start_time, m_curr_time);
+    for (const auto& post : result.posts) publish(post);
     // Behaviors may ask for new variables at any time (spawns, addInfoVars).
     registerHelmVariables();
-    printIteration(m_last);
+    printIteration(result);
   }
   AppCastingMOOSApp::PostReport();
   return true;
@@ -219,9 +225,9 @@ bool HelmIvP::Iterate() {
 
 void HelmIvP::publish(const VarDataPair& post) {
   if (post.is_string) {
-    Notify(post.var, post.sval);
+    Notify(post.var, post.sval, post.aux);
   } else {
-    Notify(post.var, post.dval);
+    Notify(post.var, post.dval, post.aux);
   }
 }
 
@@ -253,18 +259,7 @@ void HelmIvP::printIteration(const HelmIterationResult& r) {
 
 bool HelmIvP::buildReport() {
   if (!m_engine) return true;
-  m_msgs << "Helm State:   " << m_engine->getStateName() << "\n";
-  m_msgs << "AllStop:      " << (m_last.allstop.empty() ? "n/a" : m_last.allstop) << "\n";
-  m_msgs << "Iteration:    " << m_engine->getIteration() << "\n";
-  m_msgs << "Domain:       " << m_engine->getDomainSpec() << "\n";
-  m_msgs << "Decision:    ";
-  if (m_last.decision.empty()) m_msgs << " none";
-  for (const auto& [var, value] : m_last.decision)
-    m_msgs << " " << var << "=" << doubleToStringX(value, 2);
-  m_msgs << "\n\nBehaviors:\n";
-  for (const auto& b : m_last.behaviors) {
-    m_msgs << "  " << b.name << (b.produced ? "  active  pcs=" + intToString(b.pieces) : "  -")
-           << "\n";
-  }
+  const bool malconfig = m_engine->getState() == HelmState::Malconfig;
+  for (const auto& line : helmReportLines(m_engine->getStatus(), malconfig)) m_msgs << line << "\n";
   return true;
 }

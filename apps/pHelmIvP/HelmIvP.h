@@ -40,5 +40,4 @@ class HelmIvP : public AppCastingMOOSApp {
   BehaviorRegistry m_registry;  // outlives m_engine: its libraries hold behavior code
   std::unique_ptr<HelmEngine> m_engine;
   std::vector<std::string> m_registered;
-  HelmIterationResult m_last;
 };

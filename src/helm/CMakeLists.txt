@@ -8,6 +8,7 @@ add_library(helm STATIC
   DuplicationFilter.cpp
   HelmDomainLine.cpp
   HelmEngine.cpp
+  HelmReport.cpp
   HelmSummary.cpp
   InfoBuffer.cpp
   IvPBehavior.cpp

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <exception>
 
 #include "IvPDomainCodec.h"
 #include "IvPFunctionCodec.h"
+#include "IvPFunctionPackets.h"
 #include "IvPProblem.h"
 #include "MBUtils.h"
 
@@ -17,6 +19,9 @@ struct HelmEngine::Slot {
   bool failed = false;  // threw from a hook: never called again
   int pieces = 0;
   double create_time = 0;
+  // The run state as of the last iteration and the helm's UTC time when it was entered.
+  BehaviorState last_state = BehaviorState::Unset;
+  double state_utc = 0;
 };
 
 // A `templating = clone|spawn` block: what a spawn request starts from.
@@ -35,6 +40,23 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// Times are reported at 0.01 s, the resolution of the original's.
+double centiseconds(double seconds) { return std::round(seconds * 100) / 100; }
+
+std::string updatesText(const IvPBehavior& bhv) {
+  if (bhv.getUpdateVar().empty()) return "n/a";
+  return intToString(bhv.goodUpdates()) + "/" + intToString(bhv.badUpdates());
+}
+
+std::string joined(const std::vector<std::string>& names, const char* sep = ",") {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : sep) + n;
+  return out;
+}
+
+// The per-state lists aloghelm and uHelmScope read, each with its count.
+const char* const kGroupVars[] = {"IVPHELM_BHV_ACTIVE", "IVPHELM_BHV_RUNNING", "IVPHELM_BHV_IDLE"};
+
 void addUnique(std::vector<std::string>& names, const std::string& name) {
   if (!name.empty() && std::find(names.begin(), names.end(), name) == names.end())
     names.push_back(name);
@@ -49,6 +71,12 @@ HelmEngine::HelmEngine(HelmOptions options, const BehaviorRegistry& registry)
   m_state = m_options.start_in_drive ? HelmState::Drive : HelmState::Park;
   if (m_options.standby > 0) m_state = HelmState::Standby;
   if (m_options.domain.size() == 0) m_problems.push_back("the helm has no decision domain");
+  m_status.domain = m_options.domain;
+  m_status.hold_on_apps = m_options.hold_on_apps;
+  // These are posted when they change from empty, as the original's.
+  for (const char* var : kGroupVars) m_last_helm_posts[var] = "";
+  m_last_helm_posts["IVPHELM_STATEVARS"] = "";
+  m_last_helm_posts["IVPHELM_UPDATEVARS"] = "";
 }
 
 HelmEngine::~HelmEngine() = default;
@@ -72,6 +100,8 @@ void HelmEngine::configure(const BehaviorFile& file) {
   }
   for (const auto& spec : file.behaviors) buildBehavior(spec);
   checkNames();
+  m_behaviors_ever = m_slots.size();
+  for (const auto& t : m_templates) m_status.spawnable.push_back(t.name);
   if (!m_problems.empty()) m_state = HelmState::Malconfig;
 }
 
@@ -182,7 +212,9 @@ void HelmEngine::noteMail(const std::string& var, const std::string& value, doub
     for (const auto& app : parseString(value, ','))
       if (!stripBlankEnds(app).empty()) m_apps_seen.insert(stripBlankEnds(app));
   } else if (var == "IVPHELM_STATE") {
-    m_other_state = stripBlankEnds(value);
+    const std::string state = stripBlankEnds(value);
+    if (state == "MALCONFIG") return;
+    m_other_state = state;
     m_other_time = m_buffer.getCurrTime();
   } else if (var == "HELM_MAP_CLEAR") {
     m_filter.clear();
@@ -227,32 +259,41 @@ HelmIterationResult HelmEngine::iterate(double t, double utc_time) {
     m_buffer.clearDeltaVectors();
     return out;
   }
-  if (m_state != HelmState::Malconfig) applyOverride(out);
-
-  if (m_state == HelmState::Drive) {
-    driveIteration(out, utc_time);
-  } else if (m_state == HelmState::Park && m_override_request == "true") {
-    m_allstop = "ManualOverride";
-    postAllStopReason(out);
-  }
+  if (m_state != HelmState::Malconfig) applyOverride();
   if (m_iterate_calls == 1) {
-    // A standby helm leaves the community's variables as the primary set them.
-    if (m_options.standby <= 0) postInitializations(out, false);
-    postOnce(out, "IVPHELM_DOMAIN", getDomainSpec());
-    if (!m_modes.empty()) postOnce(out, "IVPHELM_MODESET", m_modes.getModeSetSpec());
-    for (const auto& f : m_bhv_files)
-      out.posts.push_back(VarDataPair::make("PLOGGER_CMD", "COPY_FILE_REQUEST = " + f));
+    postStartup(out);
   } else if (m_iterate_calls == 2 && m_options.standby <= 0) {
     // initialize_ waited one iteration for the MOOSDB to report a value first.
     postInitializations(out, true);
   }
+  // The heartbeat opens the iteration's posts, as the original's.
   out.posts.push_back(VarDataPair::make("IVPHELM_STATE", getStateName()));
+  if (m_state == HelmState::Drive) {
+    driveIteration(out, utc_time);
+  } else if (m_state == HelmState::Park) {
+    parkIteration(out);
+  }
   out.state = m_state;
   out.allstop = m_allstop;
   out.iteration = m_iteration;
   // Values received since this iteration began are kept for the next one.
   m_buffer.clearDeltaVectors();
   return out;
+}
+
+void HelmEngine::postStartup(HelmIterationResult& out) {
+  // A standby helm leaves the community's variables as the primary set them.
+  if (m_options.standby <= 0) postInitializations(out, false);
+  postOnce(out, "IVPHELM_DOMAIN", getDomainSpec());
+  if (!m_modes.empty()) postOnce(out, "IVPHELM_MODESET", m_modes.getModeSetSpec());
+  for (const auto& f : m_bhv_files)
+    out.posts.push_back(VarDataPair::make("PLOGGER_CMD", "COPY_FILE_REQUEST = " + f));
+  for (const char* var : kGroupVars) postOnce(out, std::string(var) + "_CNT", 0.0);
+  postOnce(out, "IVPHELM_BHV_DISABLED_CNT", 0.0);
+  // What keeps the helm from driving, for whoever watches BHV_ERROR (uXMS, pMarineViewer).
+  if (m_state == HelmState::Malconfig)
+    for (const auto& problem : m_problems)
+      out.posts.push_back(VarDataPair::make("BHV_ERROR", problem));
 }
 
 bool HelmEngine::standbyIteration(HelmIterationResult& out) {
@@ -276,24 +317,32 @@ bool HelmEngine::checkDisabled(HelmIterationResult& out) {
   if (m_took_over || m_options.standby > 0 || m_other_state.empty() || m_other_state == "STANDBY" ||
       m_other_state == "DISABLED")
     return false;
-  // Another helm drives this vehicle: stop once, then fall silent for good.
-  postAllStop(out);
+  // Another helm drives this vehicle: stop once (a helm in MALCONFIG never drove), then fall
+  // silent for good.
+  if (m_state != HelmState::Malconfig) postAllStop(out);
   out.posts.push_back(VarDataPair::make("IVPHELM_STATE", "DISABLED"));
   m_state = HelmState::Disabled;
   return true;
 }
 
-void HelmEngine::applyOverride(HelmIterationResult& out) {
+void HelmEngine::applyOverride() {
   if (!m_override_pending) return;
   m_override_pending = false;
   if (m_override_request == "false" && m_state == HelmState::Park) {
     m_state = HelmState::Drive;
     m_allstop.clear();
   } else if (m_override_request == "true" && m_state == HelmState::Drive && m_options.allow_park) {
-    // Going to PARK posts one last zero to every decision variable.
-    postAllStop(out);
     m_state = HelmState::Park;
+    m_park_reason = "ManualOverride";
   }
+}
+
+void HelmEngine::parkIteration(HelmIterationResult& out) {
+  // Entering PARK posts its reason and one zero to every decision variable.
+  if (m_allstop == m_park_reason) return;
+  m_allstop = m_park_reason;
+  postAllStopReason(out);
+  postAllStop(out);
 }
 
 void HelmEngine::driveIteration(HelmIterationResult& out, double utc_time) {
@@ -304,29 +353,38 @@ void HelmEngine::driveIteration(HelmIterationResult& out, double utc_time) {
 
   for (const auto& [var, value] : m_modes.evaluate(m_buffer)) {
     m_buffer.setValue(var, value);
-    postOnce(out, var, value);
+    postOnce(out, var, value, "HELM_MODE");
   }
   spawnFromUpdates(out);
+  postOnce(out, "IVPHELM_BHV_CNT", static_cast<double>(m_slots.size()));
+  postOnce(out, "IVPHELM_BHV_CNT_EVER", static_cast<double>(m_behaviors_ever));
+  out.posts.push_back(VarDataPair::make("IVPHELM_ITER", static_cast<double>(m_iteration)));
 
+  // Each behavior's posts, then its function, in behavior order.
   std::vector<IvPFunction*> ipfs;
+  std::vector<std::string> owners;
   double create_time = 0;
+  int pieces = 0;
   for (auto& slot : m_slots) {
     if (slot->failed) continue;
     IvPFunction* ipf = runBehavior(*slot, out);
+    noteStateChange(*slot, utc_time);
     create_time += slot->create_time;
-    BehaviorOutcome outcome{slot->bhv->getDescriptor(), ipf != nullptr, slot->pieces,
-                            slot->bhv->getPriorityWt(), slot->create_time};
-    out.behaviors.push_back(outcome);
-    if (ipf) ipfs.push_back(ipf);
+    const std::string& name = slot->bhv->getDescriptor();
+    out.behaviors.push_back(BehaviorOutcome{name, ipf != nullptr, slot->pieces,
+                                            slot->bhv->getPriorityWt(), slot->create_time});
+    collectMessages(*slot, out);
+    if (!ipf) continue;
+    for (auto& packet :
+         IvPFunctionPackets(IvPFunctionToString(*ipf), name + "^" + uintToString(m_iteration))) {
+      VarDataPair post = VarDataPair::make("BHV_IPF", packet);
+      post.aux = name;
+      out.posts.push_back(std::move(post));
+    }
+    ipfs.push_back(ipf);
+    owners.push_back(name);
+    pieces += ipf->size();
   }
-
-  double solve_time = 0;
-  postDecisions(out, ipfs, solve_time);
-  for (IvPFunction* ipf : ipfs) {
-    out.posts.push_back(VarDataPair::make("BHV_IPF", IvPFunctionToString(*ipf)));
-    delete ipf;
-  }
-  collectMessages(out);
 
   // Completed, non-perpetual behaviors die and free their names.
   for (auto it = m_slots.begin(); it != m_slots.end();) {
@@ -335,106 +393,92 @@ void HelmEngine::driveIteration(HelmIterationResult& out, double utc_time) {
       ++it;
       continue;
     }
-    postLifeEvent(out, LifeEvent{m_buffer.getCurrTime(), m_iteration, bhv.getDescriptor(),
-                                 bhv.getBehaviorType(), "death", ""});
-    addUnique(m_completed, bhv.getDescriptor());
+    const double now = m_buffer.getCurrTime();
+    m_life_events.push_back(
+        LifeEvent{now, m_iteration, bhv.getDescriptor(), bhv.getBehaviorType(), "death", ""});
+    auto& done = m_status.completed;
+    done.erase(std::remove_if(done.begin(), done.end(),
+                              [&](const auto& b) { return b.name == bhv.getDescriptor(); }),
+               done.end());
+    done.push_back(BehaviorStatus{bhv.getDescriptor(), now, utc_time, 0, 0, updatesText(bhv)});
     it = m_slots.erase(it);
   }
+  postOnce(out, "IVPHELM_STATEVARS", stateVars());
+  for (const LifeEvent& e : m_life_events)
+    out.posts.push_back(VarDataPair::make("IVPHELM_LIFE_EVENT", e.toString()));
+  m_life_events.clear();
 
+  double solve_time = 0;
+  const std::string reason = solve(out, ipfs, owners, solve_time);
+  for (IvPFunction* ipf : ipfs) delete ipf;
   const double loop_time = secondsSince(loop_start);
-  out.posts.push_back(VarDataPair::make("HELM_IPF_COUNT", static_cast<double>(ipfs.size())));
-  out.posts.push_back(VarDataPair::make("CREATE_CPU", create_time));
-  out.posts.push_back(VarDataPair::make("LOOP_CPU", loop_time));
 
-  std::vector<std::pair<std::string, std::string>> summary = {
-      {"iter", uintToString(m_iteration)},
-      {"ofnum", intToString(static_cast<long long>(ipfs.size()))},
-      {"warnings", intToString(m_warnings)},
-      {"utc_time", doubleToString(utc_time, 2)},
-      {"solve_time", doubleToString(solve_time, 2)},
-      {"create_time", doubleToString(create_time, 2)},
-      {"loop_time", doubleToString(loop_time, 2)}};
-  for (const auto& [var, value] : out.decision)
-    summary.emplace_back("var", var + ":" + doubleToStringX(value, 4));
-  summary.emplace_back("halted", out.decided ? "false" : "true");
-  summary.emplace_back("running_bhvs", summaryList(BehaviorState::Running));
-  summary.emplace_back("active_bhvs", summaryList(BehaviorState::Active));
-  std::string modes;
-  for (const auto& var : m_modes.getModeVars()) {
-    bool ok = false;
-    if (!modes.empty()) modes += "$";
-    modes += var + "@" + m_buffer.sQuery(var, ok);
+  updateStatus(out, utc_time, static_cast<int>(ipfs.size()), pieces, solve_time, create_time,
+               loop_time, reason);
+  out.posts.push_back(VarDataPair::make("IVPHELM_SUMMARY", m_summary.journal(m_status)));
+  out.posts.push_back(VarDataPair::make("IVPHELM_IPF_CNT", static_cast<double>(ipfs.size())));
+  out.posts.push_back(VarDataPair::make("IVPHELM_TOTAL_PCS_FORMED", static_cast<double>(pieces)));
+  out.posts.push_back(VarDataPair::make("IVPHELM_TOTAL_PCS_CACHED", 0.0));
+  postBehaviorGroups(out);
+  setAllStop(reason, out);
+  if (out.decided)
+    for (const auto& [var, value] : m_status.decision)
+      out.posts.push_back(VarDataPair::make(decisionVarName(var), value));
+  out.posts.push_back(VarDataPair::make("IVPHELM_CREATE_CPU", m_status.create_time));
+  out.posts.push_back(VarDataPair::make("IVPHELM_LOOP_CPU", m_status.loop_time));
+  postOnce(out, "IVPHELM_UPDATEVARS", updateVars());
+  if (!out.decided && m_options.park_on_allstop) {
+    m_state = HelmState::Park;
+    m_park_reason = reason;
   }
-  if (!modes.empty()) summary.emplace_back("modes", modes);
-  summary.emplace_back("idle_bhvs", summaryList(BehaviorState::Idle));
-  std::string completed;
-  for (const auto& name : m_completed) completed += (completed.empty() ? "" : ":") + name;
-  summary.emplace_back("completed_bhvs", completed.empty() ? "none" : completed);
-  out.posts.push_back(VarDataPair::make("IVPHELM_SUMMARY", m_summary.journal(summary)));
+}
 
-  // Per-state behavior lists and the mode, posted on change, as aloghelm reads them.
-  out.posts.push_back(VarDataPair::make("IVPHELM_ITER", static_cast<double>(m_iteration)));
-  const std::pair<const char*, BehaviorState> groups[] = {
-      {"IVPHELM_BHV_ACTIVE", BehaviorState::Active},
-      {"IVPHELM_BHV_RUNNING", BehaviorState::Running},
-      {"IVPHELM_BHV_IDLE", BehaviorState::Idle}};
-  for (const auto& [var, state] : groups) {
-    std::string names;
-    for (const auto& slot : m_slots)
-      if (slot->bhv->getRunState() == state && !slot->failed)
-        names += (names.empty() ? "" : ",") + slot->bhv->getDescriptor();
-    postOnce(out, var, names);
-  }
-  std::string done;
-  for (const auto& name : m_completed) done += (done.empty() ? "" : ",") + name;
-  postOnce(out, "IVPHELM_BHV_COMPLETED", done);
-  const auto mode_vars = m_modes.getModeVars();
-  if (!mode_vars.empty()) {
-    bool ok = false;
-    postOnce(out, "IVPHELM_MODE", m_buffer.sQuery(mode_vars.front(), ok));
-  }
-
-  std::string statevars;
-  for (const auto& v : getRegistrations()) {
-    if (v.rfind("MOOS_MANUAL", 0) == 0 || v == "HELM_MAP_CLEAR" || v == "HELM_VERBOSE" ||
-        v == "IVPHELM_REJOURNAL" || v == "IVPHELM_STATE" || v == "DB_CLIENTS")
-      continue;
-    statevars += (statevars.empty() ? "" : ",") + v;
-  }
-  postOnce(out, "IVPHELM_STATEVARS", statevars);
-  if (!out.decided && m_options.park_on_allstop) m_state = HelmState::Park;
+void HelmEngine::noteStateChange(Slot& slot, double utc_time) {
+  const BehaviorState state = slot.bhv->getRunState();
+  if (state == slot.last_state) return;
+  slot.last_state = state;
+  slot.state_utc = utc_time;
 }
 
 void HelmEngine::startHelm(HelmIterationResult& out) {
   m_helm_started = true;
   for (auto& slot : m_slots) {
     IvPBehavior& bhv = *slot->bhv;
-    postLifeEvent(out, LifeEvent{m_buffer.getCurrTime(), m_iteration, bhv.getDescriptor(),
-                                 bhv.getBehaviorType(), "spawn", "helm startup"});
-    try {
-      bhv.postFlags("configflags");
-      bhv.onHelmStart();
-    } catch (const std::exception& e) {
-      failBehavior(*slot, std::string("onHelmStart threw: ") + e.what(), out);
-    } catch (...) {
-      failBehavior(*slot, "onHelmStart threw", out);
-    }
+    m_life_events.push_back(LifeEvent{m_buffer.getCurrTime(), m_iteration, bhv.getDescriptor(),
+                                      bhv.getBehaviorType(), "spawn", "helm_startup"});
+    startBehavior(*slot, out, !m_options.hold_on_apps.empty());
   }
-  if (!m_options.hold_on_apps.empty()) holdStartupMessages();
 }
 
-void HelmEngine::holdStartupMessages() {
-  for (auto& slot : m_slots)
-    for (auto& msg : slot->bhv->takeMessages())
-      m_held.emplace_back(slot->bhv->getDescriptor(), std::move(msg));
+void HelmEngine::startBehavior(Slot& slot, HelmIterationResult& out, bool hold) {
+  IvPBehavior& bhv = *slot.bhv;
+  try {
+    bhv.onHelmStart();
+  } catch (const std::exception& e) {
+    failBehavior(slot, std::string("onHelmStart threw: ") + e.what(), out);
+  } catch (...) {
+    failBehavior(slot, "onHelmStart threw", out);
+  }
+  std::vector<VarDataPair> startup = bhv.takeMessages();
+  for (auto& msg : startup) msg.aux = "HELM_STARTUP_MSG";
+  bhv.postFlags("configflags");
+  if (!hold) {
+    // The configflags stay with the behavior's posts of its first run.
+    for (auto& msg : startup) addPost(out, std::move(msg), bhv.getDescriptor());
+    return;
+  }
+  for (auto& msg : bhv.takeMessages()) {
+    msg.aux = uintToString(m_iteration) + ":" + bhv.getDescriptor();
+    startup.push_back(std::move(msg));
+  }
+  for (auto& msg : startup) m_held.emplace_back(bhv.getDescriptor(), std::move(msg));
 }
 
 void HelmEngine::releaseHeldMessages(HelmIterationResult& out) {
   if (m_held.empty()) return;
   for (const auto& app : m_options.hold_on_apps)
     if (!m_apps_seen.count(app)) return;
-  for (auto& [name, msg] : m_held)
-    if (m_filter.pass(name, msg)) out.posts.push_back(std::move(msg));
+  for (auto& [name, msg] : m_held) addPost(out, std::move(msg), name);
   m_held.clear();
 }
 
@@ -457,25 +501,23 @@ void HelmEngine::spawnFromUpdates(HelmIterationResult& out) {
       std::string error;
       auto slot =
           makeBehavior(tmpl.type, params, SourceLine{"updates " + tmpl.update_var, 0}, error);
+      const double now = m_buffer.getCurrTime();
       if (!slot) {
-        postLifeEvent(
-            out, LifeEvent{m_buffer.getCurrTime(), m_iteration, "", tmpl.type, "abort", update});
+        m_life_events.push_back(LifeEvent{now, m_iteration, name, tmpl.type, "abort", update});
         continue;
       }
       IvPBehavior& bhv = *slot->bhv;
       bhv.ignoreUpdateOnce(update);
-      postLifeEvent(out, LifeEvent{m_buffer.getCurrTime(), m_iteration, bhv.getDescriptor(),
-                                   tmpl.type, "spawn", update});
-      try {
-        bhv.postFlags("spawnflags");
-        bhv.postFlags("configflags");
-        bhv.onHelmStart();
-      } catch (...) {
-        failBehavior(*slot, "onHelmStart threw", out);
-      }
-      m_completed.erase(std::remove(m_completed.begin(), m_completed.end(), name),
-                        m_completed.end());
+      m_life_events.push_back(
+          LifeEvent{now, m_iteration, bhv.getDescriptor(), tmpl.type, "spawn", update});
+      bhv.postFlags("spawnflags");
+      startBehavior(*slot, out, false);
+      auto& done = m_status.completed;
+      done.erase(
+          std::remove_if(done.begin(), done.end(), [&](const auto& b) { return b.name == name; }),
+          done.end());
       m_slots.push_back(std::move(slot));
+      ++m_behaviors_ever;
     }
   }
 }
@@ -512,7 +554,8 @@ IvPFunction* HelmEngine::runBehavior(Slot& slot, HelmIterationResult& out) {
         if (prev != BehaviorState::Active) bhv.postFlags("activeflags");
         bhv.setRunState(BehaviorState::Active, now);
         ipf->setPWT(bhv.getPriorityWt());
-        ipf->setContextStr(bhv.getDescriptor());
+        // The original's context: "<iteration>:<behavior>".
+        ipf->setContextStr(uintToString(m_iteration) + ":" + bhv.getDescriptor());
         slot.pieces = ipf->size();
       } else {
         if (prev == BehaviorState::Active) bhv.postFlags("inactiveflags");
@@ -543,19 +586,19 @@ void HelmEngine::failBehavior(Slot& slot, const std::string& what, HelmIteration
   out.posts.push_back(VarDataPair::make("BHV_ERROR", slot.bhv->getDescriptor() + " " + what));
 }
 
-void HelmEngine::postDecisions(HelmIterationResult& out, const std::vector<IvPFunction*>& ipfs,
-                               double& solve_time) {
+std::string HelmEngine::solve(HelmIterationResult& out, const std::vector<IvPFunction*>& ipfs,
+                              const std::vector<std::string>& owners, double& solve_time) {
   const bool error = std::any_of(m_slots.begin(), m_slots.end(),
                                  [](const auto& s) { return s->failed || !s->bhv->stateOK(); });
-  if (error) return setAllStop("BehaviorError", out);
-  if (ipfs.empty()) return setAllStop("NothingToDo", out);
+  if (error) return "BehaviorError";
+  if (ipfs.empty()) return "NothingToDo";
 
   IvPProblem problem(m_options.domain);
-  for (IvPFunction* ipf : ipfs) {
-    if (!problem.addOF(ipf)) {
+  for (size_t i = 0; i < ipfs.size(); ++i) {
+    if (!problem.addOF(ipfs[i])) {
       ++m_warnings;
       out.posts.push_back(VarDataPair::make(
-          "BHV_WARNING", ipf->getContextStr() + ": IvP function rejected: " + problem.getError()));
+          "BHV_WARNING", owners[i] + ": IvP function rejected: " + problem.getError()));
     }
   }
   problem.setSeed(m_last_decision);
@@ -567,24 +610,86 @@ void HelmEngine::postDecisions(HelmIterationResult& out, const std::vector<IvPFu
     for (const auto& var : problem.getMissingVars()) missing += (missing.empty() ? "" : ",") + var;
     const std::string reason = missing.empty() ? "NothingToDo" : "MissingDecVars:" + missing;
     if (!missing.empty()) out.posts.push_back(VarDataPair::make("BHV_ERROR", reason));
-    return setAllStop(reason, out);
+    return reason;
   }
   m_last_decision.clear();
   for (unsigned int i = 0; i < m_options.domain.size(); ++i) {
     const std::string var = m_options.domain.getVarName(i);
     m_last_decision.push_back(problem.getResult(var));
-    if (!problem.hasDecision(var)) continue;
-    out.decision[var] = problem.getResult(var);
-    out.posts.push_back(VarDataPair::make(decisionVarName(var), problem.getResult(var)));
+    if (problem.hasDecision(var)) out.decision[var] = problem.getResult(var);
   }
   out.decided = true;
-  setAllStop("clear", out);
+  return "clear";
+}
+
+void HelmEngine::updateStatus(const HelmIterationResult& out, double utc_time, int ofnum,
+                              int pieces, double solve_time, double create_time, double loop_time,
+                              const std::string& reason) {
+  HelmStatus& s = m_status;
+  s.iteration = m_iteration;
+  s.time = m_buffer.getCurrTime();
+  s.utc_time = utc_time;
+  s.ofnum = ofnum;
+  s.pieces_formed = pieces;
+  s.warnings = m_warnings;
+  s.solve_time = centiseconds(solve_time);
+  s.create_time = centiseconds(create_time);
+  s.loop_time = centiseconds(loop_time);
+  s.max_solve_time = std::max(s.max_solve_time, s.solve_time);
+  s.max_create_time = std::max(s.max_create_time, s.create_time);
+  s.max_loop_time = std::max(s.max_loop_time, s.loop_time);
+  s.total_create_time += s.create_time;
+  s.halted = reason == "BehaviorError";
+  s.halt_msg = s.halted ? reason : "";
+  s.decided = out.decided;
+  s.decision.clear();
+  for (unsigned int i = 0; i < m_options.domain.size(); ++i) {
+    auto it = out.decision.find(m_options.domain.getVarName(i));
+    if (it != out.decision.end()) s.decision.emplace_back(it->first, it->second);
+  }
+  s.modes.clear();
+  for (const auto& var : m_modes.getModeVars()) {
+    bool ok = false;
+    s.modes.emplace_back(var, m_buffer.sQuery(var, ok));
+  }
+  s.active.clear();
+  s.running.clear();
+  s.idle.clear();
+  s.disabled.clear();
+  for (const auto& slot : m_slots) {
+    const IvPBehavior& bhv = *slot->bhv;
+    BehaviorStatus b{bhv.getDescriptor(), bhv.getStateTimeEntered(),
+                     slot->state_utc,     bhv.getPriorityWt(),
+                     slot->pieces,        updatesText(bhv)};
+    // A behavior that threw is never run again: the original's "disabled".
+    if (slot->failed) {
+      s.disabled.push_back(b);
+    } else if (bhv.getRunState() == BehaviorState::Active) {
+      s.active.push_back(b);
+    } else if (bhv.getRunState() == BehaviorState::Running) {
+      s.running.push_back(b);
+    } else {
+      s.idle.push_back(b);
+    }
+  }
+}
+
+void HelmEngine::postBehaviorGroups(HelmIterationResult& out) {
+  const std::vector<BehaviorStatus>* groups[] = {&m_status.active, &m_status.running,
+                                                 &m_status.idle};
+  for (size_t g = 0; g < 3; ++g) {
+    std::vector<std::string> names;
+    for (const auto& b : *groups[g]) names.push_back(b.name);
+    postOnce(out, kGroupVars[g], joined(names));
+    postOnce(out, std::string(kGroupVars[g]) + "_CNT", static_cast<double>(names.size()));
+  }
+  postOnce(out, "IVPHELM_BHV_DISABLED_CNT", static_cast<double>(m_status.disabled.size()));
 }
 
 void HelmEngine::setAllStop(const std::string& reason, HelmIterationResult& out) {
   m_allstop = reason;
-  if (reason != "clear") postAllStop(out);
   postAllStopReason(out);
+  if (reason != "clear") postAllStop(out);
 }
 
 void HelmEngine::postAllStopReason(HelmIterationResult& out) {
@@ -598,63 +703,70 @@ void HelmEngine::postAllStop(HelmIterationResult& out) {
     out.posts.push_back(VarDataPair::make(decisionVarName(m_options.domain.getVarName(i)), 0.0));
 }
 
-void HelmEngine::collectMessages(HelmIterationResult& out) {
-  for (auto& slot : m_slots) {
-    const std::string& name = slot->bhv->getDescriptor();
-    for (auto& msg : slot->bhv->takeMessages()) {
-      if (!m_filter.pass(name, msg)) continue;
-      if (msg.var == "BHV_WARNING") ++m_warnings;
-      out.posts.push_back(std::move(msg));
-    }
+void HelmEngine::collectMessages(Slot& slot, HelmIterationResult& out) {
+  const std::string& name = slot.bhv->getDescriptor();
+  for (auto& msg : slot.bhv->takeMessages()) {
+    msg.aux = uintToString(m_iteration) + ":" + name;
+    addPost(out, std::move(msg), name);
   }
+}
+
+void HelmEngine::addPost(HelmIterationResult& out, VarDataPair post, const std::string& behavior) {
+  if (!m_filter.pass(behavior, post)) return;
+  if (post.var == "BHV_WARNING") ++m_warnings;
+  m_status.posts[post.var] =
+      BehaviorPost{behavior, m_buffer.getCurrTime(), m_iteration, post.valueText()};
+  out.posts.push_back(std::move(post));
 }
 
 void HelmEngine::postInitializations(HelmIterationResult& out, bool deferred) {
   for (const auto& init : m_inits) {
     if (init.deferred != deferred) continue;
     if (deferred && m_buffer.isKnown(init.var)) continue;
+    VarDataPair post;
     if (isNumber(init.value, false)) {
-      const double v = std::strtod(init.value.c_str(), nullptr);
-      if (deferred) m_buffer.setValue(init.var, v);
-      out.posts.push_back(VarDataPair::make(init.var, v));
+      post = VarDataPair::make(init.var, std::strtod(init.value.c_str(), nullptr));
+      if (deferred) m_buffer.setValue(init.var, post.dval);
     } else {
-      const std::string v = stripQuotes(init.value);
-      if (deferred) m_buffer.setValue(init.var, v);
-      out.posts.push_back(VarDataPair::make(init.var, v));
+      post = VarDataPair::make(init.var, stripQuotes(init.value));
+      if (deferred) m_buffer.setValue(init.var, post.sval);
     }
+    post.aux = "HELM_VAR_INIT";
+    out.posts.push_back(std::move(post));
   }
 }
 
 void HelmEngine::postOnce(HelmIterationResult& out, const std::string& var,
-                          const std::string& value) {
+                          const std::string& value, const std::string& aux) {
   auto it = m_last_helm_posts.find(var);
   if (it != m_last_helm_posts.end() && it->second == value) return;
   m_last_helm_posts[var] = value;
+  VarDataPair post = VarDataPair::make(var, value);
+  post.aux = aux;
+  out.posts.push_back(std::move(post));
+}
+
+void HelmEngine::postOnce(HelmIterationResult& out, const std::string& var, double value) {
+  const std::string text = doubleToStringX(value, 8);
+  auto it = m_last_helm_posts.find(var);
+  if (it != m_last_helm_posts.end() && it->second == text) return;
+  m_last_helm_posts[var] = text;
   out.posts.push_back(VarDataPair::make(var, value));
 }
 
-void HelmEngine::postLifeEvent(HelmIterationResult& out, const LifeEvent& event) {
-  out.posts.push_back(VarDataPair::make("IVPHELM_LIFE_EVENT", event.toString()));
+std::string HelmEngine::stateVars() const {
+  std::set<std::string> vars;
+  for (const auto& slot : m_slots)
+    for (const auto& v : slot->bhv->getStateVars()) vars.insert(v);
+  return joined(std::vector<std::string>(vars.begin(), vars.end()));
 }
 
-std::string HelmEngine::summaryList(BehaviorState state) const {
-  std::string list;
-  const double now = m_buffer.getCurrTime();
-  for (const auto& slot : m_slots) {
-    const IvPBehavior& bhv = *slot->bhv;
-    if (bhv.getRunState() != state || slot->failed) continue;
-    std::string entry =
-        bhv.getDescriptor() + "$" + doubleToString(now - bhv.getStateTimeEntered(), 1);
-    if (state == BehaviorState::Active) {
-      entry += "$" + doubleToString(bhv.getPriorityWt(), 2) + "$" + intToString(slot->pieces) +
-               "$" + doubleToString(slot->create_time, 2) + "$" + intToString(bhv.goodUpdates()) +
-               "/" + intToString(bhv.badUpdates());
-    } else {
-      entry += "$n/a";
-    }
-    list += (list.empty() ? "" : ":") + entry;
-  }
-  return list.empty() ? "none" : list;
+std::string HelmEngine::updateVars() const {
+  std::set<std::string> pairs;
+  for (const auto& slot : m_slots)
+    if (!slot->bhv->getUpdateVar().empty())
+      pairs.insert(slot->bhv->getDescriptor() + "=" + slot->bhv->getUpdateVar());
+  return joined(std::vector<std::string>(pairs.begin(), pairs.end()));
 }
 
 std::string HelmEngine::decisionVarName(const std::string& domain_var) const {

@@ -13,6 +13,7 @@
 #include "DuplicationFilter.h"
 #include "HelmOptions.h"
 #include "HelmState.h"
+#include "HelmStatus.h"
 #include "HelmSummary.h"
 #include "InfoBuffer.h"
 #include "LifeEvent.h"
@@ -53,8 +54,9 @@ class HelmEngine {
   // One "InitializeBehavior: ..." line per behavior built, for the start-up banner.
   const std::vector<std::string>& getConfigReport() const { return m_config_report; }
 
-  // Mail on IVPHELM_STATE is taken as another helm's heartbeat: the caller drops the
-  // helm's own posts. Helm-local time in seconds since launch; mail is stamped with it.
+  // Mail on IVPHELM_STATE is taken as another helm's heartbeat (the caller drops the
+  // helm's own posts), except MALCONFIG: a helm that cannot drive holds no standby back.
+  // Helm-local time in seconds since launch; mail is stamped with it.
   void setCurrTime(double t) { m_buffer.setCurrTime(t); }
   void handleMail(const std::string& var, const std::string& value, double msg_time = -1);
   void handleMail(const std::string& var, double value, double msg_time = -1);
@@ -71,6 +73,8 @@ class HelmEngine {
   std::vector<std::string> getBehaviorNames() const;
   unsigned long getIteration() const { return m_iteration; }
   std::string getDomainSpec() const;
+  // The summary and appcast content as of the last DRIVE iteration.
+  const HelmStatus& getStatus() const { return m_status; }
 
  private:
   struct Slot;
@@ -81,29 +85,43 @@ class HelmEngine {
                                      const std::vector<BehaviorParam>& params, const SourceLine& at,
                                      std::string& error);
   void checkNames();
+  void postStartup(HelmIterationResult& out);
   void driveIteration(HelmIterationResult& out, double utc_time);
+  void parkIteration(HelmIterationResult& out);
   void startHelm(HelmIterationResult& out);
+  // onHelmStart() and the start-up flags of one behavior; `hold` keeps their posts for
+  // hold_on_app.
+  void startBehavior(Slot& slot, HelmIterationResult& out, bool hold);
   void spawnFromUpdates(HelmIterationResult& out);
   IvPFunction* runBehavior(Slot& slot, HelmIterationResult& out);
+  void noteStateChange(Slot& slot, double utc_time);
   void failBehavior(Slot& slot, const std::string& what, HelmIterationResult& out);
-  void postDecisions(HelmIterationResult& out, const std::vector<IvPFunction*>& ipfs,
-                     double& solve_time);
+  // Solves this iteration's functions into out.decision; returns the all-stop reason
+  // ("clear" when decided).
+  std::string solve(HelmIterationResult& out, const std::vector<IvPFunction*>& ipfs,
+                    const std::vector<std::string>& owners, double& solve_time);
+  void updateStatus(const HelmIterationResult& out, double utc_time, int ofnum, int pieces,
+                    double solve_time, double create_time, double loop_time,
+                    const std::string& reason);
+  void postBehaviorGroups(HelmIterationResult& out);
   void postAllStop(HelmIterationResult& out);
   void setAllStop(const std::string& reason, HelmIterationResult& out);
   // IVPHELM_ALLSTOP is posted only when the reason changes.
   void postAllStopReason(HelmIterationResult& out);
-  void applyOverride(HelmIterationResult& out);
+  void applyOverride();
   // Standby and primary roles (guide §5.7); true when this iteration ends here.
   bool standbyIteration(HelmIterationResult& out);
   bool checkDisabled(HelmIterationResult& out);
-  void collectMessages(HelmIterationResult& out);
-  // hold_on_app: keeps the onHelmStart() posts until every named app has been seen.
-  void holdStartupMessages();
+  // A behavior's posts since its last run, through the duplication filter.
+  void collectMessages(Slot& slot, HelmIterationResult& out);
+  void addPost(HelmIterationResult& out, VarDataPair post, const std::string& behavior);
   void releaseHeldMessages(HelmIterationResult& out);
   void postInitializations(HelmIterationResult& out, bool deferred);
-  void postOnce(HelmIterationResult& out, const std::string& var, const std::string& value);
-  void postLifeEvent(HelmIterationResult& out, const LifeEvent& event);
-  std::string summaryList(BehaviorState state) const;
+  void postOnce(HelmIterationResult& out, const std::string& var, const std::string& value,
+                const std::string& aux = "");
+  void postOnce(HelmIterationResult& out, const std::string& var, double value);
+  std::string stateVars() const;
+  std::string updateVars() const;
   std::string decisionVarName(const std::string& domain_var) const;
   void noteMail(const std::string& var, const std::string& value, double msg_time);
 
@@ -113,13 +131,15 @@ class HelmEngine {
   ModeSet m_modes;
   DuplicationFilter m_filter;
   HelmSummary m_summary;
+  HelmStatus m_status;
   std::vector<std::unique_ptr<Slot>> m_slots;
   std::vector<Template> m_templates;
   std::vector<Initialization> m_inits;
   std::vector<std::string> m_bhv_files;
   std::vector<std::string> m_problems;
   std::vector<std::string> m_config_report;
-  std::vector<std::string> m_completed;  // names of behaviors that have died
+  std::vector<LifeEvent> m_life_events;  // this iteration's, posted before the summary
+  unsigned long m_behaviors_ever = 0;
 
   HelmState m_state = HelmState::Park;
   bool m_helm_started = false;  // first DRIVE seen (startup life events, onHelmStart)
@@ -127,6 +147,8 @@ class HelmEngine {
   unsigned long m_iterate_calls = 0;
   std::string m_allstop;
   std::string m_last_allstop_posted;
+  // What parking says on IVPHELM_ALLSTOP: ManualOverride, or the all-stop that parked it.
+  std::string m_park_reason = "ManualOverride";
   std::map<std::string, std::string> m_last_helm_posts;  // for post-on-change helm vars
   std::vector<double> m_last_decision;
 

@@ -305,6 +305,18 @@ std::vector<std::string> IvPBehavior::getInfoVars() const {
   return names;
 }
 
+std::vector<std::string> IvPBehavior::getStateVars() const {
+  std::vector<std::string> names;
+  for (const auto& c : m_conditions)
+    for (const auto& v : c.getVarNames()) addUnique(names, v);
+  for (const char* type : {"runflags", "idleflags", "activeflags", "inactiveflags", "endflags"}) {
+    auto it = m_flags.find(type);
+    if (it == m_flags.end()) continue;
+    for (const auto& flag : it->second) addUnique(names, flag.var);
+  }
+  return names;
+}
+
 void IvPBehavior::addInfoVars(std::string var_names, std::string type) {
   for (const auto& name : parseString(var_names, ',')) addUnique(m_info_vars, stripBlankEnds(name));
 }

@@ -82,6 +82,9 @@ class IvPBehavior {
   // Every variable this behavior needs registered: info vars, condition, updates,
   // nostarve and duration_reset variables.
   std::vector<std::string> getInfoVars() const;
+  // The variables of its conditions and of its run, idle, active, inactive and end flags
+  // (what the helm lists in IVPHELM_STATEVARS).
+  std::vector<std::string> getStateVars() const;
   const std::vector<LogicCondition>& getConditions() const { return m_conditions; }
   int goodUpdates() const { return m_good_updates; }
   int badUpdates() const { return m_bad_updates; }

@@ -3,6 +3,8 @@
 #include "MBUtils.h"
 
 std::string LifeEvent::toString() const {
-  return "time=" + doubleToString(time, 2) + ", iter=" + uintToString(iteration) +
-         ", bname=" + behavior + ", btype=" + type + ", event=" + event + ", seed=" + seed;
+  std::string text = "iter=0,time=" + doubleToString(time, 2) + ", bname=" + behavior +
+                     ", btype=" + type + ", event=" + event;
+  if (event != "death") text += ", seed=" + seed;
+  return text + ",iter=" + uintToString(iteration);
 }

@@ -1,5 +1,5 @@
 // IVPHELM_LIFE_EVENT posts: a behavior was spawned, died, or a spawn was aborted
-// (guide §7.7.4).
+// (guide §7.7.4), in the original's text.
 #pragma once
 
 #include <string>
@@ -7,12 +7,13 @@
 struct LifeEvent {
   double time = 0;  // seconds since helm start
   unsigned long iteration = 0;
-  std::string behavior;  // empty for an abort
+  std::string behavior;
   std::string type;
   std::string event;  // "spawn", "death" or "abort"
-  std::string seed;   // "helm startup" or the spawning update
+  std::string seed;   // spawn and abort: "helm_startup" or the spawning update
 
-  // "time=814.09, iter=3217, bname=..., btype=..., event=spawn, seed=..." - the seed comes
-  // last because it may itself contain commas.
+  // As the original writes it, leading "iter=0" included:
+  // "iter=0,time=35.03, bname=waypt_survey, btype=BHV_Waypoint, event=spawn,
+  //  seed=helm_startup,iter=1"; a death has no seed: "..., event=death,iter=2586".
   std::string toString() const;
 };

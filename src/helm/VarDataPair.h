@@ -11,6 +11,10 @@ struct VarDataPair {
   double dval = 0;
   // Duplication-filter key given by the poster ("repeatable" = never filtered).
   std::string key;
+  // The source-aux the helm posts it with, as the original's: "<iteration>:<behavior>" for
+  // a behavior's posts, "<behavior>" for BHV_IPF, HELM_MODE, HELM_VAR_INIT,
+  // HELM_STARTUP_MSG; empty for the helm's own.
+  std::string aux;
 
   static VarDataPair make(const std::string& var, const std::string& value,
                           const std::string& key = "");

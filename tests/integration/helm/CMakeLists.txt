@@ -1,8 +1,12 @@
 # pHelmIvP end to end: a MOOSDB on a free port, the helm on a .moos and a .bhv file, mail
 # from a wire client, decisions read back from the DB.
-moos_unit_test(test_phelmivp SOURCES test_phelmivp.cpp LIBS moos_test_support
+moos_unit_test(test_phelmivp SOURCES test_phelmivp.cpp LIBS moos_test_support ivpcore
                LABELS "integration;helm" TIMEOUT 120)
 add_dependencies(test_phelmivp MOOSDB pHelmIvP behaviors)
+# The same on the fixture missions of ../shared.
+moos_unit_test(test_phelmivp_fixtures SOURCES test_phelmivp_fixtures.cpp LIBS moos_test_support
+               LABELS "integration;helm" TIMEOUT 120 NEEDS_SHARED)
+add_dependencies(test_phelmivp_fixtures MOOSDB pHelmIvP behaviors)
 
 # A behavior project outside this tree, configured and built against the SDK package from
 # the build tree and from an install prefix, then loaded by name.

@@ -1,6 +1,8 @@
 #include <boost/test/unit_test.hpp>
 
 #include "HelmTestSupport.h"
+#include "IvPFunctionCodec.h"
+#include "IvPFunctionPackets.h"
 
 namespace {
 
@@ -26,8 +28,11 @@ BOOST_AUTO_TEST_CASE(starts_parked_and_drives_on_manual_override_false) {
   BOOST_CHECK(posted(r, "IVPHELM_STATE", "PARK"));
   BOOST_CHECK(posted(r, "DEPLOY", "false"));  // initialize reaches the DB after iteration 1
   BOOST_CHECK(posted(r, "IVPHELM_DOMAIN", "speed,0,3,16"));
-  BOOST_CHECK(postsOf(r, "DESIRED_SPEED").empty());
+  // Parked from the start, as the original: the reason and one zero per variable.
+  BOOST_CHECK(posted(r, "IVPHELM_ALLSTOP", "ManualOverride"));
+  BOOST_CHECK((postsOf(r, "DESIRED_SPEED") == std::vector<std::string>{"0"}));
   BOOST_CHECK_EQUAL(r.iteration, 0u);
+  BOOST_CHECK(postsOf(f.step(), "DESIRED_SPEED").empty());
 
   f.mail("MOOS_MANUAL_OVERRIDE", "FALSE");
   r = f.step();
@@ -39,8 +44,8 @@ BOOST_AUTO_TEST_CASE(starts_parked_and_drives_on_manual_override_false) {
   BOOST_CHECK(posted(r, "RUNNING", "no"));
   BOOST_CHECK(postsOf(r, "ACTIVE").empty());
   BOOST_CHECK(posted(r, "IVPHELM_LIFE_EVENT",
-                     "time=2.00, iter=1, bname=go, btype=BHV_TestSpeed, event=spawn, "
-                     "seed=helm startup"));
+                     "iter=0,time=3.00, bname=go, btype=BHV_TestSpeed, event=spawn, "
+                     "seed=helm_startup,iter=1"));
 
   f.mail("DEPLOY", "true");
   r = f.step();
@@ -50,7 +55,7 @@ BOOST_AUTO_TEST_CASE(starts_parked_and_drives_on_manual_override_false) {
   BOOST_CHECK(posted(r, "RUNNING", "yes"));
   BOOST_CHECK(posted(r, "ACTIVE", "1"));
   BOOST_CHECK_EQUAL(postsOf(r, "BHV_IPF").size(), 1u);
-  BOOST_CHECK(posted(r, "HELM_IPF_COUNT", "1"));
+  BOOST_CHECK(posted(r, "IVPHELM_IPF_CNT", "1"));
 
   // Steady state: DESIRED_* every iteration, flags and ALLSTOP only on change.
   r = f.step();
@@ -99,7 +104,8 @@ BOOST_AUTO_TEST_CASE(hook_sequence_over_iterations) {
   auto r = f.step();
   const auto summary = postsOf(r, "IVPHELM_SUMMARY");
   BOOST_REQUIRE_EQUAL(summary.size(), 1u);
-  BOOST_CHECK(summary[0].find("idle_bhvs=b$0.0$n/a") != std::string::npos);
+  // Idle since t=6: the entry time as the helm's UTC time.
+  BOOST_CHECK(summary[0].find("idle_bhvs=b$17979057256.00$n/a") != std::string::npos);
   BOOST_CHECK(summary[0].find("active_bhvs=none") != std::string::npos);
 }
 
@@ -195,7 +201,11 @@ BOOST_AUTO_TEST_CASE(park_on_allstop) {
   HelmFixture f(kOne, o);
   auto r = f.step();
   BOOST_CHECK(posted(r, "IVPHELM_ALLSTOP", "NothingToDo"));
+  BOOST_CHECK(r.state == HelmState::Park);
+  // The heartbeat opens an iteration, so PARK shows from the next one; it keeps its reason.
+  r = f.step();
   BOOST_CHECK(posted(r, "IVPHELM_STATE", "PARK"));
+  BOOST_CHECK(postsOf(r, "IVPHELM_ALLSTOP").empty());
 }
 
 BOOST_AUTO_TEST_CASE(missing_decision_variable) {
@@ -233,9 +243,10 @@ BOOST_AUTO_TEST_CASE(completion_endflags_and_death) {
   BOOST_CHECK(posted(r, "DONE", "true"));
   BOOST_CHECK(posted(r, "COUNT", "3"));
   BOOST_CHECK(posted(r, "IVPHELM_LIFE_EVENT",
-                     "time=2.00, iter=2, bname=once, btype=BHV_TestSpeed, event=death, seed="));
+                     "iter=0,time=2.00, bname=once, btype=BHV_TestSpeed, event=death,iter=2"));
   BOOST_CHECK(f.helm->getBehaviorNames().empty());
-  BOOST_CHECK(postsOf(r, "IVPHELM_SUMMARY")[0].find("completed_bhvs=once") != std::string::npos);
+  BOOST_CHECK(postsOf(r, "IVPHELM_SUMMARY")[0].find("completed_bhvs=once$17979057252.00$n/a") !=
+              std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(perpetual_posts_endflags_each_completion) {
@@ -343,15 +354,15 @@ BOOST_AUTO_TEST_CASE(spawning_from_templates) {
   f.mail("SPAWN", "name=tmp_a # speed=2");
   r = f.step();
   BOOST_CHECK(posted(r, "IVPHELM_LIFE_EVENT",
-                     "time=2.00, iter=2, bname=tmp_a, btype=BHV_TestSpeed, event=spawn, "
-                     "seed=name=tmp_a # speed=2"));
+                     "iter=0,time=2.00, bname=tmp_a, btype=BHV_TestSpeed, event=spawn, "
+                     "seed=name=tmp_a # speed=2,iter=2"));
   BOOST_CHECK(posted(r, "DESIRED_SPEED", "2"));
   BOOST_CHECK((postsOf(r, "SPAWNED") == std::vector<std::string>{"tmp_a"}));
   f.mail("SPAWN", "name=tmp_b # foo=bar");
   r = f.step();
   BOOST_CHECK(posted(r, "IVPHELM_LIFE_EVENT",
-                     "time=3.00, iter=3, bname=, btype=BHV_TestSpeed, event=abort, "
-                     "seed=name=tmp_b # foo=bar"));
+                     "iter=0,time=3.00, bname=tmp_b, btype=BHV_TestSpeed, event=abort, "
+                     "seed=name=tmp_b # foo=bar,iter=3"));
   // tmp_a completed after its second run and died; its name may be spawned again.
   BOOST_CHECK(f.helm->getBehaviorNames().empty());
   f.mail("SPAWN", "name=tmp_a");
@@ -380,7 +391,9 @@ BOOST_AUTO_TEST_CASE(modes_posted_and_used_by_conditions) {
   BOOST_CHECK(posted(r, "MODE", "INACTIVE"));
   BOOST_CHECK(
       posted(r, "IVPHELM_MODESET", "---,ACTIVE#---,INACTIVE#ACTIVE,SURVEYING#ACTIVE,RETURNING"));
-  BOOST_CHECK(posted(r, "IVPHELM_STATEVARS", "DEPLOY,RETURN"));
+  // The variables of behavior conditions and flags; the mode declarations' are not listed.
+  BOOST_CHECK(posted(r, "IVPHELM_STATEVARS", "MODE"));
+  BOOST_CHECK((auxOf(r, "MODE") == std::vector<std::string>{"HELM_MODE"}));
   f.mail("DEPLOY", "true");
   r = f.step();
   BOOST_CHECK(posted(r, "MODE", "ACTIVE:SURVEYING"));
@@ -391,7 +404,6 @@ BOOST_AUTO_TEST_CASE(modes_posted_and_used_by_conditions) {
   r = f.step();
   BOOST_CHECK(posted(r, "MODE", "ACTIVE:RETURNING"));
   BOOST_CHECK(posted(r, "DESIRED_SPEED", "1"));
-  BOOST_CHECK(posted(r, "IVPHELM_MODE", "ACTIVE:RETURNING"));
   BOOST_CHECK(posted(r, "IVPHELM_BHV_ACTIVE", "ret"));
   BOOST_CHECK(posted(r, "IVPHELM_BHV_IDLE", "survey"));
   BOOST_CHECK(posted(r, "IVPHELM_ITER", "3"));
@@ -408,16 +420,48 @@ BOOST_AUTO_TEST_CASE(summary_is_journaled) {
   HelmOptions o;
   o.start_in_drive = true;
   HelmFixture f("Behavior = BHV_TestSpeed\n{\n name = s\n speed = 2\n}\n", o);
-  auto first = postsOf(f.step(), "IVPHELM_SUMMARY")[0];
-  BOOST_CHECK(first.find("iter=1,ofnum=1,warnings=0") == 0);
-  BOOST_CHECK(first.find("var=speed:2") != std::string::npos);
-  BOOST_CHECK(first.find("active_bhvs=s$0.0$100.00$16$") != std::string::npos);
-  auto second = postsOf(f.step(), "IVPHELM_SUMMARY")[0];
-  BOOST_CHECK(second.find("var=speed") == std::string::npos);
-  BOOST_CHECK(second.find("ofnum") == std::string::npos);
+  const std::string first = postsOf(f.step(), "IVPHELM_SUMMARY")[0];
+  // Every field of the original's, in its order.
+  std::vector<std::string> keys;
+  for (const auto& field : parseStringQ(first, ','))
+    keys.push_back(field.substr(0, field.find('=')));
+  const std::vector<std::string> expect = {
+      "iter",           "utc_time",     "ofnum",       "total_pcs_formed", "total_pcs_cached",
+      "warnings",       "solve_time",   "create_time", "max_create_time",  "max_solve_time",
+      "max_loop_time",  "loop_time",    "var",         "halted",           "active_goal",
+      "modes",          "running_bhvs", "active_bhvs", "disabled_bhvs",    "idle_bhvs",
+      "completed_bhvs", "ivpdomain",    "halt_msg"};
+  BOOST_CHECK(keys == expect);
+  BOOST_CHECK(first.rfind("iter=1,utc_time=17979057251.00,ofnum=1,total_pcs_formed=16,", 0) == 0);
+  BOOST_CHECK(first.find(",var=speed:2,halted=false,active_goal=true,modes=none,running_bhvs=none,"
+                         "active_bhvs=s$17979057251.00$100.00000$16$") != std::string::npos);
+  BOOST_CHECK(first.find("$n/a$1$$,disabled_bhvs=none,idle_bhvs=none,completed_bhvs=none,"
+                         "ivpdomain=\"speed,0,3,16\",halt_msg=none") != std::string::npos);
+  // Later ones: iter and utc_time, and what changed.
+  BOOST_CHECK_EQUAL(postsOf(f.step(), "IVPHELM_SUMMARY")[0], "iter=2,utc_time=17979057252.00");
   f.mail("IVPHELM_REJOURNAL", "true");
   auto full = postsOf(f.step(), "IVPHELM_SUMMARY")[0];
   BOOST_CHECK(full.find("var=speed:2") != std::string::npos);
+  BOOST_CHECK(full.find("ivpdomain=") != std::string::npos);
+}
+
+// The decision journals as one group; no function means no decision ("varbalk").
+BOOST_AUTO_TEST_CASE(summary_var_group_and_varbalk) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  o.domain = speedCourseDomain();
+  o.domain.setVarOptional("course", true);
+  HelmFixture f("Behavior = BHV_TestSpeed\n{\n name = s\n condition = GO = 1\n}\n", o);
+  f.mail("GO", 1.0);
+  auto r = f.step();
+  BOOST_CHECK(postsOf(r, "IVPHELM_SUMMARY")[0].find(",var=course:varbalk,var=speed:1,") !=
+              std::string::npos);
+  f.mail("GO", 0.0);
+  r = f.step();
+  const std::string s = postsOf(r, "IVPHELM_SUMMARY")[0];
+  BOOST_CHECK(s.find("ofnum=0,total_pcs_formed=0,") != std::string::npos);
+  BOOST_CHECK(s.find("var=course:varbalk,var=speed:varbalk,active_goal=false") !=
+              std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(deferred_initialize) {
@@ -572,4 +616,138 @@ BOOST_AUTO_TEST_CASE(hold_on_app_delays_startup_posts) {
   plain.start_in_drive = true;
   HelmFixture g("Behavior = BHV_TestSpeed\n{\n name = s\n start_say = hello\n}\n", plain);
   BOOST_CHECK((postsOf(g.step(), "STARTED") == std::vector<std::string>{"hello"}));
+}
+
+// The order of one DRIVE iteration's posts, as in the original's logs: the heartbeat, mode
+// and counts, IVPHELM_ITER, each behavior's posts and function, the life events, the summary
+// and counts, the state lists, the all-stop reason, the decision and the timings.
+BOOST_AUTO_TEST_CASE(iteration_posts_come_in_the_originals_order) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  HelmFixture f(
+      "initialize DEPLOY = true\n"
+      "set MODE = ACTIVE {\n DEPLOY = true\n} INACTIVE\n"
+      "Behavior = BHV_TestSpeed\n{\n name = s\n condition = MODE == ACTIVE\n say = hi\n"
+      " updates = S_UPD\n endflag = DONE = 1\n}\n",
+      o);
+  const auto r = f.step();
+  std::vector<std::string> order;
+  for (const auto& var : postOrder(r))
+    if (order.empty() || order.back() != var) order.push_back(var);
+  const std::vector<std::string> expect = {"DEPLOY",
+                                           "IVPHELM_DOMAIN",
+                                           "IVPHELM_MODESET",
+                                           "PLOGGER_CMD",
+                                           "IVPHELM_BHV_ACTIVE_CNT",
+                                           "IVPHELM_BHV_RUNNING_CNT",
+                                           "IVPHELM_BHV_IDLE_CNT",
+                                           "IVPHELM_BHV_DISABLED_CNT",
+                                           "IVPHELM_STATE",
+                                           "MODE",
+                                           "IVPHELM_BHV_CNT",
+                                           "IVPHELM_BHV_CNT_EVER",
+                                           "IVPHELM_ITER",
+                                           "SAID",
+                                           "BHV_IPF",
+                                           "IVPHELM_STATEVARS",
+                                           "IVPHELM_LIFE_EVENT",
+                                           "IVPHELM_SUMMARY",
+                                           "IVPHELM_IPF_CNT",
+                                           "IVPHELM_TOTAL_PCS_FORMED",
+                                           "IVPHELM_TOTAL_PCS_CACHED",
+                                           "IVPHELM_BHV_ACTIVE",
+                                           "IVPHELM_BHV_ACTIVE_CNT",
+                                           "IVPHELM_ALLSTOP",
+                                           "DESIRED_SPEED",
+                                           "IVPHELM_CREATE_CPU",
+                                           "IVPHELM_LOOP_CPU",
+                                           "IVPHELM_UPDATEVARS"};
+  BOOST_CHECK_EQUAL_COLLECTIONS(order.begin(), order.end(), expect.begin(), expect.end());
+  BOOST_CHECK(posted(r, "IVPHELM_STATEVARS", "DONE,MODE"));
+  BOOST_CHECK(posted(r, "IVPHELM_UPDATEVARS", "s=S_UPD"));
+}
+
+// Source-aux as the original's: "<iter>:<behavior>" on behavior posts, "<behavior>" on
+// BHV_IPF, HELM_VAR_INIT, HELM_MODE, HELM_STARTUP_MSG, nothing on the helm's own.
+BOOST_AUTO_TEST_CASE(posts_carry_the_originals_source_aux) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  HelmFixture f(
+      "initialize DEPLOY = true\n"
+      "set MODE = ACTIVE {\n DEPLOY = true\n} INACTIVE\n"
+      "Behavior = BHV_TestSpeed\n{\n name = s\n say = hi\n start_say = hello\n"
+      " configflag = CFG = 1\n}\n",
+      o);
+  auto r = f.step();
+  BOOST_CHECK((auxOf(r, "DEPLOY") == std::vector<std::string>{"HELM_VAR_INIT"}));
+  BOOST_CHECK((auxOf(r, "MODE") == std::vector<std::string>{"HELM_MODE"}));
+  BOOST_CHECK((auxOf(r, "STARTED") == std::vector<std::string>{"HELM_STARTUP_MSG"}));
+  BOOST_CHECK((auxOf(r, "CFG") == std::vector<std::string>{"1:s"}));
+  BOOST_CHECK((auxOf(r, "SAID") == std::vector<std::string>{"1:s"}));
+  BOOST_CHECK((auxOf(r, "BHV_IPF") == std::vector<std::string>{"s"}));
+  for (const char* own : {"IVPHELM_STATE", "IVPHELM_ITER", "IVPHELM_SUMMARY", "DESIRED_SPEED"})
+    BOOST_CHECK((auxOf(r, own) == std::vector<std::string>{""}));
+  f.mail("HELM_MAP_CLEAR", "1");
+  r = f.step();
+  BOOST_CHECK((auxOf(r, "SAID") == std::vector<std::string>{"2:s"}));
+}
+
+// BHV_IPF is the function in the original's form: it reads back to the same pieces.
+BOOST_AUTO_TEST_CASE(bhv_ipf_is_the_function_in_the_originals_packets) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  HelmFixture f("Behavior = BHV_TestSpeed\n{\n name = s\n speed = 2\n pwt = 150\n}\n", o);
+  f.step();
+  const auto r = f.step();
+  const auto packets = postsOf(r, "BHV_IPF");
+  BOOST_REQUIRE_EQUAL(packets.size(), 1u);
+  BOOST_CHECK(
+      packets[0].rfind("P,s^2,1,1,H,3,2:s,1,16,1,150,D,speed;0;3;16,G,15,F,0,0,0,90.,", 0) == 0);
+  IvPFunctionPacketJoiner joiner;
+  std::string id, encoded, err;
+  BOOST_REQUIRE(joiner.add(packets[0], id, encoded, err));
+  std::unique_ptr<IvPFunction> ipf(StringToIvPFunction(encoded, err));
+  BOOST_REQUIRE_MESSAGE(ipf, err);
+  BOOST_CHECK_EQUAL(ipf->getPWT(), 150);
+  double at_two = 0, at_three = 0;
+  BOOST_REQUIRE(ipf->evalPoint({2.0}, at_two));
+  BOOST_REQUIRE(ipf->evalPoint({3.0}, at_three));
+  BOOST_CHECK_EQUAL(at_two, 100);
+  BOOST_CHECK_EQUAL(at_three, 95);
+}
+
+BOOST_AUTO_TEST_CASE(malconfig_names_each_problem_on_bhv_error) {
+  HelmFixture f(
+      "Behavior = BHV_TestSpeed\n{\n name = a\n pwt = -1\n}\n"
+      "Behavior = BHV_TestSpeed\n{\n name = b\n speed = fast\n}\n");
+  auto r = f.step();
+  BOOST_CHECK(posted(r, "IVPHELM_STATE", "MALCONFIG"));
+  BOOST_CHECK((postsOf(r, "BHV_ERROR") ==
+               std::vector<std::string>{"test.bhv:4: pwt = -1", "test.bhv:9: speed = fast"}));
+  r = f.step();
+  BOOST_CHECK(postsOf(r, "BHV_ERROR").empty());
+  BOOST_CHECK(posted(r, "IVPHELM_STATE", "MALCONFIG"));
+}
+
+// A primary in MALCONFIG never drives: its heartbeat keeps no standby waiting, and once the
+// standby drives it bows out without posting an all-stop.
+BOOST_AUTO_TEST_CASE(standby_takes_over_from_a_malconfig_primary) {
+  HelmFixture primary("Behavior = BHV_TestSpeed\n{\n name = a\n pwt = -1\n}\n");
+  HelmOptions o;
+  o.standby = 2;
+  HelmFixture standby("Behavior = BHV_TestSpeed\n{\n name = s\n speed = 2\n}\n", o);
+  standby.mail("MOOS_MANUAL_OVERRIDE", "false");
+  HelmIterationResult s;
+  // Counted from the standby's own start (t=1): 2 s are tolerated, 3 s (t=4) are not.
+  for (int i = 0; i < 4; ++i) {
+    BOOST_CHECK(posted(primary.step(), "IVPHELM_STATE", "MALCONFIG"));
+    standby.mail("IVPHELM_STATE", "MALCONFIG");
+    s = standby.step();
+    BOOST_CHECK(posted(s, "IVPHELM_STATE", i < 3 ? "STANDBY" : "DRIVE+"));
+  }
+  BOOST_CHECK(posted(s, "DESIRED_SPEED", "2"));
+  primary.mail("IVPHELM_STATE", "DRIVE+");
+  const auto p = primary.step();
+  BOOST_CHECK(posted(p, "IVPHELM_STATE", "DISABLED"));
+  BOOST_CHECK(postsOf(p, "DESIRED_SPEED").empty());
 }
