@@ -41,3 +41,9 @@ foreach(case bravo charlie delta launch_script_stops_its_mission_on_sigterm)
   moos_add_test(mission_our_${case} COMMAND test_our_missions --run_test=${case}
                 --color_output=no --log_level=warning TIMEOUT 300 LABELS mission)
 endforeach()
+
+# Our missions that use the small documented apps (s1_alpha_deadman: pDeadManPost, pEchoVar).
+moos_test_executable(test_app_missions SOURCES test_app_missions.cpp LIBS mission_harness)
+add_dependencies(test_app_missions alpha uTimerScript pEchoVar pDeadManPost)
+moos_add_test(mission_alpha_deadman COMMAND test_app_missions --run_test=alpha_deadman
+              --color_output=no --log_level=warning TIMEOUT 300 LABELS mission)

@@ -112,3 +112,34 @@ BOOST_AUTO_TEST_CASE(condition_holds_mail_until_met_and_bad_lines_are_named) {
   BOOST_REQUIRE_EQUAL(comms.PostedTo("BAR").size(), 1u);
   BOOST_TEST(comms.PostedTo("BAR")[0].GetString() == "grapes");
 }
+
+// missions/s1_alpha_deadman's block: a flip with a named key and default separators, and an
+// echo, both under a condition.
+BOOST_AUTO_TEST_CASE(named_flip_key_and_condition_of_the_deadman_mission) {
+  PEchoVar app;
+  InProcessComms comms("pEchoVar", "alpha");
+  BOOST_REQUIRE(app.StartUp(
+      "pEchoVar",
+      MissionFile::fromString(mission("  echo      = HEARTBEAT_RAW -> CONTINUE_MISSION\n"
+                                      "  condition = RETURN = false\n"
+                                      "  flip:pos = source_variable = NODE_REPORT_LOCAL\n"
+                                      "  flip:pos = dest_variable   = VEHICLE_POS\n"
+                                      "  flip:pos = filter          = type == kayak\n"
+                                      "  flip:pos = component       = X -> x\n"
+                                      "  flip:pos = component       = Y -> y\n"),
+                              "m.moos"),
+      comms));
+  BOOST_TEST(app.GetAppCast().getConfigWarningCount() == 0u, moos::test::appcastText(app));
+  comms.Connect();
+  comms.Deliver("RETURN", "false");
+  comms.Deliver("NODE_REPORT_LOCAL", "NAME=a,X=0,Y=-2.5,SPD=0,HDG=180,TYPE=kayak,COLOR=yellow");
+  comms.Deliver("HEARTBEAT_RAW", 3.0);
+  app.Step();
+  BOOST_TEST(comms.PostedTo("CONTINUE_MISSION").size() == 1u);
+  BOOST_REQUIRE_EQUAL(comms.PostedTo("VEHICLE_POS").size(), 1u);
+  BOOST_TEST(comms.PostedTo("VEHICLE_POS")[0].GetString() == "x=0,y=-2.5");
+  comms.Deliver("RETURN", "true");
+  comms.Deliver("HEARTBEAT_RAW", 4.0);
+  app.Step();
+  BOOST_TEST(comms.PostedTo("CONTINUE_MISSION").size() == 1u);  // returning: held
+}
