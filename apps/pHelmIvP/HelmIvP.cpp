@@ -11,6 +11,7 @@
 #include "MBUtils.h"
 
 HelmIvP::HelmIvP() {
+  PostPidOnConnect();  // the original helm posts PHELMIVP_PID (fixture logs)
   SetAppSynopsis(
       "The IvP Helm: runs the behaviors of one or more .bhv files each iteration and "
       "publishes the reconciled decision (DESIRED_HEADING, DESIRED_SPEED, ...).\n"

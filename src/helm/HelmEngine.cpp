@@ -606,8 +606,12 @@ std::string HelmEngine::solve(HelmIterationResult& out, const std::vector<IvPFun
   const bool complete = problem.solve();
   solve_time = secondsSince(start);
   if (!complete) {
+    // The original lists them last domain variable first (Delta: "speed,course" for a
+    // course:speed:depth domain, the fixture log s4_delta).
     std::string missing;
-    for (const auto& var : problem.getMissingVars()) missing += (missing.empty() ? "" : ",") + var;
+    const auto vars = problem.getMissingVars();
+    for (auto it = vars.rbegin(); it != vars.rend(); ++it)
+      missing += (missing.empty() ? "" : ",") + *it;
     const std::string reason = missing.empty() ? "NothingToDo" : "MissingDecVars:" + missing;
     if (!missing.empty()) out.posts.push_back(VarDataPair::make("BHV_ERROR", reason));
     return reason;

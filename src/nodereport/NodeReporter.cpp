@@ -45,7 +45,8 @@ void NodeReporter::onHelmState(const std::string& state, double now) {
 void NodeReporter::onHelmSummary(const std::string& summary) {
   for (const std::string& raw : parseString(summary, ',')) {
     std::string rest = stripBlankEnds(raw);
-    if (tolower(biteStringX(rest, '=')) == "modes") m_helm_modes = rest;
+    // A helm without mode declarations writes "modes=none": the report then says DRIVE.
+    if (tolower(biteStringX(rest, '=')) == "modes") m_helm_modes = rest == "none" ? "" : rest;
   }
 }
 

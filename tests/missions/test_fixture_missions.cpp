@@ -132,7 +132,7 @@ BOOST_AUTO_TEST_CASE(delta) {
   BOOST_REQUIRE_MESSAGE(run.waitForValue("DEPLOY", "false", 120), "the vehicle never got home");
   const auto log = run.finish({"NAV_X", "NAV_Y", "NAV_DEPTH", "BHV_ERROR", "DEPLOY"});
   // The iteration in which the return completes still runs the two depth behaviors (DEPLOY
-  // = false takes effect at the next), so the helm reports MissingDecVars:course,speed
+  // = false takes effect at the next), so the helm reports MissingDecVars:speed,course
   // once, as the original does in that situation (guide 18.7); errors before it count.
   double home_at = 1e300;
   for (const LogEntry& e : log)

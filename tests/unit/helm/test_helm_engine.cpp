@@ -218,6 +218,13 @@ BOOST_AUTO_TEST_CASE(missing_decision_variable) {
   BOOST_CHECK(posted(r, "BHV_ERROR", "MissingDecVars:course"));
   BOOST_CHECK(posted(r, "DESIRED_HEADING", "0"));
 
+  // Several missing: the original lists them last domain variable first ("speed,course"
+  // for Delta's course:speed:depth domain when only depth is decided).
+  HelmOptions three = o;
+  three.domain.addDomain("depth", 0, 199, 200);
+  HelmFixture d("Behavior = BHV_TestSpeed\n{\n name = s\n}\n", three);
+  BOOST_CHECK(posted(d.step(), "BHV_ERROR", "MissingDecVars:depth,course"));
+
   HelmOptions opt = o;
   opt.domain = IvPDomain();
   opt.domain.addDomain("course", 0, 359, 360, true);

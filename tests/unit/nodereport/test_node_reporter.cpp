@@ -50,6 +50,10 @@ BOOST_AUTO_TEST_CASE(helm_modes) {
   BOOST_TEST(r.helmMode(13) == "MODE@ACTIVE:LOITERING");
   BOOST_TEST(r.helmMode(17) == "MODE@ACTIVE:LOITERING");  // 5 s is the threshold
   BOOST_TEST(r.helmMode(20.4) == "NOHELM-8");
+  // A helm without modes (Alpha) reports modes=none: the node report says DRIVE.
+  r.onHelmState("DRIVE", 21);
+  r.onHelmSummary("iter=80,modes=none,halted=false");
+  BOOST_TEST(r.helmMode(21) == "DRIVE");
 }
 
 BOOST_AUTO_TEST_CASE(default_lengths_by_type) {
