@@ -1,0 +1,62 @@
+// What a page is sent: a full scene first, then only changes, trails by appending.
+#include <boost/test/unit_test.hpp>
+
+#include "Scene.h"
+#include "SceneStream.h"
+
+namespace {
+
+bool has(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_page_gets_the_whole_scene_then_only_what_changed) {
+  Scene scene;
+  scene.handleMail("VIEW_POLYGON", "pts={0,0:10,0:10,10},label=p", "", 0);
+  scene.handleMail("NODE_REPORT_LOCAL", "NAME=abe,X=1,Y=2,HDG=90,TYPE=kayak", "", 0);
+  SceneStream::Client c;
+  std::string first = SceneStream::update(scene, 0, c);
+  BOOST_TEST(has(first, "\"full\":true"));
+  BOOST_TEST(has(first, "\"polygon:p\""));
+  BOOST_TEST(has(first, "\"vehicle:abe\""));
+  BOOST_TEST(has(first, "\"trail:abe\""));
+  BOOST_TEST(SceneStream::update(scene, 0.1, c).empty());
+
+  scene.handleMail("NODE_REPORT_LOCAL", "NAME=abe,X=3,Y=4,HDG=90,TYPE=kayak", "", 0.25);
+  std::string second = SceneStream::update(scene, 0.25, c);
+  BOOST_TEST(has(second, "\"full\":false"));
+  BOOST_TEST(has(second, "\"vehicle:abe\""));
+  BOOST_TEST(!has(second, "\"polygon:p\""));
+  BOOST_TEST(has(second, "\"app\":{\"trail:abe\":[3,4]}"));
+
+  scene.handleMail("VIEW_POLYGON", "pts={0,0},active=false,label=p", "", 0.3);
+  std::string third = SceneStream::update(scene, 0.3, c);
+  BOOST_TEST(has(third, "\"del\":[\"polygon:p\"]"));
+}
+
+BOOST_AUTO_TEST_CASE(a_settings_change_sends_everything_again) {
+  Scene scene;
+  scene.handleMail("VIEW_POINT", "x=1,y=1,label=a", "", 0);
+  SceneStream::Client c;
+  SceneStream::update(scene, 0, c);
+  std::string why;
+  scene.settings().set("point_viewable_all", "false", why);
+  scene.settingsChanged();
+  std::string msg = SceneStream::update(scene, 0, c);
+  BOOST_TEST(has(msg, "\"full\":true"));
+  BOOST_TEST(!has(msg, "point:a"));
+}
+
+BOOST_AUTO_TEST_CASE(pulses_are_resent_while_they_fade_then_dropped) {
+  Scene scene;
+  scene.handleMail("VIEW_RANGE_PULSE", "x=0,y=0,radius=50,duration=4,label=ping", "", 10);
+  SceneStream::Client c;
+  SceneStream::update(scene, 10, c);
+  BOOST_TEST(has(SceneStream::update(scene, 11, c), "range_pulse:ping"));
+  BOOST_TEST(has(SceneStream::update(scene, 12, c), "range_pulse:ping"));
+  scene.update(14.5);
+  std::string gone = SceneStream::update(scene, 14.5, c);
+  BOOST_TEST(has(gone, "\"del\":[\"range_pulse:ping\"]"));
+}
