@@ -251,3 +251,16 @@ BOOST_AUTO_TEST_CASE(message_handler_app_posts_with_the_sender_as_aux_source) {
   BOOST_TEST(strings(comms.PostedTo("RETURN")) == std::vector<std::string>{"true"});
   BOOST_TEST(strings(comms.PostedTo("UMH_SUMMARY_MSGS")).back() == "total=1,valid=1,rejected=0");
 }
+
+BOOST_AUTO_TEST_CASE(phostinfo_hostip_switch_forces_the_address) {
+  PHostInfo app;
+  app.SetCommandLine(
+      AppCommandLine::parse(std::vector<std::string>{"pHostInfo", "t.moos", "--HOSTIP=10.1.2.3"}));
+  InProcessComms comms("pHostInfo", "abe");
+  BOOST_REQUIRE(app.StartUp("pHostInfo", mission("abe", "pHostInfo", ""), comms));
+  comms.Connect();
+  app.Step();
+  BOOST_TEST(strings(comms.PostedTo("PHI_HOST_IP")) == std::vector<std::string>{"10.1.2.3"});
+  BOOST_TEST(strings(comms.PostedTo("PHI_HOST_IP_VERBOSE")) ==
+             std::vector<std::string>{"USER_HARD_CONFIGURED=10.1.2.3"});
+}
