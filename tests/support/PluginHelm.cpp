@@ -1,6 +1,8 @@
 #include "PluginHelm.h"
 
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "BehaviorFileReader.h"
@@ -67,4 +69,14 @@ std::vector<std::string> postsOf(const HelmIterationResult& result, const std::s
   for (const auto& post : result.posts)
     if (post.var == var) out.push_back(post.valueText());
   return out;
+}
+
+std::string fixtureMissionFile(const std::string& rel) {
+  const char* shared = std::getenv("MOOSIVP_SHARED");
+  const std::string path = std::string(shared ? shared : "../shared") + "/fixtures/missions/" + rel;
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }

@@ -46,6 +46,10 @@ class PluginHelm {
   double m_now = 0;
 };
 
+// The text of a fixture mission's file, $MOOSIVP_SHARED/fixtures/missions/<rel> (for
+// example "s4_delta/delta.bhv"); throws std::runtime_error when it cannot be read. Only
+// for test executables registered NEEDS_SHARED.
+std::string fixtureMissionFile(const std::string& rel);
 // Every value posted to `var` in the iteration, in order, as text.
 std::vector<std::string> postsOf(const HelmIterationResult& result, const std::string& var);
 // The last value posted to `var` in the iteration that contains `contains`, "" if none.

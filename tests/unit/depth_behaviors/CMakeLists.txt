@@ -11,3 +11,8 @@ moos_unit_test(test_depth_behaviors_helm SOURCES test_depth_behaviors_helm.cpp L
                LABELS unit ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}")
 add_dependencies(test_depth_behaviors_helm BHV_MaxDepth BHV_PeriodicSurface BHV_ConstantDepth
                  BHV_ConstantSpeed)
+moos_unit_test(test_depth_behaviors_fixtures SOURCES test_depth_behaviors_fixtures.cpp
+               LIBS helm_test_support LABELS unit NEEDS_SHARED
+               ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}")
+add_dependencies(test_depth_behaviors_fixtures BHV_MaxDepth BHV_PeriodicSurface BHV_ConstantDepth
+                 BHV_ConstantSpeed)

@@ -6,4 +6,5 @@ moos_unit_test(test_pmarinepid_app SOURCES test_pmarinepid_app.cpp LIBS pmarinep
 moos_unit_test(test_pnodereporter_app SOURCES test_pnodereporter_app.cpp LIBS pnodereporter_app
                LABELS unit vehicle)
 moos_unit_test(test_alpha_blocks SOURCES test_alpha_blocks.cpp
-               LIBS usimmarine_app pmarinepid_app pnodereporter_app LABELS unit vehicle)
+               LIBS usimmarine_app pmarinepid_app pnodereporter_app LABELS unit vehicle
+               NEEDS_SHARED)
