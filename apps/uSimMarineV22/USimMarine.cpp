@@ -20,7 +20,8 @@ ParamTable::Handler doubleInto(double& target, double lo = -1e300, double hi = 1
 }
 }  // namespace
 
-USimMarine::USimMarine() {
+USimMarine::USimMarine(SimGeneration generation) {
+  m_params.generation = generation;
   SetAppSynopsis(
       "uSimMarineV22 simulates one marine vehicle: it reads DESIRED_THRUST, DESIRED_RUDDER and "
       "DESIRED_ELEVATOR and posts the propagated position, heading, speed and depth.");
@@ -62,7 +63,7 @@ void USimMarine::declareParams() {
         doubleInto(m_params.turn_loss, 0, 1));
   t.add("turn_spd_loss", "double [0,1]", "0.85", "same as turn_loss",
         doubleInto(m_params.turn_loss, 0, 1));
-  t.add("max_acceleration", "double >= 0", "0.5", "m/s^2, 0 = unlimited",
+  t.add("max_acceleration", "double >= 0", "0", "m/s^2, 0 = unlimited",
         doubleInto(m_params.max_acceleration, 0));
   t.add("max_deceleration", "double >= 0", "0.5", "m/s^2, 0 = unlimited",
         doubleInto(m_params.max_deceleration, 0));
@@ -101,6 +102,11 @@ void USimMarine::declareParams() {
         return true;
       },
       true);
+  // The original still takes its older names of the drift parameters, with a warning.
+  declareOldName("force_x", "drift_x");
+  declareOldName("force_y", "drift_y");
+  declareOldName("force_vector", "drift_vector");
+  declareOldName("force_theta", "rotate_speed");
   t.add("thrust_map", "t:s, t:s, ...", "100:5", "thrust to speed map (see guide 54.8)",
         [this](const std::string& v, std::string& why) {
           ThrustMap probe;
@@ -163,6 +169,20 @@ void USimMarine::declareParams() {
       true);
 }
 
+void USimMarine::declareOldName(const std::string& old_name, const std::string& name) {
+  const ParamSpec* found = Params().find(name);
+  if (!found) return;
+  const ParamSpec spec = *found;  // adding to the table may move its entries
+  Params().add(
+      old_name, spec.type_text, spec.default_text, "deprecated: the old name of " + name,
+      [this, apply = spec.apply, old_name, name](const std::string& v, std::string& why) {
+        if (!apply(v, why)) return false;
+        m_old_names_used.push_back(old_name + " is deprecated: use " + name);
+        return true;
+      },
+      spec.repeatable);
+}
+
 void USimMarine::declareInterface() {
   Interface()
       .subscribes("DESIRED_THRUST", "thrust [-100,100]")
@@ -180,10 +200,11 @@ void USimMarine::declareInterface() {
       .publishes("<prefix>X, <prefix>Y", "local position (m)")
       .publishes("<prefix>LAT, <prefix>LONG", "position (with LatOrigin/LongOrigin)")
       .publishes("<prefix>HEADING, <prefix>SPEED, <prefix>DEPTH", "heading (deg), speed, depth")
+      .publishes("<prefix>Z, <prefix>PITCH", "-depth; pitch (rad, nose up positive)")
       .publishes("<prefix>YAW", "heading as math-frame radians")
       .publishes("<prefix>HEADING_OVER_GROUND, <prefix>SPEED_OVER_GROUND", "with drift")
       .publishes("<prefix>ALTITUDE", "water depth - depth, when the water depth is known")
-      .publishes("<prefix>DRIFT_SUMMARY", "ang=, mag=, xmag=, ymag= when the drift changes")
+      .publishes("USM_DRIFT_SUMMARY", "ang=, mag=, xmag=, ymag= when the drift changes")
       .publishes("<prefix>RESET_COUNT", "number of USM_RESETs");
 }
 
@@ -212,6 +233,7 @@ bool USimMarine::OnStartUp() {
   m_params.drift_y = m_drift.y();
   m_model.setParams(m_params);
   m_model.setState(m_start);
+  for (const std::string& note : m_old_names_used) reportConfigWarning(note);
   if (!m_current_field.empty())
     reportConfigWarning("current_field " + m_current_field +
                         " ignored: current fields are not supported");
@@ -322,7 +344,8 @@ void USimMarine::postState() {
   if (m_dual_state) postState(m_prefix + "GT_");
   const std::string drift = m_drift.summary();
   if (drift != m_last_drift_summary) {
-    Notify(m_prefix + "DRIFT_SUMMARY", drift);
+    // Whatever the prefix, as the original (its logs: USM_DRIFT_SUMMARY with prefix NAV).
+    Notify("USM_DRIFT_SUMMARY", drift);
     m_last_drift_summary = drift;
   }
 }
@@ -332,8 +355,11 @@ void USimMarine::postState(const std::string& prefix) {
   Notify(prefix + "X", s.x);
   Notify(prefix + "Y", s.y);
   Notify(prefix + "HEADING", s.heading);
-  Notify(prefix + "SPEED", s.speed);
+  // The original posts the speed to the centimetre per second.
+  Notify(prefix + "SPEED", std::round(s.speed * 100) / 100);
   Notify(prefix + "DEPTH", s.depth);
+  Notify(prefix + "Z", -s.depth);
+  Notify(prefix + "PITCH", s.pitch);
   Notify(prefix + "YAW", headingToRadians(s.heading));
   Notify(prefix + "HEADING_OVER_GROUND", m_model.headingOverGround());
   Notify(prefix + "SPEED_OVER_GROUND", m_model.speedOverGround());

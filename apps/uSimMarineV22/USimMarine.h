@@ -14,7 +14,8 @@
 
 class USimMarine : public AppCastingMOOSApp {
  public:
-  USimMarine();
+  // uSimMarine and uSimMarineV22 differ in how the rudder turns the vehicle.
+  explicit USimMarine(SimGeneration generation = SimGeneration::V22);
 
   const MarineSimModel& model() const { return m_model; }
   const std::string& prefix() const { return m_prefix; }
@@ -28,6 +29,8 @@ class USimMarine : public AppCastingMOOSApp {
 
  private:
   void declareParams();
+  // `old_name` (with a deprecation warning at start-up) for the parameter `name`.
+  void declareOldName(const std::string& old_name, const std::string& name);
   void declareInterface();
   void registerVariables();
   void handleMail(const CMOOSMsg& msg);
@@ -57,4 +60,5 @@ class USimMarine : public AppCastingMOOSApp {
   unsigned int m_reset_count = 0;
   unsigned int m_wormhole_trips = 0;
   std::string m_last_drift_summary;
+  std::vector<std::string> m_old_names_used;  // "force_x -> drift_x"
 };

@@ -269,7 +269,8 @@ std::string IvPBehavior::expandMacros(std::string text) const {
   text = findReplace(text, "$[OWNSHIP]", m_us_name);
   text = findReplace(text, "$[BHVNAME]", m_descriptor);
   text = findReplace(text, "$[BHVTYPE]", m_behavior_type);
-  return findReplace(text, "$[DUR_RUN_TIME]", doubleToStringX(m_duration_elapsed, 1));
+  // Three decimals, as the original's (SUMMARY=speed=3,time=368.361 in its Alpha log).
+  return findReplace(text, "$[DUR_RUN_TIME]", doubleToStringX(m_duration_elapsed, 3));
 }
 
 void IvPBehavior::setComplete() {

@@ -14,7 +14,7 @@ void MarinePIDController::setConfig(const MarinePIDConfig& c) {
   spd.output_limit = c.max_thrust;
   m_speed_pid.setGains(spd);
   PIDGains z = c.z_to_pitch;
-  z.output_limit = c.max_pitch;
+  z.output_limit = degToRadians(c.max_pitch);
   m_z_pid.setGains(z);
   PIDGains p = c.pitch;
   p.output_limit = c.max_elevator;
@@ -86,10 +86,12 @@ std::optional<ActuatorCommand> MarinePIDController::step(double now) {
     cmd.thrust = m_speed_pid.run(*m_des_speed - *m_nav_speed, dt);
   }
   if (m_cfg.depth_control && m_des_depth && m_nav_depth) {
-    // Positive pitch command = nose down = deeper; NAV_PITCH is radians, positive nose up.
+    // As the original's: the depth loop asks for a pitch in radians (within maxpitch,
+    // given in degrees), the pitch loop works in degrees. Positive = nose down = deeper;
+    // NAV_PITCH is radians, positive nose up.
     const double want_pitch = m_z_pid.run(*m_des_depth - *m_nav_depth, dt);
-    const double have_pitch = -radToDegrees(m_nav_pitch_rad);
-    cmd.elevator = m_pitch_pid.run(want_pitch - have_pitch, dt);
+    const double have_pitch = -m_nav_pitch_rad;
+    cmd.elevator = m_pitch_pid.run(radToDegrees(want_pitch - have_pitch), dt);
   }
   return cmd;
 }

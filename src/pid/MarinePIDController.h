@@ -10,11 +10,11 @@
 struct MarinePIDConfig {
   PIDGains yaw;         // heading error (deg) -> rudder
   PIDGains speed;       // speed error (m/s) -> thrust
-  PIDGains z_to_pitch;  // depth error (m) -> pitch (deg, positive = nose down)
+  PIDGains z_to_pitch;  // depth error (m) -> pitch (rad, positive = nose down)
   PIDGains pitch;       // pitch error (deg) -> elevator
   double max_rudder = 100;
   double max_thrust = 100;
-  double max_pitch = 15;  // deg
+  double max_pitch = 15;  // deg (the depth loop's output, in radians, stays within it)
   double max_elevator = 13;
   double speed_factor = 0;  // non-zero: thrust = desired speed * speed_factor, no speed PID
   bool depth_control = true;

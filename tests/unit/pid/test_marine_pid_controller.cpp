@@ -1,4 +1,5 @@
 #include <boost/test/unit_test.hpp>
+#include <cmath>
 
 #include "MarinePIDController.h"
 
@@ -85,26 +86,55 @@ BOOST_AUTO_TEST_CASE(stops_when_parked_or_stale) {
   BOOST_TEST(std::string(pid.idleReason(40)) == "helm input stale");
 }
 
-BOOST_AUTO_TEST_CASE(depth_control_dives_with_positive_elevator) {
+namespace {
+
+// A depth-controlling PID with these depth and pitch gains (maxpitch 15, maxelevator 13),
+// its vehicle at `depth`, nose level, heading and speed as desired, asked for `wanted` m.
+MarinePIDController depthPID(const PIDGains& z, const PIDGains& pitch, double depth,
+                             double wanted) {
   MarinePIDConfig c = alphaConfig();
   c.depth_control = true;
-  c.z_to_pitch = {1.5, 0, 0.3, 0.004, 15};
-  c.pitch = {1.5, 0, 1.0, 0, 13};
+  c.z_to_pitch = z;
+  c.pitch = pitch;
   c.max_pitch = 15;
   c.max_elevator = 13;
   MarinePIDController pid;
   pid.setConfig(c);
   pid.setNavHeading(0, 0);
-  pid.setNavSpeed(1, 0);
-  pid.setNavDepth(0, 0);
+  pid.setNavSpeed(1.3, 0);
+  pid.setNavDepth(depth, 0);
   pid.setDesiredHeading(0, 0);
-  pid.setDesiredSpeed(1, 0);
-  pid.setDesiredDepth(20, 0);
+  pid.setDesiredSpeed(1.3, 0);
+  pid.setDesiredDepth(wanted, 0);
+  return pid;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(depth_control_dives_with_positive_elevator) {
+  MarinePIDController pid = depthPID({1.5, 0, 0.3, 0.004, 15}, {1.5, 0, 1.0, 0, 13}, 0, 20);
   auto cmd = pid.step(0);
   BOOST_REQUIRE(cmd);
   BOOST_REQUIRE(cmd->elevator);
-  // Depth error 20 -> pitch 30 clipped to 15 -> elevator 22.5 clipped to 13.
+  // Depth error 20 -> pitch 30 rad clipped to 15 deg -> elevator 22.5 clipped to 13.
   BOOST_TEST(*cmd->elevator == 13.0, tt::tolerance(1e-9));
   pid.setNavDepth(25, 0);
   BOOST_TEST(*pid.step(0.05)->elevator < 0.0);
+}
+
+// Delta's gains, as the original's log shows them at work: the depth loop's pitch is in
+// radians, so 7 m to go asks for the full 15 degrees and the elevator saturates at 13;
+// once the nose is 25 degrees down (NAV_PITCH -0.44) it reverses to -13.
+BOOST_AUTO_TEST_CASE(delta_gains_saturate_the_elevator) {
+  const PIDGains z{0.12, 0.004, 0, 0.05, 15}, pitch{1.5, 0, 1.0, 0, 13};
+  MarinePIDController pid = depthPID(z, pitch, 0, 7);
+  BOOST_TEST(*pid.step(0)->elevator == 13.0);
+  BOOST_TEST(*pid.step(0.05)->elevator == 13.0);
+  pid.setNavPitch(-0.44);
+  pid.setNavDepth(0.05, 0.1);
+  BOOST_TEST(*pid.step(0.1)->elevator == -13.0);
+  // Near the depth, nose level, the small pitch asked for gives a small elevator:
+  // 0.1 m to go is 0.012 rad = 0.69 deg nose down, times 1.5.
+  MarinePIDController near = depthPID(z, pitch, 6.9, 7);
+  BOOST_TEST(*near.step(0)->elevator == 1.5 * 0.012 * 180 / M_PI, tt::tolerance(1e-6));
 }

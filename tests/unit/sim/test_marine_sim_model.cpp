@@ -5,11 +5,26 @@
 
 namespace tt = boost::test_tools;
 
-BOOST_AUTO_TEST_CASE(heading_formula_d1) {
+namespace {
+
+// A vehicle model with the 100:5 map of both fixture simulators and the given generation.
+MarineSimModel model(SimGeneration generation) {
   MarineSimModel m;
+  m.params().generation = generation;
+  ThrustMap map;
+  BOOST_REQUIRE(map.setFromString("0:0, 20:1, 40:2, 60:3, 80:4, 100:5"));
+  m.setThrustMap(map);
+  return m;
+}
+
+}  // namespace
+
+// uSimMarine turns as the guide's formula says (the original's Bravo log matches it to
+// 4 digits): 50 * 70/100 * 0.25 = 8.75, scaled by (1 + (|thrust|-50)/50).
+BOOST_AUTO_TEST_CASE(legacy_heading_is_the_guide_formula) {
+  MarineSimModel m = model(SimGeneration::Legacy);
   m.params().turn_rate = 70;
   const double dt = 0.25;
-  // dtheta_raw = 50 * 70/100 * 0.25 = 8.75, scaled by (1 + (|thrust|-50)/50).
   BOOST_TEST(m.nextHeading(dt, {100, 50, 0}) == 17.5, tt::tolerance(1e-9));
   BOOST_TEST(m.nextHeading(dt, {50, 50, 0}) == 8.75, tt::tolerance(1e-9));
   BOOST_TEST(m.nextHeading(dt, {0, 50, 0}) == 0.0);
@@ -18,20 +33,46 @@ BOOST_AUTO_TEST_CASE(heading_formula_d1) {
   BOOST_TEST(m.nextHeading(dt, {50, 50, 0}) == 9.75, tt::tolerance(1e-9));
 }
 
-BOOST_AUTO_TEST_CASE(speed_formula_d2_d3) {
-  MarineSimModel m;
-  m.params().max_acceleration = 0;  // unlimited
-  m.params().turn_loss = 0.85;
-  BOOST_TEST(m.nextSpeed(0.25, {50, 0, 0}) == 2.5, tt::tolerance(1e-9));
-  BOOST_TEST(m.nextSpeed(0.25, {50, 100, 0}) == 0.375, tt::tolerance(1e-9));
-  m.params().max_acceleration = 0.5;
-  BOOST_TEST(m.nextSpeed(0.25, {50, 0, 0}) == 0.125, tt::tolerance(1e-9));
-  m.setState({0, 0, 0, 2.0, 0});
-  m.params().max_deceleration = 0.5;
-  BOOST_TEST(m.nextSpeed(0.25, {0, 0, 0}) == 1.875, tt::tolerance(1e-9));
+// uSimMarineV22 turns in proportion to the speed driven, a full turn at the map's top
+// speed. The original's Alpha log: rudder -63.97, thrust 24, turn_rate 95, turn loss 0.4
+// turn the vehicle by 2.62 degrees in 0.5 s.
+BOOST_AUTO_TEST_CASE(v22_heading_scales_with_speed) {
+  MarineSimModel m = model(SimGeneration::V22);
+  m.params().turn_rate = 95;
+  m.params().turn_loss = 0.4;
+  m.setState({0, -20, 180, 0, 0});
+  BOOST_TEST(m.nextHeading(0.5, {24, -63.97, 0}) == 180 - 2.62, tt::tolerance(1e-3));
+  // At full thrust and no turn loss it is the guide's formula again.
+  m.params().turn_loss = 0;
+  BOOST_TEST(m.nextHeading(0.25, {100, 50, 0}) == 180 + 50 * 0.95 * 0.25 * 2, tt::tolerance(1e-9));
 }
 
-BOOST_AUTO_TEST_CASE(position_uses_averages_d4) {
+// The driven speed follows the guide (map, turn loss, rate limits, the original's default
+// of no acceleration limit); the speed after the step is its mean with the previous one,
+// which is what the original posts and carries on from (Bravo: 0, 0.76, 1.15, 1.35, 1.46
+// m/s at thrust 40, rudder -28).
+BOOST_AUTO_TEST_CASE(speed_closes_half_the_gap_each_step) {
+  MarineSimModel m = model(SimGeneration::Legacy);
+  BOOST_TEST(m.params().max_acceleration == 0.0);
+  BOOST_TEST(m.drivenSpeed(0.1, {40, -28, 0}) == 2 * (1 - 0.28 * 0.85), tt::tolerance(1e-9));
+  const double speeds[] = {0.76, 1.15, 1.35, 1.46};
+  double rudder = -28;
+  for (double expected : speeds) {
+    m.propagate(0.1, {40, rudder, 0});
+    BOOST_TEST(m.state().speed == expected, tt::tolerance(0.01));
+    rudder += 0.8;
+  }
+  // Decelerating, the driven speed falls at max_deceleration and the mean follows at half
+  // of it (Alpha and Delta: 0.25 m/s^2 with the default 0.5).
+  m.setState({0, 0, 0, 2.0, 0});
+  m.propagate(0.5, {0, 0, 0});
+  BOOST_TEST(m.state().speed == 2.0 - 0.125, tt::tolerance(1e-9));
+  m.params().max_acceleration = 0.5;
+  m.setState({0, 0, 0, 0, 0});
+  BOOST_TEST(m.drivenSpeed(0.25, {50, 0, 0}) == 0.125, tt::tolerance(1e-9));
+}
+
+BOOST_AUTO_TEST_CASE(position_uses_the_mean_heading) {
   MarineSimModel m;
   VehicleState prev{0, 0, 359, 2, 0};
   double x = 0, y = 0;
@@ -40,44 +81,62 @@ BOOST_AUTO_TEST_CASE(position_uses_averages_d4) {
   BOOST_TEST(std::fabs(x) < 1e-9);
   BOOST_TEST(y == 2.0, tt::tolerance(1e-9));
   m.params().drift_x = 0.5;
-  m.nextPosition(2.0, VehicleState{10, 10, 90, 1, 0}, 3, 90, x, y);
+  m.nextPosition(2.0, VehicleState{10, 10, 90, 1, 0}, 2, 90, x, y);
   BOOST_TEST(x == 10 + 2 * 2 + 0.5 * 2, tt::tolerance(1e-9));
   BOOST_TEST(y == 10.0, tt::tolerance(1e-9));
 }
 
-BOOST_AUTO_TEST_CASE(depth_formula_d5) {
+// Depth, as the original's Delta log has it (max_depth_rate 5, max_depth_rate_speed 2,
+// buoyancy 0.025): its first step with elevator 13 at a driven 1.145 m/s sinks at 0.497
+// m/s, pitches the nose 0.449 rad down and goes 0.048 m deeper in 0.101 s.
+BOOST_AUTO_TEST_CASE(elevator_accelerates_the_sinking) {
   MarineSimModel m;
-  m.params().max_depth_rate = 0.5;
-  m.params().max_depth_rate_speed = 2.0;
+  m.params().max_depth_rate = 5;
+  m.params().max_depth_rate_speed = 2;
+  VehicleState next;
+  m.nextDepth(0.1011, VehicleState{}, 1.1453, {26, -14, 13}, next);
+  BOOST_TEST(next.sink_rate == 0.4973, tt::tolerance(1e-3));
+  BOOST_TEST(next.pitch == -0.449, tt::tolerance(1e-3));
+  BOOST_TEST(next.depth == 0.0477, tt::tolerance(1e-2));
+  // The opposite elevator brings the sinking back: alternating +-13, the depth still grows.
+  VehicleState after;
+  m.nextDepth(0.1011, next, 1.1453, {26, -14, -13}, after);
+  BOOST_TEST(std::fabs(after.sink_rate) < 1e-9);
+  BOOST_TEST(after.depth == next.depth - 0.025 * 0.1011, tt::tolerance(1e-9));
+  // Stopped, nothing but buoyancy moves the vehicle, and it floats no higher than 0.
+  m.nextDepth(100, VehicleState{0, 0, 0, 0, 1}, 0, {0, 0, 13}, after);
+  BOOST_TEST(after.depth == 0.0);
+  BOOST_TEST(after.pitch == 0.0);
+}
+
+// Sinking faster than the vehicle moves: no pitch, and the sinking starts over (the
+// original's Delta log at the end, thrust 0 and the elevator left at 13).
+BOOST_AUTO_TEST_CASE(sinking_past_the_speed_starts_over) {
+  MarineSimModel m;
+  m.params().max_depth_rate = 5;
   m.params().buoyancy_rate = 0;
-  VehicleState prev{0, 0, 0, 1, 10};
-  // (1/2)^2 * 50/100 * 0.5 = 0.0625 m/s.
-  BOOST_TEST(m.nextDepth(1.0, prev, 1, {0, 0, 50}) == 10.0625, tt::tolerance(1e-9));
-  // Positive buoyancy floats up (see MarineSimModel.cpp on the guide's sign).
-  m.params().buoyancy_rate = 0.025;
-  BOOST_TEST(m.nextDepth(1.0, prev, 1, {0, 0, 50}) == 10.0375, tt::tolerance(1e-9));
-  // Speed ratio and elevator are clipped to [-1,1]; depth never goes above the surface.
-  BOOST_TEST(m.nextDepth(1.0, VehicleState{0, 0, 0, 8, 0}, 8, {0, 0, 300}) == 0.475,
-             tt::tolerance(1e-9));
-  BOOST_TEST(m.nextDepth(100.0, VehicleState{0, 0, 0, 0, 1}, 0, {0, 0, 0}) == 0.0);
+  VehicleState prev;
+  prev.depth = 6;
+  prev.sink_rate = 1.0;
+  VehicleState next;
+  m.nextDepth(0.1, prev, 1.3, {0, 0, 13}, next);  // 1.0 + 0.52 > 1.3
+  BOOST_TEST(next.pitch == 0.0);
+  BOOST_TEST(next.sink_rate == 0.0);
+  BOOST_TEST(next.depth > 6.15);  // this step still sank at the full rate
 }
 
 BOOST_AUTO_TEST_CASE(full_step_order) {
-  MarineSimModel m;
-  ThrustMap tm;
-  BOOST_REQUIRE(tm.setFromString("0:0, 20:1, 40:2, 60:3, 80:4, 100:5"));
-  m.setThrustMap(tm);
-  m.params().max_acceleration = 0;
+  MarineSimModel m = model(SimGeneration::Legacy);
   m.setState({0, -20, 180, 0, 0});
   m.propagate(1.0, {40, 0, 0});
-  // Speed 2 at the end of the step, mean 1 over it, heading south.
-  BOOST_TEST(m.state().speed == 2.0, tt::tolerance(1e-9));
+  // Driven at 2, the mean speed 1 over the step, heading south.
+  BOOST_TEST(m.state().speed == 1.0, tt::tolerance(1e-9));
   BOOST_TEST(m.state().y == -21.0, tt::tolerance(1e-9));
   BOOST_TEST(std::fabs(m.state().x) < 1e-9);
   m.propagate(-1, {40, 0, 0});  // ignored
   m.propagate(NAN, {40, 0, 0});
   BOOST_TEST(m.state().y == -21.0, tt::tolerance(1e-9));
-  BOOST_TEST(m.speedOverGround() == 2.0, tt::tolerance(1e-9));
+  BOOST_TEST(m.speedOverGround() == 1.0, tt::tolerance(1e-9));
   BOOST_TEST(m.headingOverGround() == 180.0, tt::tolerance(1e-9));
 }
 

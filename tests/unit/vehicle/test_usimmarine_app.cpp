@@ -79,7 +79,7 @@ BOOST_AUTO_TEST_CASE(reset_pause_and_drift_mail) {
   comms.Deliver("DRIFT_VECTOR_MULT", 2.0);
   comms.Deliver("USM_SIM_PAUSED", "false");
   app.Step();
-  BOOST_TEST(comms.PostedTo("NAV_DRIFT_SUMMARY").back().GetString() ==
+  BOOST_TEST(comms.PostedTo("USM_DRIFT_SUMMARY").back().GetString() ==
              "ang=90, mag=3, xmag=3, ymag=0");
   // Garbage is reported, not fatal.
   comms.Deliver("DESIRED_THRUST", "lots");
@@ -102,4 +102,62 @@ BOOST_AUTO_TEST_CASE(bad_configuration_warns) {
   BOOST_REQUIRE(app.StartUp("uSimMarineV22", MissionFile::fromString(bad, "b.moos"), comms));
   BOOST_TEST(app.model().params().turn_rate == 70.0);  // out of range: default kept
   BOOST_TEST(app.GetAppCast().getConfigWarningCount() >= 2u);
+}
+
+// The original still takes force_x/force_y (and force_vector, force_theta), the drift
+// parameters' old names, with a deprecation warning.
+BOOST_AUTO_TEST_CASE(old_drift_names_work_with_a_warning) {
+  const char* old = R"(LatOrigin = 43.8253
+LongOrigin = -70.3304
+ProcessConfig = uSimMarineV22
+{
+  prefix  = NAV
+  force_x = 1.5
+  force_y = -0.5
+  force_theta = 2
+}
+)";
+  USimMarine app;
+  InProcessComms comms("uSimMarineV22", "alpha");
+  BOOST_REQUIRE(app.StartUp("uSimMarineV22", MissionFile::fromString(old, "o.moos"), comms));
+  BOOST_TEST(app.model().params().drift_x == 1.5);
+  BOOST_TEST(app.model().params().drift_y == -0.5);
+  BOOST_TEST(app.model().params().rotate_speed == 2.0);
+  const auto& warnings = app.GetAppCast().getConfigWarnings();
+  BOOST_REQUIRE_EQUAL(warnings.size(), 3u);
+  BOOST_TEST(warnings[0] == "force_x is deprecated: use drift_x");
+  BOOST_TEST(warnings[1] == "force_y is deprecated: use drift_y");
+  comms.Connect();
+  app.Step();
+  pause(0.05);
+  app.Step();
+  BOOST_TEST(last(comms, "NAV_X") > 0.0);  // drifting east
+  BOOST_TEST(last(comms, "NAV_Y") < 0.0);
+}
+
+// A UUV: the elevator dives it and NAV_PITCH says how steeply; NAV_Z is minus the depth.
+BOOST_AUTO_TEST_CASE(elevator_dives_and_pitch_is_posted) {
+  const char* uuv = R"(ProcessConfig = uSimMarine
+{
+  AppTick = 10
+  prefix = NAV
+  max_depth_rate = 5
+  max_depth_rate_speed = 2.0
+}
+)";
+  USimMarine app(SimGeneration::Legacy);
+  InProcessComms comms("uSimMarine", "henry");
+  BOOST_REQUIRE(app.StartUp("uSimMarine", MissionFile::fromString(uuv, "d.moos"), comms));
+  comms.Connect();
+  app.Step();
+  BOOST_TEST(last(comms, "NAV_PITCH") == 0.0);
+  comms.Deliver("DESIRED_THRUST", 26.0);
+  comms.Deliver("DESIRED_ELEVATOR", 13.0);
+  for (int i = 0; i < 3; ++i) {
+    pause(0.05);
+    app.Step();
+  }
+  BOOST_TEST(last(comms, "NAV_DEPTH") > 0.0);
+  BOOST_TEST(last(comms, "NAV_Z") == -last(comms, "NAV_DEPTH"));
+  BOOST_TEST(last(comms, "NAV_PITCH") < -0.1);  // nose down
 }
