@@ -1,0 +1,2 @@
+add_executable(alogcompare main.cpp)
+target_link_libraries(alogcompare PRIVATE alog_compare project_warnings)
