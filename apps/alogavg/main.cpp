@@ -9,7 +9,6 @@
 namespace {
 
 constexpr std::string_view kUsage = R"(Usage:
-  alogavg --file=file.txt [OPTIONS]
   alogavg file.txt [OPTIONS]
 
 Synopsis:
@@ -21,8 +20,9 @@ Options:
   -h,--help      Displays this help message
   -v,--version   Displays the current release version
   -w,--web       Says where the full documentation is
-  --file=FILE    The input file
   --noformat     Separate columns by a single blank (no padding)
+  -np,--negpos   Print the mean's distance to the minimum and
+                 to the maximum instead of those two
 
 Returns 0 on success, 1 on a bad command line, an unreadable
 input or a line that is not two numbers (first bad line on
@@ -35,17 +35,20 @@ constexpr ToolInfo kTool{"alogavg", kUsage};
 
 int main(int argc, char** argv) {
   std::string file;
-  bool padded = true;
+  bool padded = true, spread = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (handleCommonOption(kTool, arg)) return 0;
     if (arg == "--noformat") {
       padded = false;
-    } else if (optionValue(arg, "--file", file)) {
+    } else if (arg == "-np" || arg == "--negpos") {
+      spread = true;
     } else if (!arg.empty() && arg[0] != '-' && file.empty()) {
       file = arg;
     } else {
-      reportBadArgument(kTool, arg);
+      // The original's words, on stdout; it has no --file= (the guide's text notwithstanding).
+      std::cout << "Unhandled command line argument: " << arg << "\n"
+                << "Use --help for usage. Exiting.   \n";
       return 1;
     }
   }
@@ -64,7 +67,7 @@ int main(int argc, char** argv) {
     ++line_number;
     if (!averager.addLine(line) && first_bad == 0) first_bad = line_number;
   }
-  averager.print(std::cout, padded);
+  averager.print(std::cout, padded, spread);
   if (first_bad != 0) {
     std::cerr << "alogavg: " << file << ": first bad line " << first_bad << "\n";
     return 1;

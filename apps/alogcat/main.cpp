@@ -1,4 +1,5 @@
 // alogcat: join .alog files of consecutive sessions into one log.
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -57,8 +58,10 @@ int main(int argc, char** argv) {
     std::cerr << "alogcat: needs input .alog files and --new=out.alog (see alogcat --help)\n";
     return 1;
   }
-  if (!force && !confirmOverwrite(out_file)) {
-    std::cerr << "alogcat: " << out_file << " exists; nothing done (use --force)\n";
+  if (!force && std::filesystem::exists(out_file)) {
+    // The original's words (its spelling too), on stdout.
+    std::cout << "Output file [" << out_file << "] already exists. \n"
+              << "Use the --force option to force an overwite.\n";
     return 1;
   }
   if (verbose) std::cout << "Performing a pre-check on the list of alog files...\n";
@@ -69,7 +72,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   OutputBuffer out;
-  // The overwrite question was asked before the (possibly long) pre-check.
+  // The output was checked before the (possibly long) pre-check.
   if (!openOutput(kTool, out_file, true, out)) return 1;
   if (!cat.write(out, verbose ? &std::cout : nullptr, error)) {
     std::cerr << "alogcat: " << error << "\n";

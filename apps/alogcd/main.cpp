@@ -5,6 +5,7 @@
 
 #include "AlogReader.h"
 #include "CollisionTally.h"
+#include "PlusProgress.h"
 #include "ToolCommandLine.h"
 
 namespace {
@@ -69,17 +70,22 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
+  if (!terse) std::cout << "Analyzing collision encounters in file : " << in_file << "\n";
   CollisionTally tally;
   std::string event_line;
   AlogEntry entry;
+  PlusProgress progress(std::cout, !terse);
   while (reader.nextEntry(entry)) {
     tally.add(entry, event_line);
     if (!event_line.empty() && events.is_open()) events << event_line << "\n";
+    progress.at(reader.lineNumber());
   }
+  progress.finish();
   if (terse) {
     tally.printTerse(std::cout);
   } else {
-    tally.printReport(std::cout, reader.lineNumber());
+    // The original counts one line more than the file has (the read that meets the end).
+    tally.printReport(std::cout, reader.lineNumber() + 1);
   }
   if (reportInputDamage(kTool, reader)) return 1;
   return tally.exitCode();

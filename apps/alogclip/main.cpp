@@ -31,7 +31,10 @@ Options:
   -h,--help      Display this usage/help message.
   -v,--version   Display version information.
   -f,--force     Overwrite an existing output file
-  -q,--quiet     Verbose report suppressed at conclusion.
+  --verbose      Report what was clipped at conclusion.
+  -b,--batch     Name the output after the input:
+                 in.alog -> in_<suffix>.alog
+  --suffix=S     The batch suffix (default "clip")
 
 Further Notes:
   (1) The order of arguments may vary. The first alog
@@ -49,22 +52,26 @@ constexpr ToolInfo kTool{"alogclip", kUsage};
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string in_file, out_file;
+  std::string in_file, out_file, suffix = "clip";
   std::vector<double> times;
   double time = 0;
-  bool force = false, quiet = false;
+  bool force = false, verbose = false, batch = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (handleCommonOption(kTool, arg)) return 0;
     if (arg == "-f" || arg == "--force") {
       force = true;
-    } else if (arg == "-q" || arg == "--quiet") {
-      quiet = true;
+    } else if (arg == "--verbose") {
+      verbose = true;
+    } else if (arg == "-b" || arg == "--batch") {
+      batch = true;
+    } else if (optionValue(arg, "--suffix", suffix)) {
     } else if (times.size() < 2 && parseAlogNumber(arg, time)) {
       times.push_back(time);
     } else if (takeAlogFiles(arg, in_file, out_file)) {
     } else {
-      reportBadArgument(kTool, arg);
+      // The original's words, on stdout.
+      std::cout << "Unhandled argument: " << arg << "\n";
       return 1;
     }
   }
@@ -73,14 +80,15 @@ int main(int argc, char** argv) {
                  "--help)\n";
     return 1;
   }
+  if (batch) out_file = alogStem(in_file) + "_" + suffix + ".alog";
   AlogReader reader;
   if (!openInput(kTool, in_file, reader)) return 1;
   OutputBuffer out;
-  if (!openOutput(kTool, out_file, force, out)) return 1;
+  if (!openOutput(kTool, out_file, force || batch, out)) return 1;
   AlogClipper clipper(TimeWindow{times[0], times[1]});
   clipper.run(reader, out);
   if (!closeOutput(kTool, out)) return 1;
   // With the log on stdout the report would corrupt it; it is given only for a file.
-  if (!quiet && !out_file.empty()) printClipReport(std::cout, in_file, clipper.tally());
+  if (verbose && !out_file.empty()) printClipReport(std::cout, in_file, clipper.tally());
   return reportInputDamage(kTool, reader) ? 1 : 0;
 }

@@ -4,7 +4,7 @@
 
 #include "AlogReader.h"
 #include "HelmReporter.h"
-#include "NumberFormat.h"
+#include "PlusProgress.h"
 #include "ToolCommandLine.h"
 
 namespace {
@@ -21,12 +21,12 @@ Synopsis:
 Options:
   -h,--help      Displays this help message
   -v,--version   Displays the current release version
-  -l,--life      Life events: spawnings and deaths (default)
-  -m,--modes     Helm mode changes
-  -b,--bhvs      Behavior states (active, running, idle, completed)
-  --watch=BHV    Mark where behavior BHV changed state group
-  --nocolor      No color coding
-  --notrunc      Accepted for compatibility: lists are never truncated
+  -l,--life      Show report on IvP Helm Life Events
+  -b,--bhvs      Show helm behavior state changes
+  -m,--modes     Show helm mode changes
+  --watch=bhv    Watch a particular behavior for state change
+  --nocolor      Turn off use of color coding
+  --notrunc      Don't truncate MOOSVAR output (on by default)
 
 Further Notes:
   The order of arguments is irrelevant; only the first alog
@@ -46,14 +46,15 @@ int main(int argc, char** argv) {
     const std::string arg = argv[i];
     if (handleCommonOption(kTool, arg)) return 0;
     if (arg == "-l" || arg == "--life") {
-      options.report = HelmReport::Life;
+      options.life = true;
     } else if (arg == "-m" || arg == "--modes") {
-      options.report = HelmReport::Modes;
+      options.modes = true;
     } else if (arg == "-b" || arg == "--bhvs") {
-      options.report = HelmReport::Behaviors;
+      options.behaviors = true;
     } else if (arg == "--nocolor" || arg == "--nocolors") {
       options.colors = false;
     } else if (arg == "--notrunc") {
+      options.truncate = false;
     } else if (optionValue(arg, "--watch", options.watch)) {
     } else if (isAlogFileName(arg)) {
       if (in_file.empty()) in_file = arg;
@@ -64,23 +65,22 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
+  // The life events are the report unless another is asked for.
+  if (!options.modes && !options.behaviors) options.life = true;
+  if (options.modes || options.behaviors) options.life = false;
   AlogReader reader;
   if (!openInput(kTool, in_file, reader)) return 1;
   std::cout << "Processing on file : " << in_file << "\n";
-  const bool life = options.report == HelmReport::Life;
   HelmReporter reporter(options, std::cout);
   AlogEntry entry;
-  // The life report shows progress as the original does: six '+' per 100,000 lines.
-  constexpr uint64_t kPlusLines = 100000 / 6;
-  uint64_t pluses = 0;
+  // The life report shows progress, as the original's does.
+  PlusProgress progress(std::cout, options.life);
   while (reader.nextEntry(entry)) {
     reporter.add(entry);
-    if (life && reader.lineNumber() >= (pluses + 1) * kPlusLines) {
-      std::cout << "+";
-      if (++pluses % 6 == 0) std::cout << " (" << withCommas(pluses / 6 * 100000) << ") lines\n";
-    }
+    progress.at(reader.lineNumber());
   }
-  if (life && pluses % 6 != 0) std::cout << "\n";
-  reporter.finish(reader.lineNumber());
+  progress.finish();
+  // The original counts one line more than the file has (the read that meets the end).
+  reporter.finish(reader.lineNumber() + 1);
   return reportInputDamage(kTool, reader) ? 1 : 0;
 }

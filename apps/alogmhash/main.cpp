@@ -85,33 +85,38 @@ int main(int argc, char** argv) {
   AlogEntry entry;
   while (reader.nextEntry(entry)) report.add(entry);
   const MissionHashSummary s = report.summary();
-  std::string utc = s.utc;
   std::string line;
+  // The single values as the original prints them: no key, odometry and duration with up to
+  // one decimal, the UTC start from the header when no MISSION_HASH gave one.
   switch (pick) {
     case Pick::Verbose:
       report.print(std::cout, in_file, reader.lineNumber());
       break;
     case Pick::MHash:
-      line = "mhash=" + s.mhash;
+      line = s.mhash;
       break;
     case Pick::Odo:
-      line = "odo=" + doubleToString(s.odometry, 1);
+      line = doubleToStringX(s.odometry, 1);
       break;
     case Pick::Duration:
-      line = "duration=" + doubleToString(s.duration, 1);
+      line = doubleToStringX(s.duration, 1);
       break;
     case Pick::Name:
-      line = "name=" + s.name;
+      line = s.name;
       break;
     case Pick::Utc:
-      line = "utc=" + utc;
+      line = !s.utc.empty()      ? s.utc
+             : reader.logStart() ? doubleToStringX(*reader.logStart(), 3)
+                                 : "";
       break;
-    case Pick::All:
-      // The summary line carries whole seconds of the UTC start.
+    case Pick::All: {
+      // The summary line carries whole seconds of the MISSION_HASH's UTC (none without one).
+      std::string utc = s.utc;
       line = "mhash=" + s.mhash + ",odo=" + doubleToString(s.odometry, 1) +
              ",duration=" + doubleToString(s.duration, 1) + ",name=" + s.name +
              ",utc=" + biteString(utc, '.') + ",xhash=" + MissionHashReport::xhash(s);
       break;
+    }
   }
   if (pick != Pick::Verbose) std::cout << line << (terse ? "" : "\n");
   return reportInputDamage(kTool, reader) ? 1 : 0;

@@ -31,7 +31,8 @@ Options:
   --nostr      Remove lines with string data values
   --nonum      Remove lines with double data values
   --clean      Remove lines that have a timestamp that is
-               non-numerical or lines w/ no 4th column
+               non-numerical (or negative) or lines w/ no
+               4th column
 
 Further Notes:
   (1) The second alog is the output file. Otherwise the
@@ -83,9 +84,7 @@ int main(int argc, char** argv) {
   if (!closeOutput(kTool, out)) return 1;
   // The report goes with a new file only: on stdout it would corrupt the log.
   if (!quiet && !out_file.empty()) {
-    std::cout << "Processing on file : " << in_file << "\n";
-    printFilterReport(std::cout, remover.tally(), false);
-    if (clean) std::cout << "  Malformed lines removed: " << remover.cleanedLines() << "\n";
+    printFilterReport(std::cout, remover.tally(), false, DroppedWord::Deleted);
   }
   if (clean && !reader.readFailed()) return 0;
   return reportInputDamage(kTool, reader) ? 1 : 0;

@@ -25,6 +25,7 @@ Options:
      chars: sort by total chars for a var
      lines: sort by total lines for a var
 
+  -l,--lines    Same as --sort=lines
   --appstat     Output application statistics
   -r,--reverse  Reverse the sorting output
   -n,--nocolors Turn off process/source color coding
@@ -63,6 +64,8 @@ int main(int argc, char** argv) {
       report.colors = false;
     } else if (arg == "--rate_only") {
       report.rate_only = true;
+    } else if (arg == "-l" || arg == "--lines") {
+      report.sort = ScanSort::Lines;
     } else if (arg == "--noaux") {
       scan.no_aux = true;
     } else if (isAlogFileName(arg) && in_file.empty()) {
@@ -74,9 +77,11 @@ int main(int argc, char** argv) {
   }
   AlogReader reader;
   if (!openInput(kTool, in_file, reader)) return 1;
+  // The original's rate-only scan counts each source as its app alone, as --noaux does.
+  if (report.rate_only) scan.no_aux = true;
   AlogScanner scanner(scan);
   const bool progress = !report.rate_only;
-  if (progress) std::cout << "Scanning " << in_file << "... \n";
+  std::cout << "Scanning " << in_file << "... " << (progress ? "\n" : "");
   ScanProgress meter(std::cout);
   AlogEntry entry;
   AlogLineKind kind;

@@ -77,13 +77,9 @@ int main(int argc, char** argv) {
   }
   AlogSplitter splitter(options);
   std::string error;
-  if (!splitter.run(reader, error)) {
+  if (!splitter.run(reader, error, verbose ? &std::cout : nullptr)) {
     std::cerr << "alogsplit: " << error << "\n";
     return 1;
-  }
-  if (verbose) {
-    std::cout << "Split " << in_file << " into " << splitter.filesWritten() << " files in "
-              << options.dir << "/\n";
   }
   return reportInputDamage(kTool, reader) ? 1 : 0;
 }

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <ostream>
 
-#include "AlogFormat.h"
 #include "AlogReader.h"
+#include "MBUtils.h"
 #include "OutputBuffer.h"
 
 namespace {
@@ -45,8 +45,11 @@ bool AlogCatenator::precheck(const std::vector<std::string>& files, std::string&
     span.log_start = *reader.logStart();
     spans_.push_back(span);
   }
+  // Chronological: by each session's first entry on the common clock (LOGSTART alone ties
+  // for logs cut from one session).
+  auto start = [](const AlogSpan& s) { return s.log_start + (s.has_entries ? s.first : 0); };
   std::stable_sort(spans_.begin(), spans_.end(),
-                   [](const AlogSpan& a, const AlogSpan& b) { return a.log_start < b.log_start; });
+                   [&](const AlogSpan& a, const AlogSpan& b) { return start(a) < start(b); });
   for (size_t i = 1; i < spans_.size(); ++i) {
     const AlogSpan& a = spans_[i - 1];
     const AlogSpan& b = spans_[i];
@@ -83,11 +86,12 @@ bool AlogCatenator::write(OutputBuffer& out, std::ostream* progress, std::string
         continue;
       }
       if (entry.timestamp < 0) continue;
-      // New time column, the rest of the line exactly as logged.
+      // The original writes the shifted time with 3 decimals in place of the time text and
+      // keeps the rest of the line, its column padding included, exactly as logged.
       std::string& buf = out.pending();
-      appendAlogTimeColumn(buf, entry.timestamp + shift);
-      buf.push_back(' ');
-      buf.append(entry.line.substr(static_cast<size_t>(entry.var.data() - entry.line.data())));
+      buf.append(doubleToString(entry.timestamp + shift, 3));
+      buf.append(entry.line.substr(
+          static_cast<size_t>(entry.time.data() + entry.time.size() - entry.line.data())));
       buf.push_back('\n');
       out.maybeFlush();
     }

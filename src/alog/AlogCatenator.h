@@ -1,6 +1,7 @@
 // alogcat's logic: join logs of one vehicle recorded in separate sessions into one log.
-// Files are put in LOGSTART order; the earliest header is kept and later files' times are
-// shifted onto its clock. Overlapping sessions cannot be joined and are refused.
+// Files are put in chronological order (LOGSTART plus first entry time); the earliest header
+// is kept and later files' times are shifted onto its clock. Overlapping sessions cannot be
+// joined and are refused.
 #pragma once
 
 #include <iosfwd>

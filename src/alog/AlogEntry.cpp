@@ -96,4 +96,8 @@ bool numericValue(const AlogEntry& entry, double& value) {
   return parseAlogNumber(trimmedValue(entry), value);
 }
 
+bool hasValueColumn(const AlogEntry& entry) {
+  return entry.src.data() + entry.src.size() < entry.line.data() + entry.line.size();
+}
+
 std::string_view sourceApp(std::string_view src) { return src.substr(0, src.find(':')); }

@@ -35,5 +35,15 @@ bool hasNumericValue(const AlogEntry& entry);
 // The same test, with the number kept in `value` when there is one.
 bool numericValue(const AlogEntry& entry, double& value);
 
+// True for an entry stamped before the log's start. The original's tools take such a line
+// for no entry at all: alogscan and alogsplit skip it, alogrm passes it through untouched
+// (and --clean removes it).
+inline bool hasNegativeTime(const AlogEntry& entry) {
+  return !entry.time.empty() && entry.time[0] == '-';
+}
+
+// False for a line that ends right after its source column (no blank, no value).
+bool hasValueColumn(const AlogEntry& entry);
+
 // "app:aux" -> "app": the publishing process without auxiliary source details.
 std::string_view sourceApp(std::string_view src);

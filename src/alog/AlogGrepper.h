@@ -1,10 +1,11 @@
-// aloggrep's logic: keep the entries whose variable or source matches, optionally sorted,
-// de-duplicated, reduced to chosen columns, to one sub-field, or to the first/final match.
+// aloggrep's logic: keep the entries whose variable or source matches, optionally sorted and
+// de-duplicated, reduced to chosen columns or sub-fields, or to the first/final match. Every
+// rule below is what the original aloggrep (24.8) does on the same log; docs/alog-tools.md
+// lists the odd ones.
 #pragma once
 
 #include <cstdint>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "AlogEntry.h"
@@ -19,41 +20,38 @@ enum class GrepPick { All, First, Final };
 
 struct GrepOptions {
   NamePatternList patterns;
-  bool sort = false;                // --sort, -s
-  bool remove_duplicates = false;   // --duplicates, -d
-  bool report = true;               // off with --no_report, -q
-  std::vector<GrepColumn> columns;  // empty: whole lines; else --format=...
-  char separator = ' ';             // --cso ':' , --csc ','
-  std::string subpattern;           // --subpat=FIELD
-  GrepPick pick = GrepPick::All;    // --first, --final
+  bool sort = false;                    // --sort, -s
+  bool remove_duplicates = false;       // --duplicates, -d: only while sorting, as the original
+  bool header = true;                   // copy the header (off with -q, -nc and the data modes)
+  bool count_comments = false;          // -nc: header lines count as excluded lines and chars
+  bool gap_lines = false;               // -gl: keep *_GAP and *_LEN variables (dropped otherwise)
+  bool keep_bad = false;                // -kb: copy lines that are no entry
+  std::vector<GrepColumn> columns;      // empty: whole lines; else --format=...
+  char separator = ' ';                 // --csc ',', --cso ':', --css ';', --csw ' '
+  std::vector<std::string> subpattern;  // --subpat=KEY[:KEY...]
+  bool keep_keys = false;               // --kk: sub-fields printed as key=value
+  GrepPick pick = GrepPick::All;        // --first, --final
 };
 
-// Parses a --format value ("time:val", "val", "time:var:src:val"); false if unknown.
+// Parses a --format value ("time:val", "val", "time:var:val", "time:var:src"); false if a
+// field is unknown.
 bool parseGrepColumns(const std::string& spec, std::vector<GrepColumn>& columns);
 
 class AlogGrepper {
  public:
   explicit AlogGrepper(GrepOptions options) : options_(std::move(options)) {}
 
-  // Streams `reader` into `out`. Header lines are copied unless columns are chosen or a
-  // single (first/final) line is asked for. Sorting streams too, in two passes over the
-  // file: `second_pass` is another reader of it (without one, file order is kept).
+  // Streams `reader` into `out`. Sorting streams too, in two passes over the file:
+  // `second_pass` is another reader of it (without one, file order is kept).
   void run(AlogReader& reader, OutputBuffer& out, AlogReader* second_pass = nullptr);
   const FilterTally& tally() const { return tally_; }
 
  private:
-  // The text written for one kept entry; false if --subpat finds no such field.
-  bool render(const AlogEntry& entry, std::string& text) const;
-  // Match, render, de-duplicate and count one entry; true if it is kept.
-  bool select(const AlogEntry& entry, std::string& text);
-  void restart();
+  bool matches(const AlogEntry& entry) const;
+  // The text written for one kept entry in the data modes (--format, --subpat).
+  void renderColumns(const AlogEntry& entry, std::string& text) const;
+  void runSorted(AlogReader& first, AlogReader& second, OutputBuffer& out);
 
   GrepOptions options_;
   FilterTally tally_;
-  // The duplicates pLogger writes are the MOOSDB re-sending a variable's latest value, so
-  // comparing with each variable's last kept line finds them in memory per variable.
-  std::unordered_map<std::string, std::string> last_by_var_;
-  std::string var_key_;
-  double latest_ = 0;
-  bool any_kept_ = false;
 };

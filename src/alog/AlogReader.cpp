@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "AlogNumber.h"
+#include "GzipDecoder.h"
 
 namespace {
 // Blocks large enough that read(2) overhead vanishes; three of them bound the memory.
@@ -32,6 +33,7 @@ bool AlogReader::open(const std::string& path) {
     return false;
   }
   ::posix_fadvise(fd_, 0, 0, POSIX_FADV_SEQUENTIAL);
+  if (isGzipFile(fd_)) gzip_ = std::make_unique<GzipDecoder>(fd_);
   thread_ = std::thread([this] { readAhead(); });
   return true;
 }
@@ -65,10 +67,13 @@ void AlogReader::readAhead() {
     bool end = false;
     std::string failure;
     while (block.size < block.bytes.size()) {
-      const ssize_t n =
-          ::read(fd_, block.bytes.data() + block.size, block.bytes.size() - block.size);
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0) failure = std::string("read error on ") + path_ + ": " + std::strerror(errno);
+      char* at = block.bytes.data() + block.size;
+      const size_t room = block.bytes.size() - block.size;
+      const ssize_t n = gzip_ ? gzip_->read(at, room) : ::read(fd_, at, room);
+      if (n < 0 && !gzip_ && errno == EINTR) continue;
+      if (n < 0 && gzip_) failure = path_ + ": " + gzip_->error();
+      if (n < 0 && !gzip_)
+        failure = std::string("read error on ") + path_ + ": " + std::strerror(errno);
       if (n <= 0) {
         end = true;
         break;

@@ -1,12 +1,14 @@
 // Streams an .alog file line by line, so memory stays flat in the file size and lines come
-// out as views (no per-line allocation). A background thread reads the next blocks while
-// the tool works on the current one, so reading and parsing use both cores. It also keeps
-// the damage report every tool gives: the first line that is not a valid entry.
+// out as views (no per-line allocation). A gzip file (.alog.gz, by its magic bytes) is
+// decompressed on the way, members one after another. A background thread reads the next blocks
+// while the tool works on the current one, so reading and parsing use both cores. It also keeps the
+// damage report every tool gives: the first line that is not a valid entry.
 #pragma once
 
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "AlogEntry.h"
+#include "GzipDecoder.h"
 
 class AlogReader {
  public:
@@ -41,7 +44,8 @@ class AlogReader {
   // 0 when every line so far was fine.
   uint64_t firstBadLine() const { return first_bad_line_; }
   uint64_t badLineCount() const { return bad_lines_; }
-  // True once a read(2) failed (I/O error): the rest of the file is unknown.
+  // True once a read(2) failed (I/O error) or the gzip data ended early or is corrupt: the
+  // rest of the file is unknown (error() says where).
   bool readFailed() const;
   // The LOGSTART value from the header, once it has been read.
   std::optional<double> logStart() const { return log_start_; }
@@ -59,6 +63,7 @@ class AlogReader {
   void markBadLine();
 
   int fd_ = -1;
+  std::unique_ptr<GzipDecoder> gzip_;  // set for gzip files: blocks hold decompressed bytes
   std::string path_;
   uint64_t line_number_ = 0;
   uint64_t first_bad_line_ = 0;

@@ -1,7 +1,10 @@
 // alogrm's logic, the complement of aloggrep: drop the entries whose variable or source
-// matches, and optionally every string-valued, number-valued or malformed line.
+// matches, and optionally every string-valued or number-valued entry, or (--clean) every line
+// that is no usable entry. Header lines are copied and, as in the original's report, counted
+// as retained lines.
 #pragma once
 
+#include "AlogEntry.h"
 #include "FilterReport.h"
 #include "NamePattern.h"
 
@@ -12,7 +15,7 @@ struct RemoveOptions {
   NamePatternList patterns;
   bool strings = false;  // --nostr
   bool numbers = false;  // --nonum
-  bool clean = false;    // --clean: also lines with a non-numeric time or no value
+  bool clean = false;    // --clean: lines with a non-numeric (or negative) time or no value column
 };
 
 class AlogRemover {
@@ -20,13 +23,10 @@ class AlogRemover {
   explicit AlogRemover(RemoveOptions options) : options_(std::move(options)) {}
   void run(AlogReader& reader, OutputBuffer& out);
   const FilterTally& tally() const { return tally_; }
-  // Lines --clean removed because they were not entries at all.
-  uint64_t cleanedLines() const { return cleaned_; }
 
  private:
   bool removes(const AlogEntry& entry) const;
 
   RemoveOptions options_;
   FilterTally tally_;
-  uint64_t cleaned_ = 0;
 };

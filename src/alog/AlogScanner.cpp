@@ -22,14 +22,9 @@ std::string_view AlogScanner::listedSource(std::string_view src, std::string& sc
 }
 
 void AlogScanner::add(const AlogEntry& entry) {
-  // The original scanner never counts the first entry after the header; matching its
-  // reports line for line means doing the same.
-  if (first_entry_) {
-    first_entry_ = false;
-    return;
-  }
-  // Lines without a value are not postings the original counts.
-  if (entry.value.empty()) return;
+  // Entries stamped before the log's start, and lines without a value, are no postings to
+  // the original scanner.
+  if (hasNegativeTime(entry) || entry.value.empty()) return;
 
   key_.assign(entry.var);
   auto [it, inserted] = index_.try_emplace(key_, vars_.size());

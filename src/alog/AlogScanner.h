@@ -39,5 +39,4 @@ class AlogScanner {
   std::unordered_map<std::string, size_t> index_;
   std::string key_;      // reused lookup key: no allocation per line
   std::string scratch_;  // reused source buffer
-  bool first_entry_ = true;
 };

@@ -7,12 +7,13 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <ostream>
 #include <vector>
 
-#include "AlogFormat.h"
 #include "AlogReader.h"
 #include "KlogFileCache.h"
 #include "MBUtils.h"
+#include "ToolCommandLine.h"
 
 namespace {
 
@@ -32,14 +33,25 @@ std::string klogName(std::string_view stem) {
 }
 
 // The value's fields as comma-separated key=value pairs.
-std::vector<std::pair<std::string, std::string>> csPairs(std::string_view value) {
+std::vector<std::pair<std::string, std::string>> csPairs(const std::string& value) {
   std::vector<std::pair<std::string, std::string>> out;
-  for (const std::string& part : parseString(std::string(value), ',')) {
+  for (const std::string& part : parseString(value, ',')) {
     const size_t eq = part.find('=');
     if (eq == std::string::npos) continue;
     out.emplace_back(stripBlankEnds(part.substr(0, eq)), stripBlankEnds(part.substr(eq + 1)));
   }
   return out;
+}
+
+// The variables the original gives an open file first (its --verbose says "VIP Caching"):
+// what a viewer plots first.
+bool isVipVariable(std::string_view var) {
+  for (std::string_view vip :
+       {"NAV_X", "NAV_Y", "NAV_HEADING", "NAV_HEADING_OVER_GROUND", "NAV_LAT", "NAV_LONG",
+        "NAV_SPEED", "DESIRED_RUDDER", "DESIRED_THRUST"}) {
+    if (var == vip) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -53,45 +65,53 @@ bool addDetachedSpec(const std::string& spec, SplitOptions& options) {
 }
 
 std::string defaultSplitDir(const std::string& alog_path) {
-  std::string stem = alog_path;
-  if (stem.size() > 5 && stem.substr(stem.size() - 5) == ".alog") stem.resize(stem.size() - 5);
-  return stem + "_alvtmp";
+  return alogStem(alog_path) + "_alvtmp";
 }
 
-bool AlogSplitter::run(AlogReader& reader, std::string& error) {
+bool AlogSplitter::run(AlogReader& reader, std::string& error, std::ostream* verbose) {
   if (::mkdir(options_.dir.c_str(), 0755) != 0) {
     error = "cannot create " + options_.dir + ": " + std::strerror(errno);
     return false;
   }
-  std::vector<std::string> header;
   std::map<std::string, VarSummary> summary;
-  std::unique_ptr<KlogFileCache> files;
+  KlogFileCache files(options_.dir, options_.max_open_files, {});
   std::string line;
   double start = 0, stop = 0;
   bool any = false;
+  // The original keeps a file open for the first variables (--max_fptrs of them and one
+  // more, the VIP ones beyond that) and splits the others in later passes; --verbose tells
+  // which.
+  size_t cached = 0;
+  bool cache_exceeded = false;
 
   AlogEntry entry;
-  AlogLineKind kind;
-  while (reader.next(entry, kind)) {
-    if (kind == AlogLineKind::Comment && !files) {
-      header.emplace_back(entry.line);
-      continue;
-    }
-    if (kind != AlogLineKind::Entry) continue;
-    if (!files)
-      files = std::make_unique<KlogFileCache>(options_.dir, options_.max_open_files, header);
-
+  while (reader.nextEntry(entry)) {
+    if (hasNegativeTime(entry)) continue;
     start = any ? std::min(start, entry.timestamp) : entry.timestamp;
     stop = any ? std::max(stop, entry.timestamp) : entry.timestamp;
     any = true;
     std::string stem(entry.var);
+    // The original gathers every VIEW_* drawing in one file, as a viewer draws them.
+    if (entry.var.starts_with("VIEW_")) stem = "VISUALS";
     if (entry.var == "BHV_IPF") {
       // One IvP function file per behavior: the behavior is the source's last part.
       const size_t colon = entry.src.rfind(':');
       if (colon != std::string_view::npos) stem += "_" + std::string(entry.src.substr(colon + 1));
     }
     VarSummary& s = summary[stem];
-    if (s.lines == 0) s.start = s.stop = entry.timestamp;
+    if (s.lines == 0) {
+      s.start = s.stop = entry.timestamp;
+      const bool vip = isVipVariable(stem);
+      if (cached <= options_.max_open_files || vip) {
+        ++cached;
+        if (verbose) {
+          *verbose << (vip ? "VIP Caching: " : "Caching: ") << stem << " (" << cached << ")"
+                   << options_.max_open_files << "\n";
+        }
+      } else {
+        cache_exceeded = true;
+      }
+    }
     ++s.lines;
     s.start = std::min(s.start, entry.timestamp);
     s.stop = std::max(s.stop, entry.timestamp);
@@ -99,29 +119,54 @@ bool AlogSplitter::run(AlogReader& reader, std::string& error) {
     const std::string src(sourceApp(entry.src));
     if (std::find(s.sources.begin(), s.sources.end(), src) == s.sources.end())
       s.sources.push_back(src);
-    if (!files->append(klogName(stem), entry.line)) {
-      error = files->error();
+    if (!files.append(klogName(stem), entry.line)) {
+      error = files.error();
       return false;
     }
 
     auto detached = options_.detached.find(std::string(entry.var));
     if (detached == options_.detached.end()) continue;
-    for (const auto& [key, value] : csPairs(trimmedValue(entry))) {
-      if (!detached->second.empty() && !detached->second.count(key)) continue;
+    // The original reads the fields in lower case, keys and values both.
+    const std::string value = tolower(std::string(trimmedValue(entry)));
+    const auto pairs = csPairs(value);
+    std::vector<std::string> keys(detached->second.begin(), detached->second.end());
+    if (keys.empty()) {
+      for (const auto& [key, v] : pairs) keys.push_back(key);
+    }
+    for (const std::string& key : keys) {
+      const std::string lower = tolower(key);
+      auto field =
+          std::find_if(pairs.begin(), pairs.end(), [&](const auto& p) { return p.first == lower; });
+      if (field == pairs.end()) continue;
       const std::string var = std::string(entry.var) + ":" + key;
-      line.clear();
-      appendAlogEntry(line, entry.timestamp, var, entry.src, value);
-      line.pop_back();  // appendAlogEntry ends the line; the cache adds its own '\n'
-      if (!files->append(klogName(var), line)) {
-        error = files->error();
+      line = std::string(entry.time) + "  " + var + "  " + std::string(entry.src) + "  " +
+             field->second;
+      if (verbose) {
+        *verbose << "Handling Detached: var: " << entry.var << ", dkey:" << key << "\n"
+                 << "sval:" << value << ", dval:" << field->second << "\n"
+                 << "newline:" << line << "\n";
+      }
+      if (summary[var].lines++ == 0) summary[var].start = entry.timestamp;
+      summary[var].stop = entry.timestamp;
+      if (!files.append(klogName(var), line)) {
+        error = files.error();
         return false;
       }
     }
   }
-  files_written_ = files ? files->created() : 0;
-  if (files && !files->closeAll()) {
-    error = files->error();
+  files_written_ = files.created();
+  if (!files.closeAll()) {
+    error = files.error();
     return false;
+  }
+  if (verbose) {
+    *verbose << "Done writing to klog files. Total files: " << cached << "\n";
+    if (cache_exceeded) {
+      *verbose << "WARNING: Maximum concurrent fopen fileptr cache exceeded.\n"
+               << "This is not an error, but the alog file pre-splitting    \n"
+               << "phase will be slower in these cases.                     \n";
+    }
+    *verbose << "Total unique varnames: " << summary.size() << "\n";
   }
 
   std::ofstream out(options_.dir + "/summary.klog");

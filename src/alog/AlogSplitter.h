@@ -1,9 +1,12 @@
 // alogsplit's logic: one .klog per variable in a new directory, plus summary.klog, so a
-// viewer can load one variable without reading the whole log. BHV_IPF is split per
-// behavior, and "detached" variables per field of their comma-separated values.
+// viewer can load one variable without reading the whole log. A .klog holds that variable's
+// lines exactly as logged, without the header (as the original writes them); entries
+// stamped before the log's start are left out. BHV_IPF is split per behavior, and
+// "detached" variables per field of their comma-separated values.
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 #include <map>
 #include <set>
 #include <string>
@@ -26,8 +29,9 @@ std::string defaultSplitDir(const std::string& alog_path);
 class AlogSplitter {
  public:
   explicit AlogSplitter(SplitOptions options) : options_(std::move(options)) {}
-  // False (with `error`) if the directory cannot be created or a file written.
-  bool run(AlogReader& reader, std::string& error);
+  // False (with `error`) if the directory cannot be created or a file written. With
+  // `verbose`, reports what it does as the original's --verbose does.
+  bool run(AlogReader& reader, std::string& error, std::ostream* verbose = nullptr);
   size_t filesWritten() const { return files_written_; }
 
  private:

@@ -6,6 +6,7 @@
 #include "AlogEntry.h"
 #include "MBUtils.h"
 #include "NumberFormat.h"
+#include "TextPadding.h"
 
 void CollisionTally::Kind::add(double cpa) {
   worst = count == 0 ? cpa : std::min(worst, cpa);
@@ -36,12 +37,12 @@ void CollisionTally::add(const AlogEntry& entry, std::string& event_line) {
 }
 
 void CollisionTally::printReport(std::ostream& os, uint64_t total_lines) const {
-  const std::string rule(45, '=');
-  os << withCommas(total_lines) << " total alog file lines.\n";
-  os << rule << "\nCollision Report:\n" << rule << "\n";
-  os << "Encounters: " << encounters_.count << " (avg " << encounters_.average() << " m)\n";
-  os << "Near Misses: " << near_misses_.count << " (avg " << near_misses_.average() << " m)\n";
-  os << "Collisions: " << collisions_.count << " (avg " << collisions_.average() << " m)\n";
+  const std::string rule(41, '=');
+  os << withCommas(total_lines) << " total alog file lines.\n\n";
+  os << rule << "\n" << padRight("Collision Report:", rule.size()) << "\n" << rule << "\n";
+  os << "Encounters:  " << encounters_.count << "  (avg " << encounters_.average() << " m)\n";
+  os << "Near Misses: " << near_misses_.count << "  (avg " << near_misses_.average() << " m)\n";
+  os << "Collisions:  " << collisions_.count << "  (avg " << collisions_.average() << " m)\n";
   if (collisions_.count) os << "Collision Worst: " << doubleToString(collisions_.worst, 2) << "\n";
 }
 

@@ -1,5 +1,5 @@
-// The tally and closing report shared by the tools that keep some entries and drop the
-// rest (aloggrep, alogrm).
+// The tally and closing report shared by the tools that keep some lines and drop the rest
+// (aloggrep, alogrm).
 #pragma once
 
 #include <cstdint>
@@ -7,12 +7,14 @@
 #include <iosfwd>
 #include <set>
 #include <string>
-
-#include "AlogEntry.h"
+#include <string_view>
 
 struct FilterTally {
-  void keep(const AlogEntry& entry);
-  void drop(const AlogEntry& entry);
+  // A kept entry of variable `var`, `chars` long (without its newline).
+  void keep(std::string_view var, size_t chars);
+  // A kept line that is no entry (alogrm counts the header it copies).
+  void keepLine(size_t chars);
+  void drop(size_t chars);
 
   uint64_t lines_kept = 0;
   uint64_t lines_dropped = 0;
@@ -22,5 +24,9 @@ struct FilterTally {
   std::set<std::string, std::less<>> kept_vars;
 };
 
-// The closing report aloggrep and alogrm print (resorts only when sorting).
-void printFilterReport(std::ostream& os, const FilterTally& tally, bool show_resorts);
+// How the report names the dropped lines: aloggrep's "excluded", alogrm's "deleted".
+enum class DroppedWord { Excluded, Deleted };
+
+// The closing report, as the original tools print it (resorts only when sorting).
+void printFilterReport(std::ostream& os, const FilterTally& tally, bool show_resorts,
+                       DroppedWord dropped = DroppedWord::Excluded);

@@ -10,22 +10,39 @@
 namespace {
 
 constexpr std::string_view kGreen = "\033[32m";
+constexpr std::string_view kBlue = "\033[34m";
+constexpr std::string_view kMagenta = "\033[35m";
 constexpr std::string_view kReset = "\033[0m";
-const std::string kModeRule(50, '=');
-const std::string kBhvRule(50, '-');
-constexpr std::array<const char*, 4> kGroupNames = {"Active:", "Running:", "Idle:", "Completed:"};
+constexpr std::array<const char*, 5> kGroupLabels = {
+    "Active:    ", "Running:   ", "Idle:      ", "Disabled:  ", "Completed: "};
+constexpr std::array<const char*, 5> kGroupFields = {"active_bhvs", "running_bhvs", "idle_bhvs",
+                                                     "disabled_bhvs", "completed_bhvs"};
+
+// " - - - ... -": the rule before each behavior block; " = = = ... =" before a mode change.
+std::string rule(char c) {
+  std::string out;
+  for (int i = 0; i < 26; ++i) out.append(" ").push_back(c);
+  return out;
+}
+
+// "a$1$x:b$2$y" -> "a,b": the behavior names of a summary field ("none" is no name).
+std::string behaviorNames(const std::string& field) {
+  std::string names;
+  if (field == "none") return names;
+  for (const std::string& item : parseString(field, ':')) {
+    const std::string name = item.substr(0, item.find('$'));
+    if (name.empty()) continue;
+    if (!names.empty()) names.push_back(',');
+    names += name;
+  }
+  return names;
+}
 
 bool listHas(const std::string& list, const std::string& name) {
   for (const std::string& item : parseString(list, ',')) {
     if (item == name) return true;
   }
   return false;
-}
-
-std::string field(const std::string& value, const std::string& key) {
-  std::string out;
-  tokParse(value, key, ',', '=', out);
-  return stripBlankEnds(out);
 }
 
 }  // namespace
@@ -52,121 +69,118 @@ bool parseLifeEvent(std::string_view value, LifeEvent& e) {
 HelmReporter::HelmReporter(HelmReportOptions options, std::ostream& os)
     : options_(std::move(options)), os_(os) {}
 
-void HelmReporter::printInterleaved(const AlogEntry& entry) {
-  flushBehaviors();
-  os_ << doubleToString(entry.timestamp, 3) << "      " << entry.var << "      " << entry.src << " "
-      << trimmedValue(entry) << "\n";
-}
-
-void HelmReporter::noteMode(double time, const std::string& mode) {
-  if (mode == mode_) return;
-  flushBehaviors();
-  mode_ = mode;
-  os_ << kModeRule << "\n" << doubleToString(time, 3) << " Mode: " << mode << "\n";
-}
-
-void HelmReporter::flushBehaviors() {
-  if (!pending_) return;
-  pending_ = false;
-  if (groups_ == printed_) return;
-  os_ << kBhvRule << "\n";
-  const std::string stamp = doubleToString(pending_time_, 3) + " (" + iteration_ + ") ";
-  for (size_t g = 0; g < groups_.size(); ++g) {
+void HelmReporter::printBehaviors(const AlogEntry& entry, const std::string& iter) {
+  os_ << rule('-') << "\n";
+  const std::string stamp = std::string(entry.time) + "    (" + iter + ") ";
+  for (int g = Active; g < kGroups; ++g) {
     if (g == Completed && groups_[g].empty()) continue;
-    os_ << stamp << kGroupNames[g];
-    if (!groups_[g].empty()) os_ << " " << groups_[g];
-    if (!options_.watch.empty() && listHas(groups_[g], options_.watch) &&
-        !listHas(printed_[g], options_.watch)) {
-      os_ << " CHANGE";
-    }
-    os_ << "\n";
+    // A behavior entering a group is a CHANGE. The original tests its Disabled line with
+    // the Idle group (docs/alog-tools.md).
+    const int tested = g == Disabled ? Idle : g;
+    const bool change = !options_.watch.empty() && listHas(groups_[tested], options_.watch) &&
+                        !listHas(printed_[tested], options_.watch);
+    if (options_.colors) os_ << (change ? kBlue : kReset);
+    os_ << stamp << kGroupLabels[g] << groups_[g];
+    if (change) os_ << "             CHANGE";
+    // The original resets the color at the end of every line, with --nocolor too.
+    os_ << kReset << "\n";
   }
   printed_ = groups_;
+}
+
+void HelmReporter::noteSummary(const AlogEntry& entry) {
+  std::string iter, modes;
+  bool has_modes = false;
+  for (const std::string& part : parseStringQ(std::string(trimmedValue(entry)), ',')) {
+    const size_t eq = part.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string key = part.substr(0, eq), val = part.substr(eq + 1);
+    if (key == "iter") iter = val;
+    if (key == "modes") {
+      modes = val;
+      has_modes = true;
+    }
+    for (int g = Active; g < kGroups; ++g) {
+      if (key == kGroupFields[g]) groups_[g] = behaviorNames(val);
+    }
+  }
+  if (options_.modes && has_modes && modes != mode_) {
+    mode_ = modes;
+    // "MODE@ACTIVE:LOITERING": the mode variable's name goes.
+    const size_t at = modes.find('@');
+    os_ << rule('=') << "\n"
+        << entry.time << " Mode: " << (at == std::string::npos ? modes : modes.substr(at + 1))
+        << "\n";
+  }
+  if (options_.behaviors && groups_ != printed_) printBehaviors(entry, iter);
 }
 
 void HelmReporter::add(const AlogEntry& entry) {
   const std::string_view var = entry.var;
   if (var == "IVPHELM_LIFE_EVENT") {
+    ++life_posts_;
     LifeEvent e;
     const std::string_view value = trimmedValue(entry);
-    if (seen_life_.emplace(value).second && parseLifeEvent(value, e)) {
-      if (iteration_.empty()) iteration_ = e.iter;
-      life_.push_back(std::move(e));
-    }
-    return;
+    if (seen_life_.emplace(value).second && parseLifeEvent(value, e)) life_.push_back(e);
   }
-  if (options_.report == HelmReport::Life) return;
-  // Iteration posts come once per helm iteration, so older ones are re-sent copies;
-  // everything else reported is rare enough to remember line by line.
-  const bool iteration_var = var == "IVPHELM_ITER" || var == "IVPHELM_SUMMARY";
-  if (iteration_var) {
-    if (entry.timestamp < latest_iteration_time_) return;
-    latest_iteration_time_ = entry.timestamp;
-  } else if (!seen_lines_.emplace(entry.line).second) {
-    return;
+  if (options_.life) return;
+  if (var == "IVPHELM_SUMMARY") noteSummary(entry);
+  if (options_.interleaved.matchesName(var)) {
+    std::string_view line = entry.line;
+    if (options_.truncate) line = line.substr(0, 80);
+    os_ << line << "\n";
   }
-  if (var == "IVPHELM_ITER") {
-    // A new helm iteration closes the previous one's behavior changes.
-    const std::string iter(trimmedValue(entry));
-    double n = 0;
-    const std::string text =
-        setDoubleOnString(n, iter) ? std::to_string(static_cast<long long>(n)) : iter;
-    if (text != iteration_) flushBehaviors();
-    iteration_ = text;
-  } else if (var == "IVPHELM_MODE") {
-    noteMode(entry.timestamp, std::string(trimmedValue(entry)));
-  } else if (var == "IVPHELM_SUMMARY") {
-    const std::string value(trimmedValue(entry));
-    const std::string iter = field(value, "iter");
-    if (!iter.empty() && iter != iteration_) {
-      flushBehaviors();
-      iteration_ = iter;
-    }
-    const std::string modes = field(value, "modes");
-    if (!modes.empty()) noteMode(entry.timestamp, modes);
-  } else if (options_.report == HelmReport::Behaviors && var.substr(0, 12) == "IVPHELM_BHV_") {
-    const std::string_view group = var.substr(12);
-    int g = -1;
-    if (group == "ACTIVE") g = Active;
-    if (group == "RUNNING") g = Running;
-    if (group == "IDLE") g = Idle;
-    if (group == "COMPLETED") g = Completed;
-    if (g < 0) return;
-    groups_[g] = std::string(trimmedValue(entry));
-    if (!pending_) pending_time_ = entry.timestamp;
-    pending_ = true;
-  }
-  if (options_.interleaved.matchesName(var)) printInterleaved(entry);
 }
 
-void HelmReporter::finish(uint64_t total_lines) {
-  flushBehaviors();
-  if (options_.report != HelmReport::Life) {
-    os_ << withCommas(total_lines) << " lines total.\n";
-    return;
+void HelmReporter::printLifeTable() {
+  const std::string stars = "      " + std::string(51, '*');
+  const std::string title = "      *        Summary of Behavior Life Events          *";
+  for (const std::string& line : {stars, title, stars}) {
+    if (options_.colors) os_ << kMagenta;
+    os_ << line;
+    if (options_.colors) os_ << kReset;
+    os_ << "\n";
   }
-  os_ << withCommas(total_lines) << " lines total.\n" << life_.size() << " life events.\n";
-  const std::string stars(47, '*');
-  os_ << stars << "\n*      Summary of Behavior Life Events        *\n" << stars << "\n";
+  os_ << "\n";
   std::vector<std::array<std::string, 6>> rows = {
-      {"Time", "Iter", "Event", "Behavior", "Behavior Type", "Spawning Seed"},
-      {"----", "----", "-----", "--------", "-------------", "-------------"}};
+      {"Time", "Iter", "Event", "Behavior", "Behavior Type", "Spawning Seed"}};
   for (const auto& e : life_) rows.push_back({e.time, e.iter, e.event, e.behavior, e.type, e.seed});
   std::array<size_t, 6> width{};
   for (const auto& r : rows) {
     for (size_t c = 0; c < r.size(); ++c) width[c] = std::max(width[c], r[c].size());
   }
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const bool spawn = i >= 2 && life_[i - 2].event == "spawn";
-    if (options_.colors && spawn) os_ << kGreen;
+  // Cells padded to their column, two blanks after each; the iteration is right-aligned.
+  auto cells = [&](const std::array<std::string, 6>& r, bool header) {
     std::string line;
-    for (size_t c = 0; c < rows[i].size(); ++c) {
-      line += rows[i][c];
-      if (c + 1 < rows[i].size()) line += std::string(width[c] - rows[i][c].size() + 2, ' ');
+    for (size_t c = 0; c < r.size(); ++c) {
+      const std::string pad(width[c] - r[c].size(), ' ');
+      line += c == 1 && !header ? pad + r[c] : r[c] + pad;
+      line += "  ";
     }
-    while (!line.empty() && line.back() == ' ') line.pop_back();
-    os_ << line;
+    return line;
+  };
+  os_ << cells(rows[0], true) << "\n";
+  std::string dashes;
+  for (size_t c = 0; c < width.size(); ++c) {
+    dashes += std::string(width[c] + (c + 1 == width.size() ? 2 : 0), '-');
+    if (c + 1 < width.size()) dashes += "  ";
+  }
+  os_ << dashes << "\n";
+  for (size_t i = 1; i < rows.size(); ++i) {
+    const bool spawn = life_[i - 1].event == "spawn";
+    if (options_.colors && spawn) os_ << kGreen;
+    os_ << cells(rows[i], false);
     if (options_.colors && spawn) os_ << kReset;
     os_ << "\n";
   }
+}
+
+void HelmReporter::finish(uint64_t total_lines) {
+  const std::string total = withCommas(total_lines);
+  if (!options_.life) {
+    os_ << "\n" << total << " lines total.\n\n\n\n";
+    return;
+  }
+  os_ << total << " lines total.\n" << life_posts_ << " life events.\n\n\n\n";
+  printLifeTable();
 }

@@ -1,7 +1,8 @@
-// aloghelm's logic: from the helm's own postings, the behaviors' life events
-// (IVPHELM_LIFE_EVENT), the mode changes (the "modes=" field of IVPHELM_SUMMARY, or
-// IVPHELM_MODE) and the behavior-state changes (IVPHELM_BHV_ACTIVE/RUNNING/IDLE/COMPLETED,
-// grouped by helm iteration), with chosen variables interleaved in time.
+// aloghelm's logic, as the original aloghelm (24.8) reports: the behaviors' life events
+// (IVPHELM_LIFE_EVENT), and from IVPHELM_SUMMARY the helm mode changes ("modes=") and the
+// behavior state changes (the names in active_bhvs, running_bhvs, idle_bhvs,
+// disabled_bhvs and completed_bhvs), with chosen variables' lines interleaved as they occur.
+// The summary is posted as changes only, so each field keeps its last value.
 #pragma once
 
 #include <array>
@@ -15,12 +16,13 @@
 
 struct AlogEntry;
 
-enum class HelmReport { Life, Modes, Behaviors };
-
 struct HelmReportOptions {
-  HelmReport report = HelmReport::Life;
+  bool life = false;       // -l: the life events table
+  bool modes = false;      // -m: mode changes
+  bool behaviors = false;  // -b: behavior state changes
   bool colors = true;
-  std::string watch;            // --watch=BHV: mark the lines where it changed group
+  bool truncate = true;         // interleaved lines cut at 80 characters (off: --notrunc)
+  std::string watch;            // --watch=BHV: mark the lines where it entered a group
   NamePatternList interleaved;  // MOOS variables printed as they occur
 };
 
@@ -35,28 +37,22 @@ class HelmReporter {
  public:
   HelmReporter(HelmReportOptions options, std::ostream& os);
   void add(const AlogEntry& entry);
-  // Flushes pending output and prints the closing lines.
+  // The closing lines; `total_lines` is what the original counts (one more than the lines).
   void finish(uint64_t total_lines);
 
  private:
-  enum Group { Active, Running, Idle, Completed };
-  void noteMode(double time, const std::string& mode);
-  void flushBehaviors();
-  void printInterleaved(const AlogEntry& entry);
+  enum Group { Active, Running, Idle, Disabled, Completed, kGroups };
+  void noteSummary(const AlogEntry& entry);
+  void printBehaviors(const AlogEntry& entry, const std::string& iter);
+  void printLifeTable();
 
   HelmReportOptions options_;
   std::ostream& os_;
-  std::vector<LifeEvent> life_;
-  // pLogger logs values the DB re-sends, with their old time stamps: these sets of lines
-  // seen and the latest iteration time keep such copies out of the report.
+  uint64_t life_posts_ = 0;
+  std::vector<LifeEvent> life_;  // distinct events, in the order first seen
   std::set<std::string, std::less<>> seen_life_;
-  std::set<std::string, std::less<>> seen_lines_;
-  double latest_iteration_time_ = -1e300;
   std::string mode_;
-  std::string iteration_;
-  // Behavior groups: current and as last printed, with the time of the latest change.
-  std::array<std::string, 4> groups_;
-  std::array<std::string, 4> printed_;
-  bool pending_ = false;
-  double pending_time_ = 0;
+  // Behavior names per group as last posted, and as last printed.
+  std::array<std::string, kGroups> groups_;
+  std::array<std::string, kGroups> printed_;
 };

@@ -6,16 +6,11 @@
 #include "AlogEntry.h"
 #include "AlogNumber.h"
 #include "MBUtils.h"
-#include "NumberFormat.h"
-#include "TextPadding.h"
 
 namespace {
 
 const std::vector<double> kGapThresholds = {1.25, 1.5, 2.0};
 const std::vector<double> kLenThresholds = {0.25, 0.5, 0.75, 1.0};
-// Column labels as the original prints them.
-const std::vector<std::string> kGapLabels = {">1.25", ">1.50", ">2.0"};
-const std::vector<std::string> kLenLabels = {">0.25", ">0.50", ">0.75", ">1.0"};
 constexpr std::string_view kGapSuffix = "_ITER_GAP";
 constexpr std::string_view kLenSuffix = "_ITER_LEN";
 
@@ -48,37 +43,59 @@ void IterGapAnalyzer::add(const AlogEntry& entry) {
   }
 }
 
-void IterGapAnalyzer::printTable(std::ostream& os, const char* what,
-                                 const std::map<std::string, Series>& table,
-                                 const std::vector<std::string>& labels) {
-  size_t width = 10;
-  for (const auto& [app, s] : table) width = std::max(width, app.size() + 2);
-  os << padRight("", width) << padLeft(what, 8) << padLeft(what, 8);
-  for (size_t i = 0; i < labels.size(); ++i) os << padLeft("PCT", 9);
-  os << "\n" << padRight("AppName", width) << padLeft("MAX", 8) << padLeft("AVG", 8);
-  for (const auto& label : labels) os << padLeft(label, 9);
-  os << "\n" << std::string(width + 16 + 9 * labels.size(), '-') << "\n";
+// The original's table heads and dash line, byte for byte. Its dashes do not match its
+// columns (five runs for six columns), so the rows line up under the heads instead: each
+// value starts where its head does, at least one blank after the previous one.
+struct IterTableLayout {
+  const char* heads;
+  std::vector<size_t> starts;  // the column of each head
+};
+
+namespace {
+
+const IterTableLayout kGapLayout = {
+    "             GAP     GAP       PCT     PCT     PCT    \n"
+    "AppName      MAX     AVG       >1.25   >1.50   >2.0   \n"
+    "------------------   -----      -----   -----   -----  \n",
+    {0, 13, 21, 31, 39, 47}};
+const IterTableLayout kLenLayout = {
+    "             LEN    LEN      PCT     PCT     PCT     PCT  \n"
+    "AppName      MAX    AVG      >0.25   >0.50   >0.75   >1.0 \n"
+    "------------------  -----     -----   -----   -----   -----\n",
+    {0, 13, 20, 29, 37, 45, 53}};
+
+}  // namespace
+
+void IterGapAnalyzer::printTable(std::ostream& os, const IterTableLayout& layout,
+                                 const std::map<std::string, Series>& table) {
+  os << layout.heads;
   for (const auto& [app, s] : table) {
-    os << padRight(app, width) << padLeft(doubleToString(s.max, 2), 8)
-       << padLeft(doubleToString(s.sum / static_cast<double>(s.count), 2), 8);
-    for (uint64_t n : s.over) {
-      os << padLeft(doubleToString(static_cast<double>(n) / static_cast<double>(s.count), 3), 9);
+    const double n = static_cast<double>(s.count);
+    std::vector<std::string> cells = {app, doubleToString(s.max, 2), doubleToString(s.sum / n, 2)};
+    for (uint64_t over : s.over) cells.push_back(doubleToString(static_cast<double>(over) / n, 3));
+    std::string row;
+    for (size_t i = 0; i < cells.size(); ++i) {
+      if (i > 0) row.resize(std::max(row.size() + 1, layout.starts[i]), ' ');
+      row += cells[i];
     }
-    os << "\n";
+    os << row << "\n";
   }
 }
 
 void IterGapAnalyzer::print(std::ostream& os) const {
-  printTable(os, "GAP", gaps_, kGapLabels);
+  printTable(os, kGapLayout, gaps_);
   os << "\n";
-  printTable(os, "LEN", lens_, kLenLabels);
+  printTable(os, kLenLayout, lens_);
   // The collective figures are the mean of the apps' means, so every app weighs the same.
+  // Without any app the original divides by zero and prints "-nan".
   auto collective = [](const std::map<std::string, Series>& table) {
+    if (table.empty()) return std::string("-nan");
     double sum = 0;
     for (const auto& [app, s] : table) sum += s.sum / static_cast<double>(s.count);
-    return table.empty() ? 0.0 : sum / static_cast<double>(table.size());
+    return doubleToString(sum / static_cast<double>(table.size()), 2);
   };
-  os << "\nMission Summary\n" << std::string(32, '-') << "\n";
-  os << "Collective APP_GAP: " << doubleToString(collective(gaps_), 2) << "\n";
-  os << "Collective APP_LEN: " << doubleToString(collective(lens_), 2) << "\n";
+  // The heading's spelling is the original's.
+  os << "\nMission Summmary \n" << std::string(27, '-') << "\n";
+  os << " Collective APP_GAP: " << collective(gaps_) << "\n";
+  os << " Collective APP_LEN: " << collective(lens_) << "\n\n";
 }

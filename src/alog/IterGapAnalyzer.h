@@ -10,6 +10,7 @@
 #include <vector>
 
 struct AlogEntry;
+struct IterTableLayout;  // the original's table heads and column places
 
 class IterGapAnalyzer {
  public:
@@ -24,9 +25,8 @@ class IterGapAnalyzer {
     std::vector<uint64_t> over;  // per threshold
   };
   static void addSample(Series& s, double value, const std::vector<double>& thresholds);
-  static void printTable(std::ostream& os, const char* what,
-                         const std::map<std::string, Series>& table,
-                         const std::vector<std::string>& labels);
+  static void printTable(std::ostream& os, const IterTableLayout& layout,
+                         const std::map<std::string, Series>& table);
 
   std::map<std::string, Series> gaps_;
   std::map<std::string, Series> lens_;

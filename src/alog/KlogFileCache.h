@@ -1,6 +1,6 @@
 // Keeps at most N output files open while lines go to many of them: a file closed to
 // make room is reopened for appending when its next line comes. Each file starts with the
-// header lines given at construction.
+// header lines given at construction (none for alogsplit's .klog files).
 #pragma once
 
 #include <cstdint>

@@ -7,10 +7,10 @@
 
 #include "AlogEntry.h"
 #include "MBUtils.h"
+#include "NodeName.h"
 #include "NumberFormat.h"
 
 void MissionHashReport::add(const AlogEntry& entry) {
-  duration_ = std::max(duration_, entry.timestamp);
   const std::string_view var = entry.var;
   if (var == "MISSION_HASH") {
     const std::string value(trimmedValue(entry));
@@ -23,13 +23,11 @@ void MissionHashReport::add(const AlogEntry& entry) {
     if (it == hashes_.end()) it = hashes_.insert(hashes_.end(), Hash{mhash, utc, 0});
     current_ = static_cast<size_t>(it - hashes_.begin());
   } else if (var == "DB_UPTIME" && name_.empty()) {
-    std::string src(entry.src);
-    if (strBegins(src, "MOOSDB_")) name_ = src.substr(7);
+    name_ = nodeNameOfSource(entry.src).value_or("");
     if (name_ == "shoreside") name_ = "shore";
+  } else if (var == "NAV_SPEED") {
+    setDoubleOnString(speed_, std::string(trimmedValue(entry)));
   } else if (var == "NAV_X" || var == "NAV_Y") {
-    // Re-sent old positions would add false legs: only moving forward in time counts.
-    if (entry.timestamp < nav_time_) return;
-    nav_time_ = entry.timestamp;
     double v = 0;
     if (!setDoubleOnString(v, std::string(trimmedValue(entry)))) return;
     if (var == "NAV_X") {
@@ -38,7 +36,11 @@ void MissionHashReport::add(const AlogEntry& entry) {
       return;
     }
     if (!have_x_) return;
-    if (have_point_) {
+    // The log's duration is the time of its last position, as the original reports it.
+    nav_duration_ = entry.timestamp;
+    // A leg counts while the vehicle reports speed: a vehicle drifting at rest adds nothing.
+    // This reproduces the original's odometry (docs/alog-tools.md).
+    if (have_point_ && speed_ > 0) {
       const double leg = std::hypot(x_ - last_x_, v - last_y_);
       odometry_ += leg;
       if (!hashes_.empty()) hashes_[current_].odometry += leg;
@@ -52,7 +54,7 @@ void MissionHashReport::add(const AlogEntry& entry) {
 MissionHashSummary MissionHashReport::summary() const {
   MissionHashSummary s;
   s.odometry = odometry_;
-  s.duration = duration_;
+  s.duration = nav_duration_;
   s.name = name_;
   // The first of equally long hashes wins, so a log without motion reports its first.
   const Hash* best = nullptr;

@@ -27,36 +27,41 @@ std::string joinSources(const VarScanStats& v) {
 
 std::vector<const VarScanStats*> sortedVars(const AlogScanner& scanner,
                                             const ScanReportOptions& o) {
+  // The rows start in the order the variables first appear in the log: equal keys keep it.
   std::vector<const VarScanStats*> rows;
   for (const auto& v : scanner.vars()) rows.push_back(&v);
-  // Grouping by process orders by first source then name, compared as one string.
-  auto proc_key = [](const VarScanStats* v) { return v->sources.front() + v->var; };
-  auto by = [&](auto key) {
+  // Numbers sort stably, descending when reversed; names sort, then the list is reversed.
+  auto by_number = [&](auto key) {
+    std::stable_sort(rows.begin(), rows.end(), [&](const VarScanStats* a, const VarScanStats* b) {
+      return o.reverse ? key(a) > key(b) : key(a) < key(b);
+    });
+  };
+  auto by_name = [&](auto key) {
     std::stable_sort(rows.begin(), rows.end(),
                      [&](const VarScanStats* a, const VarScanStats* b) { return key(a) < key(b); });
+    if (o.reverse) std::reverse(rows.begin(), rows.end());
   };
-  std::sort(rows.begin(), rows.end(),
-            [](const VarScanStats* a, const VarScanStats* b) { return a->var < b->var; });
   switch (o.sort) {
     case ScanSort::Proc:
-      by(proc_key);
+      // Grouping by process orders by first source then name, compared as one string.
+      by_name([](const VarScanStats* v) { return v->sources.front() + v->var; });
       break;
     case ScanSort::Vars:
+      by_name([](const VarScanStats* v) { return v->var; });
       break;
     case ScanSort::Start:
-      by([](const VarScanStats* v) { return v->start; });
+      by_number([](const VarScanStats* v) { return v->start; });
       break;
     case ScanSort::Stop:
-      by([](const VarScanStats* v) { return v->stop; });
+      by_number([](const VarScanStats* v) { return v->stop; });
       break;
     case ScanSort::Chars:
-      by([](const VarScanStats* v) { return v->chars; });
+      by_number([](const VarScanStats* v) { return v->chars; });
       break;
     case ScanSort::Lines:
-      by([](const VarScanStats* v) { return v->lines; });
+      by_number([](const VarScanStats* v) { return v->lines; });
       break;
   }
-  if (o.reverse) std::reverse(rows.begin(), rows.end());
   return rows;
 }
 

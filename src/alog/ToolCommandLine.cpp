@@ -35,7 +35,15 @@ void printVersion(const ToolInfo& tool) {
 }
 
 bool isAlogFileName(std::string_view arg) {
-  return arg.size() > 5 && arg.substr(arg.size() - 5) == ".alog";
+  return (arg.size() > 5 && arg.ends_with(".alog")) ||
+         (arg.size() > 8 && arg.ends_with(".alog.gz"));
+}
+
+std::string alogStem(std::string_view path) {
+  for (std::string_view suffix : {".alog.gz", ".alog"}) {
+    if (path.ends_with(suffix)) return std::string(path.substr(0, path.size() - suffix.size()));
+  }
+  return std::string(path);
 }
 
 bool takeAlogFiles(std::string_view arg, std::string& in_file, std::string& out_file) {

@@ -19,7 +19,11 @@ bool handleCommonOption(const ToolInfo& tool, std::string_view arg);
 
 void printVersion(const ToolInfo& tool);
 
+// "x.alog" or "x.alog.gz" (the tools read both).
 bool isAlogFileName(std::string_view arg);
+
+// "dir/x.alog" or "dir/x.alog.gz" -> "dir/x", for the names of files made from a log.
+std::string alogStem(std::string_view path);
 
 // The tools' in.alog [out.alog] convention: the first .alog name is the input, the second
 // the output. True if `arg` was taken as one of them.

@@ -4,11 +4,11 @@
 #include <array>
 #include <cmath>
 #include <ostream>
+#include <sstream>
 #include <vector>
 
 #include "AlogNumber.h"
 #include "MBUtils.h"
-#include "NumberFormat.h"
 #include "TextPadding.h"
 
 namespace {
@@ -34,19 +34,9 @@ bool XYAverager::addLine(std::string_view line) {
   double x = 0, y = 0;
   if (!parseAlogNumber(xs, x) || !parseAlogNumber(ys, y) || !nextToken(line).empty()) return false;
   Stats& s = by_x_[x];
-  if (s.n == 0) {
-    s.x_text = xs;
-    s.min = s.max = y;
-    s.min_text = s.max_text = ys;
-  }
-  if (y < s.min) {
-    s.min = y;
-    s.min_text = ys;
-  }
-  if (y > s.max) {
-    s.max = y;
-    s.max_text = ys;
-  }
+  if (s.n == 0) s.min = s.max = y;
+  s.min = std::min(s.min, y);
+  s.max = std::max(s.max, y);
   ++s.n;
   const double delta = y - s.mean;
   s.mean += delta / static_cast<double>(s.n);
@@ -54,12 +44,22 @@ bool XYAverager::addLine(std::string_view line) {
   return true;
 }
 
-void XYAverager::print(std::ostream& os, bool padded) const {
+void XYAverager::print(std::ostream& os, bool padded, bool spread) const {
+  auto text = [&](double v) {
+    if (padded) return doubleToStringX(v, 6);
+    std::ostringstream out;
+    out << v;
+    return out.str();
+  };
   std::vector<std::array<std::string, 5>> rows;
   for (const auto& [x, s] : by_x_) {
     const double stdev = std::sqrt(s.m2 / static_cast<double>(s.n));
-    rows.push_back(
-        {s.x_text, doubleToString(s.mean, 6), s.min_text, s.max_text, doubleToString(stdev, 6)});
+    if (spread) {
+      rows.push_back(
+          {text(x), text(s.mean), text(s.mean - s.min), text(s.max - s.mean), text(stdev)});
+    } else {
+      rows.push_back({text(x), text(s.mean), text(s.min), text(s.max), text(stdev)});
+    }
   }
   std::array<size_t, 5> width{};
   for (const auto& r : rows) {
@@ -67,8 +67,8 @@ void XYAverager::print(std::ostream& os, bool padded) const {
   }
   for (const auto& r : rows) {
     for (size_t c = 0; c < r.size(); ++c) {
-      if (c > 0) os << ' ';
-      os << (padded && c + 1 < r.size() ? padRight(r[c], width[c]) : r[c]);
+      if (c > 0) os << (padded ? "  " : " ");
+      os << (padded ? padRight(r[c], width[c]) : r[c]);
     }
     os << "\n";
   }

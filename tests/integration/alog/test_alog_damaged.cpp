@@ -4,7 +4,9 @@
 #include <boost/test/unit_test.hpp>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
+#include "SyntheticLog.h"
 #include "ToolRun.h"
 
 namespace {
@@ -16,7 +18,7 @@ struct DamagedLog {
   std::filesystem::path file;
   DamagedLog() {
     file = dir.path / "damaged.alog";
-    std::ifstream in(fixtures() / "alpha_warp10" / "alpha_warp10.alog", std::ios::binary);
+    std::istringstream in(syntheticAlog(600));
     std::ofstream out(file, std::ios::binary);
     std::string line;
     for (int i = 0; i < kCompleteLines && std::getline(in, line); ++i) out << line << "\n";
@@ -35,7 +37,7 @@ BOOST_AUTO_TEST_CASE(tools_report_first_bad_line) {
   const std::pair<const char*, std::string> runs[] = {
       {"aloggrep", f + " NAV_X"},
       {"alogscan", f + " -n"},
-      {"alogclip", f + " 10 100 -q"},
+      {"alogclip", f + " 10 100"},
       {"alogrm", f + " NAV_X"},
       {"alogsort", f},
       {"alogsort", f + " --check"},

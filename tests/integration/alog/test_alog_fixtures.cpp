@@ -48,14 +48,15 @@ BOOST_AUTO_TEST_CASE(aloggrep_final_value_and_subpattern) {
   const ToolResult r = runTool("aloggrep", "alpha_warp10.alog MISSION --v --final", kAlpha);
   BOOST_TEST(r.out == "complete\n");
   const ToolResult s =
-      runTool("aloggrep", "alpha_warp10.alog NODE_REPORT_LOCAL --v --first --subpat=MODE", kAlpha);
+      runTool("aloggrep", "alpha_warp10.alog NODE_REPORT_LOCAL --v --first --subpat=mode", kAlpha);
   BOOST_TEST(s.out == "DRIVE\n");
 }
 
 BOOST_AUTO_TEST_CASE(alogclip_window) {
   ScratchDir d;
   const auto out = d.path / "clip.alog";
-  const ToolResult r = runTool("alogclip", "alpha_warp10.alog " + out.string() + " 50 150", kAlpha);
+  const ToolResult r =
+      runTool("alogclip", "alpha_warp10.alog " + out.string() + " 50 150 --verbose", kAlpha);
   BOOST_TEST(r.code == 0);
   BOOST_TEST(readFile(out) == readFile(kExpected / "clip_50_150.alog"));
   BOOST_TEST(r.out.find("Front lines clipped:    6,441") != std::string::npos);

@@ -18,7 +18,17 @@ BOOST_AUTO_TEST_CASE(orders_by_logstart_and_shifts_times) {
   buffer.close();
   BOOST_TEST(out.read() ==
              "%% LOGSTART 100\n1.0 A s 1\n5.0 A s 3\n"
-             "11.00000        B                    s               2 \n");
+             "11.000         B                    s               2 \n");
+}
+
+BOOST_AUTO_TEST_CASE(logs_of_one_session_are_ordered_by_their_first_entry) {
+  // Equal LOGSTART (two parts cut from one log): chronological by the entries' times.
+  TempFile second("%% LOGSTART 100\n300.0 B s 2\n");
+  TempFile first("%% LOGSTART 100\n100.0 A s 1\n");
+  AlogCatenator cat;
+  std::string error;
+  BOOST_REQUIRE(cat.precheck({second.str(), first.str()}, error));
+  BOOST_TEST(cat.spans().front().path == first.str());
 }
 
 BOOST_AUTO_TEST_CASE(refuses_overlapping_sessions) {

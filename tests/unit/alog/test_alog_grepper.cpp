@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <boost/test/unit_test.hpp>
 #include <sstream>
 
@@ -65,18 +66,68 @@ BOOST_AUTO_TEST_CASE(sort_and_duplicates) {
   o.patterns.add("WFLAG");
   o.sort = o.remove_duplicates = true;
   FilterTally t;
-  const std::string out = dataLines(grep(o, &t));
+  const std::string all = grep(o, &t);
+  const std::string out = dataLines(all);
   BOOST_TEST(t.resorts == 1u);
   BOOST_TEST(t.lines_kept == 3u);
   BOOST_TEST(out.find("2.50000") < out.find("3.00000"));
+  // The closing banner repeats the first: the original's -d drops it too.
+  BOOST_TEST(std::count(all.begin(), all.end(), '%') == 59 + 6);
+}
+
+BOOST_AUTO_TEST_CASE(duplicates_need_sorting) {
+  GrepOptions o;
+  o.patterns.add("NAV_X");
+  o.remove_duplicates = true;
+  FilterTally t;
+  grep(o, &t);
+  BOOST_TEST(t.lines_kept == 3u);  // the repeated "3.00000 NAV_X" stays, as in the original
+}
+
+BOOST_AUTO_TEST_CASE(no_comments_counts_the_header_as_excluded) {
+  GrepOptions o;
+  o.patterns.add("DEPLOY");
+  o.header = false;
+  o.count_comments = true;
+  FilterTally t;
+  const std::string out = grep(o, &t);
+  BOOST_TEST(out.find('%') == std::string::npos);
+  BOOST_TEST(t.lines_dropped == 6u + 5u);
+}
+
+BOOST_AUTO_TEST_CASE(gap_and_len_variables_need_gl) {
+  const std::string log = std::string(kSmallLog) +
+                          "5.00000         PNR_POST_GAP         pNodeReporter   0.50000      \n";
+  TempFile in(log), out;
+  for (bool gl : {false, true}) {
+    GrepOptions o;
+    o.patterns.add("PNR_POST_GAP");
+    o.gap_lines = gl;
+    AlogReader reader;
+    BOOST_REQUIRE(reader.open(in.str()));
+    OutputBuffer buffer;
+    BOOST_REQUIRE(buffer.openFile(out.str()));
+    AlogGrepper grepper(o);
+    grepper.run(reader, buffer);
+    buffer.close();
+    BOOST_TEST(grepper.tally().lines_kept == (gl ? 1u : 0u));
+  }
 }
 
 BOOST_AUTO_TEST_CASE(columns_subpattern_and_final) {
   GrepOptions o;
   o.patterns.add("WFLAG");
   BOOST_REQUIRE(parseGrepColumns("time:val", o.columns));
-  o.subpattern = "waypoints";
+  o.subpattern = {"waypoints"};
   BOOST_TEST(grep(o) == "2.50000 1\n");
+  o.subpattern = {"x", "waypoints"};
+  o.keep_keys = true;
+  BOOST_TEST(grep(o) == "2.50000 x=2, waypoints=1\n");
+  // The original compares lower-case keys only: an upper-case pattern finds nothing and the
+  // whole value is printed.
+  o.subpattern = {"X"};
+  o.keep_keys = false;
+  BOOST_TEST(grep(o) == "2.50000 waypoints=1,x=2\n");
   GrepOptions f;
   f.patterns.add("NAV_X");
   BOOST_REQUIRE(parseGrepColumns("val", f.columns));
@@ -86,8 +137,19 @@ BOOST_AUTO_TEST_CASE(columns_subpattern_and_final) {
   f.separator = ',';
   BOOST_REQUIRE(parseGrepColumns("time:var", f.columns));
   BOOST_TEST(grep(f) == "1.00000,NAV_X\n");
+  // A format naming the source prints the source alone, as the original does.
+  BOOST_REQUIRE(parseGrepColumns("time:var:src", f.columns));
+  BOOST_TEST(grep(f) == "uSimMarineV22\n");
   std::vector<GrepColumn> bad;
   BOOST_TEST(!parseGrepColumns("time:bogus", bad));
+}
+
+BOOST_AUTO_TEST_CASE(data_modes_keep_one_entry_per_time) {
+  GrepOptions o;
+  o.patterns.add("NAV_*");
+  BOOST_REQUIRE(parseGrepColumns("time:var:val", o.columns));
+  // 3.0 NAV_X twice in a row: the second goes; 4.0 NAV_Y has a time of its own.
+  BOOST_TEST(grep(o) == "1.00000 NAV_X 1.00000\n3.00000 NAV_X 2.00000\n4.00000 NAV_Y 7.00000\n");
 }
 
 BOOST_AUTO_TEST_CASE(report_layout) {
@@ -105,4 +167,15 @@ BOOST_AUTO_TEST_CASE(report_layout) {
              "  Total chars retained: 126456 (1.84%)\n"
              "  Total chars excluded: 6733070 (98.16%)\n"
              "    Variables retained: (2) NAV_X, NAV_Y\n");
+  std::ostringstream rm;
+  t.resorts = 3;
+  t.kept_vars.clear();
+  printFilterReport(rm, t, true, DroppedWord::Deleted);
+  BOOST_TEST(rm.str() ==
+             "  Total re-sorts: 3\n"
+             "  Total lines retained: 1916 (2.97%)\n"
+             "   Total lines deleted: 62606 (97.03%)\n"
+             "  Total chars retained: 126456 (1.84%)\n"
+             "   Total chars deleted: 6733070 (98.16%)\n"
+             "    Variables retained: (0) \n");
 }

@@ -32,7 +32,9 @@ BOOST_AUTO_TEST_CASE(removes_named_variables_and_prefixes) {
   BOOST_TEST(out.find("NAV_") == std::string::npos);
   BOOST_TEST(out.find("%% LOGSTART") != std::string::npos);
   BOOST_TEST(t.lines_dropped == 4u);
-  BOOST_TEST(t.lines_kept == 3u);
+  // The header's five lines count as retained, as in the original's report.
+  BOOST_TEST(t.lines_kept == 5u + 3u);
+  BOOST_TEST(t.kept_vars.size() == 2u);  // DEPLOY, WFLAG: DB_TIME at -1 is no entry to it
 }
 
 BOOST_AUTO_TEST_CASE(removes_by_value_type) {
@@ -48,15 +50,31 @@ BOOST_AUTO_TEST_CASE(removes_by_value_type) {
   BOOST_TEST(b.find("WFLAG") != std::string::npos);
 }
 
-BOOST_AUTO_TEST_CASE(clean_drops_malformed_and_valueless_lines) {
-  const std::string log =
-      std::string(kSmallLog) + "garbage here\n5.0 EMPTY src   \n6.0 OK src 1 \n";
+BOOST_AUTO_TEST_CASE(clean_drops_malformed_negative_and_valueless_lines) {
+  const std::string log = std::string(kSmallLog) +
+                          "garbage here\n5.0 NOVALUE src\n5.5 BLANKVALUE src   \n6.0 OK src 1 \n";
   RemoveOptions o;
   o.clean = true;
   uint64_t bad = 0;
-  const std::string out = removeFrom(log, o, nullptr, &bad);
+  FilterTally t;
+  const std::string out = removeFrom(log, o, &t, &bad);
   BOOST_TEST(out.find("garbage") == std::string::npos);
-  BOOST_TEST(out.find("EMPTY") == std::string::npos);
+  BOOST_TEST(out.find("NOVALUE") == std::string::npos);
+  BOOST_TEST(out.find("DB_TIME") == std::string::npos);  // stamped before the log's start
+  // A value of blanks is a 4th column: the original keeps such lines (IVPHELM_MODESET).
+  BOOST_TEST(out.find("BLANKVALUE") != std::string::npos);
   BOOST_TEST(out.find("6.0 OK") != std::string::npos);
+  BOOST_TEST(out.find("%% LOGSTART") != std::string::npos);
+  BOOST_TEST(t.lines_dropped == 3u);
   BOOST_TEST(bad == 13u);  // still known to the reader, the tool decides
+}
+
+BOOST_AUTO_TEST_CASE(value_types_leave_negative_times_alone) {
+  RemoveOptions o;
+  o.numbers = true;
+  FilterTally t;
+  const std::string out = removeFrom(kSmallLog, o, &t);
+  // DB_TIME's number at -1 is no entry to the original: passed through, not judged.
+  BOOST_TEST(out.find("DB_TIME") != std::string::npos);
+  BOOST_TEST(t.kept_vars.count("DB_TIME") == 0u);
 }

@@ -20,7 +20,9 @@ std::string readAll(const fs::path& p) {
 BOOST_AUTO_TEST_CASE(one_file_per_variable_with_few_open_files) {
   const std::string log = std::string(kSmallLog) +
                           "5.0 BHV_IPF pHelmIvP:9:waypt_survey ipf \n"
-                          "6.0 REPORT src x=1,y=2,z=3 \n";
+                          "5.5 VIEW_POINT pHelmIvP:9:waypt_survey x=1,y=2 \n"
+                          "5.6 VIEW_SEGLIST pHelmIvP:9:waypt_survey pts={1,2} \n"
+                          "6.0 REPORT src X=1,y=2,z=3 \n";
   TempFile in(log);
   SplitOptions o;
   o.dir = in.str() + "_split";
@@ -31,11 +33,19 @@ BOOST_AUTO_TEST_CASE(one_file_per_variable_with_few_open_files) {
   AlogSplitter splitter(o);
   std::string error;
   BOOST_REQUIRE_MESSAGE(splitter.run(reader, error), error);
-  const std::string nav = readAll(fs::path(o.dir) / "NAV_X.klog");
-  BOOST_TEST(nav.find("%% LOGSTART") != std::string::npos);
-  BOOST_TEST(std::count(nav.begin(), nav.end(), '\n') == 5 + 3);
+  // The lines as logged, no header (the original's .klog files).
+  BOOST_TEST(readAll(fs::path(o.dir) / "NAV_X.klog") ==
+             "1.00000         NAV_X                uSimMarineV22   1.00000      \n"
+             "3.00000         NAV_X                uSimMarineV22   2.00000      \n"
+             "3.00000         NAV_X                uSimMarineV22   2.00000      \n");
+  // An entry before the log's start is left out.
+  BOOST_TEST(!fs::exists(fs::path(o.dir) / "DB_TIME.klog"));
   BOOST_TEST(fs::exists(fs::path(o.dir) / "BHV_IPF_waypt_survey.klog"));
-  BOOST_TEST(readAll(fs::path(o.dir) / "REPORT:x.klog").find(" 1 \n") != std::string::npos);
+  // Every VIEW_* drawing goes to VISUALS.klog.
+  BOOST_TEST(readAll(fs::path(o.dir) / "VISUALS.klog").find("VIEW_SEGLIST") != std::string::npos);
+  BOOST_TEST(!fs::exists(fs::path(o.dir) / "VIEW_POINT.klog"));
+  // A detached field (keys read in lower case): time, VAR:key, source and value.
+  BOOST_TEST(readAll(fs::path(o.dir) / "REPORT:x.klog") == "6.0  REPORT:x  src  1\n");
   BOOST_TEST(!fs::exists(fs::path(o.dir) / "REPORT:y.klog"));
   BOOST_TEST(fs::exists(fs::path(o.dir) / "REPORT:z.klog"));
   BOOST_TEST(readAll(fs::path(o.dir) / "summary.klog").find("var=NAV_X,lines=3") !=
@@ -45,4 +55,5 @@ BOOST_AUTO_TEST_CASE(one_file_per_variable_with_few_open_files) {
 
 BOOST_AUTO_TEST_CASE(default_directory_name) {
   BOOST_TEST(defaultSplitDir("logs/alpha.alog") == "logs/alpha_alvtmp");
+  BOOST_TEST(defaultSplitDir("logs/alpha.alog.gz") == "logs/alpha_alvtmp");
 }

@@ -22,7 +22,8 @@ BOOST_AUTO_TEST_CASE(counts_averages_and_exit_codes) {
   BOOST_TEST(os.str() == "1/1/1\n");
   std::ostringstream full;
   t.printReport(full, 7686);
-  BOOST_TEST(full.str().find("7,686 total alog file lines.") == 0u);
-  BOOST_TEST(full.str().find("Collisions: 1 (avg 5.17 m)") != std::string::npos);
+  BOOST_TEST(full.str().find("7,686 total alog file lines.\n\n=====") == 0u);
+  BOOST_TEST(full.str().find("Encounters:  1  (avg 16.00 m)\nNear Misses: 1  (avg 9.41 m)\n"
+                             "Collisions:  1  (avg 5.17 m)\n") != std::string::npos);
   BOOST_TEST(full.str().find("Collision Worst: 5.17") != std::string::npos);
 }

@@ -12,20 +12,23 @@ BOOST_AUTO_TEST_CASE(guide_example) {
   }
   BOOST_TEST(!a.addLine("1 x"));
   std::ostringstream os;
-  a.print(os, true);
+  a.print(os, false);
   BOOST_TEST(os.str() ==
-             "1 358.262667 357.331 358.952 0.683596\n"
-             "2 288.832333 287.762 289.645 0.790028\n");
+             "1 358.263 357.331 358.952 0.683596\n"
+             "2 288.832 287.762 289.645 0.790028\n");
 }
 
-BOOST_AUTO_TEST_CASE(padding) {
+BOOST_AUTO_TEST_CASE(padded_columns_and_spread) {
   XYAverager a;
   a.addLine("10 1");
   a.addLine("2 100.5");
-  std::ostringstream padded, plain;
+  a.addLine("2 99.5");
+  std::ostringstream padded, plain, spread;
   a.print(padded, true);
   a.print(plain, false);
-  BOOST_TEST(padded.str() ==
-             "2  100.500000 100.5 100.5 0.000000\n10 1.000000   1     1     0.000000\n");
-  BOOST_TEST(plain.str() == "2 100.500000 100.5 100.5 0.000000\n10 1.000000 1 1 0.000000\n");
+  a.print(spread, true, true);
+  // Up to 6 decimals, columns two blanks apart, the last one padded too (the original's).
+  BOOST_TEST(padded.str() == "2   100  99.5  100.5  0.5\n10  1    1     1      0  \n");
+  BOOST_TEST(plain.str() == "2 100 99.5 100.5 0.5\n10 1 1 1 0\n");
+  BOOST_TEST(spread.str() == "2   100  0.5  0.5  0.5\n10  1    0    0    0  \n");
 }
