@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -126,7 +126,7 @@ void CMOOSApp::Configure(const std::string& name, const MissionFile& mission) {
                              [this](const ConfigParam& p) { return !params_.find(p.name); }),
               own.end());
   for (const std::string& w : params_.apply(own, mission, &base_params_)) OnConfigWarning(w);
-  if (!params_.empty() && !mission.path().empty() && !mission.hasBlock(name))
+  if (!block_optional_ && !params_.empty() && !mission.path().empty() && !mission.hasBlock(name))
     OnConfigWarning(mission.path() + ": no ProcessConfig block for " + name);
 
   // Time warp: command line > block moos_time_warp > global MOOSTimeWarp; any factor > 0.

@@ -115,6 +115,9 @@ class CMOOSApp {
   void AllowUndeclaredParams() { strict_params_ = false; }
   // An app that can run with host/port from its command line only (uPokeDB, uXMS).
   void SetMissionFileRequired(bool required) { mission_required_ = required; }
+  // An app that runs on defaults without a ProcessConfig block and says nothing when it has
+  // none (pRealm, 68.2).
+  void SetConfigBlockOptional() { block_optional_ = true; }
   const AppCommandLine& CommandLine() const { return command_line_; }
   // Main() and Run(name, file, argc, argv) set this; StartUp() users may set it themselves.
   void SetCommandLine(AppCommandLine cl) { command_line_ = std::move(cl); }
@@ -187,6 +190,7 @@ class CMOOSApp {
   bool no_comms_ = false;
   bool strict_params_ = true;
   bool mission_required_ = true;
+  bool block_optional_ = false;
   bool app_error_ = false;
   std::string app_error_reason_;
   double start_time_ = 0;

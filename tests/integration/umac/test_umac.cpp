@@ -5,15 +5,12 @@
 #include <unistd.h>
 
 #include <boost/test/unit_test.hpp>
-#include <cstdio>
-#include <memory>
 
-#include "MOOSDBProcess.h"
+#include "CommunityMission.h"
 #include "PtyProcess.h"
 #include "TestProcess.h"
 #include "WireTestClient.h"
 
-using moos::test::MOOSDBProcess;
 using moos::test::TestProcess;
 using moos::test::WireTestClient;
 
@@ -26,28 +23,16 @@ bool contains(const std::string& text, const std::string& part) {
 // A community "umactest" with uProcessWatch watching for a process that never comes, so its
 // appcast carries a run warning.
 struct Community {
-  MOOSDBProcess db{{}, "Community = umactest\n"};
-  std::string mission;
-  std::unique_ptr<TestProcess> watch;
-  Community() {
-    mission = moos::test::writeTempFile(
-        "ServerHost = 127.0.0.1\nServerPort = " + std::to_string(db.port()) +
-            "\nCommunity = umactest\nTERM_REPORTING = false\n"
-            "ProcessConfig = uProcessWatch\n{\n  AppTick = 4\n  watch = pNeverThere\n}\n",
-        ".moos");
-    watch = std::make_unique<TestProcess>("uProcessWatch", std::vector<std::string>{mission});
-  }
-  ~Community() {
-    watch.reset();
-    std::remove(mission.c_str());
-  }
+  moos::test::CommunityMission m{
+      "umactest", "ProcessConfig = uProcessWatch\n{\n  AppTick = 4\n  watch = pNeverThere\n}\n"};
+  TestProcess watch{"uProcessWatch", {m.path()}};
 };
 
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(on_a_terminal_keys_pick_the_node_and_app_and_show_its_appcast) {
   Community c;
-  PtyProcess mac("uMAC", {c.mission});
+  PtyProcess mac("uMAC", {c.m.path()});
   BOOST_REQUIRE(mac.waitForOutput("Nodes (1)", 15));
   BOOST_REQUIRE(mac.waitForOutput("umactest", 10));
   BOOST_CHECK(contains(mac.output(), "\033[2J"));  // each screen replaces the last
@@ -80,11 +65,11 @@ BOOST_AUTO_TEST_CASE(on_a_terminal_keys_pick_the_node_and_app_and_show_its_appca
 
 BOOST_AUTO_TEST_CASE(its_requests_follow_the_selection_on_the_wire) {
   Community c;
-  WireTestClient w(c.db.port());
+  WireTestClient w(c.m.port());
   w.handshake("req_listener");
   w.registerVar("APPCAST_REQ");
   w.registerVar("APPCAST_REQ_ALL");
-  PtyProcess mac("uMAC", {c.mission, "--alias=uMAC_watcher"});
+  PtyProcess mac("uMAC", {c.m.path(), "--alias=uMAC_watcher"});
   BOOST_REQUIRE(mac.waitForOutput("a   umactest", 15));
   bool discovery = false, broadcast = false, all = false;
   w.collect(
@@ -119,7 +104,7 @@ BOOST_AUTO_TEST_CASE(its_requests_follow_the_selection_on_the_wire) {
 
 BOOST_AUTO_TEST_CASE(in_a_pipe_screens_follow_one_another_without_escapes) {
   Community c;
-  TestProcess mac("uMAC", {c.mission, "--reports=3"});
+  TestProcess mac("uMAC", {c.m.path(), "--reports=3"});
   auto status = mac.waitExit(20);
   BOOST_REQUIRE(status);
   BOOST_CHECK(WIFEXITED(*status) && WEXITSTATUS(*status) == 0);
