@@ -3,7 +3,7 @@
 # drawing settings, the scene as drawing primitives and as a JSON stream for the page. Fed
 # by pMarineViewer's mail (and by an alog later); drawn by src/render and the page.
 add_library(scene STATIC ChangeLog.cpp DrawList.cpp GeoShapes.cpp Scene.cpp SceneColor.cpp
-                         SceneDrawing.cpp SceneSettings.cpp SceneStream.cpp VehicleShapes.cpp
+                         SceneDrawing.cpp SceneSettings.cpp SceneStream.cpp SceneView.cpp VehicleShapes.cpp
                          XYRangePulse.cpp)
 target_include_directories(scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(scene PUBLIC geometry geodesy node_report searchgrid moos_util
