@@ -427,6 +427,16 @@ void HelmEngine::driveIteration(HelmIterationResult& out, double utc_time) {
   out.posts.push_back(VarDataPair::make("IVPHELM_CREATE_CPU", m_status.create_time));
   out.posts.push_back(VarDataPair::make("IVPHELM_LOOP_CPU", m_status.loop_time));
   postOnce(out, "IVPHELM_UPDATEVARS", updateVars());
+  // A behavior's post is observable by the behaviors on the next iteration (guide 6.2): at
+  // high time warps one iteration is shorter than the DB's echo (a perpetual return
+  // waypoint would otherwise complete twice before its DEPLOY = false came back).
+  for (const VarDataPair& post : m_own_posts) {
+    if (post.is_string)
+      m_buffer.setValue(post.var, post.sval);
+    else
+      m_buffer.setValue(post.var, post.dval);
+  }
+  m_own_posts.clear();
   if (!out.decided && m_options.park_on_allstop) {
     m_state = HelmState::Park;
     m_park_reason = reason;
@@ -720,6 +730,7 @@ void HelmEngine::addPost(HelmIterationResult& out, VarDataPair post, const std::
   if (post.var == "BHV_WARNING") ++m_warnings;
   m_status.posts[post.var] =
       BehaviorPost{behavior, m_buffer.getCurrTime(), m_iteration, post.valueText()};
+  m_own_posts.push_back(post);
   out.posts.push_back(std::move(post));
 }
 

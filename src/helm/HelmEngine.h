@@ -139,6 +139,9 @@ class HelmEngine {
   std::vector<std::string> m_problems;
   std::vector<std::string> m_config_report;
   std::vector<LifeEvent> m_life_events;  // this iteration's, posted before the summary
+  // The behaviors' posts of this iteration, applied to the info buffer when it ends, so the
+  // next iteration sees them whether or not their echo from the MOOSDB has arrived.
+  std::vector<VarDataPair> m_own_posts;
   unsigned long m_behaviors_ever = 0;
 
   HelmState m_state = HelmState::Park;

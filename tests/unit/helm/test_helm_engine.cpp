@@ -256,6 +256,23 @@ BOOST_AUTO_TEST_CASE(completion_endflags_and_death) {
               std::string::npos);
 }
 
+// A behavior's post is seen by the others on the next iteration with no mail at all: the
+// helm does not wait for the MOOSDB's echo (at high warps it comes an iteration late).
+BOOST_AUTO_TEST_CASE(a_behavior_post_is_seen_on_the_next_iteration_without_mail) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  HelmFixture f(
+      "Behavior = BHV_TestSpeed\n{\n name = first\n runs = 1\n endflag = DONE = true\n}\n"
+      "Behavior = BHV_TestSpeed\n{\n name = second\n condition = DONE = true\n"
+      " endflag = SECOND_RAN = yes\n runs = 1\n}\n",
+      o);
+  auto r = f.step();
+  BOOST_CHECK(posted(r, "DONE", "true"));
+  BOOST_CHECK(postsOf(r, "SECOND_RAN").empty());  // not within the same iteration
+  r = f.step();
+  BOOST_CHECK(posted(r, "SECOND_RAN", "yes"));
+}
+
 BOOST_AUTO_TEST_CASE(perpetual_posts_endflags_each_completion) {
   HelmOptions o;
   o.start_in_drive = true;
