@@ -247,7 +247,7 @@ bool PShare::OnNewMail(MOOSMSG_LIST& mail) {
     const size_t before = notes.size();
     core_->share(m, now, notes);
     if (notes.size() != before) routingChanged();
-    if (verbose_) std::cout << "pShare tx " << m.GetKey() << "\n";
+    if (verbose_) std::cerr << "pShare tx " << m.GetKey() << "\n";
   }
   for (const std::string& n : notes) std::cout << n << "\n";
   return true;
@@ -262,7 +262,10 @@ bool PShare::Iterate() {
   AppCastingMOOSApp::Iterate();
   const double now = MOOSTime();
   if (core_) {
-    for (const std::string& e : core_->takeErrors()) reportRunWarning(e);
+    for (const std::string& e : core_->takeErrors()) {
+      reportRunWarning(e);
+      if (errors_printed_.insert(e).second) std::cerr << "pShare: " << e << "\n";
+    }
     const bool changed = routing_changed_;
     if (changed) {
       std::cout << core_->routingTable() << std::flush;

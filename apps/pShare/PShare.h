@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -66,4 +67,5 @@ class PShare : public AppCastingMOOSApp {
   unsigned commands_ok_ = 0;
   unsigned commands_bad_ = 0;
   std::string last_command_error_;
+  std::set<std::string> errors_printed_;  // transport errors go to stderr once each
 };
