@@ -113,7 +113,7 @@ ParamTable& ParamTable::keepQuotes() {
 }
 
 const ParamSpec* ParamTable::find(const std::string& name) const {
-  const std::string family = name.substr(0, name.find(':'));
+  const std::string family = name.substr(0, name.find_first_of(":["));
   for (const ParamSpec& s : specs_)
     if (MOOSStrCmp(s.name, name) || (s.keyed && MOOSStrCmp(s.name, family))) return &s;
   return nullptr;
@@ -142,8 +142,12 @@ std::vector<std::string> ParamTable::apply(const std::vector<ConfigParam>& block
     }
     std::string why;
     const std::string& value = spec->keep_quotes ? p.quoted_value : p.value;
-    const size_t colon = p.name.find(':');
-    const std::string member = colon == std::string::npos ? "" : p.name.substr(colon + 1);
+    // `name:key` (pEchoVar's flip:1) or `name[key]` (pMarineViewer's left_context[return]).
+    const size_t colon = p.name.find_first_of(":[");
+    std::string member = colon == std::string::npos ? "" : p.name.substr(colon + 1);
+    if (colon != std::string::npos && p.name[colon] == '[' && !member.empty() &&
+        member.back() == ']')
+      member.pop_back();
     const bool ok = spec->keyed ? spec->apply_keyed && spec->apply_keyed(member, value, why)
                                 : spec->apply && spec->apply(value, why);
     if (!ok)

@@ -23,7 +23,8 @@ struct ParamSpec {
   // Applies one value; returns false with `why` set to refuse it.
   std::function<bool(const std::string& value, std::string& why)> apply;
   bool keep_quotes = false;  // gets ConfigParam::quoted_value (double quotes kept)
-  // Keyed: the entry also takes names `name:<key>` (pEchoVar's `flip:1 = ...`), and
+  // Keyed: the entry also takes names `name:<key>` (pEchoVar's `flip:1 = ...`) and
+  // `name[<key>]` (pMarineViewer's `left_context[return] = ...`), and
   // apply_keyed gets the key ("" for the bare name) in place of `apply`.
   bool keyed = false;
   std::function<bool(const std::string& key, const std::string& value, std::string& why)>
