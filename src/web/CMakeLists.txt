@@ -1,0 +1,13 @@
+# The viewers' web side (docs/scene-and-rendering.md): a Boost.Beast HTTP + WebSocket server
+# (Beast only inside WebServer.cpp), the page assets compiled in, and the pages' messages.
+set(assets ${CMAKE_CURRENT_SOURCE_DIR}/assets/index.html ${CMAKE_CURRENT_SOURCE_DIR}/assets/viewer.js
+           ${CMAKE_CURRENT_SOURCE_DIR}/assets/viewer.css)
+set(generated ${CMAKE_CURRENT_BINARY_DIR}/PageAssets.cpp)
+add_custom_command(OUTPUT ${generated}
+                   COMMAND ${CMAKE_COMMAND} -DOUT=${generated} "-DASSETS=${assets}" -P
+                           ${CMAKE_CURRENT_SOURCE_DIR}/EmbedAssets.cmake
+                   DEPENDS ${assets} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedAssets.cmake
+                   COMMENT "Embedding the page assets" VERBATIM)
+add_library(web STATIC WebServer.cpp PageMessage.cpp ${generated})
+target_include_directories(web PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(web PUBLIC Threads::Threads PRIVATE Boost::headers Boost::json project_warnings)
