@@ -5,6 +5,7 @@ add_library(geometry STATIC
   ConvexHull.cpp
   CPA.cpp
   GeomUtils.cpp
+  RelativeMotion.cpp
   ShapePatterns.cpp
   SnapValue.cpp
   SpecPairs.cpp
