@@ -317,9 +317,13 @@ bool HelmEngine::checkDisabled(HelmIterationResult& out) {
   if (m_took_over || m_options.standby > 0 || m_other_state.empty() || m_other_state == "STANDBY" ||
       m_other_state == "DISABLED")
     return false;
-  // Another helm drives this vehicle: stop once (a helm in MALCONFIG never drove), then fall
-  // silent for good.
-  if (m_state != HelmState::Malconfig) postAllStop(out);
+  // Another helm drives this vehicle: stop once (a helm in MALCONFIG never drove), saying
+  // why as the original does, then fall silent for good.
+  if (m_state != HelmState::Malconfig) {
+    m_allstop = "DisabledByStandbyHelm";
+    postAllStopReason(out);
+    postAllStop(out);
+  }
   out.posts.push_back(VarDataPair::make("IVPHELM_STATE", "DISABLED"));
   m_state = HelmState::Disabled;
   return true;
@@ -503,7 +507,12 @@ void HelmEngine::spawnFromUpdates(HelmIterationResult& out) {
         std::string value = part;
         const std::string param = biteStringX(value, '=');
         if (param.empty()) continue;
-        if (tolower(param) == "name") name = value;
+        if (tolower(param) == "name") {
+          // A spawned name extends the template's (the original's Echo: bng-line- and
+          // name=B0 give bng-line-B0); a name that already does is kept (guide 19.4).
+          if (!value.empty() && !strBegins(value, tmpl.name)) value = tmpl.name + value;
+          name = value;
+        }
         params.push_back(BehaviorParam{param, value, SourceLine{tmpl.update_var, 0}});
       }
       const auto names = getBehaviorNames();

@@ -393,6 +393,22 @@ BOOST_AUTO_TEST_CASE(spawning_from_templates) {
   r = f.step();
   BOOST_CHECK_EQUAL(f.helm->getBehaviorNames().size(), 1u);
 
+  // A name that does not extend the template's is appended to it, as the original's Echo
+  // spawns bng-line-B0 from the template bng-line- and name=B0; an update naming the
+  // spawned behavior by its full name reaches it and spawns nothing more.
+  f.mail("SPAWN", "name=_c # speed=3");
+  r = f.step();
+  BOOST_CHECK(posted(r, "IVPHELM_LIFE_EVENT",
+                     "iter=0,time=5.00, bname=tmp_c, btype=BHV_TestSpeed, event=spawn, "
+                     "seed=name=_c # speed=3,iter=5"));
+  BOOST_CHECK((postsOf(r, "SPAWNED") == std::vector<std::string>{"tmp_c"}));
+  f.mail("SPAWN", "name=tmp_c # speed=1");
+  r = f.step();  // tmp_c's second run: it completes
+  const auto events = postsOf(r, "IVPHELM_LIFE_EVENT");
+  BOOST_REQUIRE_EQUAL(events.size(), 1u);
+  BOOST_CHECK_NE(events[0].find("bname=tmp_c, btype=BHV_TestSpeed, event=death"),
+                 std::string::npos);
+
   // Without templating an update with a new name spawns nothing.
   HelmFixture g("Behavior = BHV_TestSpeed\n{\n name = plain\n updates = SPAWN\n}\n", o);
   g.mail("SPAWN", "name=other");
@@ -554,6 +570,8 @@ BOOST_AUTO_TEST_CASE(standby_takeover_and_disabled_primary) {
   auto p = primary.step();
   BOOST_CHECK(posted(p, "IVPHELM_STATE", "DISABLED"));
   BOOST_CHECK(posted(p, "DESIRED_SPEED", "0"));
+  // The original's reason (fixture log s11_kilo_hang).
+  BOOST_CHECK(posted(p, "IVPHELM_ALLSTOP", "DisabledByStandbyHelm"));
   BOOST_CHECK(p.state == HelmState::Disabled);
   primary.mail("MOOS_MANUAL_OVERRIDE", "false");
   p = primary.step();

@@ -1,0 +1,2 @@
+moos_behavior(BHV_BearingLine BHV_BearingLine.cpp)
+target_link_libraries(BHV_BearingLine PRIVATE geometry)

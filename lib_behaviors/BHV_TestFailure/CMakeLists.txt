@@ -1,0 +1,1 @@
+moos_behavior(BHV_TestFailure BHV_TestFailure.cpp)
