@@ -47,7 +47,6 @@ moos_test_executable(test_app_missions SOURCES test_app_missions.cpp LIBS missio
 add_dependencies(test_app_missions alpha uTimerScript pEchoVar pDeadManPost)
 moos_add_test(mission_alpha_deadman COMMAND test_app_missions --run_test=alpha_deadman
               --color_output=no --log_level=warning TIMEOUT 300 LABELS mission)
-endforeach()
 
 # Behavior spawning and the standby helm (guide ch. 19, 20): Echo, and Kilo with its primary
 # hung and crashed, timed against the original's reference logs; one CTest test each.
