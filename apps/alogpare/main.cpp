@@ -4,6 +4,8 @@
 
 #include "AlogParer.h"
 #include "AlogReader.h"
+#include "MBUtils.h"
+#include "NumberFormat.h"
 #include "OutputBuffer.h"
 #include "ToolCommandLine.h"
 
@@ -74,15 +76,24 @@ int main(int argc, char** argv) {
   if (!openInput(kTool, in_file, first) || !openInput(kTool, in_file, second)) return 1;
   OutputBuffer out;
   if (!openOutput(kTool, out_file, force, out)) return 1;
+  // The original's progress and report, on stdout when the pared log goes to a file.
+  std::ostream& os = out_file.empty() ? std::cerr : std::cout;
   AlogParer parer(options);
-  parer.findMarks(first);
-  parer.pare(second, out);
+  if (verbose) os << "Gathering timestamps from file: " << in_file << "\n";
+  if (!verbose) os << "Paring Phase 1... " << std::flush;
+  parer.findMarks(first, verbose ? &os : nullptr);
+  if (verbose) os << "Paring variables from file: " << in_file << "\n";
+  if (!verbose) os << "Phase 2... " << std::flush;
+  parer.pare(second, out, verbose ? &os : nullptr);
   if (!closeOutput(kTool, out)) return 1;
+  const PareTally& t = parer.tally();
+  const uint64_t gone = t.pared + t.hit;
+  os << withCommas(gone) << " lines pared. (" << percentOf(gone, second.lineNumber()) << "%) ["
+     << t.marks << "]\n";
   if (verbose) {
-    const PareTally& t = parer.tally();
-    std::ostream& os = out_file.empty() ? std::cerr : std::cout;
-    os << "Mark events found: " << t.marks << "\nTotal lines: " << t.lines
-       << "\nLines pared: " << t.pared << "\nLines hit: " << t.hit << "\n";
+    os << "Total Pare Events: " << parer.marks().size() << "\n";
+    for (size_t i = 0; i < parer.marks().size(); ++i)
+      os << "[" << i << "]: " << doubleToString(parer.marks()[i], 3) << "\n";
   }
   return reportInputDamage(kTool, second) ? 1 : 0;
 }

@@ -1,10 +1,13 @@
 #include "AlogParer.h"
 
 #include <algorithm>
+#include <iostream>
 
 #include "AlogReader.h"
 #include "MBUtils.h"
+#include "NumberFormat.h"
 #include "OutputBuffer.h"
+#include "PlusProgress.h"
 #include "WildcardMatch.h"
 
 void WildcardList::addList(const std::string& comma_list) {
@@ -19,11 +22,24 @@ bool WildcardList::matches(std::string_view name) const {
                      [&](const std::string& p) { return wildcardMatch(p, name); });
 }
 
-void AlogParer::findMarks(AlogReader& reader) {
+namespace {
+
+void finishPass(std::ostream* progress, PlusProgress& pluses, const AlogReader& reader) {
+  pluses.finish();
+  // The original counts one line more than the file has (the read that meets the end).
+  if (progress) *progress << withCommas(reader.lineNumber() + 1) << " lines total.\n";
+}
+
+}  // namespace
+
+void AlogParer::findMarks(AlogReader& reader, std::ostream* progress) {
+  PlusProgress pluses(progress ? *progress : std::cerr, progress != nullptr);
   AlogEntry entry;
   while (reader.nextEntry(entry)) {
     if (options_.mark_vars.matches(entry.var)) marks_.push_back(entry.timestamp);
+    pluses.at(reader.lineNumber());
   }
+  finishPass(progress, pluses, reader);
   std::sort(marks_.begin(), marks_.end());
   tally_.marks = marks_.size();
 }
@@ -34,10 +50,12 @@ bool AlogParer::nearMark(double t) const {
   return it != marks_.end() && *it <= t + half;
 }
 
-void AlogParer::pare(AlogReader& reader, OutputBuffer& out) {
+void AlogParer::pare(AlogReader& reader, OutputBuffer& out, std::ostream* progress) {
+  PlusProgress pluses(progress ? *progress : std::cerr, progress != nullptr);
   AlogEntry entry;
   AlogLineKind kind;
   while (reader.next(entry, kind)) {
+    pluses.at(reader.lineNumber());
     if (kind == AlogLineKind::Comment) {
       out.writeLine(entry.line);
       continue;
@@ -52,4 +70,5 @@ void AlogParer::pare(AlogReader& reader, OutputBuffer& out) {
       out.writeLine(entry.line);
     }
   }
+  finishPass(progress, pluses, reader);
 }

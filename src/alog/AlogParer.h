@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -38,9 +39,11 @@ struct PareTally {
 class AlogParer {
  public:
   explicit AlogParer(PareOptions options) : options_(std::move(options)) {}
-  void findMarks(AlogReader& first_pass);
-  void pare(AlogReader& second_pass, OutputBuffer& out);
+  // With `progress`, each pass shows the original's '+' per 10,000 lines and its line count.
+  void findMarks(AlogReader& first_pass, std::ostream* progress = nullptr);
+  void pare(AlogReader& second_pass, OutputBuffer& out, std::ostream* progress = nullptr);
   const PareTally& tally() const { return tally_; }
+  const std::vector<double>& marks() const { return marks_; }  // sorted
 
  private:
   bool nearMark(double t) const;

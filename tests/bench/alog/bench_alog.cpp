@@ -128,19 +128,26 @@ int main(int argc, char** argv) {
       best("'" + bin + "/aloggrep' " + f + " NAV_X NAV_Y --no_report | wc -l > /dev/null");
   const Run scan = best("'" + bin + "/alogscan' " + f + " -n > /dev/null");
   const std::string lo = std::to_string(span * 0.45), hi = std::to_string(span * 0.55);
-  const Run clip = best("'" + bin + "/alogclip' " + f + " " + lo + " " + hi + " -q > /dev/null");
+  const Run clip = best("'" + bin + "/alogclip' " + f + " " + lo + " " + hi + " > /dev/null");
+  // The same grep on a gzip copy (what pLogger's CompressAlogs leaves): decompression on top.
+  const std::string gz = "'" + log.string() + ".gz'";
+  runShell("gzip -1 -c " + f + " > " + gz);
+  const Run agrep_gz =
+      best("'" + bin + "/aloggrep' " + gz + " NAV_X NAV_Y --no_report | wc -l > /dev/null");
 
   print("file_gb", gb);
   print("grep_f_s_per_gb", grep.seconds / gb);
   print("aloggrep_s_per_gb", agrep.seconds / gb);
   print("alogscan_s_per_gb", scan.seconds / gb);
   print("alogclip_s_per_gb", clip.seconds / gb);
+  print("aloggrep_gz_s_per_gb", agrep_gz.seconds / gb);
   print("aloggrep_vs_grep_f", agrep.seconds / grep.seconds);
   print("alogscan_vs_grep_f", scan.seconds / grep.seconds);
   print("alogclip_vs_grep_f", clip.seconds / grep.seconds);
   print("aloggrep_max_rss_mb", agrep.max_rss_kb / 1024.0);
   print("alogscan_max_rss_mb", scan.max_rss_kb / 1024.0);
   print("alogclip_max_rss_mb", clip.max_rss_kb / 1024.0);
+  print("aloggrep_gz_max_rss_mb", agrep_gz.max_rss_kb / 1024.0);
   fs::remove_all(dir);
   return 0;
 }

@@ -49,16 +49,18 @@ void sameOutput(const Logs& logs, const std::string& tool, const std::string& ar
   };
   const ToolResult plain = runTool(tool, with("plain.alog"), logs.dir.path);
   const ToolResult packed = runTool(tool, with(gz), logs.dir.path);
+  // Reports that name the file do so with the name given.
+  auto renamed = [&](std::string text) {
+    for (size_t at = text.find("plain.alog"); at != std::string::npos;
+         at = text.find("plain.alog", at + gz.size())) {
+      text.replace(at, 10, gz);
+    }
+    return text;
+  };
   BOOST_TEST_CONTEXT(tool << " " << args << " on " << gz) {
     BOOST_TEST(packed.code == plain.code);
-    BOOST_TEST(packed.err == "");
-    // Reports that name the file do so with the name given.
-    std::string expected = plain.out;
-    for (size_t at = expected.find("plain.alog"); at != std::string::npos;
-         at = expected.find("plain.alog", at + gz.size())) {
-      expected.replace(at, 10, gz);
-    }
-    BOOST_TEST(packed.out == expected);
+    BOOST_TEST(packed.err == renamed(plain.err));
+    BOOST_TEST(packed.out == renamed(plain.out));
   }
 }
 
