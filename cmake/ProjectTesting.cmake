@@ -21,6 +21,8 @@ set(MOOSIVP_TEST_COMPILE_OPTIONS -O0)
 add_library(moos_test_main STATIC ${CMAKE_SOURCE_DIR}/tests/support/TestMain.cpp)
 target_link_libraries(moos_test_main PUBLIC Boost::unit_test_framework PRIVATE project_warnings)
 target_compile_definitions(moos_test_main PUBLIC BOOST_TEST_DYN_LINK)
+# The header-only helpers of tests/support (AppUnitTest.h...) for every test.
+target_include_directories(moos_test_main PUBLIC ${CMAKE_SOURCE_DIR}/tests/support)
 target_compile_options(moos_test_main PRIVATE ${MOOSIVP_TEST_COMPILE_OPTIONS})
 set_target_properties(moos_test_main PROPERTIES POSITION_INDEPENDENT_CODE OFF)
 target_precompile_headers(moos_test_main PRIVATE ${CMAKE_SOURCE_DIR}/tests/support/TestPch.h)

@@ -1,9 +1,13 @@
 // For unit tests of AppCastingMOOSApp subclasses driven through InProcessComms: a mission
 // text holding one app block, the app's appcast as a user sees it (empty if the app declines
-// to build one), and a substring test that reads well in BOOST_TEST(contains(t, "..."), t).
+// to build one), the values it posted to a variable, and a substring test that reads well in
+// BOOST_TEST(contains(t, "..."), t).
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include "InProcessComms.h"
 
 namespace moos::test {
 
@@ -18,6 +22,13 @@ template <class App>
 std::string appcastText(App& app) {
   auto cast = app.MakeAppCast();
   return cast ? cast->getFormattedString() : "";
+}
+
+// What the app posted to `var`, oldest first, each value as text.
+inline std::vector<std::string> postedValues(const InProcessComms& comms, const std::string& var) {
+  std::vector<std::string> out;
+  for (const CMOOSMsg& m : comms.PostedTo(var)) out.push_back(m.GetAsString());
+  return out;
 }
 
 inline bool contains(const std::string& text, const std::string& part) {

@@ -1,14 +1,10 @@
 #include <boost/test/unit_test.hpp>
 
+#include "AppUnitTest.h"
 #include "InProcessComms.h"
 #include "PAutoPoke.h"
 
-namespace {
-std::string report(PAutoPoke& app) {
-  auto cast = app.MakeAppCast();
-  return cast ? cast->getFormattedString() : "";
-}
-}  // namespace
+using moos::test::appcastText;
 
 BOOST_AUTO_TEST_CASE(posts_once_connected_when_nothing_is_required) {
   const char* mission =
@@ -36,7 +32,7 @@ BOOST_AUTO_TEST_CASE(posts_once_connected_when_nothing_is_required) {
   BOOST_TEST(comms.Subscriptions().has("DB_RWSUMMARY"));
   BOOST_TEST(comms.Subscriptions().has("UFSB_NODE_COUNT"));
   BOOST_TEST(comms.Subscriptions().has("DEPLOY"));
-  const std::string text = report(app);
+  const std::string text = appcastText(app);
   BOOST_TEST(text.find("Required Nodes:0") != std::string::npos, text);
   BOOST_TEST(text.find("[1]: DEPLOY=true") != std::string::npos, text);
   BOOST_TEST(text.find("flags_posted: true") != std::string::npos, text);
@@ -60,12 +56,12 @@ BOOST_AUTO_TEST_CASE(waits_for_required_nodes_and_apps) {
   comms.Deliver("DB_RWSUMMARY", "pHelmIvP=DEPLOY_ALL&");
   app.Step();
   BOOST_TEST(!app.flagsPosted());  // the simulator went away
-  BOOST_TEST(report(app).find("uSimMarineV22 (waiting)") != std::string::npos);
+  BOOST_TEST(appcastText(app).find("uSimMarineV22 (waiting)") != std::string::npos);
   comms.Deliver("DB_RWSUMMARY", "uSimMarineV22=&NAV_X,pHelmIvP=DEPLOY_ALL&");
   app.Step();
   BOOST_TEST(app.flagsPosted());
   BOOST_TEST(comms.PostedTo("DEPLOY_ALL").size() == 1u);
-  const std::string text = report(app);
+  const std::string text = appcastText(app);
   BOOST_TEST(text.find("Node Count: 2") != std::string::npos, text);
   BOOST_TEST(text.find("pHelmIvP (present)") != std::string::npos, text);
 }

@@ -1,15 +1,14 @@
 #include <boost/test/unit_test.hpp>
 
+#include "AppUnitTest.h"
 #include "InProcessComms.h"
 #include "UMayFinish.h"
+
+using moos::test::appcastText;
 
 namespace {
 std::string block(const std::string& body) {
   return "TERM_REPORTING = false\nProcessConfig = uMayFinish\n{\n" + body + "}\n";
-}
-std::string report(UMayFinish& app) {
-  auto cast = app.MakeAppCast();
-  return cast ? cast->getFormattedString() : "";
 }
 }  // namespace
 
@@ -21,7 +20,7 @@ BOOST_AUTO_TEST_CASE(finishes_with_0_when_the_finish_variable_has_its_value) {
   BOOST_TEST(!comms.Subscriptions().has("DB_UPTIME"));  // no time limit
   comms.Connect();
   app.Step();
-  BOOST_TEST(report(app).find("DB_UPTIME: n/a") != std::string::npos);
+  BOOST_TEST(appcastText(app).find("DB_UPTIME: n/a") != std::string::npos);
   comms.Deliver("MISSION_EVALUATED", "false");
   app.Step();
   BOOST_TEST(!app.exitCode());
@@ -29,7 +28,7 @@ BOOST_AUTO_TEST_CASE(finishes_with_0_when_the_finish_variable_has_its_value) {
   app.Step();
   BOOST_REQUIRE(app.exitCode());
   BOOST_TEST(*app.exitCode() == UMayFinish::kFinished);
-  const std::string text = report(app);
+  const std::string text = appcastText(app);
   BOOST_TEST(text.find("Finish Var: MISSION_EVALUATED") != std::string::npos, text);
   BOOST_TEST(text.find("Max DBTime: -1") != std::string::npos, text);
   BOOST_TEST(text.find("MISSION_EVALUATED: TRUE") != std::string::npos, text);

@@ -4,14 +4,13 @@
 #include <filesystem>
 #include <fstream>
 
+#include "AppUnitTest.h"
 #include "InProcessComms.h"
 #include "USimCurrent.h"
 
+using moos::test::appcastText;
+
 namespace {
-std::string report(USimCurrent& app) {
-  auto cast = app.MakeAppCast();
-  return cast ? cast->getFormattedString() : "";
-}
 
 // A field file in a fresh temporary folder, removed with the object.
 struct FieldFile {
@@ -67,7 +66,8 @@ BOOST_AUTO_TEST_CASE(posts_the_drift_at_the_vehicle_position) {
   comms.Deliver("NAV_X", 50.0);
   app.Step();
   BOOST_TEST(comms.PostedTo("DRIFT_VECTOR").back().GetString() == "45, 0.7071");
-  BOOST_TEST(report(app).find("DRIFT_VECTOR:       45, 0.7071") != std::string::npos, report(app));
+  BOOST_TEST(appcastText(app).find("DRIFT_VECTOR:       45, 0.7071") != std::string::npos,
+             appcastText(app));
 }
 
 BOOST_AUTO_TEST_CASE(file_is_found_next_to_the_mission_and_can_be_inactive) {
@@ -109,7 +109,7 @@ BOOST_AUTO_TEST_CASE(bad_field_file_and_unknown_parameter_are_config_warnings) {
   const std::string mission =
       missionWith("  current_field = " + bad.path() + "\n  current_feild = x\n");
   BOOST_REQUIRE(app.StartUp("uSimCurrent", MissionFile::fromString(mission, "c.moos"), comms));
-  const std::string text = report(app);
+  const std::string text = appcastText(app);
   BOOST_TEST(text.find("line 1: expected x, y, heading, magnitude") != std::string::npos, text);
   BOOST_TEST(text.find("holds no current samples") != std::string::npos, text);
   BOOST_TEST(text.find("current_feild") != std::string::npos, text);  // unknown parameter

@@ -2,16 +2,12 @@
 #include <boost/test/unit_test.hpp>
 #include <cstdlib>
 
+#include "AppUnitTest.h"
 #include "InProcessComms.h"
 #include "MissionFile.h"
 #include "USimCurrent.h"
 
-namespace {
-std::string report(USimCurrent& app) {
-  auto cast = app.MakeAppCast();
-  return cast ? cast->getFormattedString() : "";
-}
-}  // namespace
+using moos::test::appcastText;
 
 BOOST_AUTO_TEST_CASE(missing_field_file_of_the_shipped_bravo_is_a_config_warning) {
   // The s2_bravo mission as shipped: its bravo.cfd is not among the fixtures.
@@ -25,7 +21,7 @@ BOOST_AUTO_TEST_CASE(missing_field_file_of_the_shipped_bravo_is_a_config_warning
   InProcessComms comms("uSimCurrent");
   BOOST_REQUIRE(app.StartUp("uSimCurrent", *mission, comms));
   BOOST_TEST(!app.fieldLoaded());
-  const std::string text = report(app);
+  const std::string text = appcastText(app);
   BOOST_TEST(app.GetAppCast().getConfigWarningCount() == 1u, text);
   BOOST_TEST(text.find("current_field file not found: bravo.cfd") != std::string::npos, text);
   comms.Connect();

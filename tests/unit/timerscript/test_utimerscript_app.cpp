@@ -5,16 +5,14 @@
 #include <cstdlib>
 #include <regex>
 
+#include "AppUnitTest.h"
 #include "InProcessComms.h"
 #include "MissionFile.h"
 #include "UTimerScript.h"
 
-namespace {
+using moos::test::appcastText;
 
-std::string report(UTimerScript& app) {
-  auto cast = app.MakeAppCast();
-  return cast ? cast->getFormattedString() : "";
-}
+namespace {
 
 std::string allWarnings(UTimerScript& app) {
   std::string text;
@@ -99,7 +97,8 @@ BOOST_AUTO_TEST_CASE(renamed_cue_variables_pause_reset_and_forward) {
              std::string::npos);
   comms.Deliver("MY_PAUSE", "sometimes");
   app.Step();
-  BOOST_TEST(report(app).find("MY_PAUSE: expected true, false or toggle") != std::string::npos);
+  BOOST_TEST(appcastText(app).find("MY_PAUSE: expected true, false or toggle") !=
+             std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(bad_configuration_warns_with_the_expected_form) {

@@ -4,16 +4,14 @@
 #include <cstdlib>
 #include <regex>
 
+#include "AppUnitTest.h"
 #include "InProcessComms.h"
 #include "MissionFile.h"
 #include "UTimerScript.h"
 
-namespace {
+using moos::test::appcastText;
 
-std::string report(UTimerScript& app) {
-  auto cast = app.MakeAppCast();
-  return cast ? cast->getFormattedString() : "";
-}
+namespace {
 
 std::string allWarnings(UTimerScript& app) {
   std::string text;
@@ -66,7 +64,7 @@ BOOST_AUTO_TEST_CASE(charlie_block_is_accepted_and_gusts_once_winds_blow) {
   const double angle = std::stod(m[1]), mag = std::stod(m[2]);
   BOOST_TEST((angle >= 0 && angle <= 359));
   BOOST_TEST((mag >= 0.3 - 1e-9 && mag <= 0.7 + 1e-9));  // MAG in [1.5,3.5] times 0.2
-  const std::string text = report(app);
+  const std::string text = appcastText(app);
   BOOST_TEST(text.find("Elements: 10(0)") != std::string::npos, text);
   BOOST_TEST(text.find("ANG        uniform   0       359     key=at_reset") != std::string::npos,
              text);
