@@ -80,12 +80,11 @@ void AlogGrepper::renderColumns(const AlogEntry& entry, std::string& text) const
   }
   // No field found (or none asked for): the whole value.
   if (value.empty()) value.assign(raw);
-  // The original prints a format that names the source as the source alone.
-  for (GrepColumn c : options_.columns) {
-    if (c == GrepColumn::Src) {
-      text.assign(entry.src);
-      return;
-    }
+  // A format ending in the source prints the source alone ("time:var:src", as the
+  // original's output shows); any other prints each named column.
+  if (options_.columns.back() == GrepColumn::Src) {
+    text.assign(entry.src);
+    return;
   }
   for (size_t i = 0; i < options_.columns.size(); ++i) {
     if (i > 0) text.push_back(options_.separator);
@@ -97,6 +96,7 @@ void AlogGrepper::renderColumns(const AlogEntry& entry, std::string& text) const
         text.append(entry.var);
         break;
       case GrepColumn::Src:
+        text.append(entry.src);
         break;
       case GrepColumn::Val:
         text.append(value);
@@ -118,7 +118,11 @@ void AlogGrepper::runSorted(AlogReader& first, AlogReader& second, OutputBuffer&
     if (any && entry.timestamp < latest) ++tally_.resorts;
     if (!any || entry.timestamp > latest) latest = entry.timestamp;
     any = true;
-    text.assign(entry.line);
+    if (options_.columns.empty()) {
+      text.assign(entry.line);
+    } else {
+      renderColumns(entry, text);
+    }
     return true;
   };
   hooks.restart = [&] {
@@ -131,11 +135,16 @@ void AlogGrepper::runSorted(AlogReader& first, AlogReader& second, OutputBuffer&
   std::unordered_set<std::string> header_seen, same_time;
   double same_time_value = 0;
   hooks.header = [&](std::string_view line) {
+    if (!options_.columns.empty()) return;
     if (options_.count_comments) tally_.drop(line.size());
     if (options_.remove_duplicates && !header_seen.emplace(line).second) return;
     if (options_.header) out.writeLine(line);
   };
   hooks.emit = [&](double time, std::string_view line) {
+    if (!options_.columns.empty()) {
+      out.writeLine(line);
+      return;
+    }
     if (options_.remove_duplicates) {
       if (same_time.empty() || time != same_time_value) {
         same_time.clear();
@@ -153,7 +162,7 @@ void AlogGrepper::runSorted(AlogReader& first, AlogReader& second, OutputBuffer&
 
 void AlogGrepper::run(AlogReader& reader, OutputBuffer& out, AlogReader* second_pass) {
   const bool data_mode = !options_.columns.empty();
-  if (options_.sort && second_pass && options_.pick == GrepPick::All && !data_mode) {
+  if (options_.sort && second_pass && options_.pick == GrepPick::All) {
     runSorted(reader, *second_pass, out);
     return;
   }

@@ -33,8 +33,8 @@ struct GrepOptions {
   GrepPick pick = GrepPick::All;        // --first, --final
 };
 
-// Parses a --format value ("time:val", "val", "time:var:val", "time:var:src"); false if a
-// field is unknown.
+// Parses a --format value ("time:val", "val", "time:var:val", "time:src:val"); false if a
+// field is unknown. A format ending in "src" prints the source alone (the original's).
 bool parseGrepColumns(const std::string& spec, std::vector<GrepColumn>& columns);
 
 class AlogGrepper {
@@ -42,7 +42,8 @@ class AlogGrepper {
   explicit AlogGrepper(GrepOptions options) : options_(std::move(options)) {}
 
   // Streams `reader` into `out`. Sorting streams too, in two passes over the file:
-  // `second_pass` is another reader of it (without one, file order is kept).
+  // `second_pass` is another reader of it (without one, file order is kept). Sorted, the
+  // data modes keep every entry (the one-per-time rule is the original's unsorted output).
   void run(AlogReader& reader, OutputBuffer& out, AlogReader* second_pass = nullptr);
   const FilterTally& tally() const { return tally_; }
 

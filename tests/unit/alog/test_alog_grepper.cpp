@@ -140,6 +140,8 @@ BOOST_AUTO_TEST_CASE(columns_subpattern_and_final) {
   // A format naming the source prints the source alone, as the original does.
   BOOST_REQUIRE(parseGrepColumns("time:var:src", f.columns));
   BOOST_TEST(grep(f) == "uSimMarineV22\n");
+  BOOST_REQUIRE(parseGrepColumns("time:src:val", f.columns));
+  BOOST_TEST(grep(f) == "1.00000,uSimMarineV22,1.00000\n");
   std::vector<GrepColumn> bad;
   BOOST_TEST(!parseGrepColumns("time:bogus", bad));
 }
@@ -150,6 +152,15 @@ BOOST_AUTO_TEST_CASE(data_modes_keep_one_entry_per_time) {
   BOOST_REQUIRE(parseGrepColumns("time:var:val", o.columns));
   // 3.0 NAV_X twice in a row: the second goes; 4.0 NAV_Y has a time of its own.
   BOOST_TEST(grep(o) == "1.00000 NAV_X 1.00000\n3.00000 NAV_X 2.00000\n4.00000 NAV_Y 7.00000\n");
+}
+
+BOOST_AUTO_TEST_CASE(sorted_data_modes_keep_every_entry_in_time_order) {
+  GrepOptions o;
+  o.patterns.add("NAV_X");
+  o.patterns.add("WFLAG");
+  o.sort = true;
+  BOOST_REQUIRE(parseGrepColumns("time:var", o.columns));
+  BOOST_TEST(grep(o) == "1.00000 NAV_X\n2.50000 WFLAG\n3.00000 NAV_X\n3.00000 NAV_X\n");
 }
 
 BOOST_AUTO_TEST_CASE(report_layout) {
