@@ -9,6 +9,7 @@ const char* const kViewerWarning =
 }
 
 PMissionHash::PMissionHash() : m_rng(std::random_device{}()) {
+  SetConfigBlockOptional();  // the guide: running without a block is normal, no warning
   SetAppSynopsis(
       "The pMissionHash app is used for generating a MISSION_HASH posting. Normally this is "
       "produced by pMarineViewer. In headless missions not running pMarineViewer, this app can "
@@ -29,12 +30,6 @@ void PMissionHash::PrintHelp(std::ostream& out) const {
   AppCastingMOOSApp::PrintHelp(out);
   out << "\nOptions of pMissionHash:\n";
   printWebOptionHelp(out);
-}
-
-void PMissionHash::OnConfigWarning(const std::string& warning) {
-  // The guide: running without a configuration block is normal and draws no warning.
-  if (strContains(warning, "no ProcessConfig block for ")) return;
-  AppCastingMOOSApp::OnConfigWarning(warning);
 }
 
 bool PMissionHash::OnStartUp() {

@@ -26,7 +26,6 @@ class PMissionHash : public AppCastingMOOSApp {
   bool OnNewMail(MOOSMSG_LIST& mail) override;
   bool Iterate() override;
   bool buildReport() override;
-  void OnConfigWarning(const std::string& warning) override;
 
  private:
   void registerVariables();

@@ -20,6 +20,7 @@ ParamTable::Handler boolInto(bool& target) {
 
 XMS::XMS(XMSCommandLine command_line) : cl_(std::move(command_line)) {
   SetMissionFileRequired(false);
+  SetConfigBlockOptional();  // scoping a community needs no uXMS block
   SetAppSynopsis("A terminal scope on the MOOSDB: variables, their history and the processes.");
   DeclareParams();
   Interface()
