@@ -12,8 +12,10 @@
 namespace {
 
 constexpr double kSummaryPeriod = 1.0;  // MOOS seconds between PSHARE_*_SUMMARY posts
-// The original runs at 40 Hz and handles mail as it arrives, whatever the block says.
+// The original runs at 40 Hz and handles mail as it arrives, whatever the block says. No
+// MaxAppTick cap: mail is shared the moment it comes (a 40 Hz cap would add up to 25 ms).
 constexpr double kAppTick = 40;
+constexpr double kMaxAppTick = 0;
 constexpr int kIterateMode = 2;
 
 uint64_t randomSenderId() {
@@ -105,6 +107,27 @@ void PShare::PrintHelp(std::ostream& out) const {
       << "  pShare mission.moos --transport=tcpq://127.0.0.1:7700   (with pShareHub)\n";
 }
 
+void PShare::PrintExample(std::ostream& out) const {
+  out << "ProcessConfig = pShare\n"
+      << "{\n"
+      << "  // Outputs: the long form, or VAR->[NEW:]ROUTE[@Hz] & ... (routes HOST:PORT or\n"
+      << "  // multicast_N). Options: frequency (Hz), duration (s), max_shares.\n"
+      << "  Output = src_name=NODE_REPORT_LOCAL, dest_name=NODE_REPORT, route=localhost:9200\n"
+      << "  Output = src_name=APPCAST, route=localhost:9200, frequency=2\n"
+      << "  Output = VIEW_*->localhost:9200 & multicast_8\n"
+      << "  Output = *_ALL->^:localhost:9201          // DEPLOY_ALL arrives as DEPLOY\n"
+      << "\n"
+      << "  // Inputs: where to listen; an optional white list of names to let in.\n"
+      << "  Input  = route = localhost:9201, white_list = DEPLOY & MOOS_MANUAL_OVERRIDE\n"
+      << "  Input  = route = multicast_8\n"
+      << "\n"
+      << "  verbose             = false\n"
+      << "  multicast_base_port = 24460\n"
+      << "  multicast_address   = 224.1.1.11\n"
+      << "  transport           = udpm      // or tcpq://127.0.0.1:7700 with pShareHub\n"
+      << "}\n";
+}
+
 void PShare::readCommandLine() {
   const AppCommandLine& cl = CommandLine();
   if (cl.flag("verbose")) verbose_ = true;
@@ -126,7 +149,7 @@ void PShare::readCommandLine() {
 
 bool PShare::OnStartUp() {
   AppCastingMOOSApp::OnStartUp();
-  SetAppFreq(kAppTick, kAppTick);
+  SetAppFreq(kAppTick, kMaxAppTick);
   SetIterateMode(kIterateMode);
   cmd_var_ = toupper(GetAppName()) + "_CMD";
 
@@ -238,17 +261,18 @@ bool PShare::OnNewMail(MOOSMSG_LIST& mail) {
   AppCastingMOOSApp::OnNewMail(mail);
   if (!core_) return true;
   const double now = MOOSTime();
-  std::vector<std::string> notes;
+  MOOSMSG_LIST outgoing;
   for (const CMOOSMsg& m : mail) {
     if (m.GetKey() == cmd_var_) {
       handleCommand(m);
-      continue;
+    } else {
+      outgoing.push_back(m);
+      if (verbose_) std::cerr << "pShare tx " << m.GetKey() << "\n";
     }
-    const size_t before = notes.size();
-    core_->share(m, now, notes);
-    if (notes.size() != before) routingChanged();
-    if (verbose_) std::cerr << "pShare tx " << m.GetKey() << "\n";
   }
+  std::vector<std::string> notes;
+  core_->share(outgoing, now, notes);
+  if (!notes.empty()) routingChanged();
   for (const std::string& n : notes) std::cout << n << "\n";
   return true;
 }
@@ -292,10 +316,11 @@ bool PShare::buildReport() {
   m_msgs << "Transport: " << transport_settings_.text() << "   sender id: " << std::hex
          << core_->senderId() << std::dec << "\n\n";
   m_msgs << core_->routingTable() << "\n";
-  m_msgs << "Frames sent:     " << s.sent << "   send errors: " << s.send_errors
-         << "   over 48 kB: " << s.too_big << "\n";
-  m_msgs << "Frames received: " << s.received << "   imported: " << s.imported
-         << "   white-listed out: " << s.white_listed << "   echoes: " << s.echoes << "\n";
+  m_msgs << "Sent:     " << s.sent << " msgs in " << s.frames_sent
+         << " frames   send errors: " << s.send_errors << "   over 48 kB: " << s.too_big << "\n";
+  m_msgs << "Received: " << s.received << " msgs in " << s.frames_received
+         << " frames   imported: " << s.imported << "   white-listed out: " << s.white_listed
+         << "   echoes: " << s.echoes << "\n";
   m_msgs << "Sequence:        lost " << s.lost << "   duplicates " << s.duplicates << "   late "
          << s.late << "   bad frames " << s.bad_frames << "\n";
   m_msgs << "PSHARE_CMD:      ok " << commands_ok_ << "   bad " << commands_bad_ << "\n";

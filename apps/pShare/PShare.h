@@ -26,6 +26,7 @@ class PShare : public AppCastingMOOSApp {
   const ShareCore* core() const { return core_.get(); }
 
   void PrintHelp(std::ostream& out) const override;
+  void PrintExample(std::ostream& out) const override;
 
  protected:
   bool OnStartUp() override;

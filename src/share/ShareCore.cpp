@@ -33,34 +33,59 @@ std::string ShareCore::addInput(const InputSpec& spec) {
 }
 
 void ShareCore::share(const CMOOSMsg& msg, double now, std::vector<std::string>& notes) {
-  struct Send {
+  share(MOOSMSG_LIST{msg}, now, notes);
+}
+
+void ShareCore::share(const MOOSMSG_LIST& mail, double now, std::vector<std::string>& notes) {
+  struct Frame {
     LcmEndpoint to;
-    std::string frame;
+    std::string bytes;
+    size_t limit = 0;
+    size_t count = 0;
   };
-  std::vector<Send> sends;
+  std::vector<Frame> frames;
+  std::map<std::string, size_t> open;  // url + channel -> the frame still being filled
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    for (OutputTable::Forward& f : outputs_.route(msg, now, notes)) {
-      CMOOSMsg out = msg;
-      out.m_sKey = f.name;
-      out.m_cMsgType = MOOS_NOTIFY;
-      if (out.GetSizeInBytesWhenSerialised() > kMaxShareMessageBytes) {
-        notes.push_back("Message size exceeded payload size of 48 kB - not forwarding");
-        ++stats_.too_big;
-        break;  // as the original: the message's remaining routes are skipped too
+    for (const CMOOSMsg& msg : mail) {
+      for (OutputTable::Forward& f : outputs_.route(msg, now, notes)) {
+        CMOOSMsg out = msg;
+        out.m_sKey = f.name;
+        out.m_cMsgType = MOOS_NOTIFY;
+        const size_t size = out.GetSizeInBytesWhenSerialised();
+        if (size > kMaxShareMessageBytes) {
+          notes.push_back("Message size exceeded payload size of 48 kB - not forwarding");
+          ++stats_.too_big;
+          break;  // as the original: the message's remaining routes are skipped too
+        }
+        LcmEndpoint to = sendEndpoint(f.route->route, options_.transport);
+        const std::string key = to.url + " " + to.channel;
+        auto it = open.find(key);
+        if (it == open.end() || frames[it->second].bytes.size() + size > frames[it->second].limit) {
+          Frame fr;
+          fr.limit = f.route->route.isLoopback() ||
+                             options_.transport.kind == TransportSettings::Kind::Tcpq
+                         ? kLocalFrameBytes
+                         : kNetworkFrameBytes;
+          startShareFrame(fr.bytes, sender_, ++next_sequence_[to.channel]);
+          fr.to = std::move(to);
+          frames.push_back(std::move(fr));
+          open[key] = frames.size() - 1;
+          it = open.find(key);
+        }
+        appendShareMessage(frames[it->second].bytes, out);
+        ++frames[it->second].count;
+        OutputTable::markSent(f, now);
       }
-      LcmEndpoint to = sendEndpoint(f.route->route, options_.transport);
-      const uint64_t seq = ++next_sequence_[to.channel];
-      sends.push_back({to, encodeShareFrame(sender_, seq, out)});
-      OutputTable::markSent(f, now);
     }
   }
-  for (const Send& s : sends) {
+  for (const Frame& fr : frames) {
     std::string error;
-    const bool ok = transport_.publish(s.to, s.frame, error);
+    const bool ok = transport_.publish(fr.to, fr.bytes, error);
     std::lock_guard<std::mutex> lock(mutex_);
     if (ok) {
-      ++stats_.sent;
+      ++stats_.frames_sent;
+      stats_.sent += fr.count;
     } else {
       ++stats_.send_errors;
       if (errors_.size() < 16) errors_.push_back(error);
@@ -76,6 +101,7 @@ void ShareCore::receive(const std::string& channel, std::string_view bytes) {
   const bool named = parseShareChannel(channel, ip, port);
   if (named) frame = decodeShareFrame(bytes, why);
   const bool local = named && frame && options_.is_local(ip);
+  std::vector<CMOOSMsg*> imports;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!named || !frame) {
@@ -87,7 +113,7 @@ void ShareCore::receive(const std::string& channel, std::string_view bytes) {
       ++stats_.not_ours;
       return;
     }
-    ++stats_.received;
+    ++stats_.frames_received;
     const auto verdict = tracker_.accept(frame->sender, channel, frame->sequence);
     stats_.lost = tracker_.lost();
     if (verdict == SequenceTracker::Verdict::Duplicate) {
@@ -95,17 +121,20 @@ void ShareCore::receive(const std::string& channel, std::string_view bytes) {
       return;
     }
     if (verdict == SequenceTracker::Verdict::Late) ++stats_.late;
-    if (!input->admits(frame->msg.GetKey())) {
-      ++stats_.white_listed;
-      return;
+    for (CMOOSMsg& m : frame->msgs) {
+      ++stats_.received;
+      if (!input->admits(m.GetKey())) {
+        ++stats_.white_listed;
+      } else if (outputs_.sharesExactly(m.GetKey())) {
+        ++stats_.echoes;
+      } else {
+        ++stats_.imported;
+        imports.push_back(&m);
+      }
     }
-    if (outputs_.sharesExactly(frame->msg.GetKey())) {
-      ++stats_.echoes;
-      return;
-    }
-    ++stats_.imported;
   }
-  if (importer_) importer_(frame->msg);
+  if (importer_)
+    for (CMOOSMsg* m : imports) importer_(*m);
 }
 
 std::string ShareCore::outputSummary() const {

@@ -26,6 +26,11 @@
 
 // The largest serialised message pShare forwards, as the original (48 KiB).
 inline constexpr size_t kMaxShareMessageBytes = 49152;
+// Frames carry several messages up to this size: one Ethernet payload where the route
+// leaves the machine (a lost IP fragment would lose the whole frame), nearly a whole UDP
+// datagram on loopback and over the tcpq hub. A larger message travels alone.
+inline constexpr size_t kNetworkFrameBytes = 1400;
+inline constexpr size_t kLocalFrameBytes = 60000;
 
 struct ShareCoreOptions {
   TransportSettings transport;
@@ -34,18 +39,20 @@ struct ShareCoreOptions {
 };
 
 struct ShareStats {
-  uint64_t sent = 0;          // frames published
-  uint64_t send_errors = 0;   // publishes the transport refused
-  uint64_t too_big = 0;       // messages over 48 KiB, not forwarded
-  uint64_t received = 0;      // frames that arrived for one of our inputs
-  uint64_t imported = 0;      // posted into the local MOOSDB
-  uint64_t white_listed = 0;  // dropped by an input's white list
-  uint64_t echoes = 0;        // dropped: we share that name outwards ourselves
-  uint64_t duplicates = 0;    // dropped: the same frame again
-  uint64_t lost = 0;          // sequence gaps never filled
-  uint64_t late = 0;          // arrived out of order, still imported
-  uint64_t bad_frames = 0;    // could not be decoded
-  uint64_t not_ours = 0;      // a point frame naming another host, or no input listening
+  uint64_t sent = 0;             // messages sent (in frames)
+  uint64_t frames_sent = 0;      // frames published
+  uint64_t send_errors = 0;      // publishes the transport refused
+  uint64_t too_big = 0;          // messages over 48 KiB, not forwarded
+  uint64_t frames_received = 0;  // frames that arrived for one of our inputs
+  uint64_t received = 0;         // messages in them
+  uint64_t imported = 0;         // posted into the local MOOSDB
+  uint64_t white_listed = 0;     // dropped by an input's white list
+  uint64_t echoes = 0;           // dropped: we share that name outwards ourselves
+  uint64_t duplicates = 0;       // dropped: the same frame again
+  uint64_t lost = 0;             // sequence gaps never filled
+  uint64_t late = 0;             // arrived out of order, still imported
+  uint64_t bad_frames = 0;       // could not be decoded
+  uint64_t not_ours = 0;         // a point frame naming another host, or no input listening
 };
 
 class ShareCore {
@@ -60,8 +67,10 @@ class ShareCore {
   // Starts listening; "" or why not (a second listener on that port, a transport error).
   std::string addInput(const InputSpec& spec);
 
-  // One notification from the local MOOSDB: sends it on every route that is due. `notes`
-  // gets the original's terminal lines (new wildcard routes, oversize messages).
+  // Notifications from the local MOOSDB: each goes out on every route that is due, those for
+  // one channel together in as few frames as fit. `notes` gets the original's terminal
+  // lines (new wildcard routes, oversize messages).
+  void share(const MOOSMSG_LIST& mail, double now, std::vector<std::string>& notes);
   void share(const CMOOSMsg& msg, double now, std::vector<std::string>& notes);
   // A frame from the transport, on `channel`.
   void receive(const std::string& channel, std::string_view bytes);

@@ -18,13 +18,21 @@ uint64_t getU64(std::string_view in) {
 
 }  // namespace
 
-std::string encodeShareFrame(uint64_t sender, uint64_t sequence, const CMOOSMsg& msg) {
-  std::string out;
-  out.reserve(kShareFrameHeader + msg.GetSizeInBytesWhenSerialised());
+void startShareFrame(std::string& out, uint64_t sender, uint64_t sequence) {
   out.append(kMagic);
   putU64(out, sender);
   putU64(out, sequence);
+}
+
+void appendShareMessage(std::string& out, const CMOOSMsg& msg) {
   moos::wire::appendMessage(out, msg);
+}
+
+std::string encodeShareFrame(uint64_t sender, uint64_t sequence, const CMOOSMsg& msg) {
+  std::string out;
+  out.reserve(kShareFrameHeader + msg.GetSizeInBytesWhenSerialised());
+  startShareFrame(out, sender, sequence);
+  appendShareMessage(out, msg);
   return out;
 }
 
@@ -37,10 +45,14 @@ std::optional<ShareFrame> decodeShareFrame(std::string_view bytes, std::string& 
   f.sender = getU64(bytes.substr(4, 8));
   f.sequence = getU64(bytes.substr(12, 8));
   std::string_view rest = bytes.substr(kShareFrameHeader);
-  if (!moos::wire::decodeMessage(rest, f.msg, why)) return std::nullopt;
-  if (!rest.empty()) {
-    why = "trailing bytes after the message";
+  if (rest.empty()) {
+    why = "a frame without a message";
     return std::nullopt;
+  }
+  while (!rest.empty()) {
+    CMOOSMsg m;
+    if (!moos::wire::decodeMessage(rest, m, why)) return std::nullopt;
+    f.msgs.push_back(std::move(m));
   }
   return f;
 }

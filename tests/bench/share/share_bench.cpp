@@ -77,6 +77,28 @@ double percentile(std::vector<double> v, double p) {
   return v[std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size())))];
 }
 
+// pShare's own counters, from its appcast: frames received, imported, lost, duplicates.
+std::string pshareCounters(ShareCommunity& c, const std::string& community) {
+  auto q = c.newClient("uAsk");
+  q->registerVar("APPCAST");
+  q->notify("APPCAST_REQ", "node=" + community + ",app=pShare,duration=3.0,key=bench,thresh=any");
+  auto mail = q->collect(
+      [](const CMOOSMsg& m) { return m.GetKey() == "APPCAST" && m.GetSource() == "pShare"; }, 5);
+  if (mail.empty() || mail.back().GetKey() != "APPCAST") return "no_appcast";
+  std::string out;
+  const std::string text = mail.back().GetString();
+  for (const char* label : {"Frames received:", "Sequence:"}) {
+    size_t at = text.find(label);
+    if (at == std::string::npos) continue;
+    std::string line = text.substr(at, text.find("!@", at) - at);
+    std::string squeezed;
+    for (char ch : line)
+      if (ch != ' ' || (!squeezed.empty() && squeezed.back() != ' ')) squeezed += ch;
+    out += (out.empty() ? "" : " | ") + squeezed;
+  }
+  return out;
+}
+
 // Where the communities run: their namespaces (root) or this host with a hub.
 struct Setup {
   std::string name;  // udpm, tcpq, veth
@@ -130,10 +152,21 @@ struct Pair {
 };
 
 // Counts FOO at bravo until `expected` arrived or 2 s pass without any.
+// A client that only listens still says it is alive (the DB closes clients silent for
+// several seconds, as the original does).
+void heartbeat(WireTestClient& c, Clock::time_point& last_beat) {
+  if (secondsSince(last_beat) < 0.5) return;
+  c.timing();
+  last_beat = Clock::now();
+}
+
 long countFoo(WireTestClient& rx, long expected, Clock::time_point& last) {
   long n = 0;
+  Clock::time_point beat = Clock::now();
   while (n < expected) {
-    auto packet = rx.receivePacket(2.0);
+    heartbeat(rx, beat);
+    auto packet = rx.receivePacket(0.5);
+    if (!packet && secondsSince(last) < 2.0) continue;
     if (!packet) break;
     for (const CMOOSMsg& m : *packet)
       if (m.GetKey() == "FOO") {
@@ -166,7 +199,7 @@ void rateCase(Setup& s, Pair& p, double rate, double seconds) {
   }
   const double send_s = secondsSince(start);
   counter.join();
-  const double span = std::chrono::duration<double>(last - start).count();
+  const double span = std::max(std::chrono::duration<double>(last - start).count(), send_s);
   const long lost = sent - received;
   result("case=rate transport=" + s.name + " offered_per_s=" + (rate > 0 ? fmt(rate, 0) : "max") +
          " sent=" + std::to_string(sent) + " received=" + std::to_string(received.load()) +
@@ -175,6 +208,7 @@ void rateCase(Setup& s, Pair& p, double rate, double seconds) {
          " send_per_s=" + fmt(sent / send_s, 0) +
          " pshare_tx_cpu_pct=" + fmt(100 * (cpuSeconds(p.alpha.pshare().pid()) - cpu_a0) / span) +
          " pshare_rx_cpu_pct=" + fmt(100 * (cpuSeconds(p.bravo.pshare().pid()) - cpu_b0) / span));
+  if (lost != 0) result("note=rate_rx_pshare " + pshareCounters(p.bravo, "bravo"));
   if (rate > 0 && rate <= 20000 && lost != 0) g_failed = true;
 }
 
@@ -182,7 +216,9 @@ void rateCase(Setup& s, Pair& p, double rate, double seconds) {
 std::vector<double> latencies(WireTestClient& tx, WireTestClient& rx, const std::string& key, int n,
                               double hz) {
   std::vector<double> out;
+  Clock::time_point beat = Clock::now();
   for (int i = 0; i < n; ++i) {
+    heartbeat(rx, beat);
     tx.notify(key, double(i));
     auto got = rx.collect([&](const CMOOSMsg& m) { return m.GetKey() == key; }, 1.0);
     const double now = MOOSTime();
@@ -292,8 +328,10 @@ void fleetCase(Setup& s, int vehicles, int vars, double hz, double seconds) {
   std::atomic<long> received{0};
   std::atomic<bool> sending{true};
   std::thread counter([&] {
+    Clock::time_point beat = Clock::now();
     while (true) {
-      auto packet = rx->receivePacket(1.0);
+      heartbeat(*rx, beat);
+      auto packet = rx->receivePacket(0.5);
       if (!packet) {
         if (!sending) break;
         continue;
@@ -351,21 +389,27 @@ void fleetCase(Setup& s, int vehicles, int vars, double hz, double seconds) {
          " lost=" + std::to_string(lost) + " msgs_per_s=" + fmt(sent / window, 0) +
          " pshare_cpu_pct=" + fmt(100 * cpu_share / window) +
          " moosdb_cpu_pct=" + fmt(100 * cpu_db / window));
-  if (lost != 0) g_failed = true;
+  if (lost != 0) {
+    g_failed = true;
+    result("note=fleet_shore_pshare " + pshareCounters(shore, "shoreside"));
+  }
 }
 
 }  // namespace
 
 int main(int argc, char* argv[]) {
-  std::string only;
+  std::string only, transport_only;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") {
       g_scale = 0.05;
     } else if (a.rfind("--only=", 0) == 0) {
       only = a.substr(7);
+    } else if (a.rfind("--transport=", 0) == 0) {
+      transport_only = a.substr(12);
     } else {
-      std::cout << "usage: share_bench [--quick] [--only=rate|latency|raw|fleet]\n";
+      std::cout << "usage: share_bench [--quick] [--only=rate|latency|raw|fleet] "
+                   "[--transport=udpm|tcpq|veth]\n";
       return a == "--help" ? 0 : 1;
     }
   }
@@ -378,6 +422,7 @@ int main(int argc, char* argv[]) {
   const double secs = g_scale < 1 ? 0.5 : 5.0;  // per rate case
   for (const std::string& kind : kinds) {
     if (!want("rate") && !want("latency")) break;
+    if (!transport_only.empty() && kind != transport_only) continue;
     auto setup = makeSetup(kind);
     NetNamespace* ns = setup->ns_a.get();
     int port = 0;

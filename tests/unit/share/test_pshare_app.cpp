@@ -183,5 +183,5 @@ BOOST_AUTO_TEST_CASE(appcast_only_once_a_viewer_asks) {
   const std::string text = cast->getFormattedString();
   BOOST_TEST(text.find("Transport: udpm") != std::string::npos, text);
   BOOST_TEST(text.find("X -> X on 127.0.0.1:9201") != std::string::npos, text);
-  BOOST_TEST(text.find("Frames sent:") != std::string::npos, text);
+  BOOST_TEST(text.find("Sent:     0 msgs in 0 frames") != std::string::npos, text);
 }

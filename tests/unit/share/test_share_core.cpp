@@ -182,3 +182,27 @@ BOOST_AUTO_TEST_CASE(summaries_of_the_core) {
   BOOST_TEST(table.find("ROUTING INFORMATION (udpm)") != std::string::npos, table);
   BOOST_TEST(table.find("Listening on:\n  localhost:9201\n") != std::string::npos, table);
 }
+
+BOOST_AUTO_TEST_CASE(a_burst_travels_in_few_frames_and_arrives_in_order) {
+  InProcessBus bus;
+  Community alpha(bus, 1), bravo(bus, 2, "10.0.0.2");
+  alpha.output("X->localhost:9201 & 10.0.0.2:9202");
+  bravo.input("route=localhost:9201");
+  bravo.input("route=localhost:9202");
+  MOOSMSG_LIST mail;
+  for (int i = 0; i < 120; ++i) mail.push_back(from("pA", CMOOSMsg(MOOS_NOTIFY, "X", double(i))));
+  std::vector<std::string> notes;
+  alpha.core.share(mail, 1, notes);
+  // 62 bytes a message: all in one loopback frame (60 kB); 22 to a network frame (1400 B
+  // with its 20-byte header), so 6 of those.
+  const ShareStats s = alpha.core.stats();
+  BOOST_TEST(s.sent == 240u);
+  BOOST_TEST(s.frames_sent == 7u);
+  auto got = bravo.got();
+  BOOST_REQUIRE(got.size() == 240u);
+  std::vector<double> values;
+  for (const CMOOSMsg& m : got) values.push_back(m.GetDouble());
+  for (size_t i = 0; i < 120; ++i) BOOST_TEST(values[i] == double(i));  // loopback frame first
+  BOOST_TEST(bravo.core.stats().frames_received == s.frames_sent);
+  BOOST_TEST(bravo.core.stats().lost == 0u);
+}

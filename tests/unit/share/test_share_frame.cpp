@@ -58,10 +58,31 @@ BOOST_AUTO_TEST_CASE(frames_keep_type_source_aux_community_and_time) {
     BOOST_REQUIRE_MESSAGE(back, why);
     BOOST_TEST(back->sender == 42u);
     BOOST_TEST(back->sequence == 1000u);
-    BOOST_TEST((back->msg == m));
+    BOOST_REQUIRE(back->msgs.size() == 1u);
+    BOOST_TEST((back->msgs[0] == m));
   }
   std::string why;
-  BOOST_TEST(decodeShareFrame(encodeShareFrame(1, 1, b), why)->msg.IsBinary());
+  BOOST_TEST(decodeShareFrame(encodeShareFrame(1, 1, b), why)->msgs.at(0).IsBinary());
+}
+
+BOOST_AUTO_TEST_CASE(several_messages_in_one_frame) {
+  std::string f;
+  startShareFrame(f, 5, 6);
+  CMOOSMsg a = small(), b = small();
+  b.m_sKey = "L";
+  b.m_cDataType = MOOS_DOUBLE;
+  b.m_dfVal = 2.5;
+  b.m_sVal.clear();
+  appendShareMessage(f, a);
+  appendShareMessage(f, b);
+  BOOST_TEST(f.size() == kShareFrameHeader + a.GetSizeInBytesWhenSerialised() +
+                             b.GetSizeInBytesWhenSerialised());
+  std::string why;
+  auto back = decodeShareFrame(f, why);
+  BOOST_REQUIRE_MESSAGE(back, why);
+  BOOST_REQUIRE(back->msgs.size() == 2u);
+  BOOST_TEST(back->msgs[0].GetKey() == "K");
+  BOOST_TEST(back->msgs[1].GetDouble() == 2.5);
 }
 
 BOOST_AUTO_TEST_CASE(damaged_frames_are_refused) {
@@ -71,8 +92,9 @@ BOOST_AUTO_TEST_CASE(damaged_frames_are_refused) {
   BOOST_TEST(!decodeShareFrame("XSH1" + good.substr(4), why));
   BOOST_TEST(why == "not a pShare frame");
   BOOST_TEST(!decodeShareFrame(good.substr(0, good.size() - 1), why));  // truncated
-  BOOST_TEST(!decodeShareFrame(good + "x", why));
-  BOOST_TEST(why == "trailing bytes after the message");
+  BOOST_TEST(!decodeShareFrame(good + "x", why));  // a stray byte is no message
+  BOOST_TEST(!decodeShareFrame(good.substr(0, kShareFrameHeader), why));
+  BOOST_TEST(why == "a frame without a message");
   // A raw CMOOSMsg datagram of the original pShare is not a frame of ours.
   BOOST_TEST(!decodeShareFrame(good.substr(kShareFrameHeader), why));
 }
