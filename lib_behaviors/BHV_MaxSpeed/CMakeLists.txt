@@ -1,0 +1,1 @@
+moos_behavior(BHV_MaxSpeed BHV_MaxSpeed.cpp)

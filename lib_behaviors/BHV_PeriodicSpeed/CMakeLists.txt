@@ -1,0 +1,1 @@
+moos_behavior(BHV_PeriodicSpeed BHV_PeriodicSpeed.cpp)
