@@ -157,8 +157,12 @@ void HelmEngine::buildBehavior(const BehaviorSpec& spec) {
     m_templates.push_back(
         Template{spec.type, bhv.getDescriptor(), bhv.getUpdateVar(), spec.params});
   }
-  // A spawn template is built only to prove it valid; clones and plain blocks run.
-  if (bhv.getTemplating() != "spawn") m_slots.push_back(std::move(slot));
+  // A spawn template is built only to prove it valid, and kept until onHelmStart (where
+  // contact behaviors post their alert requests, guide 38.4); clones and plain blocks run.
+  if (bhv.getTemplating() != "spawn")
+    m_slots.push_back(std::move(slot));
+  else
+    m_template_slots.push_back(std::move(slot));
 }
 
 void HelmEngine::checkNames() {
@@ -462,6 +466,8 @@ void HelmEngine::startHelm(HelmIterationResult& out) {
                                       bhv.getBehaviorType(), "spawn", "helm_startup"});
     startBehavior(*slot, out, !m_options.hold_on_apps.empty());
   }
+  for (auto& slot : m_template_slots) startBehavior(*slot, out, !m_options.hold_on_apps.empty());
+  m_template_slots.clear();
 }
 
 void HelmEngine::startBehavior(Slot& slot, HelmIterationResult& out, bool hold) {

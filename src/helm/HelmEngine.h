@@ -133,6 +133,7 @@ class HelmEngine {
   HelmSummary m_summary;
   HelmStatus m_status;
   std::vector<std::unique_ptr<Slot>> m_slots;
+  std::vector<std::unique_ptr<Slot>> m_template_slots;  // spawn templates until onHelmStart
   std::vector<Template> m_templates;
   std::vector<Initialization> m_inits;
   std::vector<std::string> m_bhv_files;
