@@ -1,0 +1,174 @@
+#include "AvoidanceFunction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace {
+
+double ramp(const AvoidanceModel& m, double cpa) {
+  if (cpa <= m.min_util_cpa) return 0;
+  if (cpa >= m.max_util_cpa) return 100;
+  return 100 * (cpa - m.min_util_cpa) / (m.max_util_cpa - m.min_util_cpa);
+}
+
+// The ray from ownship along one course: its closest approach to the obstacle (distance
+// `least` at `at` metres along), as the vertices and the ray's origin decide it.
+struct Ray {
+  double dx = 0, dy = 0;
+  double at = 0, least = 0;
+};
+
+Ray castRay(const AvoidanceModel& m, double course) {
+  Ray r;
+  const double rad = course * std::numbers::pi / 180;
+  r.dx = std::sin(rad);
+  r.dy = std::cos(rad);
+  const XYPolygon& p = m.obstacle;
+  const double hit = p.dist_to_poly(m.os_x, m.os_y, course);
+  if (hit >= 0) {
+    r.at = hit;  // enters the obstacle there
+    return r;
+  }
+  r.least = p.dist_to_poly(m.os_x, m.os_y);
+  for (unsigned int i = 0; i < p.size(); ++i) {
+    const double vx = p.get_vx(i) - m.os_x, vy = p.get_vy(i) - m.os_y;
+    const double t = vx * r.dx + vy * r.dy;
+    if (t <= 0) continue;
+    const double d = std::abs(vx * r.dy - vy * r.dx);
+    if (d < r.least) {
+      r.least = d;
+      r.at = t;
+    }
+  }
+  return r;
+}
+
+double cpaAlong(const AvoidanceModel& m, const Ray& r, double range, double length) {
+  if (length >= r.at) return r.least;
+  // Before the ray's closest approach the distance only shrinks: the CPA is at the end.
+  if (range - length >= m.max_util_cpa) return m.max_util_cpa;
+  return m.obstacle.dist_to_poly(m.os_x + r.dx * length, m.os_y + r.dy * length);
+}
+
+// A run of speed points [lo, hi] whose utility is a*index + b.
+struct Run {
+  int lo, hi;
+  double a, b;
+};
+
+std::vector<Run> speedRuns(const std::vector<double>& u, double tol) {
+  std::vector<Run> runs;
+  const int n = static_cast<int>(u.size());
+  int lo = 0;
+  while (lo < n) {
+    int hi = lo;
+    double a = 0;
+    for (int next = lo + 1; next < n; ++next) {
+      const double slope = (u[next] - u[lo]) / (next - lo);
+      bool fits = true;
+      for (int k = lo + 1; k < next && fits; ++k)
+        fits = std::abs(u[lo] + slope * (k - lo) - u[k]) <= tol;
+      if (!fits) break;
+      hi = next;
+      a = slope;
+    }
+    runs.push_back(Run{lo, hi, a, u[lo] - a * lo});
+    lo = hi + 1;
+  }
+  return runs;
+}
+
+bool sameRuns(const std::vector<Run>& x, const std::vector<Run>& y, double tol) {
+  if (x.size() != y.size()) return false;
+  for (size_t i = 0; i < x.size(); ++i) {
+    const Run &p = x[i], &q = y[i];
+    if (p.lo != q.lo || p.hi != q.hi) return false;
+    for (int k : {p.lo, p.hi})
+      if (std::abs((p.a * k + p.b) - (q.a * k + q.b)) > tol) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+double avoidanceUtility(const AvoidanceModel& m, double course, double speed) {
+  const double range = m.obstacle.dist_to_poly(m.os_x, m.os_y);
+  return ramp(m, cpaAlong(m, castRay(m, course), range, std::max(0.0, speed) * m.allowable_ttc));
+}
+
+AvoidanceBuild buildAvoidanceFunction(const IvPDomain& domain, const AvoidanceModel& m,
+                                      double tolerance) {
+  AvoidanceBuild out;
+  const int ci = domain.getIndex("course"), si = domain.getIndex("speed");
+  if (ci < 0 || si < 0 || domain.size() != 2) {
+    out.error = "the domain must be course and speed";
+    return out;
+  }
+  if (m.obstacle.size() < 3) {
+    out.error = "no obstacle polygon";
+    return out;
+  }
+  const int nc = static_cast<int>(domain.getVarPoints(ci));
+  const int ns = static_cast<int>(domain.getVarPoints(si));
+  const double range = m.obstacle.dist_to_poly(m.os_x, m.os_y);
+  const double reach = std::max(0.0, domain.getVal(si, ns - 1)) * m.allowable_ttc;
+  if (range - reach >= m.max_util_cpa || range <= 0) {
+    out.flat = true;  // out of reach at any speed, or already inside: all candidates alike
+    return out;
+  }
+
+  std::vector<double> lengths(ns);
+  for (int s = 0; s < ns; ++s) lengths[s] = std::max(0.0, domain.getVal(si, s)) * m.allowable_ttc;
+  std::vector<std::vector<Run>> runs(nc);
+  std::vector<double> u(ns);
+  double lo_u = 100, hi_u = 0;
+  for (int c = 0; c < nc; ++c) {
+    const Ray r = castRay(m, domain.getVal(ci, c));
+    if (r.least >= m.max_util_cpa) {
+      std::fill(u.begin(), u.end(), 100.0);
+    } else {
+      for (int s = 0; s < ns; ++s) u[s] = ramp(m, cpaAlong(m, r, range, lengths[s]));
+    }
+    lo_u = std::min(lo_u, *std::min_element(u.begin(), u.end()));
+    hi_u = std::max(hi_u, *std::max_element(u.begin(), u.end()));
+    runs[c] = speedRuns(u, tolerance);
+  }
+  if (hi_u - lo_u <= tolerance) {
+    out.flat = true;
+    return out;
+  }
+
+  auto* map = new PDMap(domain);
+  for (int c = 0; c < nc;) {
+    // A band of neighbouring courses with the same runs; where their values differ (within
+    // the tolerance) the band takes the lower, so no candidate is rated safer than it is.
+    std::vector<Run> band = runs[c];
+    int last = c;
+    while (last + 1 < nc && sameRuns(runs[c], runs[last + 1], tolerance)) {
+      ++last;
+      for (size_t i = 0; i < band.size(); ++i) {
+        const Run& q = runs[last][i];
+        Run& p = band[i];
+        const double v_lo = std::min(p.a * p.lo + p.b, q.a * q.lo + q.b);
+        const double v_hi = std::min(p.a * p.hi + p.b, q.a * q.hi + q.b);
+        p.a = p.hi > p.lo ? (v_hi - v_lo) / (p.hi - p.lo) : 0;
+        p.b = v_lo - p.a * p.lo;
+      }
+    }
+    for (const Run& run : band) {
+      IvPBox box(2);
+      box.setPTS(ci, c, last);
+      box.setPTS(si, run.lo, run.hi);
+      box.setWT(ci, 0);
+      box.setWT(si, run.a);
+      box.setWT(2, run.b);
+      map->addBox(std::move(box));
+    }
+    c = last + 1;
+  }
+  map->updateGrid();
+  out.function = new IvPFunction(map);
+  return out;
+}

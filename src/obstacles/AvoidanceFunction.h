@@ -1,0 +1,42 @@
+// The AvoidObstacle behavior's objective function (users guide 24.5): every course x speed
+// candidate is rated by its closest point of approach (CPA) to one convex obstacle over the
+// stretch it would sail within allowable_ttc seconds (speed x allowable_ttc metres). A CPA
+// at or under min_util_cpa rates 0 (the inner buffer counts as the obstacle), at or over
+// max_util_cpa 100, linearly in between. A candidate that would only come close after the
+// allowable time is not penalized; slowing down is always safe from a fixed obstacle.
+//
+// The function is built piece by piece from exact values, not sampled by the Reflector:
+// per course the CPA of the ray is found from the obstacle's vertices (the distance from a
+// point moving along the ray is convex, so its least value over the first L metres is at
+// L or at the ray's closest approach), the speed axis is cut into runs that a straight line
+// fits within `tolerance`, and neighbouring courses with the same runs share pieces. A few
+// hundred pieces result near an obstacle, one per course band elsewhere.
+#pragma once
+
+#include <string>
+
+#include "IvPDomain.h"
+#include "IvPFunction.h"
+#include "XYPolygon.h"
+
+struct AvoidanceModel {
+  double os_x = 0;
+  double os_y = 0;
+  XYPolygon obstacle;  // convex
+  double min_util_cpa = 8;
+  double max_util_cpa = 16;
+  double allowable_ttc = 20;  // seconds
+};
+
+// The exact utility (0..100) of holding `course` (degrees) at `speed` (m/s).
+double avoidanceUtility(const AvoidanceModel& model, double course, double speed);
+
+struct AvoidanceBuild {
+  IvPFunction* function = nullptr;  // caller owns it; null when flat or on error
+  bool flat = false;                // every candidate rates the same: nothing to say
+  std::string error;                // domain without course and speed, bad polygon...
+};
+
+// Over `domain`, which must be exactly course and speed (in either order).
+AvoidanceBuild buildAvoidanceFunction(const IvPDomain& domain, const AvoidanceModel& model,
+                                      double tolerance = 0.5);

@@ -1,0 +1,110 @@
+// The AvoidObstacle objective function around a known polygon: no candidate that would
+// enter the obstacle within the allowable time rates above zero, the pieces agree with the
+// exact utility everywhere, and a distant obstacle gives no function at all.
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <memory>
+
+#include "AvoidanceFunction.h"
+#include "GeomUtils.h"
+#include "XYFormatUtils.h"
+
+namespace {
+IvPDomain courseSpeed() {
+  IvPDomain d;
+  d.addDomain("course", 0, 359, 360);
+  d.addDomain("speed", 0, 4, 21);
+  return d;
+}
+
+// ob_3 of Bo-Alpha, ownship 10 m west of it and the mission's buffers (3 and 7 m, 5 s).
+AvoidanceModel boAlphaModel() {
+  AvoidanceModel m;
+  m.obstacle =
+      string_to_poly("pts={59,-101:64,-105:64,-112:59,-116:53,-116:48,-112:48,-105:53,-101}");
+  m.os_x = 38;
+  m.os_y = -108.5;
+  m.min_util_cpa = 3;
+  m.max_util_cpa = 7;
+  m.allowable_ttc = 5;
+  return m;
+}
+
+double pieceValue(const IvPFunction& f, double course, double speed) {
+  double v = -1;
+  BOOST_REQUIRE(f.evalPoint({course, speed}, v));
+  return v;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(no_course_into_the_polygon_within_the_allowable_time_rates_above_zero) {
+  const AvoidanceModel m = boAlphaModel();
+  const IvPDomain dom = courseSpeed();
+  AvoidanceBuild b = buildAvoidanceFunction(dom, m);
+  BOOST_REQUIRE_MESSAGE(b.function, b.error);
+  std::unique_ptr<IvPFunction> f(b.function);
+  std::string why;
+  BOOST_TEST(f->getPDMap()->checkCoverage(why), why);
+  int into = 0;
+  for (int c = 0; c < 360; ++c) {
+    for (int s = 0; s < 21; ++s) {
+      const double speed = dom.getVal(1, s);
+      double ex, ey;
+      projectPoint(c, speed * m.allowable_ttc, m.os_x, m.os_y, ex, ey);
+      if (!m.obstacle.seg_intercepts(m.os_x, m.os_y, ex, ey)) continue;
+      ++into;
+      BOOST_TEST(pieceValue(*f, c, speed) <= 0.5, "course " << c << " speed " << speed);
+    }
+  }
+  BOOST_TEST(into > 100);  // the test did look at such candidates
+  // Straight at it at full speed is worst; turning away or stopping is safe.
+  BOOST_TEST(pieceValue(*f, 90, 4) <= 0.5);
+  BOOST_TEST(pieceValue(*f, 270, 4) >= 99.5);
+  BOOST_TEST(pieceValue(*f, 90, 0) >= 99.5);
+}
+
+BOOST_AUTO_TEST_CASE(pieces_agree_with_the_exact_utility) {
+  const IvPDomain dom = courseSpeed();
+  for (double y : {-108.5, -100.0, -125.0}) {
+    AvoidanceModel m = boAlphaModel();
+    m.os_y = y;
+    AvoidanceBuild b = buildAvoidanceFunction(dom, m, 0.5);
+    BOOST_REQUIRE(b.function);
+    std::unique_ptr<IvPFunction> f(b.function);
+    double worst = 0;
+    for (int c = 0; c < 360; ++c)
+      for (int s = 0; s < 21; ++s) {
+        const double exact = avoidanceUtility(m, c, dom.getVal(1, s));
+        worst = std::max(worst, std::abs(pieceValue(*f, c, dom.getVal(1, s)) - exact));
+      }
+    BOOST_TEST(worst <= 1.5, "ownship y " << y);
+    BOOST_TEST(f->size() < 600, "pieces " << f->size());
+  }
+}
+
+BOOST_AUTO_TEST_CASE(utility_follows_the_cpa_ramp) {
+  const AvoidanceModel m = boAlphaModel();
+  // Due north from 10 m west of the obstacle: it passes 10 m clear: full utility.
+  BOOST_TEST(avoidanceUtility(m, 0, 4) == 100);
+  // East at 1 m/s: 5 m in 5 s, ending 5 m from the obstacle: halfway up the 3..7 ramp.
+  BOOST_TEST(avoidanceUtility(m, 90, 1) == 50, boost::test_tools::tolerance(1e-9));
+  // East at 2 m/s: ends at the obstacle.
+  BOOST_TEST(avoidanceUtility(m, 90, 2) == 0);
+}
+
+BOOST_AUTO_TEST_CASE(an_obstacle_out_of_reach_gives_no_function) {
+  AvoidanceModel m = boAlphaModel();
+  m.os_x = -100;  // 148 m away, 20 m reachable in 5 s
+  AvoidanceBuild b = buildAvoidanceFunction(courseSpeed(), m);
+  BOOST_TEST(b.flat);
+  BOOST_TEST(!b.function);
+  BOOST_TEST(b.error.empty());
+}
+
+BOOST_AUTO_TEST_CASE(a_domain_without_course_and_speed_is_an_error) {
+  IvPDomain d;
+  d.addDomain("depth", 0, 100, 101);
+  AvoidanceBuild b = buildAvoidanceFunction(d, boAlphaModel());
+  BOOST_TEST(!b.function);
+  BOOST_TEST(b.error == "the domain must be course and speed");
+}
