@@ -3,9 +3,10 @@
 # folder with a CMakeLists.txt is built; a new behavior needs no edit of this file.
 add_library(behavior_common STATIC common/ConstantValueBehavior.cpp
             common/CourseSpeedCoupling.cpp common/CruiseSpeed.cpp common/OwnshipPosition.cpp
-            common/ViewPointMarker.cpp common/HeadingSpeedFunction.cpp)
+            common/ViewPointMarker.cpp common/HeadingSpeedFunction.cpp
+            common/AOF_ContactCPA.cpp common/CPARefinery.cpp common/IvPContactBehavior.cpp)
 target_include_directories(behavior_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(behavior_common PUBLIC helm ivpbuild PRIVATE project_warnings)
+target_link_libraries(behavior_common PUBLIC helm ivpbuild contacts PRIVATE project_warnings)
 
 # `behaviors` builds them all (the helm and the tests that load plugins depend on it).
 add_custom_target(behaviors)

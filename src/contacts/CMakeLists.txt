@@ -6,6 +6,7 @@
 add_library(contacts STATIC
   CPAEngine.cpp
   CollisionDetector.cpp
+  ColregsSituation.cpp
   ContactAlert.cpp
   ContactFlag.cpp
   ContactManager.cpp

@@ -57,15 +57,13 @@ double CPAEngine::cpaOnPresentLeg(double time_on_leg) const {
   return evalCPA(m_os.heading, m_os.speed, time_on_leg);
 }
 
-bool CPAEngine::crossesLine(double osh, double osv, double time_on_leg, int ahead,
+bool CPAEngine::crossesLine(double ovx, double ovy, double time_on_leg, int ahead,
                             double& along) const {
   // In the contact's frame: u along its heading, s to its starboard. Ownship starts at q and
   // moves with w (its velocity less the contact's).
   double ux = 0, uy = 0;
   velocity(m_cn.heading, 1, ux, uy);
   const double sx = uy, sy = -ux;
-  double ovx = 0, ovy = 0;
-  velocity(osh, osv, ovx, ovy);
   const double qx = -m_px, qy = -m_py;
   const double wx = ovx - m_cvx, wy = ovy - m_cvy;
   const double s0 = qx * sx + qy * sy;
@@ -79,11 +77,30 @@ bool CPAEngine::crossesLine(double osh, double osv, double time_on_leg, int ahea
   return true;
 }
 
+bool CPAEngine::crossesBowByVelocity(double os_vx, double os_vy, double time_on_leg,
+                                     double& range_ahead) const {
+  return crossesLine(os_vx, os_vy, time_on_leg, 1, range_ahead);
+}
+
 bool CPAEngine::crossesBow(double osh, double osv, double time_on_leg, double& range_ahead) const {
-  return crossesLine(osh, osv, time_on_leg, 1, range_ahead);
+  double vx = 0, vy = 0;
+  velocity(osh, osv, vx, vy);
+  return crossesLine(vx, vy, time_on_leg, 1, range_ahead);
 }
 
 bool CPAEngine::crossesStern(double osh, double osv, double time_on_leg) const {
-  double along = 0;
-  return crossesLine(osh, osv, time_on_leg, -1, along);
+  double vx = 0, vy = 0, along = 0;
+  velocity(osh, osv, vx, vy);
+  return crossesLine(vx, vy, time_on_leg, -1, along);
+}
+
+double CPAEngine::lateralAtCPA(double sin_h, double cos_h, double os_vx, double os_vy,
+                               double time_on_leg) const {
+  const double wx = m_cvx - os_vx;
+  const double wy = m_cvy - os_vy;
+  const double t = timeOfCPA(wx, wy, time_on_leg);
+  const double dx = m_px + wx * t;
+  const double dy = m_py + wy * t;
+  // Starboard of heading (sin h, cos h) is (cos h, -sin h).
+  return dx * cos_h - dy * sin_h;
 }

@@ -22,8 +22,15 @@ class CPAEngine {
   // Whether, on the candidate leg, ownship crosses the line ahead of the contact's bow
   // within time_on_leg, and if so how far ahead of the contact (m) it crosses.
   bool crossesBow(double osh, double osv, double time_on_leg, double& range_ahead) const;
+  bool crossesBowByVelocity(double os_vx, double os_vy, double time_on_leg,
+                            double& range_ahead) const;
   // Whether ownship crosses the contact's stern line (behind it) on the candidate leg.
   bool crossesStern(double osh, double osv, double time_on_leg) const;
+  // Where the contact is at the closest approach, across the candidate's heading: metres
+  // to starboard (positive) or to port (negative) of ownship. `sin_h`, `cos_h` are of the
+  // candidate heading, (os_vx, os_vy) its velocity.
+  double lateralAtCPA(double sin_h, double cos_h, double os_vx, double os_vy,
+                      double time_on_leg) const;
 
   // The range now, and on ownship's present heading and speed.
   double range() const { return m_range; }
@@ -36,7 +43,7 @@ class CPAEngine {
   // When the closest approach comes for relative velocity (wx, wy) of the contact.
   double timeOfCPA(double wx, double wy, double time_on_leg) const;
   // Crossing of the contact's centre line ahead (sign +1) or astern (-1).
-  bool crossesLine(double osh, double osv, double time_on_leg, int ahead, double& along) const;
+  bool crossesLine(double os_vx, double os_vy, double time_on_leg, int ahead, double& along) const;
 
   MotionState m_os, m_cn;
   double m_px, m_py;  // contact minus ownship

@@ -1,5 +1,14 @@
 # The contact pieces (src/contacts) and the plane geometry they add to src/geometry.
 foreach(t relative_motion cpa_engine exclusion_filter contact_alert contact_manager
-          collision_detector contact_flag)
+          collision_detector contact_flag colregs_situation)
   moos_unit_test(test_${t} SOURCES test_${t}.cpp LIBS contacts LABELS unit contacts)
 endforeach()
+
+# The contact behaviors as plugins in a helm (tests/support/PluginHelm.h).
+foreach(t bhv_avoid_collision bhv_avd_colregs)
+  moos_unit_test(test_${t} SOURCES test_${t}.cpp LIBS helm_test_support contacts
+                 LABELS unit behaviors contacts ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}")
+endforeach()
+add_dependencies(test_bhv_avoid_collision BHV_AvoidCollision BHV_ConstantHeading BHV_ConstantSpeed)
+add_dependencies(test_bhv_avd_colregs BHV_AvdColregs BHV_AvdColregsV17 BHV_AvdColregsV19
+                 BHV_AvdColregsV22 BHV_ConstantHeading BHV_ConstantSpeed)

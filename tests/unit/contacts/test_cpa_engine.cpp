@@ -50,3 +50,23 @@ BOOST_AUTO_TEST_CASE(bow_and_stern_crossings) {
   // Parallel to the contact never crosses.
   BOOST_CHECK(!cpa.crossesBow(90, 2, 120, ahead));
 }
+
+BOOST_AUTO_TEST_CASE(where_the_contact_passes_across_the_candidate_heading) {
+  // Head-on, the contact 10 m to the east of ownship's track: on a northward leg it passes
+  // 10 m to starboard; turning east of it a little puts it to port.
+  const MotionState os{0, 0, 0, 2};
+  const MotionState cn{10, 200, 180, 2};
+  const CPAEngine cpa(os, cn);
+  auto lateral = [&](double h, double v) {
+    const double r = h * M_PI / 180;
+    return cpa.lateralAtCPA(std::sin(r), std::cos(r), std::sin(r) * v, std::cos(r) * v, -1);
+  };
+  BOOST_CHECK_CLOSE(lateral(0, 2), 10, 1e-6);
+  BOOST_CHECK_LT(lateral(20, 2), 0);
+  BOOST_CHECK_GT(lateral(340, 2), 10);
+  double a1 = 0, a2 = 0;
+  BOOST_CHECK_EQUAL(
+      cpa.crossesBow(20, 2, 60, a1),
+      cpa.crossesBowByVelocity(std::sin(M_PI / 9) * 2, std::cos(M_PI / 9) * 2, 60, a2));
+  BOOST_CHECK_CLOSE(a1, a2, 1e-9);
+}

@@ -1,0 +1,1 @@
+moos_behavior(BHV_AvoidCollision BHV_AvoidCollision.cpp)
