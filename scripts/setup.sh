@@ -11,6 +11,7 @@ packages=(
   libboost1.81-dev libboost-test1.81-dev libboost-json1.81-dev libboost-program-options1.81-dev
   libboost-filesystem1.81-dev libboost-system1.81-dev libboost-thread1.81-dev libboost-url1.81-dev libboost-iostreams1.81-dev
   libeigen3-dev liblcm-dev liblcm-bin libosmesa6-dev
+  chromium  # pMarineViewer's browser tests and benchmark (headless)
   iproute2  # ip netns: pShare tests between network namespaces
 )
 missing=()

@@ -470,19 +470,19 @@ void MarineViewer::handlePageMessage(uint64_t client, const PageMessage& m) {
   const std::string t = pageText(m, "t");
   const double now = MOOSTime();
   if (t == "open") {
-    std::lock_guard<std::mutex> lock(mutex_);
-    clients_[client] = SceneStream::Client();
+    // Nothing yet: a page is sent the scene once it has said hello and had the hello back.
   } else if (t == "close") {
     std::lock_guard<std::mutex> lock(mutex_);
     clients_.erase(client);
   } else if (t == "hello") {
-    if (server_) {
+    if (!server_) return;
+    {
       std::lock_guard<std::mutex> lock(mutex_);
-      clients_[client] = SceneStream::Client();
+      clients_[client] = SceneStream::Client();  // its next scene message is a full one
       server_->send(client, helloJson());
-      server_->send(client, settingsJson());
-      server_->send(client, appcastJson());
     }
+    server_->send(client, settingsJson());  // takes the lock itself
+    server_->send(client, appcastJson());
   } else if (t == "button") {
     if (auto i = pageNumber(m, "i")) post(buttons_.press(static_cast<int>(*i), MOOSTime()), client);
   } else if (t == "action") {
@@ -597,7 +597,7 @@ void MarineViewer::sendToClients() {
 
 std::string MarineViewer::helloJson() const {
   std::string j = "{\"t\":\"hello\",\"title\":" +
-                  jsonStr("pMarineViewer " + GetMOOSName() + " (" + GetCommunityName() + ")");
+                  jsonStr("pMarineViewer " + GetMOOSName() + " (" + m_host_community + ")");
   j += ",\"outlines\":{";
   bool first = true;
   for (const std::string& name : vehicleShapeNames()) {

@@ -40,8 +40,10 @@ std::string SceneStream::update(const Scene& scene, double now, Client& client) 
     if (full || v.version > client.version || scene.isStale(v, now)) {
       if (auto item = drawVehicle(scene, v, now)) m.addSet(*item);
     }
+    // A vehicle new to this page gets its whole trail item; later points are appended.
+    const bool known = client.trail_sent.count(name) > 0;
     uint64_t& sent = client.trail_sent[name];
-    if (full || v.trail_added < sent) {
+    if (full || !known || v.trail_added < sent) {
       if (auto item = drawTrail(scene, v)) m.addSet(*item);
     } else if (v.trail_added > sent && scene.settings().trails_viewable) {
       const size_t n = std::min<uint64_t>(v.trail_added - sent, v.trail.size());

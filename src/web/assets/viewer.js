@@ -225,7 +225,7 @@
       const max = 2 * (it.max || 100);
       if (p.length > max) p.splice(0, p.length - max);
     }
-    if (!userMoved && !hello.view) fit();
+    if (!userMoved && !(hello && hello.view)) fit();
     dirty = true;
   }
   function fmt(v, n) { return v === undefined || v === null ? "" : Number(v).toFixed(n); }

@@ -36,6 +36,18 @@ BOOST_AUTO_TEST_CASE(a_page_gets_the_whole_scene_then_only_what_changed) {
   BOOST_TEST(has(third, "\"del\":[\"polygon:p\"]"));
 }
 
+BOOST_AUTO_TEST_CASE(a_vehicle_new_to_the_page_comes_with_its_trail_item) {
+  Scene scene;
+  SceneStream::Client c;
+  SceneStream::update(scene, 0, c);  // the page's first, empty, scene
+  scene.handleMail("NODE_REPORT_LOCAL", "NAME=abe,X=1,Y=2,HDG=90,TYPE=kayak", "", 1);
+  std::string msg = SceneStream::update(scene, 1, c);
+  BOOST_TEST(has(msg, "\"trail:abe\":{"));
+  BOOST_TEST(!has(msg, "\"app\":{\"trail"));
+  scene.handleMail("NODE_REPORT_LOCAL", "NAME=abe,X=5,Y=2,HDG=90,TYPE=kayak", "", 2);
+  BOOST_TEST(has(SceneStream::update(scene, 2, c), "\"app\":{\"trail:abe\":[5,2]}"));
+}
+
 BOOST_AUTO_TEST_CASE(a_settings_change_sends_everything_again) {
   Scene scene;
   scene.handleMail("VIEW_POINT", "x=1,y=1,label=a", "", 0);
