@@ -124,6 +124,9 @@ class IvPBehavior {
   void postWMessage(std::string message);  // BHV_WARNING
   // BHV_ERROR; also marks the behavior failed, which puts the helm in all-stop.
   void postEMessage(std::string message);
+  // Clears that mark, for a behavior an operator may reset after a breach (OpRegionV24's
+  // `reset`): the helm drives again at its next iteration.
+  void clearEMessageState() { m_state_ok = true; }
 
   IvPDomain m_domain;
   std::string m_descriptor;  // the behavior's name
