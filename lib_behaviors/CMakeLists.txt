@@ -3,7 +3,7 @@
 # folder with a CMakeLists.txt is built; a new behavior needs no edit of this file.
 add_library(behavior_common STATIC common/ConstantValueBehavior.cpp
             common/CourseSpeedCoupling.cpp common/CruiseSpeed.cpp common/OwnshipPosition.cpp
-            common/ViewPointMarker.cpp common/HeadingSpeedFunction.cpp
+            common/ViewPointMarker.cpp common/HeadingSpeedFunction.cpp common/FlagLists.cpp
             common/AOF_ContactCPA.cpp common/CPARefinery.cpp common/IvPContactBehavior.cpp)
 target_include_directories(behavior_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(behavior_common PUBLIC helm ivpbuild contacts PRIVATE project_warnings)
