@@ -61,25 +61,13 @@ for arg in "$@"; do
   esac
 done
 
+# shellcheck source=mission_lib.sh
+. "$here/mission_lib.sh"
+
 for p in pAntler MOOSDB uMayFinish; do
   [ -x "$bin/$p" ] || { echo "launch.sh: $bin/$p is missing (build first)" >&2; exit 2; }
 done
 
-# A port nothing on this host uses (listening or connected), picked below the ephemeral range
-# so no outgoing connection takes it before the MOOSDB binds it. Plain bash and ss: a
-# python3 start-up alone costs about 0.5 s here, half the launch-to-first-decision budget.
-free_port() {
-  local lo=32768 p
-  read -r lo _ < /proc/sys/net/ipv4/ip_local_port_range 2>/dev/null || lo=32768
-  ((lo > 20000)) || lo=60000
-  if command -v ss > /dev/null; then
-    for _ in $(seq 50); do
-      p=$((10000 + RANDOM % (lo - 10000)))
-      [ -z "$(ss -Htan "( sport = :$p )" 2>/dev/null)" ] && { echo "$p"; return; }
-    done
-  fi
-  python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])' 2>/dev/null
-}
 [ -n "$max_time" ] || max_time=$(awk -v w="$warp" 'BEGIN { printf "%d", 1200 + 30 * w }')
 [ -n "$port" ] || port=$(free_port) || { echo "launch.sh: no free port" >&2; exit 2; }
 
@@ -129,11 +117,7 @@ case $finish_rc in
 esac
 stop_mission
 
-grade=none
-if [ -f results.txt ]; then
-  grade=$(grep -oE 'grade=[a-z]+' results.txt | tail -1 | cut -d= -f2)
-  [ -n "$grade" ] || grade=none
-fi
+grade=$(grade_of results.txt)
 echo "dir=$dir port=$port community=$community grade=$grade finish=$finish"
 case $grade in
   pass) exit 0 ;;

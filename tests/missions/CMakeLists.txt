@@ -58,3 +58,11 @@ foreach(case echo kilo_hang kilo_crash)
   moos_add_test(mission_${case} COMMAND test_spawn_standby_missions --run_test=${case}
                 --color_output=no --log_level=warning NEEDS_SHARED TIMEOUT 120 LABELS mission)
 endforeach()
+
+# Our fleet mission (missions/m1_fleet): a shoreside and two vehicles linked by pShare and the
+# uField brokers.
+moos_test_executable(test_fleet_mission SOURCES test_fleet_mission.cpp LIBS mission_harness)
+add_dependencies(test_fleet_mission alpha nsplug pShare pShareHub pHostInfo uFldNodeBroker
+                 uFldShoreBroker uTimerScript)
+moos_add_test(mission_fleet COMMAND test_fleet_mission --color_output=no --log_level=warning
+              TIMEOUT 300 LABELS mission)
