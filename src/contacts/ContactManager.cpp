@@ -39,7 +39,21 @@ bool ContactManager::applyAlert(const std::string& line, const std::string& sour
     it->source = source;
   }
   ++it->requests;
-  return applyAlertLine(*it, *parsed, error);
+  const bool ok = applyAlertLine(*it, *parsed, error);
+  fillDefaultRanges(*it);
+  return ok;
+}
+
+void ContactManager::setDefaultRanges(double alert_range, double cpa_range) {
+  m_default_alert_range = alert_range;
+  m_default_cpa_range = cpa_range;
+  for (ContactAlert& a : m_alerts) fillDefaultRanges(a);
+}
+
+void ContactManager::fillDefaultRanges(ContactAlert& alert) const {
+  if (alert.alert_range < 0 && m_default_alert_range >= 0)
+    alert.alert_range = m_default_alert_range;
+  if (alert.cpa_range < 0 && m_default_cpa_range >= 0) alert.cpa_range = m_default_cpa_range;
 }
 
 bool ContactManager::addAlertConfig(const std::string& line, std::string& error) {

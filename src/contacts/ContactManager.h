@@ -49,6 +49,9 @@ class ContactManager {
   // Mission-file lines lose their white space, as the original's (its Berta log posts
   // "name=ben#contact=ben" for val="name=$[VNAME] # contact=$[VNAME]").
   bool addAlertConfig(const std::string& line, std::string& error);
+  // Ranges for alerts that give none (pBasicContactMgr's default_alert_range and
+  // default_cpa_range; < 0: none), for the alerts so far and those to come.
+  void setDefaultRanges(double alert_range, double cpa_range);
   // BCM_ALERT_REQUEST mail from `source`; false with `error` for a run warning.
   bool handleAlertRequest(const std::string& request, const std::string& source,
                           std::string& error);
@@ -106,8 +109,12 @@ class ContactManager {
   MotionState m_os;
   bool m_helm_heard = false;
 
+  void fillDefaultRanges(ContactAlert& alert) const;
+
   std::vector<ContactAlert> m_alerts;
   unsigned int m_alert_requests = 0;
+  double m_default_alert_range = -1;
+  double m_default_cpa_range = -1;
   std::map<std::string, ManagedContact> m_contacts;
   std::vector<std::string> m_new_contacts;  // arrived since the last iteration
   std::deque<std::string> m_retired;

@@ -12,3 +12,9 @@ endforeach()
 add_dependencies(test_bhv_avoid_collision BHV_AvoidCollision BHV_ConstantHeading BHV_ConstantSpeed)
 add_dependencies(test_bhv_avd_colregs BHV_AvdColregs BHV_AvdColregsV17 BHV_AvdColregsV19
                  BHV_AvdColregsV22 BHV_ConstantHeading BHV_ConstantSpeed)
+
+# The apps through InProcessComms.
+moos_unit_test(test_pcontactmgr_app SOURCES test_pcontactmgr_app.cpp
+               LIBS pcontactmgr_app moos_test_support LABELS unit contacts)
+moos_unit_test(test_ufldcollisiondetect_app SOURCES test_ufldcollisiondetect_app.cpp
+               LIBS ufldcollisiondetect_app moos_test_support LABELS unit contacts)

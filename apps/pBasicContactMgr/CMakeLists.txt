@@ -1,0 +1,2 @@
+add_executable(pBasicContactMgr main.cpp)
+target_link_libraries(pBasicContactMgr PRIVATE pcontactmgr_app project_warnings)
