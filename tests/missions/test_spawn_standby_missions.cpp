@@ -268,15 +268,17 @@ std::string referenceLog(const std::string& name) {
   return "";
 }
 
+const char* const kKiloWarp = "10";
+
 const std::set<std::string> kKiloVars = {
     "IVPHELM_STATE", "IVPHELM_ALLSTOP", "IVPHELM_LIFE_EVENT", "DEPLOY",         "MODE", "NAV_X",
     "NAV_Y",         "BHV_ERROR",       "PROC_WATCH_EVENT",   "DESIRED_HEADING"};
 
-// Kilo at warp 20: deployed, the primary fails when test_failure's 120 s run out, the
-// standby takes over and brings the vehicle home (its endflag DEPLOY=false). `crash` makes
+// Kilo at warp 10, as the reference runs: deployed, the primary fails when test_failure's 120 s run
+// out, the standby takes over and brings the vehicle home (its endflag DEPLOY=false). `crash` makes
 // the edit the reference run made (failure_type = crash).
 std::vector<Post> runKilo(bool crash) {
-  FixtureRun run("s11_kilo", "20");
+  FixtureRun run("s11_kilo", kKiloWarp);
   if (crash) {
     const std::string bhv = run.dir.path + "/kilo.bhv";
     std::string text = slurp(bhv);
@@ -345,17 +347,19 @@ void checkTakeover(const std::vector<Post>& log, const std::string& reference,
 
 }  // namespace
 
-// Hung: test_failure sleeps 3 s of wall clock (60 mission seconds at warp 20) when it
-// completes. On waking the primary reads the standby's DRIVE+, posts its all-stop
-// (IVPHELM_ALLSTOP = DisabledByStandbyHelm, zero DESIRED_*) and DISABLED, and falls silent,
-// as in the reference run (whose original hang lasted 12.3 s of wall clock, 130 s there).
+// Hung: test_failure sleeps 3 s of wall clock (30 mission seconds at warp 10, the guide's
+// Figure 74 shows 29) when it completes. On waking the primary reads the standby's DRIVE+, posts
+// its all-stop (IVPHELM_ALLSTOP = DisabledByStandbyHelm, zero DESIRED_*) and DISABLED, and falls
+// silent, as in the reference run (whose original hang lasted 12.3 s of wall clock, 130 s there).
 BOOST_AUTO_TEST_CASE(kilo_hang) {
   const auto log = runKilo(false);
   checkTakeover(log, "s11_kilo_hang", 2.27);
   const Takeover ours = takeover(log);
   BOOST_REQUIRE_GT(ours.disabled, 0);
   const double hung = ours.disabled - ours.last_beat;
-  BOOST_CHECK_MESSAGE(hung > 55 && hung < 75, "hung for " << hung << " mission seconds");
+  const double warped = 3 * std::stod(kKiloWarp);
+  BOOST_CHECK_MESSAGE(hung > warped - 2 && hung < warped + 8,
+                      "hung for " << hung << " mission seconds");
   BOOST_CHECK(!ours.primary_after_disabled);
   bool conceded = false, died = false;
   for (const Post& p : log) {
