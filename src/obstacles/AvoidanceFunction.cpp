@@ -95,7 +95,8 @@ bool sameRuns(const std::vector<Run>& x, const std::vector<Run>& y, double tol) 
 
 double avoidanceUtility(const AvoidanceModel& m, double course, double speed) {
   const double range = m.obstacle.dist_to_poly(m.os_x, m.os_y);
-  return ramp(m, cpaAlong(m, castRay(m, course), range, std::max(0.0, speed) * m.allowable_ttc));
+  const double length = std::max({0.0, speed, m.os_speed}) * m.allowable_ttc;
+  return ramp(m, cpaAlong(m, castRay(m, course), range, length));
 }
 
 AvoidanceBuild buildAvoidanceFunction(const IvPDomain& domain, const AvoidanceModel& m,
@@ -113,14 +114,15 @@ AvoidanceBuild buildAvoidanceFunction(const IvPDomain& domain, const AvoidanceMo
   const int nc = static_cast<int>(domain.getVarPoints(ci));
   const int ns = static_cast<int>(domain.getVarPoints(si));
   const double range = m.obstacle.dist_to_poly(m.os_x, m.os_y);
-  const double reach = std::max(0.0, domain.getVal(si, ns - 1)) * m.allowable_ttc;
+  const double reach = std::max({0.0, domain.getVal(si, ns - 1), m.os_speed}) * m.allowable_ttc;
   if (range - reach >= m.max_util_cpa || range <= 0) {
     out.flat = true;  // out of reach at any speed, or already inside: all candidates alike
     return out;
   }
 
   std::vector<double> lengths(ns);
-  for (int s = 0; s < ns; ++s) lengths[s] = std::max(0.0, domain.getVal(si, s)) * m.allowable_ttc;
+  for (int s = 0; s < ns; ++s)
+    lengths[s] = std::max({0.0, domain.getVal(si, s), m.os_speed}) * m.allowable_ttc;
   std::vector<std::vector<Run>> runs(nc);
   std::vector<double> u(ns);
   double lo_u = 100, hi_u = 0;

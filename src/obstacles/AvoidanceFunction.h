@@ -3,7 +3,9 @@
 // stretch it would sail within allowable_ttc seconds (speed x allowable_ttc metres). A CPA
 // at or under min_util_cpa rates 0 (the inner buffer counts as the obstacle), at or over
 // max_util_cpa 100, linearly in between. A candidate that would only come close after the
-// allowable time is not penalized; slowing down is always safe from a fixed obstacle.
+// allowable time is not penalized. Candidates slower than ownship is now are rated at
+// ownship's speed: slowing down does not clear an obstacle ahead, turning does (the original
+// holds its speed and turns, its Bo-Alpha log shows).
 //
 // The function is built piece by piece from exact values, not sampled by the Reflector:
 // per course the CPA of the ray is found from the obstacle's vertices (the distance from a
@@ -26,6 +28,7 @@ struct AvoidanceModel {
   double min_util_cpa = 8;
   double max_util_cpa = 16;
   double allowable_ttc = 20;  // seconds
+  double os_speed = 0;        // ownship's speed now (m/s)
 };
 
 // The exact utility (0..100) of holding `course` (degrees) at `speed` (m/s).

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "XYPolygon.h"
 
@@ -17,6 +18,13 @@ struct PolygonStyle {
   double vertex_size = -1;  // negative: not posted
   double edge_size = -1;
   double fill_transparency = -1;
+
+  // The field names after the label, in posting order.
+  static const std::vector<std::string>& fields();
+  // Sets one field by name; false for an unknown name or a size that is not a number.
+  bool set(const std::string& field, const std::string& value);
+  // The field's posted text, "" when unset.
+  std::string text(const std::string& field) const;
 };
 
 std::string polygonViewSpec(const XYPolygon& poly, const std::string& label,

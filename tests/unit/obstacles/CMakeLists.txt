@@ -3,3 +3,8 @@ foreach(t obstacle_file obstacle_generator obstacle_geometry point_cluster obsta
           obstacle_simulator obstacle_encounters avoidance_function)
   moos_unit_test(test_${t} SOURCES test_${t}.cpp LIBS obstacles LABELS unit obstacles)
 endforeach()
+# The AvoidObstacle behavior, as a class and through the helm with this build's plugins.
+moos_unit_test(test_avoid_obstacle_behavior SOURCES test_avoid_obstacle_behavior.cpp
+               LIBS avoid_obstacle_bhv helm_test_support LABELS unit obstacles
+               ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}")
+add_dependencies(test_avoid_obstacle_behavior behaviors)

@@ -1,7 +1,9 @@
-// Buffer polygons (the AvoidObstacle behavior's drawings), polygon distance, octagons.
+// Buffer polygons (the AvoidObstacle behavior's drawings), polygon distance, octagons, and
+// the VIEW_POLYGON text they are drawn with.
 #include <boost/test/unit_test.hpp>
 
 #include "ObstacleGeometry.h"
+#include "PolygonView.h"
 #include "XYFormatUtils.h"
 
 namespace tt = boost::test_tools;
@@ -50,4 +52,17 @@ BOOST_AUTO_TEST_CASE(octagon_has_the_original_files_shape) {
     BOOST_TEST(o.get_vx(i) == expect[i][0]);
     BOOST_TEST(o.get_vy(i) == expect[i][1]);
   }
+}
+
+BOOST_AUTO_TEST_CASE(view_spec_in_the_originals_field_order) {
+  PolygonStyle s;
+  BOOST_TEST(s.set("fill_color", "gray60"));
+  BOOST_TEST(s.set("vertex_size", "0"));
+  BOOST_TEST(s.set("label_color", "white"));
+  BOOST_TEST(!s.set("vertex_size", "big"));
+  BOOST_TEST(!s.set("wibble", "1"));
+  const XYPolygon p = string_to_poly("pts={0,0:3,0:0,3}");
+  BOOST_TEST(polygonViewSpec(p, "ob", s) ==
+             "pts={0,0:3,0:0,3},label=ob,label_color=white,fill_color=gray60,vertex_size=0");
+  BOOST_TEST(erasedPolygonSpec("ob") == "pts={0,0:9,0:0,9},active=false,label=ob");
 }
