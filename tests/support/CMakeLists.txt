@@ -1,7 +1,8 @@
 # Shared helpers for integration tests and benchmarks: child processes, a MOOSDB on a free
-# port, a blocking wire-level client, and out-of-tree CMake builds in a scratch folder.
+# port, a blocking wire-level client, network namespaces, and out-of-tree CMake builds in a
+# scratch folder.
 add_library(moos_test_support STATIC TestProcess.cpp MOOSDBProcess.cpp WireTestClient.cpp
-                                     OutOfTreeBuild.cpp)
+                                     NetNamespace.cpp OutOfTreeBuild.cpp)
 target_include_directories(moos_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(moos_test_support PUBLIC moos_wire moos_util PRIVATE project_warnings)
 # The original MOOSDB's recorded behaviour served to one client (wire vectors).

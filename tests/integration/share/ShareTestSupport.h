@@ -1,14 +1,12 @@
-// What pShare's integration tests and benchmark need around the programs: network namespaces
-// (one with a multicast route on lo, or two joined by a veth pair: "different hosts"),
-// MOOS communities (a MOOSDB, a pShare and a wire client, all inside a namespace if given),
-// a pShareHub, and free ports.
+// What pShare's integration tests and benchmark need around the programs (network namespaces
+// are tests/support/NetNamespace.h): MOOS communities (a MOOSDB, a pShare and a wire client, all
+// inside a namespace if given), a pShareHub, and free ports.
 //
 //   NetNamespace ns("udpm");                    // moosivp-udpm-<pid>, lo up, 224/4 on lo
 //   ShareCommunity a("alpha", "Output = X->localhost:9201\n", &ns);
 //   a.client().notify("X", 1.0);
 //
-// Namespaces need root; NetNamespace::unavailable() says why not (empty when they work).
-// Every namespace, link and process is removed by its destructor.
+// Every process is stopped by its destructor.
 #pragma once
 
 #include <memory>
@@ -17,50 +15,11 @@
 #include <vector>
 
 #include "MOOSDBProcess.h"
+#include "NetNamespace.h"
 #include "TestProcess.h"
 #include "WireTestClient.h"
 
 namespace moos::test {
-
-class NetNamespace {
- public:
-  // Creates moosivp-<tag>-<pid> with lo up and multicast on. With `multicast_on_lo` the
-  // namespace routes 224.0.0.0/4 to lo (one host); without, link() adds the route on eth0.
-  // Throws std::runtime_error if an `ip` command fails.
-  explicit NetNamespace(const std::string& tag, bool multicast_on_lo = true);
-  ~NetNamespace();
-  NetNamespace(const NetNamespace&) = delete;
-  NetNamespace& operator=(const NetNamespace&) = delete;
-
-  const std::string& name() const { return name_; }
-
-  // Joins a and b with a veth pair, each end named eth0 with its /24 address (the addresses
-  // exist only inside the namespaces), multicast routed over it.
-  static void link(NetNamespace& a, const std::string& ip_a, NetNamespace& b,
-                   const std::string& ip_b);
-
-  // Why namespaces cannot be made here ("" when they can).
-  static std::string unavailable();
-
-  // Moves the calling thread into the namespace until destroyed: sockets opened and
-  // processes started meanwhile belong to it.
-  class Inside {
-   public:
-    explicit Inside(const NetNamespace* ns);  // nullptr: stays where it is
-    ~Inside();
-    Inside(const Inside&) = delete;
-    Inside& operator=(const Inside&) = delete;
-
-   private:
-    int home_ = -1;
-  };
-
- private:
-  std::string name_;
-};
-
-// Runs a shell command; throws with its output if it fails.
-void runCommand(const std::string& command);
 
 // A UDP port nobody on this host (or namespace) is bound to right now.
 int freeUdpPort();
