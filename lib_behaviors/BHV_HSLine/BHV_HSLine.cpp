@@ -2,7 +2,7 @@
 // distance it covers in time_on_leg seconds at its speed, so an operator sees where the
 // vehicle is going and how fast. The guide only names it (the HSLINE variable that Bravo's
 // and Kilo's viewer actions set on and off, and that the guide's Alpha log initializes);
-// docs/BHV_HSLine.md says what was inferred. It never produces an IvP function.
+// docs/hsline.md says what was inferred. It never produces an IvP function.
 #include <cmath>
 #include <optional>
 #include <string>

@@ -2,7 +2,7 @@
 // turn_rad beyond each end (a keyhole turn) to come back onto the line, with flags at a
 // point part way along each leg (mid_pct, mid_flag) and at each leg's end (leg_flag). The
 // guide only names the behavior (the FixedTurn chapter runs inside a LegRun's pause, set
-// off by such a mid-leg flag); docs/BHV_LegRun.md says what was inferred. An idle spell
+// off by such a mid-leg flag); docs/legrun.md says what was inferred. An idle spell
 // (the pause) keeps its place: running again, it carries on where it was.
 #include <cmath>
 #include <optional>

@@ -1,7 +1,7 @@
 // A speed ceiling. The guide only names BHV_MaxSpeed; it is built as the speed counterpart
 // of BHV_MaxDepth (ch. 32): every speed up to max_speed is fine, faster ones lose utility
 // over `tolerance` m/s, and speed_slack_var reports how far below the ceiling the vehicle
-// is. docs/BHV_MaxSpeed.md says what was inferred.
+// is. docs/maxspeed.md says what was inferred.
 #include <string>
 
 #include "BuildUtils.h"
@@ -26,7 +26,7 @@ class BHV_MaxSpeed : public IvPBehavior {
       setParamError("expected a non-negative speed in m/s");
       return false;
     }
-    if (param == "tolerance") {
+    if (param == "tolerance" || param == "basewidth") {  // as BHV_MaxDepth's two names
       if (setNonNegDoubleOnString(m_tolerance, value)) return true;
       setParamError("expected a non-negative width in m/s");
       return false;

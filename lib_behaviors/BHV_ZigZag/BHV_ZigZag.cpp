@@ -2,7 +2,7 @@
 // heading, alternating starboard and port, each leg ending once the heading is within
 // hdg_thresh of it; a zig is one leg, a zag two. The guide only names the behavior: its
 // parameters, flags and macros are those of the BHV_ZigZag block, flag list and macro list
-// that ch. 44 carries over (docs/BHV_ZigZag.md says what was inferred from them).
+// that ch. 44 carries over (docs/zigzag.md says what was inferred from them).
 #include <cmath>
 #include <optional>
 #include <string>
