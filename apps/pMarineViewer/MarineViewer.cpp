@@ -21,6 +21,7 @@ namespace {
 constexpr size_t kMaxInbox = 1000;
 // A page with this many bytes still unwritten is sent nothing new until it drains.
 constexpr size_t kMaxQueuedBytes = 4u << 20;
+constexpr int kDefaultHttpPort = 9080;
 
 std::string jsonStr(const std::string& s) {
   std::string out;
@@ -306,22 +307,33 @@ bool MarineViewer::OnStartUp() {
   scene_.setTimeWarp(GetMOOSTimeWarp());
   loadImages();
 
-  WebServerOptions opt;
-  opt.bind = http_bind_;
-  opt.port = http_port_;
-  server_ = std::make_unique<WebServer>(opt);
-  server_->onHttp([this](const HttpRequest& r) { return serveHttp(r); });
   auto queue = [this](uint64_t client, PageMessage m) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (inbox_.size() < kMaxInbox) inbox_.emplace_back(client, std::move(m));
   };
-  server_->onOpen([queue](uint64_t c) { queue(c, {{"t", "open"}}); });
-  server_->onClose([queue](uint64_t c) { queue(c, {{"t", "close"}}); });
-  server_->onMessage([queue](uint64_t c, const std::string& text) {
-    if (auto m = parsePageMessage(text)) queue(c, std::move(*m));
-  });
+  auto makeServer = [&](int port) {
+    WebServerOptions opt;
+    opt.bind = http_bind_;
+    opt.port = port;
+    server_ = std::make_unique<WebServer>(opt);
+    server_->onHttp([this](const HttpRequest& r) { return serveHttp(r); });
+    server_->onOpen([queue](uint64_t c) { queue(c, {{"t", "open"}}); });
+    server_->onClose([queue](uint64_t c) { queue(c, {{"t", "close"}}); });
+    server_->onMessage([queue](uint64_t c, const std::string& text) {
+      if (auto m = parsePageMessage(text)) queue(c, std::move(*m));
+    });
+  };
+  makeServer(http_port_);
   std::string why;
-  if (!server_->start(&why)) {
+  bool serving = server_->start(&why);
+  if (!serving && http_port_ == kDefaultHttpPort) {
+    // A second viewer on the machine (or a mission test beside a running one) still gets a
+    // page: the kernel picks a free port, printed below and in the appcast.
+    reportRunWarning(why + "; serving on a free port instead");
+    makeServer(0);
+    serving = server_->start(&why);
+  }
+  if (!serving) {
     reportRunWarning(why);
     server_.reset();
   } else {
