@@ -94,3 +94,10 @@ foreach(case berta_as_shipped berta_linked)
   moos_add_test(mission_${case} COMMAND test_berta_fleet --run_test=${case} --color_output=no
                 --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS mission)
 endforeach()
+
+# The fixture Alpha with our pMarineViewer in it, watched and deployed from headless Chromium.
+moos_test_executable(test_viewer_mission SOURCES test_viewer_mission.cpp
+                     LIBS mission_harness headless_browser)
+add_dependencies(test_viewer_mission alpha pMarineViewer)
+moos_add_test(mission_alpha_with_viewer COMMAND test_viewer_mission --color_output=no
+              --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS "mission;viewer")

@@ -108,8 +108,8 @@ BOOST_AUTO_TEST_CASE(updates_listing_7_2) {
   BOOST_CHECK(configure(f).empty());
 }
 
-// Behaviors this project has not written yet still parse: Alder (SimpleWaypoint), Echo
-// (BearingLine), Kilo (TestFailure).
+// Alder's SimpleWaypoint (the guide's own example, not a plugin here) parses; Echo's
+// BearingLine (Listing 19.1) and Kilo's TestFailure (Listing 20.3) configure cleanly.
 BOOST_AUTO_TEST_CASE(alder_echo_kilo_listings_parse) {
   auto f = parse(guideListing(4959, 5000));
   BOOST_REQUIRE_EQUAL(f.behaviors.size(), 2u);
@@ -119,13 +119,11 @@ BOOST_AUTO_TEST_CASE(alder_echo_kilo_listings_parse) {
   BOOST_REQUIRE_EQUAL(f.behaviors.size(), 1u);
   BOOST_CHECK_EQUAL(f.behaviors[0].type, "BHV_BearingLine");
   BOOST_CHECK_EQUAL(f.behaviors[0].params.size(), 6u);
+  BOOST_CHECK(configure(f).empty());
   f = parse(guideListing(6198, 6211));
   BOOST_REQUIRE_EQUAL(f.behaviors.size(), 1u);
   BOOST_CHECK_EQUAL(f.behaviors[0].params.back().value, "hang,3");
-  // Unknown types make the helm MALCONFIG with the file and line of the block.
-  const auto problems = configure(f);
-  BOOST_REQUIRE_EQUAL(problems.size(), 1u);
-  BOOST_CHECK(problems[0].find("unknown behavior type: BHV_TestFailure") != std::string::npos);
+  BOOST_CHECK(configure(f).empty());
 }
 
 // StationKeep: the chapter's example block (Listing 35.15, every parameter with its
