@@ -48,16 +48,6 @@ add_dependencies(test_app_missions alpha uTimerScript pEchoVar pDeadManPost)
 moos_add_test(mission_alpha_deadman COMMAND test_app_missions --run_test=alpha_deadman
               --color_output=no --log_level=warning TIMEOUT 300 LABELS mission)
 
-# The fixture missions run as the original's reference runs were (HOW.md) and compared with
-# their logs (alogcompare's library), one CTest test each.
-moos_test_executable(test_reference_runs SOURCES test_reference_runs.cpp
-                     LIBS mission_harness alog_compare)
-add_dependencies(test_reference_runs alpha uSimMarine pMarinePID uTimerScript behaviors)
-foreach(case alpha bravo charlie delta)
-  moos_add_test(mission_reference_${case} COMMAND test_reference_runs --run_test=${case}
-                --color_output=no --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS mission)
-endforeach()
-
 # Behavior spawning and the standby helm (guide ch. 19, 20): Echo, and Kilo with its primary
 # hung and crashed, timed against the original's reference logs; one CTest test each.
 moos_test_executable(test_spawn_standby_missions SOURCES test_spawn_standby_missions.cpp
@@ -69,13 +59,6 @@ foreach(case echo kilo_hang kilo_crash)
                 --color_output=no --log_level=warning NEEDS_SHARED TIMEOUT 120 LABELS mission)
 endforeach()
 
-# The fixture Alpha with our pMarineViewer in it, watched and deployed from headless Chromium.
-moos_test_executable(test_viewer_mission SOURCES test_viewer_mission.cpp
-                     LIBS mission_harness headless_browser)
-add_dependencies(test_viewer_mission alpha pMarineViewer)
-moos_add_test(mission_alpha_with_viewer COMMAND test_viewer_mission --color_output=no
-              --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS "mission;viewer")
-
 # Our fleet mission (missions/m1_fleet): a shoreside and two vehicles linked by pShare and the
 # uField brokers.
 moos_test_executable(test_fleet_mission SOURCES test_fleet_mission.cpp LIBS mission_harness)
@@ -83,17 +66,6 @@ add_dependencies(test_fleet_mission alpha nsplug pShare pShareHub pHostInfo uFld
                  uFldShoreBroker uTimerScript)
 moos_add_test(mission_fleet COMMAND test_fleet_mission --color_output=no --log_level=warning
               TIMEOUT 300 LABELS mission)
-
-# The original's Berta fleet (m2_berta) by its own launch.sh, as shipped and without its
-# white_list, in a network namespace of its own (fixed ports).
-moos_test_executable(test_berta_fleet SOURCES test_berta_fleet.cpp LIBS mission_harness)
-add_dependencies(test_berta_fleet alpha behaviors nsplug pickpos ktm pShare pHostInfo
-                 uFldNodeBroker uFldShoreBroker uFldNodeComms uTimerScript uProcessWatch
-                 pRealm uLoadWatch uMemWatch)
-foreach(case berta_as_shipped berta_linked)
-  moos_add_test(mission_${case} COMMAND test_berta_fleet --run_test=${case} --color_output=no
-                --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS mission)
-endforeach()
 
 # The fixture Alpha with our pMarineViewer in it, watched and deployed from headless Chromium.
 moos_test_executable(test_viewer_mission SOURCES test_viewer_mission.cpp
