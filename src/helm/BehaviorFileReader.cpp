@@ -95,6 +95,9 @@ void BehaviorFileReader::handleLine(const std::string& line, const SourceLine& a
     case Block::Mode:
       handleModeLine(line, at);
       return;
+    case Block::Ignored:
+      if (line == "}") m_block = Block::None;
+      return;
   }
 }
 
@@ -119,7 +122,12 @@ void BehaviorFileReader::handleTopLevel(const std::string& line, const SourceLin
     m_block_start = at;
     return;
   }
-  if (line == "{" || line == "}") return problem(at, "'" + line + "' outside of any block");
+  if (line == "{") {
+    m_block = Block::Ignored;
+    m_block_start = at;
+    return;
+  }
+  if (line == "}") return problem(at, "'}' outside of any block");
   problem(at, "unknown entry (expected initialize, Behavior or set): " + line);
 }
 

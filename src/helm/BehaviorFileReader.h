@@ -16,7 +16,9 @@ class BehaviorFileReader {
   void readText(const std::string& text, const std::string& name);
 
  private:
-  enum class Block { None, ExpectBehaviorOpen, Behavior, ExpectModeOpen, Mode };
+  // Ignored: a `{ ... }` block with no `Behavior =` line before it, as a commented-out
+  // header leaves one (m2_berta's `//Behavior = BHV_AvoidCollision`); the original skips it.
+  enum class Block { None, ExpectBehaviorOpen, Behavior, ExpectModeOpen, Mode, Ignored };
   void handleLine(const std::string& line, const SourceLine& at);
   void handleTopLevel(const std::string& line, const SourceLine& at);
   void handleInitialize(std::string rest, bool deferred, const SourceLine& at);

@@ -36,6 +36,20 @@ BOOST_AUTO_TEST_CASE(guide_grammar_forms) {
   BOOST_CHECK_EQUAL(paramValue(f.behaviors[0], "label"), "\"http://x\"");
 }
 
+// A block whose `Behavior =` line is commented out, as the original's m2_berta ships one
+// (`//Behavior = BHV_AvoidCollision`), is skipped with its parameters, as the original does.
+BOOST_AUTO_TEST_CASE(a_block_without_its_behavior_line_is_skipped) {
+  const auto f = readText(
+      "Behavior = BHV_A\n{\n  name = a\n}\n"
+      "//Behavior = BHV_AvoidCollision\n{\n  name = ac_\n  activeflag = X = 1\n}\n"
+      "Behavior = BHV_B\n{\n  name = b\n}\n");
+  BOOST_CHECK(f.ok());
+  BOOST_REQUIRE_EQUAL(f.behaviors.size(), 2u);
+  BOOST_CHECK_EQUAL(f.behaviors[1].type, "BHV_B");
+  // Never closed, it is still a problem.
+  BOOST_CHECK_EQUAL(readText("{\n  name = ac_\n").problems.size(), 1u);
+}
+
 BOOST_AUTO_TEST_CASE(problems_carry_file_and_line) {
   auto f = readText("Behavior = BHV_A\n{\n  name = a\n  this is not a pair\n}\n");
   BOOST_REQUIRE_EQUAL(f.problems.size(), 1u);
