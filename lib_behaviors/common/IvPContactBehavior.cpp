@@ -169,6 +169,11 @@ bool IvPContactBehavior::parseGrade(const std::string& text, PriorityGrade& grad
 
 void IvPContactBehavior::postAlertRequest(double alert_range, double cpa_range) {
   if (getTemplating() == "disallowed" || getUpdateVar().empty()) return;
+  // Only the template itself asks (guide 38.4); an instance spawned from it, named after
+  // its contact (avdcol_ + ben), would otherwise register an alert of its own.
+  if (!m_contact.empty() && m_descriptor.size() > m_contact.size() &&
+      strEnds(m_descriptor, m_contact))
+    return;
   std::string request = "id=" + m_descriptor + ", on_flag=" + getUpdateVar() +
                         "=name=$[VNAME] # contact=$[VNAME],alert_range=" + num(alert_range, 2) +
                         ", cpa_range=" + num(cpa_range, 2);

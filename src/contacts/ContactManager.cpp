@@ -199,7 +199,9 @@ void ContactManager::updateContact(ManagedContact& c, double now) {
   const MotionState ext = extrapolate(reported, c.age, m_settings.decay);
   c.range = rangeBetween(m_os, reported);
   c.range_ext = rangeBetween(m_os, ext);
-  c.cpa = CPAEngine(m_os, ext).cpaOnPresentLeg(-1);
+  // Alerts are judged on the reported position, as the original's ALERT_VERBOSE shows
+  // (range_actual): a behavior spawned by the alert starts from that same report.
+  c.cpa = CPAEngine(m_os, reported).cpaOnPresentLeg(-1);
   c.roc = -rangeRate(m_os, ext);
 }
 
@@ -226,8 +228,8 @@ void ContactManager::judgeAlerts(double now, Postings& out, std::vector<std::str
       // In alert while within the alert range, or within the CPA range on a leg that brings
       // it within the alert range (guide 49.3.1); out of it as soon as neither holds.
       const bool in_alert =
-          alertApplies(alert, c) && (c.range_ext <= alert.alert_range ||
-                                     (c.range_ext <= cpa_range && c.cpa <= alert.alert_range));
+          alertApplies(alert, c) &&
+          (c.range <= alert.alert_range || (c.range <= cpa_range && c.cpa <= alert.alert_range));
       if (in_alert == alerted) continue;
       alerted = in_alert;
       if (in_alert) {

@@ -86,6 +86,8 @@ BOOST_AUTO_TEST_CASE(spawned_by_an_alert_then_completes_beyond_completed_dist) {
   HelmIterationResult r = s.step();
   BOOST_CHECK(lastPost(r, "IVPHELM_LIFE_EVENT", "event=spawn").find("btype=BHV_AvoidCollision") !=
               std::string::npos);
+  // Only the template asks the contact manager for alerts; the spawned instance does not.
+  BOOST_CHECK(postsOf(r, "BCM_ALERT_REQUEST").empty());
   r = s.step();
   BOOST_CHECK_GT(pwtOf(r, "ben") + pwtOf(r, "avdcol_ben"), 0);
   // The contact passes and opens beyond 85 m: the behavior completes, posts its endflag with

@@ -84,6 +84,12 @@ BOOST_AUTO_TEST_CASE(a_contact_outside_the_cpa_range_or_passing_wide_is_not_aler
   // 84 m away but heading away: its CPA is its range.
   m.handleNodeReport(report("ben", 0, 84, 0, 2, 11), 11);
   BOOST_CHECK(!has(m.iterate(11), "CONTACT_INFO"));
+  // Alerts are judged on the reported position: 10 s after a report 90 m out the contact
+  // may have closed to 70 m, but without a report saying so there is no alert.
+  m.handleNodeReport(report("ben", 0, 90, 180, 2, 11.5), 11.5);
+  m.iterate(11.5);
+  BOOST_CHECK(!has(m.iterate(21.5), "CONTACT_INFO"));
+  BOOST_CHECK_CLOSE(m.contacts().at("ben").range_ext, 70, 1e-6);
   // Inside the alert range itself, whatever its heading.
   m.handleNodeReport(report("ben", 0, 79, 0, 2, 12), 12);
   BOOST_CHECK_EQUAL(values(m.iterate(12), "CONTACT_INFO").size(), 2u);
