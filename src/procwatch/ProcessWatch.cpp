@@ -25,19 +25,21 @@ std::string WatchedProc::reasons() const {
   return r;
 }
 
+// As the original 24.8 posts them (its fixture logs: "Noted to be present: [uPokeDB]",
+// "Process [pHelmIvP] is missing.", "Resurrected: [pHelmIvP]"); the guide's older
+// "has died!!!!" is not what it writes.
 std::string WatchEvent::text() const {
-  const std::string p = "Process [" + proc + "] ";
   switch (kind) {
     case Kind::Present:
-      return p + "is noted to be present.";
+      return "Noted to be present: [" + proc + "]";
     case Kind::Died:
-      return p + "has died!!!!";
+      return "Process [" + proc + "] is missing.";
     case Kind::Resurrected:
-      return p + "is resurrected!!!";
+      return "Resurrected: [" + proc + "]";
     case Kind::Excused:
-      return p + "is gone but excused.";
+      return "Process [" + proc + "] is gone but excused.";
   }
-  return p;
+  return proc;
 }
 
 // A named (not prefix) `watch` is on the list from the start, so it is missing until seen.

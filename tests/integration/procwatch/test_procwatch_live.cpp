@@ -103,9 +103,9 @@ BOOST_AUTO_TEST_CASE(current_drifts_the_vehicle_and_a_killed_app_is_reported_awo
   BOOST_TEST(std::abs(obs.numbers["NAV_Y"]) < 0.5);
 
   BOOST_REQUIRE(obs.waitFor(
-      [&] { return obs.sawEvent("Process [uSimCurrent] is noted to be present."); }, 20));
+      [&] { return obs.sawEvent("Noted to be present: [uSimCurrent]"); }, 20));
   BOOST_REQUIRE(obs.waitForValue("PROC_WATCH_SUMMARY", "All Present", 20));
-  BOOST_TEST(obs.sawEvent("Process [uSimMarineV22] is noted to be present."));
+  BOOST_TEST(obs.sawEvent("Noted to be present: [uSimMarineV22]"));
 
   // The appcast shows the CPU load the simulator reports in its USIMMARINEV22_STATUS.
   const std::regex sim_row(R"(uSimMarineV22\s+DB\s+OK\s+[0-9.]+\s+[0-9.]+)");
@@ -118,11 +118,11 @@ BOOST_AUTO_TEST_CASE(current_drifts_the_vehicle_and_a_killed_app_is_reported_awo
   current->stop(SIGKILL);
   BOOST_TEST(obs.waitForValue("PROC_WATCH_SUMMARY", "AWOL: uSimCurrent", 20),
              obs.latest["PROC_WATCH_SUMMARY"]);
-  BOOST_TEST(obs.sawEvent("Process [uSimCurrent] has died!!!!"));
+  BOOST_TEST(obs.sawEvent("Process [uSimCurrent] is missing."));
 
   current = std::make_unique<TestProcess>("uSimCurrent", std::vector<std::string>{mission.path});
   BOOST_TEST(obs.waitForValue("PROC_WATCH_SUMMARY", "All Present", 20),
              obs.latest["PROC_WATCH_SUMMARY"]);
-  BOOST_TEST(obs.sawEvent("Process [uSimCurrent] is resurrected!!!"));
-  BOOST_TEST(!obs.sawEvent("Process [uXMS_test] is noted to be present."));  // nowatch
+  BOOST_TEST(obs.sawEvent("Resurrected: [uSimCurrent]"));
+  BOOST_TEST(!obs.sawEvent("Noted to be present: [uXMS_test]"));  // nowatch
 }

@@ -46,19 +46,19 @@ BOOST_AUTO_TEST_CASE(presence_death_and_resurrection_in_the_documented_texts) {
   BOOST_TEST(!w.clientsSeen());
   auto ev = w.updateClients("pHelmIvP,uSimMarine,uProcessWatch,uXMS_845,pMarinePID,");
   BOOST_TEST(
-      texts(ev) == (std::vector<std::string>{"Process [pHelmIvP] is noted to be present.",
-                                             "Process [uSimMarine] is noted to be present.",
-                                             "Process [pMarinePID] is noted to be present."}),
+      texts(ev) == (std::vector<std::string>{"Noted to be present: [pHelmIvP]",
+                                             "Noted to be present: [uSimMarine]",
+                                             "Noted to be present: [pMarinePID]"}),
       boost::test_tools::per_element());
   BOOST_TEST(w.summary() == "All Present");
   BOOST_TEST(w.updateClients("pHelmIvP,uSimMarine,pMarinePID").empty());  // no change
   ev = w.updateClients("pHelmIvP");
-  BOOST_TEST(texts(ev) == (std::vector<std::string>{"Process [uSimMarine] has died!!!!",
-                                                    "Process [pMarinePID] has died!!!!"}),
+  BOOST_TEST(texts(ev) == (std::vector<std::string>{"Process [uSimMarine] is missing.",
+                                                    "Process [pMarinePID] is missing."}),
              boost::test_tools::per_element());
   BOOST_TEST(w.summary() == "AWOL: uSimMarine,pMarinePID");
   ev = w.updateClients("pHelmIvP,pMarinePID");
-  BOOST_TEST(texts(ev) == std::vector<std::string>{"Process [pMarinePID] is resurrected!!!"},
+  BOOST_TEST(texts(ev) == std::vector<std::string>{"Resurrected: [pMarinePID]"},
              boost::test_tools::per_element());
   w.updateClients("pHelmIvP");
   w.updateClients("pHelmIvP,pMarinePID,uSimMarine");

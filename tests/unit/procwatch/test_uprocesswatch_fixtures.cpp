@@ -65,6 +65,6 @@ BOOST_AUTO_TEST_CASE(delta_mission_block_is_accepted_and_watches_the_antler_list
   app.Step();
   BOOST_TEST(postedValues(comms, "PROC_WATCH_SUMMARY").back() == "All Present");
   BOOST_TEST(postedValues(comms, "PROC_WATCH_EVENT").back() ==
-             "Process [pNodeReporter] is resurrected!!!");
+             "Resurrected: [pNodeReporter]");
   BOOST_TEST(app.GetAppCast().getRunWarningCount() == 0u, appcastText(app));  // retracted
 }
