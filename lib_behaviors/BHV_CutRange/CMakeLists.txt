@@ -1,0 +1,1 @@
+moos_behavior(BHV_CutRange BHV_CutRange.cpp)

@@ -1,0 +1,1 @@
+moos_behavior(BHV_Shadow BHV_Shadow.cpp)

@@ -1,0 +1,1 @@
+moos_behavior(BHV_Trail BHV_Trail.cpp)
