@@ -1,7 +1,8 @@
 # The viewers' web side (docs/scene-and-rendering.md): a Boost.Beast HTTP + WebSocket server
 # (Beast only inside WebServer.cpp), the page assets compiled in, and the pages' messages.
 set(assets ${CMAKE_CURRENT_SOURCE_DIR}/assets/index.html ${CMAKE_CURRENT_SOURCE_DIR}/assets/viewer.js
-           ${CMAKE_CURRENT_SOURCE_DIR}/assets/viewer.css)
+           ${CMAKE_CURRENT_SOURCE_DIR}/assets/viewer.css ${CMAKE_CURRENT_SOURCE_DIR}/assets/alogview.js
+           ${CMAKE_CURRENT_SOURCE_DIR}/assets/alogview.css)
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/PageAssets.cpp)
 add_custom_command(OUTPUT ${generated}
                    COMMAND ${CMAKE_COMMAND} -DOUT=${generated} "-DASSETS=${assets}" -P

@@ -4,6 +4,8 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
+#include <cmath>
+#include <cstdlib>
 #include <deque>
 #include <mutex>
 #include <thread>
@@ -56,6 +58,15 @@ std::map<std::string, std::string> parseQuery(const std::string& query) {
     start = end + 1;
   }
   return out;
+}
+
+std::optional<double> queryNumber(const HttpRequest& req, const std::string& key) {
+  auto it = req.query.find(key);
+  if (it == req.query.end() || it->second.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double d = std::strtod(it->second.c_str(), &end);
+  if (!end || *end != '\0' || !std::isfinite(d)) return std::nullopt;
+  return d;
 }
 
 class WsSession;

@@ -11,6 +11,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -83,3 +84,5 @@ class WebServer {
 
 // "a=1&b=x%20y" -> {a:1, b:"x y"}.
 std::map<std::string, std::string> parseQuery(const std::string& query);
+// The query parameter `key` as a finite number, if it is one.
+std::optional<double> queryNumber(const HttpRequest& req, const std::string& key);

@@ -7,6 +7,7 @@
   const canvas = document.getElementById("map");
   const ctx = canvas.getContext("2d");
   const items = new Map();  // id -> {l, p, max}
+  let sorted = null;  // items in layer order, made again after a change
   let outlines = {};
   let hello = null;
   let settings = {};
@@ -129,7 +130,6 @@
         if (!p.e) break;
         const s = toScreen(p.p[0], p.p[1]);
         ctx.fillStyle = p.e;
-        ctx.font = "12px sans-serif";
         ctx.fillText(p.t, s[0] + p.dx, s[1] - p.dy);
         break;
       }
@@ -176,7 +176,8 @@
       ctx.drawImage(background.img, a[0], a[1], b[0] - a[0], b[1] - a[1]);
     }
     drawHash(s);
-    const sorted = Array.from(items.values()).sort((a, b) => a.l - b.l);
+    if (!sorted) sorted = Array.from(items.values()).sort((a, b) => a.l - b.l);
+    ctx.font = "12px sans-serif";
     for (const it of sorted) for (const p of it.p) drawPrim(p);
     if (settings.datum_viewable !== false) {
       const d = toScreen(0, 0), w = 2 * (settings.datum_size || 2);
@@ -214,6 +215,7 @@
 
   // ---- messages ----
   function onScene(m) {
+    sorted = null;
     if (m.full) items.clear();
     for (const id in m.set) items.set(id, m.set[id]);
     for (const id of m.del) items.delete(id);
@@ -370,6 +372,9 @@
       }
     }
   }
+  // Messages of other kinds go to the handlers a page's own script registers (pmv.on):
+  // alogview's replay panes, for one.
+  const handlers = {};
   function onMessage(ev) {
     stats.messages++;
     stats.bytes += ev.data.length;
@@ -384,6 +389,7 @@
       log.textContent = m.pokes.join("\n") + "\n" + log.textContent.slice(0, 4000);
       stats.lastPosted = m.pokes;
     }
+    else if (handlers[m.t]) handlers[m.t](m);
   }
   function connect() {
     ws = new WebSocket((location.protocol === "https:" ? "wss://" : "ws://") + location.host + "/ws");
@@ -461,6 +467,9 @@
     report: () => document.getElementById("report").textContent,
     appSelection: () => ({ node: selNode, app: selApp }),
     setContinuous: (on) => { continuous = on; },
+    send: send,
+    on: (type, fn) => { handlers[type] = fn; },
+    redraw: () => { dirty = true; },
   };
   connect();
   requestAnimationFrame(frame);
