@@ -17,6 +17,17 @@ std::string bracketMacros(const std::string& value) {
   return out;
 }
 
+// The original posts "a # b" as "a#b": Echo's val="name=B$[TCOUNT] # bearing_point=..."
+// arrives as name=B0#bearing_point=... in its log. White space around each '#' goes.
+std::string compactHashes(const std::string& value) {
+  std::string out;
+  size_t start = 0;
+  for (size_t hash = value.find('#'); hash != std::string::npos;
+       start = hash + 1, hash = value.find('#', start))
+    out += stripBlankEnds(value.substr(start, hash - start)) + "#";
+  return start == 0 ? value : out + stripBlankEnds(value.substr(start));
+}
+
 bool parseTime(const std::string& text, TimeRange& time, std::string& why) {
   const auto range = TimeRange::parse(text);
   if (!range || range->low < 0) {
@@ -42,7 +53,7 @@ std::optional<ScriptEvent> ScriptEvent::parse(const std::string& text, std::stri
       event.var = value;
     } else if (key == "val") {
       event.quoted = isQuoted(value);
-      event.value = bracketMacros(event.quoted ? stripQuotes(value) : value);
+      event.value = compactHashes(bracketMacros(event.quoted ? stripQuotes(value) : value));
       have_val = true;
     } else if (key == "time") {
       if (!parseTime(value, event.time, why)) return std::nullopt;

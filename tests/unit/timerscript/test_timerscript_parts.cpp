@@ -41,6 +41,14 @@ BOOST_AUTO_TEST_CASE(event_lines_parse_as_the_guide_writes_them) {
   BOOST_REQUIRE(e);
   BOOST_TEST(e->value == "$[ANG],{$[MAG]*0.2}");  // mission files write $(X)
 
+  // White space around '#' goes, as the original posts Echo's bearing points.
+  e = ScriptEvent::parse(
+      "var=BEARING_POINT, val=\"name=B$[TCOUNT] # bearing_point=$[X],$[Y] # line_pct=100\", "
+      "time=0:2",
+      why);
+  BOOST_REQUIRE(e);
+  BOOST_TEST(e->value == "name=B$[TCOUNT]#bearing_point=$[X],$[Y]#line_pct=100");
+
   e = ScriptEvent::parse("quit", why);
   BOOST_REQUIRE(e);
   BOOST_TEST(e->quit);
