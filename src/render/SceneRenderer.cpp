@@ -37,8 +37,9 @@ void color(const SceneColor& c, double alpha) {
 void fillPolygon(const std::vector<double>& xy, const SceneColor& c, double alpha) {
   if (xy.size() < 6) return;
   double x0 = xy[0], x1 = xy[0], y0 = xy[1], y1 = xy[1];
+  // The stencil is all zero here: cleared with the picture, and the cover pass below sets
+  // every pixel it covers back to zero.
   glEnable(GL_STENCIL_TEST);
-  glClear(GL_STENCIL_BUFFER_BIT);
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glStencilFunc(GL_ALWAYS, 0, 1);
   glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);

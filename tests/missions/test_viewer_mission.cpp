@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <boost/test/unit_test.hpp>
+#include <cstdlib>
+#include <fstream>
 #include <regex>
 
 #include "HeadlessBrowser.h"
@@ -63,6 +65,8 @@ BOOST_AUTO_TEST_CASE(alpha_with_the_viewer_watched_and_deployed_from_a_browser) 
   // The survey's waypoints, posted by the helm once it runs, are on the page.
   BOOST_TEST(
       browser.waitUntil("Array.from(pmv.items().keys()).some(k => k.startsWith('seglist:'))", 30));
+  if (const char* dir = std::getenv("VIEWER_SCREENSHOT_DIR"))
+    std::ofstream(std::string(dir) + "/alpha_page.png", std::ios::binary) << browser.screenshot();
   run.op = connectTo(run.port, "viewer_test_operator2");
   const bool complete = run.waitForValue("MISSION", "complete", 200);
   BOOST_TEST(complete);
