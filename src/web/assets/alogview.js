@@ -289,6 +289,7 @@
   // ---- variable histories ----
   pmv.on("vars", (m) => {
     state.vars = m;
+    $("pane-vars").classList.remove("hidden");
     const esc = (s) => String(s).replace(/[&<>]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;" }[c]));
     let h = "<table><tr><th>Time</th><th>Node</th><th>Variable</th><th>Source</th><th>Aux</th><th>Value</th></tr>";
     const row = (r, cls) => "<tr class='" + cls + "'>" + [fmtTime(r[0]), r[1], r[2], r[3], r[4], r[5]].map((c) => "<td>" + esc(c) + "</td>").join("") + "</tr>";
