@@ -73,3 +73,13 @@ moos_test_executable(test_viewer_mission SOURCES test_viewer_mission.cpp
 add_dependencies(test_viewer_mission alpha pMarineViewer)
 moos_add_test(mission_alpha_with_viewer COMMAND test_viewer_mission --color_output=no
               --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS "mission;viewer")
+
+# The contact side's missions (tests/missions/test_contact_missions.cpp): our COLREGS
+# mission (missions/m3_colregs).
+moos_test_executable(test_contact_missions SOURCES test_contact_missions.cpp
+                     LIBS mission_harness contacts)
+add_dependencies(test_contact_missions alpha behaviors pShare pShareHub pHostInfo uFldNodeBroker
+                 uFldShoreBroker uFldNodeComms uTimerScript nsplug pContactMgrV20
+                 uFldCollisionDetect)
+moos_add_test(mission_colregs COMMAND test_contact_missions --run_test=colregs --color_output=no
+              --log_level=warning TIMEOUT 300 LABELS mission)
