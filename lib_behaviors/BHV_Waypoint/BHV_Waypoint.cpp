@@ -96,6 +96,12 @@ bool BHV_Waypoint::setParam(std::string param, std::string value) {
     return true;
   }
   if (param == "wptflag_on_start") return setBooleanOnString(m_wptflag_on_start, value);
+  if (param == "spawnx_flag" || param == "spawnxflag") {
+    auto flag = VarDataPair::parseFlag(value);
+    if (!flag) return false;
+    m_spawnx_flags.push_back(*flag);
+    return true;
+  }
   if (param == "efficiency_measure") {
     const std::string v = tolower(value);
     if (v != "off" && v != "all") {
@@ -154,6 +160,7 @@ IvPFunction* BHV_Waypoint::onRunState() {
   }
   m_osx = osx;
   m_osy = osy;
+  postSpawnxFlags();
   const bool starting = m_first_run;
   if (starting) startRoute(osx, osy);
   if (m_odo_from) m_odo += distPointToPoint(m_odo_from->x(), m_odo_from->y(), osx, osy);
@@ -267,7 +274,18 @@ void BHV_Waypoint::postViewPoints(bool active, const XYPoint& steer) {
   postMessage("VIEW_POINT", track.get_spec(), "trackpt");
 }
 
+void BHV_Waypoint::postSpawnxFlags() {
+  if (m_spawnx_posted || m_spawnx_flags.empty()) return;
+  if (const std::optional<XYPoint> os = ownshipPosition(m_info_buffer)) {
+    m_osx = os->x();
+    m_osy = os->y();
+  }
+  m_spawnx_posted = true;
+  postFlagList(m_spawnx_flags);
+}
+
 void BHV_Waypoint::onIdleState() {
+  postSpawnxFlags();
   // Travel while idle is none of this behavior's doing: neither the odometer nor the leg
   // being measured counts it.
   m_efficiency.abandonLeg();

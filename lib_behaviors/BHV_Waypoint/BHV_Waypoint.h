@@ -57,6 +57,12 @@ class BHV_Waypoint : public IvPBehavior {
   bool m_measure_efficiency = false;  // efficiency_measure = all
   LegEfficiency m_efficiency;
 
+  // spawnx_flag: posted once, when first run or idle, with ownship's position as $[OSX]
+  // $[OSY] (the Bo-Alpha and Berta missions' return point is where the vehicle started).
+  std::vector<VarDataPair> m_spawnx_flags;
+  bool m_spawnx_posted = false;
+  void postSpawnxFlags();
+
   bool m_first_run = true;
   double m_osx = 0;
   double m_osy = 0;

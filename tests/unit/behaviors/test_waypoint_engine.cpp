@@ -321,3 +321,18 @@ BOOST_AUTO_TEST_CASE(waypoint_distance_posts_odometer_and_eta) {
   BOOST_CHECK_CLOSE(std::atof(lastPost(r, "SURVEY_DIST_TO_NEXT").c_str()), std::hypot(20, 0.5),
                     1e-6);
 }
+
+// spawnx_flag (the Bo-Alpha and Berta missions' waypt_return): posted once, at the first
+// iteration, idle or running, with ownship's position as $[OSX],$[OSY], as the original's
+// Bo-Alpha log shows (RETURN_UPDATES = point=-10,-30 from abe's start).
+BOOST_AUTO_TEST_CASE(spawnx_flag_posts_once_with_ownships_position) {
+  PluginHelm h(
+      "Behavior = BHV_Waypoint\n{\n name = waypt_return\n condition = RETURN = true\n"
+      " updates = RETURN_UPDATES\n spawnx_flag = RETURN_UPDATES=point=$[OSX],$[OSY]\n"
+      " point = 0,0\n}\n");
+  BOOST_REQUIRE_MESSAGE(h.problems().empty(), h.problems().front());
+  auto r = h.stepAt(-10, -30);
+  BOOST_CHECK_EQUAL(lastPost(r, "RETURN_UPDATES"), "point=-10,-30");
+  r = h.stepAt(-12, -30);
+  BOOST_CHECK(postsOf(r, "RETURN_UPDATES").empty());
+}

@@ -1,0 +1,1 @@
+moos_behavior(BHV_PModelView BHV_PModelView.cpp)
