@@ -83,3 +83,17 @@ add_dependencies(test_contact_missions alpha behaviors pShare pShareHub pHostInf
                  uFldCollisionDetect)
 moos_add_test(mission_colregs COMMAND test_contact_missions --run_test=colregs --color_output=no
               --log_level=warning TIMEOUT 300 LABELS mission)
+
+# Obstacles: our single-vehicle field (missions/s1_alpha_obstacles) and the original's Bo-Alpha
+# fleet from its own scripts in a network namespace; one CTest test each.
+moos_test_executable(test_obstacle_missions SOURCES test_obstacle_missions.cpp
+                     LIBS mission_harness)
+add_dependencies(test_obstacle_missions alpha behaviors gen_obstacles uFldObstacleSim
+                 pObstacleMgr uFldCollObDetect uSimMarine pMarinePID pShare pHostInfo
+                 uFldShoreBroker uFldNodeBroker uFldNodeComms uFldCollisionDetect
+                 pContactMgrV20 uLoadWatch uProcessWatch pRealm uTimerScript nsplug pickpos
+                 ktm pMarineViewer uXMS)
+moos_add_test(mission_alpha_obstacles COMMAND test_obstacle_missions --run_test=alpha_obstacles
+              --color_output=no --log_level=message TIMEOUT 300 LABELS mission)
+moos_add_test(mission_bo_alpha COMMAND test_obstacle_missions --run_test=bo_alpha
+              --color_output=no --log_level=message NEEDS_SHARED TIMEOUT 420 LABELS mission)
