@@ -23,7 +23,7 @@ enum class HelmScopeRefresh { Paused, Streaming, Unthrottled };
 enum class HelmScopeContent { Normal, Warnings, LifeEvents, Modes, Help };
 
 struct HelmScopeSettings {
-  bool paused = false;
+  bool paused = true;  // the guide: "Default value is true"
   bool display_moos_scope = true;
   bool display_bhv_posts = true;
   bool display_virgins = true;
