@@ -66,6 +66,10 @@ bool BHV_Loiter::setParam(std::string param, std::string value) {
       assignCenter(std::nullopt, v);
     return true;
   }
+  // Not in the guide; the original's m2_berta sets `ipf_type = zaic_spd` (its speed function
+  // then rises steeply from rest to 85% at the first speed step and on to the full utility at
+  // the loiter speed). Ours accepts the names and builds its usual peak (docs/loiter.md).
+  if (param == "ipf_type") return value == "zaic" || value == "zaic_peak" || value == "zaic_spd";
   if (param == "post_suffix") {
     if (strContainsWhite(value)) return false;
     m_post_suffix = (value.empty() || value[0] == '_') ? value : "_" + value;

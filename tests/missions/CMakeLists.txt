@@ -97,3 +97,14 @@ moos_add_test(mission_alpha_obstacles COMMAND test_obstacle_missions --run_test=
               --color_output=no --log_level=message TIMEOUT 300 LABELS mission)
 moos_add_test(mission_bo_alpha COMMAND test_obstacle_missions --run_test=bo_alpha
               --color_output=no --log_level=message NEEDS_SHARED TIMEOUT 420 LABELS mission)
+
+# The original's Berta fleet (m2_berta) by its own launch.sh, as shipped and without its
+# white_list, in a network namespace of its own (fixed ports).
+moos_test_executable(test_berta_fleet SOURCES test_berta_fleet.cpp LIBS mission_harness)
+add_dependencies(test_berta_fleet alpha behaviors nsplug pickpos ktm pShare pHostInfo
+                 uFldNodeBroker uFldShoreBroker uFldNodeComms uTimerScript uProcessWatch
+                 pRealm uLoadWatch uMemWatch)
+foreach(case berta_as_shipped berta_linked)
+  moos_add_test(mission_${case} COMMAND test_berta_fleet --run_test=${case} --color_output=no
+                --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS mission)
+endforeach()
