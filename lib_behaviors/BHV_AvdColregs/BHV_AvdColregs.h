@@ -7,7 +7,7 @@
 //
 // One class behind four plugin names: BHV_AvdColregs, BHV_AvdColregsV17, BHV_AvdColregsV19
 // (giveaway_bow_dist, new in V19 per the guide) and BHV_AvdColregsV22, which also posts the
-// COL22_* summaries the original's V22 makes (docs/bhv-avdcolregs.md).
+// COL22_* summaries the original's V22 makes (docs/avdcolregs.md).
 #pragma once
 
 #include <string>
