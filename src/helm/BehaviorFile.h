@@ -4,11 +4,12 @@
 #include <string>
 #include <vector>
 
-// Where something came from, for messages of the form "alpha.bhv:61: ...".
+// Where something came from, for messages of the original's form "alpha.bhv: Line 61: ..."
+// (guide §7.2.3), which users of the original look for on BHV_ERROR and in the appcast.
 struct SourceLine {
   std::string file;
   int line = 0;
-  std::string where() const { return file + ":" + std::to_string(line); }
+  std::string where() const { return file + ": Line " + std::to_string(line); }
 };
 
 struct FileProblem {

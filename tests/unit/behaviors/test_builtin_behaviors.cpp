@@ -86,7 +86,7 @@ BOOST_AUTO_TEST_CASE(bad_parameter_is_malconfig) {
       "Behavior = BHV_ConstantSpeed\n{\n name = s\n speed = fast\n}\n", "b.bhv");
   engine.configure(file);
   BOOST_REQUIRE_EQUAL(engine.getConfigProblems().size(), 1u);
-  BOOST_CHECK_EQUAL(engine.getConfigProblems()[0], "b.bhv:4: speed = fast");
+  BOOST_CHECK_EQUAL(engine.getConfigProblems()[0], "b.bhv: Line 4: speed = fast");
 }
 
 // Guide Listing 36.17: runflags when the wait starts, endflag after the duration.

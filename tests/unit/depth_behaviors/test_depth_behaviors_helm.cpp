@@ -28,7 +28,7 @@ BOOST_AUTO_TEST_CASE(max_depth_configuration_errors) {
                  depthDomain(false));
   BOOST_REQUIRE_EQUAL(bad.problems().size(), 1u);
   BOOST_CHECK_EQUAL(bad.problems()[0],
-                    "test.bhv:4: tolerance = -1 (expected a non-negative width in meters)");
+                    "test.bhv: Line 4: tolerance = -1 (expected a non-negative width in meters)");
   PluginHelm unset("Behavior = BHV_MaxDepth\n{\n name = md\n tolerance = 5\n}\n",
                    depthDomain(false));
   BOOST_REQUIRE(unset.problems().empty());
@@ -69,20 +69,20 @@ BOOST_AUTO_TEST_CASE(periodic_surface_configuration_errors) {
   BOOST_REQUIRE_EQUAL(h.problems().size(), 1u);
   BOOST_CHECK_EQUAL(
       h.problems()[0],
-      "test.bhv:3: ascent_grade = steep (expected fullspeed, linear, quadratic or quasi)");
+      "test.bhv: Line 3: ascent_grade = steep (expected fullspeed, linear, quadratic or quasi)");
   // The guide's Listing 28.19 writes `period = TIME_AT_SURFACE`: not a number of seconds.
   PluginHelm p("Behavior = BHV_PeriodicSurface\n{\n period = TIME_AT_SURFACE\n}\n",
                depthDomain(true));
   BOOST_REQUIRE_EQUAL(p.problems().size(), 1u);
   BOOST_CHECK_EQUAL(
       p.problems()[0],
-      "test.bhv:3: period = TIME_AT_SURFACE (expected a non-negative number of seconds)");
+      "test.bhv: Line 3: period = TIME_AT_SURFACE (expected a non-negative number of seconds)");
   // Section 28.2.2 writes the default as `GPS_UPDATE RECEIVED`: no MOOS name has a space.
   PluginHelm m("Behavior = BHV_PeriodicSurface\n{\n mark_variable = GPS_UPDATE RECEIVED\n}\n",
                depthDomain(true));
   BOOST_REQUIRE_EQUAL(m.problems().size(), 1u);
   BOOST_CHECK_EQUAL(m.problems()[0],
-                    "test.bhv:3: mark_variable = GPS_UPDATE RECEIVED (expected a MOOS variable "
+                    "test.bhv: Line 3: mark_variable = GPS_UPDATE RECEIVED (expected a MOOS variable "
                     "name without white space)");
 }
 

@@ -54,7 +54,7 @@ BOOST_AUTO_TEST_CASE(problems_carry_file_and_line) {
   auto f = readText("Behavior = BHV_A\n{\n  name = a\n  this is not a pair\n}\n");
   BOOST_REQUIRE_EQUAL(f.problems.size(), 1u);
   BOOST_CHECK_EQUAL(f.problems[0].at.line, 4);
-  BOOST_CHECK(f.problems[0].describe().rfind("t.bhv:4: ", 0) == 0);
+  BOOST_CHECK(f.problems[0].describe().rfind("t.bhv: Line 4: ", 0) == 0);
 
   f = readText("Behavior = BHV_A\n{\n  name = a\n");
   BOOST_REQUIRE_EQUAL(f.problems.size(), 1u);

@@ -136,7 +136,7 @@ BOOST_AUTO_TEST_CASE(malconfig_on_bad_configuration) {
   {
     HelmFixture f("Behavior = BHV_TestSpeed\n{\n name = a\n pwt = -1\n}\n");
     BOOST_REQUIRE_EQUAL(f.helm->getConfigProblems().size(), 1u);
-    BOOST_CHECK_EQUAL(f.helm->getConfigProblems()[0], "test.bhv:4: pwt = -1");
+    BOOST_CHECK_EQUAL(f.helm->getConfigProblems()[0], "test.bhv: Line 4: pwt = -1");
     f.mail("MOOS_MANUAL_OVERRIDE", "false");
     auto r = f.step();
     BOOST_CHECK(posted(r, "IVPHELM_STATE", "MALCONFIG"));
@@ -162,7 +162,7 @@ BOOST_AUTO_TEST_CASE(malconfig_on_bad_configuration) {
     BOOST_REQUIRE_EQUAL(f.helm->getConfigProblems().size(), 2u);
     BOOST_CHECK(f.helm->getConfigProblems()[0].find("unknown behavior type: BHV_Nope") !=
                 std::string::npos);
-    BOOST_CHECK(f.helm->getConfigProblems()[0].find("test.bhv:1") == 0);
+    BOOST_CHECK(f.helm->getConfigProblems()[0].find("test.bhv: Line 1") == 0);
   }
   {
     HelmFixture f("Behavior = BHV_TestSpeed\n{\n name = a\n condition = (X = 1\n}\n");
@@ -765,7 +765,7 @@ BOOST_AUTO_TEST_CASE(malconfig_names_each_problem_on_bhv_error) {
   auto r = f.step();
   BOOST_CHECK(posted(r, "IVPHELM_STATE", "MALCONFIG"));
   BOOST_CHECK((postsOf(r, "BHV_ERROR") ==
-               std::vector<std::string>{"test.bhv:4: pwt = -1", "test.bhv:9: speed = fast"}));
+               std::vector<std::string>{"test.bhv: Line 4: pwt = -1", "test.bhv: Line 9: speed = fast"}));
   r = f.step();
   BOOST_CHECK(postsOf(r, "BHV_ERROR").empty());
   BOOST_CHECK(posted(r, "IVPHELM_STATE", "MALCONFIG"));

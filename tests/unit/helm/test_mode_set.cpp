@@ -43,6 +43,6 @@ BOOST_AUTO_TEST_CASE(bad_condition_reported_with_line_and_column) {
   std::vector<FileProblem> problems;
   modes.build(file.modes, problems);
   BOOST_REQUIRE_EQUAL(problems.size(), 1u);
-  BOOST_CHECK(problems[0].describe().find("m.bhv:2: ") == 0);
+  BOOST_CHECK(problems[0].describe().find("m.bhv: Line 2: ") == 0);
   BOOST_CHECK(problems[0].describe().find("column 13") != std::string::npos);
 }

@@ -67,10 +67,10 @@ BOOST_AUTO_TEST_CASE(center_activate_centres_on_the_vehicle) {
 
 BOOST_AUTO_TEST_CASE(bad_configuration_names_the_line) {
   const std::pair<const char*, const char*> bad[] = {
-      {"polygon = 0,0:10,10:0,10:10,0", "test.bhv:3: polygon = 0,0:10,10:0,10:10,0"},  // crossed
-      {"clockwise = sometimes", "test.bhv:3: clockwise = sometimes"},
-      {"acquire_dist = -1", "test.bhv:3: acquire_dist = -1"},
-      {"center_assign = here", "test.bhv:3: center_assign = here"},
+      {"polygon = 0,0:10,10:0,10:10,0", "test.bhv: Line 3: polygon = 0,0:10,10:0,10:10,0"},  // crossed
+      {"clockwise = sometimes", "test.bhv: Line 3: clockwise = sometimes"},
+      {"acquire_dist = -1", "test.bhv: Line 3: acquire_dist = -1"},
+      {"center_assign = here", "test.bhv: Line 3: center_assign = here"},
   };
   for (const auto& [line, problem] : bad) {
     LoiterHelm h(std::string("Behavior = BHV_Loiter\n{\n ") + line + "\n}\n");

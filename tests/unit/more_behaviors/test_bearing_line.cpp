@@ -46,5 +46,5 @@ BOOST_AUTO_TEST_CASE(bearing_line_hidden_point_and_bad_parameters) {
   PluginHelm bad("Behavior = BHV_BearingLine\n{\n line_pct = 150\n bearing_point = x\n}\n");
   BOOST_REQUIRE_EQUAL(bad.problems().size(), 1u);
   BOOST_CHECK_EQUAL(bad.problems()[0],
-                    "test.bhv:3: line_pct = 150 (expected a percentage in [0, 100])");
+                    "test.bhv: Line 3: line_pct = 150 (expected a percentage in [0, 100])");
 }

@@ -97,5 +97,5 @@ BOOST_AUTO_TEST_CASE(fixed_turn_bad_spec) {
   PluginHelm bad("Behavior = BHV_FixedTurn\n{\n turn_spec = spd=2, turn=sideways\n}\n");
   BOOST_REQUIRE_EQUAL(bad.problems().size(), 1u);
   BOOST_CHECK_EQUAL(bad.problems()[0],
-                    "test.bhv:3: turn_spec = spd=2, turn=sideways (turn expects port or star)");
+                    "test.bhv: Line 3: turn_spec = spd=2, turn=sideways (turn expects port or star)");
 }

@@ -109,7 +109,7 @@ BOOST_AUTO_TEST_CASE(gotodepth_function_and_errors) {
   BOOST_REQUIRE_EQUAL(bad.problems().size(), 1u);
   BOOST_CHECK_EQUAL(
       bad.problems()[0],
-      "test.bhv:3: depth = deep (expected depth,secs:depth,secs:... with non-negative numbers)");
+      "test.bhv: Line 3: depth = deep (expected depth,secs:depth,secs:... with non-negative numbers)");
   PluginHelm none("Behavior = BHV_GoToDepth\n{\n name = g\n}\n", depthOnly());
   BOOST_REQUIRE(none.problems().empty());
   none.mail("NAV_DEPTH", 3.0);

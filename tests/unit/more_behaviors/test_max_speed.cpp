@@ -37,7 +37,7 @@ BOOST_AUTO_TEST_CASE(max_speed_errors) {
   PluginHelm bad("Behavior = BHV_MaxSpeed\n{\n max_speed = fast\n}\n");
   BOOST_REQUIRE_EQUAL(bad.problems().size(), 1u);
   BOOST_CHECK_EQUAL(bad.problems()[0],
-                    "test.bhv:3: max_speed = fast (expected a non-negative speed in m/s)");
+                    "test.bhv: Line 3: max_speed = fast (expected a non-negative speed in m/s)");
   PluginHelm unset("Behavior = BHV_MaxSpeed\n{\n name = ms\n}\n");
   BOOST_REQUIRE(unset.problems().empty());
   BOOST_CHECK_NE(lastPost(unset.step(), "BHV_ERROR").find("max_speed is not set"),

@@ -56,7 +56,7 @@ BOOST_AUTO_TEST_CASE(test_failure_types) {
   PluginHelm bad("Behavior = BHV_TestFailure\n{\n failure_type = explode\n}\n");
   BOOST_REQUIRE_EQUAL(bad.problems().size(), 1u);
   BOOST_CHECK_EQUAL(bad.problems()[0],
-                    "test.bhv:3: failure_type = explode (expected crash, hang[,secs] or "
+                    "test.bhv: Line 3: failure_type = explode (expected crash, hang[,secs] or "
                     "burn[,secs])");
   PluginHelm bad_secs("Behavior = BHV_TestFailure\n{\n failure_type = hang,soon\n}\n");
   BOOST_REQUIRE_EQUAL(bad_secs.problems().size(), 1u);

@@ -149,13 +149,13 @@ BOOST_AUTO_TEST_CASE(inconsistent_settings_are_reconciled_not_rejected) {
 
 BOOST_AUTO_TEST_CASE(bad_values_are_config_errors_naming_the_parameter) {
   const std::pair<const char*, const char*> cases[] = {
-      {"station_pt = here", "test.bhv:4: station_pt = here (expected x,y or present_position)"},
-      {"inner_radius = -3", "test.bhv:4: inner_radius = -3 (expected a non-negative number)"},
-      {"center_activate = maybe", "test.bhv:4: center_activate = maybe (expected true or false)"},
-      {"swing_time = soon", "test.bhv:4: swing_time = soon (expected a number)"},
+      {"station_pt = here", "test.bhv: Line 4: station_pt = here (expected x,y or present_position)"},
+      {"inner_radius = -3", "test.bhv: Line 4: inner_radius = -3 (expected a non-negative number)"},
+      {"center_activate = maybe", "test.bhv: Line 4: center_activate = maybe (expected true or false)"},
+      {"swing_time = soon", "test.bhv: Line 4: swing_time = soon (expected a number)"},
       {"visual_hints = edge_color",
-       "test.bhv:4: visual_hints = edge_color (expected name=value pairs)"},
-      {"inner_radiu = 3", "test.bhv:4: inner_radiu = 3"}};
+       "test.bhv: Line 4: visual_hints = edge_color (expected name=value pairs)"},
+      {"inner_radiu = 3", "test.bhv: Line 4: inner_radiu = 3"}};
   for (const auto& [line, problem] : cases) {
     Helm h(std::string("Behavior = BHV_StationKeep\n{\n name = sk\n ") + line + "\n}\n");
     const auto& problems = h.problems();
