@@ -18,17 +18,21 @@
 
 namespace {
 
-// Reads up to `n` bytes at `off`; short only at the end of the file.
-std::string preadString(int fd, uint64_t off, size_t n) {
-  std::string out(n, '\0');
+// Reads up to `n` bytes at `off` into `buf`; short only at the end of the file.
+size_t preadInto(int fd, uint64_t off, char* buf, size_t n) {
   size_t got = 0;
   while (got < n) {
-    const ssize_t r = ::pread(fd, out.data() + got, n - got, static_cast<off_t>(off + got));
+    const ssize_t r = ::pread(fd, buf + got, n - got, static_cast<off_t>(off + got));
     if (r < 0 && errno == EINTR) continue;
     if (r <= 0) break;
     got += static_cast<size_t>(r);
   }
-  out.resize(got);
+  return got;
+}
+
+std::string preadString(int fd, uint64_t off, size_t n) {
+  std::string out(n, '\0');
+  out.resize(preadInto(fd, off, out.data(), n));
   return out;
 }
 
@@ -109,29 +113,31 @@ bool AlogFileIndex::open(const std::string& path, std::string& why) {
   return true;
 }
 
-bool AlogFileIndex::readBlock(std::string& block) {
-  const size_t want = block.size();
+size_t AlogFileIndex::readBlock(size_t want) {
+  // One buffer for every block: fresh 4 MB allocations cost more in page faults than the
+  // parsing does.
+  if (block_.size() < want) block_.resize(want);
   if (!gzip_) {
-    block = preadString(fd_, read_pos_, want);
-    read_pos_ += block.size();
-    return !block.empty();
+    const size_t got = preadInto(fd_, read_pos_, block_.data(), want);
+    read_pos_ += got;
+    return got;
   }
   size_t got = 0;
   while (got < want) {
-    const ssize_t r = gzip_->read(block.data() + got, want - got);
+    const ssize_t r = gzip_->read(block_.data() + got, want - got);
     if (r <= 0) break;  // the end, or damage: what came before is kept
     got += static_cast<size_t>(r);
   }
-  block.resize(got);
-  if (got > 0 && !writeAll(fd_, block.data(), got)) return false;
+  if (got > 0 && !writeAll(fd_, block_.data(), got)) return 0;
   read_pos_ = static_cast<uint64_t>(::lseek(gz_fd_, 0, SEEK_CUR));
-  return got > 0;
+  return got;
 }
 
 bool AlogFileIndex::indexSome(size_t bytes) {
   if (complete_) return false;
-  std::string block(std::max<size_t>(bytes, 4096), '\0');
-  if (!readBlock(block)) {
+  const size_t size = readBlock(std::max<size_t>(bytes, 4096));
+  const std::string_view block(block_.data(), size);
+  if (size == 0) {
     // A last line without '\n' still counts (the tools call it truncated).
     if (!carry_.empty()) indexLine(carry_, scanned_ - carry_.size());
     carry_.clear();
@@ -143,11 +149,11 @@ bool AlogFileIndex::indexSome(size_t bytes) {
   size_t pos = 0;
   if (!carry_.empty()) {
     const size_t nl = block.find('\n');
-    if (nl == std::string::npos) {
+    if (nl == std::string_view::npos) {
       carry_ += block;
       return true;
     }
-    carry_.append(block, 0, nl);
+    carry_.append(block.substr(0, nl));
     indexLine(carry_, block_start - (carry_.size() - nl));
     carry_.clear();
     pos = nl + 1;
@@ -156,11 +162,11 @@ bool AlogFileIndex::indexSome(size_t bytes) {
     const char* nl =
         static_cast<const char*>(std::memchr(block.data() + pos, '\n', block.size() - pos));
     if (!nl) {
-      carry_.assign(block, pos);
+      carry_.assign(block.substr(pos));
       break;
     }
     const size_t end = static_cast<size_t>(nl - block.data());
-    indexLine(std::string_view(block).substr(pos, end - pos), block_start + pos);
+    indexLine(block.substr(pos, end - pos), block_start + pos);
     pos = end + 1;
   }
   return true;
@@ -237,19 +243,20 @@ std::vector<AlogFileIndex::Entry> AlogFileIndex::scan(const std::string& var) co
   if (info == vars_.end()) return out;
   out.reserve(info->second.count);
   constexpr size_t kBlock = 4u << 20;
-  std::string carry;
+  std::vector<char> buf(kBlock);
+  size_t carry = 0;  // bytes of a cut line kept at the front of buf
   for (uint64_t pos = 0; pos < scanned_;) {
-    std::string block =
-        preadString(fd_, pos, static_cast<size_t>(std::min<uint64_t>(kBlock, scanned_ - pos)));
-    if (block.empty()) break;
-    const uint64_t start = pos - carry.size();
-    pos += block.size();
-    block = carry + block;
+    const size_t want = static_cast<size_t>(std::min<uint64_t>(kBlock - carry, scanned_ - pos));
+    const size_t got = preadInto(fd_, pos, buf.data() + carry, want);
+    if (got == 0) break;
+    const uint64_t start = pos - carry;
+    pos += got;
+    const std::string_view block(buf.data(), carry + got);
     size_t at = 0;
     for (;;) {
       const size_t nl = block.find('\n', at);
-      if (nl == std::string::npos) break;
-      std::string_view line = std::string_view(block).substr(at, nl - at);
+      if (nl == std::string_view::npos) break;
+      const std::string_view line = block.substr(at, nl - at);
       // Cheap test first: the variable's name must appear in the line.
       if (line.find(var) != std::string_view::npos) {
         AlogEntry e;
@@ -258,7 +265,9 @@ std::vector<AlogFileIndex::Entry> AlogFileIndex::scan(const std::string& var) co
       }
       at = nl + 1;
     }
-    carry = block.substr(at);
+    carry = block.size() - at;
+    if (carry == kBlock) carry = 0;  // a line longer than the buffer: skipped
+    std::memmove(buf.data(), buf.data() + at, carry);
   }
   std::stable_sort(out.begin(), out.end(),
                    [](const Entry& a, const Entry& b) { return a.t < b.t; });
@@ -267,7 +276,7 @@ std::vector<AlogFileIndex::Entry> AlogFileIndex::scan(const std::string& var) co
 
 std::string AlogFileIndex::lineAt(uint64_t off) const {
   std::string line;
-  for (size_t chunk = 4096;; chunk *= 4) {
+  for (size_t chunk = 512;; chunk *= 4) {
     line = preadString(fd_, off, chunk);
     const size_t nl = line.find('\n');
     if (nl != std::string::npos) return line.substr(0, nl);

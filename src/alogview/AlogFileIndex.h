@@ -88,7 +88,7 @@ class AlogFileIndex {
   uint64_t bytesIndexed() const { return scanned_; }
 
  private:
-  bool readBlock(std::string& block);
+  size_t readBlock(size_t want);  // into block_; the bytes read
   void indexLine(std::string_view line, uint64_t off);
 
   std::string path_;
@@ -99,6 +99,7 @@ class AlogFileIndex {
   uint64_t scanned_ = 0;    // bytes of (decompressed) data indexed
   uint64_t read_pos_ = 0;   // bytes of the file as given read so far
   std::string carry_;       // a line cut by the end of a block
+  std::vector<char> block_;
   bool complete_ = false;
 
   std::optional<double> log_start_;

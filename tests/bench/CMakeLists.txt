@@ -1,6 +1,7 @@
 add_subdirectory(ivp)
 add_subdirectory(moosdb)
 add_subdirectory(alog)
+add_subdirectory(alogview)
 add_subdirectory(logger)
 add_subdirectory(helm)
 add_subdirectory(share)

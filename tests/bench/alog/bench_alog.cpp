@@ -16,9 +16,7 @@
 #include <iostream>
 #include <string>
 
-#include "AlogFormat.h"
-#include "AlogReader.h"
-#include "OutputBuffer.h"
+#include "TiledAlog.h"
 
 namespace fs = std::filesystem;
 
@@ -56,51 +54,6 @@ Run best(const std::string& cmd) {
   return b;
 }
 
-// Writes copies of `source`, each shifted to start where the previous ended, until the
-// file reaches `target_bytes`. Returns the time span covered.
-double generate(const fs::path& source, const fs::path& out_path, uintmax_t target_bytes) {
-  OutputBuffer out;
-  if (!out.openFile(out_path.string())) {
-    std::cerr << out.error() << "\n";
-    std::exit(1);
-  }
-  double offset = 0, span = 0;
-  uintmax_t written = 0;
-  bool header = true;
-  while (written < target_bytes) {
-    AlogReader reader;
-    if (!reader.open(source.string())) {
-      std::cerr << reader.error() << "\n";
-      std::exit(1);
-    }
-    AlogEntry e;
-    AlogLineKind kind;
-    double last = 0;
-    while (reader.next(e, kind) && written < target_bytes) {
-      if (kind == AlogLineKind::Comment) {
-        if (header) out.writeLine(e.line);
-        continue;
-      }
-      if (kind != AlogLineKind::Entry) continue;
-      std::string& buf = out.pending();
-      const size_t before = buf.size();
-      std::string time = formatAlogTime(e.timestamp + offset);
-      if (time.size() < 15) time.append(15 - time.size(), ' ');
-      buf.append(time).push_back(' ');
-      buf.append(e.line.substr(static_cast<size_t>(e.var.data() - e.line.data())));
-      buf.push_back('\n');
-      written += buf.size() - before;
-      out.maybeFlush();
-      last = std::max(last, e.timestamp);
-    }
-    header = false;
-    offset += last + 1.0;
-    span = offset;
-  }
-  out.close();
-  return span;
-}
-
 void print(const std::string& key, double value) { std::printf("%s=%.3f\n", key.c_str(), value); }
 
 }  // namespace
@@ -118,7 +71,7 @@ int main(int argc, char** argv) {
   const fs::path dir = fs::temp_directory_path() / ("bench_alog_" + std::to_string(getpid()));
   fs::create_directories(dir);
   const fs::path log = dir / "big.alog";
-  const double span = generate(source, log, megabytes * 1024 * 1024);
+  const double span = writeTiledAlog(source, log, megabytes * 1024 * 1024);
   const double gb = static_cast<double>(fs::file_size(log)) / (1024.0 * 1024 * 1024);
   const std::string f = "'" + log.string() + "'";
   runShell("cat " + f + " > /dev/null");  // warm the page cache
