@@ -49,7 +49,7 @@ std::string BHV_AvdColregs::perContact(const std::string& var) const {
 IvPFunction* BHV_AvdColregs::onRunState() {
   if (!updatePlatformInfo()) return nullptr;
   const double range = m_rel.range;
-  if (range > m_completed_dist) {
+  if (beyondCompletedDist(range, m_completed_dist)) {
     m_state = ColregsState{ColregsMode::Complete, "none"};
     postMode(0);
     setComplete();

@@ -54,7 +54,7 @@ class BHV_AvoidCollision : public IvPContactBehavior {
     const std::string suffix = "_" + toupper(m_contact);
     postMessage("RANGE_AVD" + suffix, std::round(range * 100) / 100);
     postMessage("CLOSING_SPD_AVD" + suffix, std::round(m_rel.roc * 100) / 100);
-    if (range > m_completed_dist) {
+    if (beyondCompletedDist(range, m_completed_dist)) {
       setComplete();
       return nullptr;
     }

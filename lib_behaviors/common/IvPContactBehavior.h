@@ -48,6 +48,12 @@ class IvPContactBehavior : public IvPBehavior {
   // `inner` and none beyond `outer`, falling between them as `grade` says.
   static double gradedPriority(double range, double inner, double outer, PriorityGrade grade);
   static bool parseGrade(const std::string& text, PriorityGrade& grade);
+  // Whether a behavior with this completed_dist is done at `range`: 10 % beyond it, as the
+  // original's Berta log shows (deaths at 93.7 to 94.8 m for completed_dist 85), so an
+  // instance spawned by an alert at the edge of the range does not die at once.
+  static bool beyondCompletedDist(double range, double completed_dist) {
+    return range > 1.1 * completed_dist;
+  }
 
   // BCM_ALERT_REQUEST in the original's form, posted from onHelmStart() by templates with
   // an `updates` variable: "id=<name>, on_flag=<updates>=name=$[VNAME] # contact=$[VNAME],

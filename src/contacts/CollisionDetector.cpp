@@ -80,20 +80,28 @@ Postings CollisionDetector::iterate(double now, bool active) {
       if (closest_now < 0 || range < closest_now) closest_now = range;
       PairTrack& t = m_pairs[{a->first, b->first}];
       if (!t.have) {
-        t = PairTrack{true, rx, ry, range, false, range};
+        t = PairTrack{true, rx, ry, false, range, range};
         continue;
       }
       // The relative position moved on a straight line since the last iteration, so the
       // least range in between is the distance from the origin to that segment.
       const double between = distPointToSeg(t.rx, t.ry, rx, ry, 0, 0);
-      const bool closing = range < t.range;
-      if (closing && !t.closing) t.closest = std::min(t.range, between);
-      t.closest = std::min(t.closest, between);
-      if (!closing && t.closing && active) rate(now, a->first, b->first, t.closest, out);
-      t.closing = closing;
       t.rx = rx;
       t.ry = ry;
-      t.range = range;
+      if (!t.approaching) {
+        t.farthest = std::max(t.farthest, range);
+        if (range < t.farthest - kHysteresis) {
+          t.approaching = true;
+          t.closest = std::min(range, between);
+        }
+        continue;
+      }
+      t.closest = std::min({t.closest, between, range});
+      if (range > t.closest + kHysteresis) {
+        if (active) rate(now, a->first, b->first, t.closest, out);
+        t.approaching = false;
+        t.farthest = range;
+      }
     }
   }
   if (closest_now >= 0 && (m_closest_ever < 0 || closest_now < m_closest_ever)) {

@@ -2,6 +2,8 @@
 // heard from on NODE_REPORT is watched; when their range stops closing and starts opening,
 // the closest point of approach of that encounter is rated an encounter, a near miss or a
 // collision, counted overall and per vehicle, and announced with the configured flags.
+// An approach ends once the range has opened kHysteresis beyond its least value, and a new
+// one begins once it has closed kHysteresis below its greatest value since.
 #pragma once
 
 #include <map>
@@ -46,6 +48,10 @@ struct Encounter {
 
 class CollisionDetector {
  public:
+  // Ranges must move this far (m) for an approach to begin or end, so jitter between
+  // uneven node reports does not count one pass twice.
+  static constexpr double kHysteresis = 1.0;
+
   CollisionDetectorSettings& settings() { return m_settings; }
   const CollisionDetectorSettings& settings() const { return m_settings; }
   // Raises near_miss_range to collision_range and encounter_range to near_miss_range where
@@ -74,9 +80,9 @@ class CollisionDetector {
   struct PairTrack {
     bool have = false;
     double rx = 0, ry = 0;  // relative position (b - a) at the last iteration
-    double range = 0;
-    bool closing = false;
-    double closest = 0;  // least range of this approach, between iterations too
+    bool approaching = false;
+    double closest = 0;   // least range of this approach, between iterations too
+    double farthest = 0;  // greatest range since the last approach ended
   };
   bool ignored(const Vehicle& a, const Vehicle& b) const;
   void rate(double now, const std::string& a, const std::string& b, double cpa, Postings& out);

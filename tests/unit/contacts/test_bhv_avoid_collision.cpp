@@ -90,8 +90,12 @@ BOOST_AUTO_TEST_CASE(spawned_by_an_alert_then_completes_beyond_completed_dist) {
   BOOST_CHECK(postsOf(r, "BCM_ALERT_REQUEST").empty());
   r = s.step();
   BOOST_CHECK_GT(pwtOf(r, "ben") + pwtOf(r, "avdcol_ben"), 0);
-  // The contact passes and opens beyond 85 m: the behavior completes, posts its endflag with
-  // the contact's name and leaves the helm.
+  // Just beyond completed_dist it stays (the original's margin is 10 %) ...
+  s.cn = {30, -85, 200, 2};
+  r = s.step();
+  BOOST_CHECK(lastPost(r, "CONTACT_RESOLVED").empty());
+  // ... and beyond 93.5 m it completes, posts its endflag with the contact's name and leaves
+  // the helm.
   s.cn = {30, -90, 200, 2};
   r = s.step();
   BOOST_CHECK_EQUAL(lastPost(r, "CONTACT_RESOLVED"), "ben");

@@ -54,7 +54,7 @@ BOOST_AUTO_TEST_CASE(a_pass_at_ten_metres_is_one_encounter) {
   BOOST_REQUIRE_EQUAL(d.encounters().size(), 1u);
   BOOST_CHECK_EQUAL(d.encounters()[0].v1, "abe");
   BOOST_CHECK_EQUAL(d.encounters()[0].rank, "encounter");
-  BOOST_CHECK_CLOSE(d.encounters()[0].time, 50, 2);
+  BOOST_CHECK_CLOSE(d.encounters()[0].time, 50, 5);  // rated once opened by kHysteresis
   BOOST_CHECK_CLOSE(d.closestEver(), 10, 0.5);
   BOOST_CHECK_EQUAL(of(posts, "VIEW_RANGE_PULSE").size(), 1u);
   BOOST_CHECK_EQUAL(of(posts, "ENCOUNTER_TOTAL").back().dval, 1);
@@ -127,4 +127,28 @@ BOOST_AUTO_TEST_CASE(range_order_is_enforced_with_warnings) {
   BOOST_CHECK_EQUAL(d.settings().encounter_range, 4);
   const Postings start = d.startupPostings();
   BOOST_CHECK_EQUAL(start[0].sval, "collision_range=3,near_miss_range=3,encounter_range=4");
+}
+
+BOOST_AUTO_TEST_CASE(jitter_after_the_closest_point_is_one_encounter) {
+  CollisionDetector d;
+  // Closing to 10 m, then opening with a 0.6 m wobble back in: one encounter, not two.
+  const std::vector<double> ranges = {60, 40, 20, 10, 10.8, 10.3, 11.5, 20, 40, 60};
+  double t = 0;
+  for (double r : ranges) {
+    d.handleNodeReport(report("abe", 0, 0, 0, 0, t), t);
+    d.handleNodeReport(report("ben", r, 0, 0, 0, t), t);
+    d.iterate(t, true);
+    t += 1;
+  }
+  BOOST_CHECK_EQUAL(d.totals().encounters, 1u);
+  BOOST_REQUIRE_EQUAL(d.encounters().size(), 1u);
+  BOOST_CHECK_CLOSE(d.encounters()[0].cpa, 10, 1e-9);
+  // A real second approach (closing well below the range it reopened to) counts again.
+  for (double r : {30.0, 12.0, 30.0}) {
+    d.handleNodeReport(report("abe", 0, 0, 0, 0, t), t);
+    d.handleNodeReport(report("ben", r, 0, 0, 0, t), t);
+    d.iterate(t, true);
+    t += 1;
+  }
+  BOOST_CHECK_EQUAL(d.totals().encounters, 2u);
 }
