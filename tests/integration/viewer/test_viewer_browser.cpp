@@ -2,8 +2,10 @@
 // (pEchoVar) as processes, the page opened in headless Chromium and driven with real mouse
 // events over the DevTools protocol. Each case checks one thing a user would notice.
 #include <boost/test/unit_test.hpp>
+#include <chrono>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <regex>
 
@@ -49,9 +51,6 @@ struct World {
   LiveMission mission{db, 1, kBlocks};
   TestProcess viewer{"pMarineViewer", {mission.path}};
   TestProcess echo{"pEchoVar", {mission.path}};
-  Observer obs{db.port(),
-               "viewer_watch",
-               {"DEPLOY", "RETURN", "RETURN_POINT", "MVIEWER_LCLICK", "DEPLOY_ECHO"}};
   std::unique_ptr<HeadlessBrowser> browser;
   int http_port = 0;
 
@@ -67,11 +66,40 @@ struct World {
     if (!browser->waitUntil("window.pmv && pmv.stats.messages > 0", 20))
       throw std::runtime_error("the page got no messages from the viewer");
   }
+  // The DB drops a client silent for 5 s, which a watcher is while the test waits on the
+  // page: a watcher idle for 3 s is replaced by a fresh one (registering brings each
+  // variable's current value), and waits send a heartbeat every second.
+  Observer& obs() {
+    const auto now = std::chrono::steady_clock::now();
+    if (!obs_ || now - last_use_ > std::chrono::seconds(3))
+      obs_ = std::make_unique<Observer>(db.port(), "viewer_watch_" + std::to_string(++watchers_),
+                                        std::vector<std::string>{"DEPLOY", "RETURN", "RETURN_POINT",
+                                                                 "MVIEWER_LCLICK", "DEPLOY_ECHO"});
+    last_use_ = now;
+    return *obs_;
+  }
+  bool waitFor(const std::function<bool(Observer&)>& done, double timeout_s) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (std::chrono::steady_clock::now() < end) {
+      Observer& o = obs();
+      if (o.waitFor([&] { return done(o); }, 1.0)) return true;
+      o.client().timing();
+    }
+    return false;
+  }
+  bool waitForValue(const std::string& var, const std::string& value, double timeout_s) {
+    return waitFor([&](Observer& o) { return o.latest(var) == value; }, timeout_s);
+  }
+  std::unique_ptr<Observer> obs_;
+  std::chrono::steady_clock::time_point last_use_;
+  int watchers_ = 0;
+
   void report(const std::string& name, double x, double y, double hdg) {
-    obs.client().notify("NODE_REPORT_LOCAL", "NAME=" + name + ",X=" + std::to_string(x) + ",Y=" +
-                                                 std::to_string(y) + ",HDG=" + std::to_string(hdg) +
-                                                 ",SPD=1.5,TYPE=kayak,MODE=MODE@ACTIVE:SURVEYING,"
-                                                 "LENGTH=4");
+    obs().client().notify("NODE_REPORT_LOCAL", "NAME=" + name + ",X=" + std::to_string(x) +
+                                                   ",Y=" + std::to_string(y) +
+                                                   ",HDG=" + std::to_string(hdg) +
+                                                   ",SPD=1.5,TYPE=kayak,MODE=MODE@ACTIVE:SURVEYING,"
+                                                   "LENGTH=4");
   }
   // Page coordinates of a local point (the canvas starts below the menu, right of the panes).
   std::pair<double, double> pagePoint(double x, double y) {
@@ -149,31 +177,36 @@ BOOST_AUTO_TEST_CASE(a_click_on_the_deploy_button_posts_deploy_true) {
   auto [x, y] = w.elementCentre("#button-1");
   w.browser->click(x, y);
   BOOST_REQUIRE_MESSAGE(
-      w.obs.waitForValue("DEPLOY", "true", 10),
+      w.waitForValue("DEPLOY", "true", 10),
       "page posted: " << w.browser->evaluate("JSON.stringify(pmv.stats)") << " at " << x << "," << y
                       << ": "
                       << w.browser->evaluate("document.elementFromPoint(" + std::to_string(x) +
                                              "," + std::to_string(y) + ").outerHTML"));
-  BOOST_TEST(w.obs.waitForValue("RETURN", "false", 10));
+  BOOST_TEST(w.waitForValue("RETURN", "false", 10));
   // The live app saw it too.
-  BOOST_TEST(w.obs.waitForValue("DEPLOY_ECHO", "true", 10));
+  BOOST_TEST(w.waitForValue("DEPLOY_ECHO", "true", 10));
 }
 
 BOOST_AUTO_TEST_CASE(a_left_click_posts_the_clicked_coordinates) {
   World& w = world();
   auto [px, py] = w.pagePoint(10, -30);
   w.browser->click(px, py);
-  BOOST_REQUIRE(w.obs.waitFor([&] { return !w.obs.on("RETURN_POINT").empty(); }, 10));
-  const std::string v = w.obs.latest("RETURN_POINT");
+  BOOST_REQUIRE(w.waitFor([](Observer& o) { return !o.on("RETURN_POINT").empty(); }, 10));
+  const std::string v = w.obs().latest("RETURN_POINT");
   std::smatch m;
   BOOST_REQUIRE_MESSAGE(std::regex_match(v, m, std::regex(R"(points = (-?[0-9.]+),(-?[0-9.]+))")),
                         v);
   const double mpp = w.browser->evaluateNumber("pmv.view().mpp");
   BOOST_TEST(std::fabs(std::stod(m[1]) - 10) <= mpp + 0.1, v);
   BOOST_TEST(std::fabs(std::stod(m[2]) + 30) <= mpp + 0.1, v);
-  BOOST_TEST(w.obs.waitForValue("RETURN", "true", 10));
-  BOOST_TEST(w.obs.latest("MVIEWER_LCLICK").find("vname=alpha,counter=1") != std::string::npos,
-             w.obs.latest("MVIEWER_LCLICK"));
+  BOOST_TEST(w.waitForValue("RETURN", "true", 10));
+  BOOST_TEST(w.waitFor(
+                 [](Observer& o) {
+                   return o.latest("MVIEWER_LCLICK").find("vname=alpha,counter=1") !=
+                          std::string::npos;
+                 },
+                 10),
+             w.obs().latest("MVIEWER_LCLICK"));
 }
 
 BOOST_AUTO_TEST_CASE(the_appcast_pane_shows_a_live_apps_report) {
