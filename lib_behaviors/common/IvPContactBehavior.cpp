@@ -100,7 +100,12 @@ bool IvPContactBehavior::updatePlatformInfo() {
     const std::string latest = getBufferStringVal("NODE_REPORT", ok);
     if (ok) m_tracker.offer(latest, now - std::max(0.0, getBufferTimeVal("NODE_REPORT")));
   }
+  if (m_first_look < 0) m_first_look = now;
   if (!m_tracker.known()) {
+    // A spawned behavior's NODE_REPORT registration goes out at the end of the iteration it
+    // was spawned in, so its contact's report comes an iteration or two later: silence
+    // until then (the original, with its helm-wide contact ledger, does not warn).
+    if (now - m_first_look < kContactGrace) return false;
     const std::string msg = "No contact info for contact: " + m_contact;
     if (m_on_no_contact_ok)
       postWMessage(msg);

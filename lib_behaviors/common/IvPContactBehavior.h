@@ -51,6 +51,8 @@ class IvPContactBehavior : public IvPBehavior {
   // Whether a behavior with this completed_dist is done at `range`: 10 % beyond it, as the
   // original's Berta log shows (deaths at 93.7 to 94.8 m for completed_dist 85), so an
   // instance spawned by an alert at the edge of the range does not die at once.
+  // Helm seconds a behavior waits for its contact's first report before it complains.
+  static constexpr double kContactGrace = 2.0;
   static bool beyondCompletedDist(double range, double completed_dist) {
     return range > 1.1 * completed_dist;
   }
@@ -83,6 +85,7 @@ class IvPContactBehavior : public IvPBehavior {
   ContactRecord m_cn_info;  // its latest report
   ContactRelation m_rel;    // between the two now
   bool m_have_rel = false;
+  double m_first_look = -1;  // helm time of the first look for the contact's report
 
  private:
   void postFlag(const MissionFlag& flag);

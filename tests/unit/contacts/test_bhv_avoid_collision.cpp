@@ -107,11 +107,18 @@ BOOST_AUTO_TEST_CASE(spawned_by_an_alert_then_completes_beyond_completed_dist) {
 BOOST_AUTO_TEST_CASE(no_contact_information_warns_or_errs) {
   ContactScenario s(avoid(), {0, 60, 180, 2});
   s.report_contact = false;
+  // The first report may still be on its way (a spawn's registration) for two seconds ...
   HelmIterationResult r = s.step();
+  BOOST_CHECK(lastPost(r, "BHV_WARNING").empty());
+  r = s.step(1.5);
+  BOOST_CHECK(lastPost(r, "BHV_WARNING").empty());
+  // ... then the behavior says what it misses.
+  r = s.step(0.5);
   BOOST_CHECK_EQUAL(lastPost(r, "BHV_WARNING"), "No contact info for contact: ben");
   ContactScenario strict(avoid(" on_no_contact_ok = false\n"), {0, 60, 180, 2});
   strict.report_contact = false;
-  r = strict.step();
+  strict.step();
+  r = strict.step(2);
   BOOST_CHECK_EQUAL(lastPost(r, "BHV_ERROR"), "No contact info for contact: ben");
 }
 
