@@ -13,6 +13,67 @@ double ramp(const AvoidanceModel& m, double cpa) {
   return 100 * (cpa - m.min_util_cpa) / (m.max_util_cpa - m.min_util_cpa);
 }
 
+// The obstacle as plain arrays, for the tens of thousands of distance and ray queries one
+// function takes (XYPolygon's general queries cost a trigonometric call per edge).
+class Convex {
+ public:
+  explicit Convex(const XYPolygon& p) {
+    for (unsigned int i = 0; i < p.size(); ++i) {
+      m_x.push_back(p.get_vx(i));
+      m_y.push_back(p.get_vy(i));
+    }
+  }
+  size_t size() const { return m_x.size(); }
+  double x(size_t i) const { return m_x[i]; }
+  double y(size_t i) const { return m_y[i]; }
+
+  // Inside or on the boundary: every edge turns the same way around the point.
+  bool contains(double px, double py) const {
+    bool pos = false, neg = false;
+    for (size_t i = 0, n = size(); i < n; ++i) {
+      const size_t j = (i + 1) % n;
+      const double c = (m_x[j] - m_x[i]) * (py - m_y[i]) - (m_y[j] - m_y[i]) * (px - m_x[i]);
+      pos = pos || c > 0;
+      neg = neg || c < 0;
+    }
+    return !(pos && neg);
+  }
+
+  double dist(double px, double py) const {
+    if (contains(px, py)) return 0;
+    double best = 1e300;
+    for (size_t i = 0, n = size(); i < n; ++i) {
+      const size_t j = (i + 1) % n;
+      const double ex = m_x[j] - m_x[i], ey = m_y[j] - m_y[i];
+      const double wx = px - m_x[i], wy = py - m_y[i];
+      const double len2 = ex * ex + ey * ey;
+      const double t = len2 > 0 ? std::clamp((wx * ex + wy * ey) / len2, 0.0, 1.0) : 0;
+      const double dx = wx - t * ex, dy = wy - t * ey;
+      best = std::min(best, dx * dx + dy * dy);
+    }
+    return std::sqrt(best);
+  }
+
+  // Distance along the ray (unit direction) to the first edge it meets, -1 if none.
+  double hit(double ox, double oy, double dx, double dy) const {
+    double best = -1;
+    for (size_t i = 0, n = size(); i < n; ++i) {
+      const size_t j = (i + 1) % n;
+      const double ex = m_x[j] - m_x[i], ey = m_y[j] - m_y[i];
+      const double denom = dx * ey - dy * ex;
+      if (std::abs(denom) < 1e-12) continue;  // parallel
+      const double wx = m_x[i] - ox, wy = m_y[i] - oy;
+      const double t = (wx * ey - wy * ex) / denom;  // along the ray
+      const double u = (wx * dy - wy * dx) / denom;  // along the edge
+      if (t >= 0 && u >= 0 && u <= 1 && (best < 0 || t < best)) best = t;
+    }
+    return best;
+  }
+
+ private:
+  std::vector<double> m_x, m_y;
+};
+
 // The ray from ownship along one course: its closest approach to the obstacle (distance
 // `least` at `at` metres along), as the vertices and the ray's origin decide it.
 struct Ray {
@@ -20,20 +81,19 @@ struct Ray {
   double at = 0, least = 0;
 };
 
-Ray castRay(const AvoidanceModel& m, double course) {
+Ray castRay(const AvoidanceModel& m, const Convex& p, double range, double course) {
   Ray r;
   const double rad = course * std::numbers::pi / 180;
   r.dx = std::sin(rad);
   r.dy = std::cos(rad);
-  const XYPolygon& p = m.obstacle;
-  const double hit = p.dist_to_poly(m.os_x, m.os_y, course);
+  const double hit = p.hit(m.os_x, m.os_y, r.dx, r.dy);
   if (hit >= 0) {
     r.at = hit;  // enters the obstacle there
     return r;
   }
-  r.least = p.dist_to_poly(m.os_x, m.os_y);
-  for (unsigned int i = 0; i < p.size(); ++i) {
-    const double vx = p.get_vx(i) - m.os_x, vy = p.get_vy(i) - m.os_y;
+  r.least = range;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const double vx = p.x(i) - m.os_x, vy = p.y(i) - m.os_y;
     const double t = vx * r.dx + vy * r.dy;
     if (t <= 0) continue;
     const double d = std::abs(vx * r.dy - vy * r.dx);
@@ -45,11 +105,12 @@ Ray castRay(const AvoidanceModel& m, double course) {
   return r;
 }
 
-double cpaAlong(const AvoidanceModel& m, const Ray& r, double range, double length) {
+double cpaAlong(const AvoidanceModel& m, const Convex& p, const Ray& r, double range,
+                double length) {
   if (length >= r.at) return r.least;
   // Before the ray's closest approach the distance only shrinks: the CPA is at the end.
   if (range - length >= m.max_util_cpa) return m.max_util_cpa;
-  return m.obstacle.dist_to_poly(m.os_x + r.dx * length, m.os_y + r.dy * length);
+  return p.dist(m.os_x + r.dx * length, m.os_y + r.dy * length);
 }
 
 // A run of speed points [lo, hi] whose utility is a*index + b.
@@ -61,6 +122,9 @@ struct Run {
 std::vector<Run> speedRuns(const std::vector<double>& u, double tol) {
   std::vector<Run> runs;
   const int n = static_cast<int>(u.size());
+  // Most courses rate alike at every speed (all clear, or all blocked): one run.
+  if (std::all_of(u.begin(), u.end(), [&](double v) { return std::abs(v - u[0]) <= tol; }))
+    return {Run{0, n - 1, 0, u[0]}};
   int lo = 0;
   while (lo < n) {
     int hi = lo;
@@ -94,9 +158,10 @@ bool sameRuns(const std::vector<Run>& x, const std::vector<Run>& y, double tol) 
 }  // namespace
 
 double avoidanceUtility(const AvoidanceModel& m, double course, double speed) {
-  const double range = m.obstacle.dist_to_poly(m.os_x, m.os_y);
+  const Convex p(m.obstacle);
+  const double range = p.dist(m.os_x, m.os_y);
   const double length = std::max({0.0, speed, m.os_speed}) * m.allowable_ttc;
-  return ramp(m, cpaAlong(m, castRay(m, course), range, length));
+  return ramp(m, cpaAlong(m, p, castRay(m, p, range, course), range, length));
 }
 
 AvoidanceBuild buildAvoidanceFunction(const IvPDomain& domain, const AvoidanceModel& m,
@@ -113,7 +178,8 @@ AvoidanceBuild buildAvoidanceFunction(const IvPDomain& domain, const AvoidanceMo
   }
   const int nc = static_cast<int>(domain.getVarPoints(ci));
   const int ns = static_cast<int>(domain.getVarPoints(si));
-  const double range = m.obstacle.dist_to_poly(m.os_x, m.os_y);
+  const Convex p(m.obstacle);
+  const double range = p.dist(m.os_x, m.os_y);
   const double reach = std::max({0.0, domain.getVal(si, ns - 1), m.os_speed}) * m.allowable_ttc;
   if (range - reach >= m.max_util_cpa || range <= 0) {
     out.flat = true;  // out of reach at any speed, or already inside: all candidates alike
@@ -127,11 +193,11 @@ AvoidanceBuild buildAvoidanceFunction(const IvPDomain& domain, const AvoidanceMo
   std::vector<double> u(ns);
   double lo_u = 100, hi_u = 0;
   for (int c = 0; c < nc; ++c) {
-    const Ray r = castRay(m, domain.getVal(ci, c));
+    const Ray r = castRay(m, p, range, domain.getVal(ci, c));
     if (r.least >= m.max_util_cpa) {
       std::fill(u.begin(), u.end(), 100.0);
     } else {
-      for (int s = 0; s < ns; ++s) u[s] = ramp(m, cpaAlong(m, r, range, lengths[s]));
+      for (int s = 0; s < ns; ++s) u[s] = ramp(m, cpaAlong(m, p, r, range, lengths[s]));
     }
     lo_u = std::min(lo_u, *std::min_element(u.begin(), u.end()));
     hi_u = std::max(hi_u, *std::max_element(u.begin(), u.end()));
@@ -152,11 +218,11 @@ AvoidanceBuild buildAvoidanceFunction(const IvPDomain& domain, const AvoidanceMo
       ++last;
       for (size_t i = 0; i < band.size(); ++i) {
         const Run& q = runs[last][i];
-        Run& p = band[i];
-        const double v_lo = std::min(p.a * p.lo + p.b, q.a * q.lo + q.b);
-        const double v_hi = std::min(p.a * p.hi + p.b, q.a * q.hi + q.b);
-        p.a = p.hi > p.lo ? (v_hi - v_lo) / (p.hi - p.lo) : 0;
-        p.b = v_lo - p.a * p.lo;
+        Run& b = band[i];
+        const double v_lo = std::min(b.a * b.lo + b.b, q.a * q.lo + q.b);
+        const double v_hi = std::min(b.a * b.hi + b.b, q.a * q.hi + q.b);
+        b.a = b.hi > b.lo ? (v_hi - v_lo) / (b.hi - b.lo) : 0;
+        b.b = v_lo - b.a * b.lo;
       }
     }
     for (const Run& run : band) {
