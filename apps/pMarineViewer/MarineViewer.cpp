@@ -11,8 +11,7 @@
 #include "MOOSTime.h"
 #include "PageAssets.h"
 #include "PngCodec.h"
-#include "SceneColor.h"
-#include "VehicleShapes.h"
+#include "ScenePageJson.h"
 
 namespace {
 
@@ -38,55 +37,6 @@ std::string jsonNum(double v) {
 const std::vector<std::string>& fontSizes() {
   static const std::vector<std::string> v = {"xlarge", "large", "medium", "small", "xsmall"};
   return v;
-}
-
-// The settings the page shows in its menus and needs to draw the background.
-const std::vector<std::string>& pageSettings() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n = {"hash_viewable",
-                                  "hash_delta",
-                                  "hash_shade",
-                                  "back_shade",
-                                  "tiff_viewable",
-                                  "datum_viewable",
-                                  "datum_size",
-                                  "full_screen",
-                                  "vehicles_viewable",
-                                  "trails_viewable",
-                                  "trails_connect_viewable",
-                                  "vehicles_name_mode",
-                                  "center_view"};
-    for (const char* k : {"polygon", "seglist", "point", "circle", "vector", "seglr", "marker",
-                          "grid", "range_pulse", "comms_pulse"}) {
-      n.push_back(std::string(k) + "_viewable_all");
-      n.push_back(std::string(k) + "_viewable_labels");
-    }
-    return n;
-  }();
-  return names;
-}
-
-std::string settingValue(const SceneSettings& s, const std::string& name) {
-  auto b = [](bool v) { return std::string(v ? "true" : "false"); };
-  if (name == "hash_viewable") return b(s.hash_viewable);
-  if (name == "hash_delta") return jsonNum(s.hash_delta);
-  if (name == "hash_shade") return jsonNum(s.hash_shade);
-  if (name == "back_shade") return jsonNum(s.back_shade);
-  if (name == "tiff_viewable") return b(s.tiff_viewable);
-  if (name == "datum_viewable") return b(s.datum_viewable);
-  if (name == "datum_size") return jsonNum(s.datum_size);
-  if (name == "full_screen") return b(s.full_screen);
-  if (name == "vehicles_viewable") return b(s.vehicles_viewable);
-  if (name == "trails_viewable") return b(s.trails_viewable);
-  if (name == "trails_connect_viewable") return b(s.trails_connect_viewable);
-  if (name == "vehicles_name_mode") return jsonStr(s.vehicles_name_mode);
-  if (name == "center_view") return jsonStr(s.center_view);
-  for (int k = 0; k < SceneSettings::kKinds; ++k) {
-    const std::string kind = kindName(static_cast<ShapeKind>(std::min(k, 9)));
-    if (k < 10 && name == kind + "_viewable_all") return b(s.geo[k].viewable);
-    if (k < 10 && name == kind + "_viewable_labels") return b(s.geo[k].labels);
-  }
-  return "null";
 }
 
 }  // namespace
@@ -610,20 +560,9 @@ void MarineViewer::sendToClients() {
 std::string MarineViewer::helloJson() const {
   std::string j = "{\"t\":\"hello\",\"title\":" +
                   jsonStr("pMarineViewer " + GetMOOSName() + " (" + m_host_community + ")");
-  j += ",\"outlines\":{";
+  j += ",\"outlines\":" + vehicleOutlinesJson();
+  j += ",\"buttons\":[";
   bool first = true;
-  for (const std::string& name : vehicleShapeNames()) {
-    j += std::string(first ? "" : ",") + jsonStr(name) + ":[";
-    first = false;
-    bool f2 = true;
-    for (const auto& [x, y] : vehicleOutline(name)) {
-      j += std::string(f2 ? "" : ",") + jsonNum(x) + "," + jsonNum(y);
-      f2 = false;
-    }
-    j += "]";
-  }
-  j += "},\"buttons\":[";
-  first = true;
   for (const auto& [i, b] : buttons_.buttons()) {
     std::string tip;
     for (const std::string& p : b.pairs) tip += (tip.empty() ? "" : " # ") + p;
@@ -678,16 +617,9 @@ std::string MarineViewer::helloJson() const {
 }
 
 std::string MarineViewer::settingsJson() const {
-  std::string j = "{\"t\":\"settings\",\"values\":{";
   std::lock_guard<std::mutex> lock(mutex_);
-  bool first = true;
-  for (const std::string& n : pageSettings()) {
-    j += std::string(first ? "" : ",") + jsonStr(n) + ":" + settingValue(scene_.settings(), n);
-    first = false;
-  }
-  j += ",\"datum_color_hex\":" + jsonStr(colorOr(scene_.settings().datum_color, {1, 0, 0}).hex());
-  j += ",\"refresh_mode\":" + jsonStr(refresh_mode_);
-  return j + "}}";
+  return "{\"t\":\"settings\",\"values\":" +
+         pageSettingsJson(scene_.settings(), {{"refresh_mode", refresh_mode_}}) + "}";
 }
 
 std::string MarineViewer::statusJson(double now) const {
@@ -757,18 +689,12 @@ HttpResponse MarineViewer::serveHttp(const HttpRequest& req) {
   if (const PageAsset* a = findPageAsset(req.path))
     return {200, std::string(a->content_type), std::string(a->body), {}};
   if (req.path == "/snapshot.png") {
-    auto num = [&](const char* k) -> std::optional<double> {
-      auto it = req.query.find(k);
-      double d = 0;
-      if (it == req.query.end() || !setDoubleOnString(d, it->second) || !std::isfinite(d))
-        return std::nullopt;
-      return d;
-    };
-    const int w = static_cast<int>(std::clamp(num("w").value_or(800), 16.0, 4096.0));
-    const int h = static_cast<int>(std::clamp(num("h").value_or(600), 16.0, 4096.0));
+    const int w = static_cast<int>(std::clamp(queryNumber(req, "w").value_or(800), 16.0, 4096.0));
+    const int h = static_cast<int>(std::clamp(queryNumber(req, "h").value_or(600), 16.0, 4096.0));
+    const auto cx = queryNumber(req, "cx"), cy = queryNumber(req, "cy"),
+               mpp = queryNumber(req, "mpp");
     std::optional<SceneView> given;
-    if (num("cx") && num("cy") && num("mpp") && *num("mpp") > 0)
-      given = SceneView{*num("cx"), *num("cy"), *num("mpp")};
+    if (cx && cy && mpp && *mpp > 0) given = SceneView{*cx, *cy, *mpp};
     Image img = snapshot(w, h, given);
     if (img.empty()) return {503, "text/plain; charset=utf-8", "OSMesa could not render", {}};
     return {200, "image/png", encodePng(img), {}};

@@ -22,7 +22,8 @@ std::string vehicleOutlinesJson() {
   return out + "}";
 }
 
-std::string pageSettingsJson(const SceneSettings& s) {
+std::string pageSettingsJson(const SceneSettings& s,
+                             const std::vector<std::pair<std::string, std::string>>& more) {
   std::string out = "{";
   auto key = [&out](const std::string& name) {
     if (out.size() > 1) out += ",";
@@ -53,5 +54,6 @@ std::string pageSettingsJson(const SceneSettings& s) {
     flag(kind + "_viewable_labels", s.geo[k].labels);
   }
   text("datum_color_hex", colorOr(s.datum_color, {1, 0, 0}).hex());
+  for (const auto& [name, value] : more) text(name, value);
   return out + "}";
 }

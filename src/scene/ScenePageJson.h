@@ -4,10 +4,14 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "SceneSettings.h"
 
 // {"kayak":[x0,y0,x1,y1,...],...}: every outline of VehicleShapes, in body units.
 std::string vehicleOutlinesJson();
-// {"hash_viewable":true,...,"datum_color_hex":"#ff0000"}: the settings the page uses.
-std::string pageSettingsJson(const SceneSettings& s);
+// {"hash_viewable":true,...,"datum_color_hex":"#ff0000"}: the settings the page uses, then
+// `more` as strings (an app's own settings the page shows, pMarineViewer's refresh_mode).
+std::string pageSettingsJson(const SceneSettings& s,
+                             const std::vector<std::pair<std::string, std::string>>& more = {});
