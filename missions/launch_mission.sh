@@ -7,6 +7,10 @@
 #   <mission>/launch.sh [WARP] [OPTIONS]
 #
 #   WARP                 MOOSTimeWarp (default 1); the only numeric argument
+#   --lockstep, -l       lock-step time (docs/lockstep.md): the MOOSDB is the clock, the
+#                        mission runs as fast as the apps compute, reruns log the same; WARP
+#                        is then ignored
+#   --seed=N             LockStepSeed: the base of the apps' random draws in lock-step
 #   --nogui, -n          accepted for compatibility (these missions never have a viewer)
 #   --dir=PATH           run folder (default: a new temporary folder); the mission's files
 #                        are copied there and pLogger writes its log folder there
@@ -43,10 +47,14 @@ community="${name}_$$"
 max_time=""
 bhv=""
 just_make=false
+lockstep=false
+seed=""
 
 for arg in "$@"; do
   case "$arg" in
     --nogui|-n) ;;
+    --lockstep|-l) lockstep=true ;;
+    --seed=*) seed=${arg#--seed=} ;;
     --dir=*) dir=${arg#--dir=} ;;
     --port=*) port=${arg#--port=} ;;
     --community=*) community=${arg#--community=} ;;
@@ -54,7 +62,7 @@ for arg in "$@"; do
     --moos=*) moos=${arg#--moos=} ;;
     --bhv=*) bhv=${arg#--bhv=} ;;
     --just_make|-j) just_make=true ;;
-    --help|-h) sed -n '2,31p' "$here/launch_mission.sh" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --help|-h) sed -n '2,35p' "$here/launch_mission.sh" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *)
       if [[ "$arg" =~ ^[0-9]+([.][0-9]+)?$ ]]; then warp=$arg
       else echo "launch.sh: bad argument: $arg (see --help)" >&2; exit 2; fi ;;
@@ -78,12 +86,20 @@ dir=$(cd "$dir" && pwd)
 find "$mission_dir" -maxdepth 1 -type f ! -name launch.sh ! -name README.md ! -name '*.moos' \
   -exec cp {} "$dir/" \;
 [ -z "$bhv" ] || cp "$bhv" "$dir/$(basename "$bhv")"
-# Our copy of the mission file, on our port, community and warp.
-sed -E -e "s/^([[:space:]]*)ServerPort[[:space:]]*=.*/\1ServerPort   = $port/" \
-       -e "s/^([[:space:]]*)Community[[:space:]]*=.*/\1Community    = $community/" \
-       -e "s/^([[:space:]]*)MOOSTimeWarp[[:space:]]*=.*/\1MOOSTimeWarp = $warp/" \
-       "$moos" > "$dir/$name.moos"
-echo "dir=$dir port=$port community=$community warp=$warp"
+# Our copy of the mission file, on our port, community and warp; in lock-step its clock also
+# waits for the uMayFinish started below, so every rerun starts from the same state.
+{
+  if $lockstep; then
+    echo "LockStep        = true"
+    echo "LockStepWaitFor = uMayFinish"
+    [ -z "$seed" ] || echo "LockStepSeed    = $seed"
+  fi
+  sed -E -e "s/^([[:space:]]*)ServerPort[[:space:]]*=.*/\1ServerPort   = $port/" \
+         -e "s/^([[:space:]]*)Community[[:space:]]*=.*/\1Community    = $community/" \
+         -e "s/^([[:space:]]*)MOOSTimeWarp[[:space:]]*=.*/\1MOOSTimeWarp = $warp/" \
+         "$moos"
+} > "$dir/$name.moos"
+echo "dir=$dir port=$port community=$community warp=$warp$($lockstep && echo ' lockstep=true')"
 $just_make && exit 0
 
 cd "$dir"

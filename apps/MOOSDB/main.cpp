@@ -6,8 +6,10 @@
 #include <iostream>
 #include <string>
 
+#include "AntlerConfig.h"
 #include "ByteSize.h"
 #include "DBServer.h"
+#include "LockStepSettings.h"
 #include "MBUtils.h"
 #include "MOOSTime.h"
 #include "MissionFile.h"
@@ -25,6 +27,9 @@ Mission file globals:
   Community = <name>          community name (default #1)
   MOOSTimeWarp = <factor>     time warp (default 1)
   ClientTimeout = <seconds>   drop clients silent this long (default 5)
+  LockStep = true             the DB is the clock: every app ticks in simulated time
+                              (docs/lockstep.md; also LockStepStart, LockStepSeed,
+                              LockStepWaitFor, LockStepStartTimeout)
 
 Options:
   --moos_port=<port>          listening port; 0 picks a free one (printed when listening)
@@ -108,6 +113,16 @@ int main(int argc, char** argv) {
     if (auto c = mission->global("Community")) options.core.community = *c;
     if (auto w = mission->globalDouble("MOOSTimeWarp")) warp = *w;
     if (auto t = mission->globalDouble("ClientTimeout")) options.client_timeout = *t;
+    std::vector<std::string> problems;
+    options.core.lockstep = LockStepSettings::fromMission(*mission, &problems);
+    for (const std::string& p : problems) std::cerr << "MOOSDB: " << p << "\n";
+    if (options.core.lockstep) {
+      // The clock starts once the apps pAntler launches have joined (or said they will not).
+      if (auto antler = AntlerConfig::fromMission(*mission))
+        for (const AntlerLaunch& l : antler->launches)
+          if (!l.run.inhibit_moos_params && l.run.moos_name != "MOOSDB")
+            options.core.lockstep->wait_for.push_back(l.run.moos_name);
+    }
   } else {
     std::cout << "MOOSDB: note: no mission file \"" << mission_path << "\" (" << error
               << "), running with defaults\n";
@@ -147,6 +162,8 @@ int main(int argc, char** argv) {
     options.busy_poll_seconds = us / 1e6;
   }
 
+  // A lock-step DB keeps its own clock; the warp some tools read stays in the file.
+  if (options.core.lockstep) warp = 1;
   SetMOOSTimeWarp(warp);
   char host[256] = {};
   if (gethostname(host, sizeof(host) - 1) == 0 && host[0]) options.core.hostname = host;
@@ -155,8 +172,12 @@ int main(int argc, char** argv) {
   moos::db::DBServer server(options, log);
   const int bound = server.listen(error);
   if (!bound) return fail(error);
-  std::cout << "MOOSDB listening on port " << bound << " (community " << options.core.community
-            << ", time warp " << warp << ")" << std::endl;
+  std::cout << "MOOSDB listening on port " << bound << " (community " << options.core.community;
+  if (options.core.lockstep)
+    std::cout << ", lock-step";
+  else
+    std::cout << ", time warp " << warp;
+  std::cout << ")" << std::endl;
   server.run();
   return 0;
 }

@@ -151,6 +151,16 @@ bool PLogger::addLogRequest(const LogRequest& request) {
 
 void PLogger::RequestShutdown() {
   if (shutdown_requests_.fetch_add(1) > 0) RequestQuit();
+  // A lock-step logger iterates only when granted a tick, and a stopped clock grants none:
+  // it leaves its loop now and drains in OnQuit.
+  if (InLockStep()) {
+    drain_on_quit_ = true;
+    RequestQuit();
+  }
+}
+
+void PLogger::OnQuit() {
+  if (drain_on_quit_ && session_.isOpen()) drainAndQuit();
 }
 
 LogSessionOptions PLogger::sessionOptions() const {

@@ -30,6 +30,7 @@ class PLogger : public CMOOSApp {
   bool OnDisconnectFromServer() override;
   bool OnNewMail(MOOSMSG_LIST& mail) override;
   bool Iterate() override;
+  void OnQuit() override;
 
  private:
   struct Logged {
@@ -87,5 +88,6 @@ class PLogger : public CMOOSApp {
   double last_directory_post_ = 0;
   bool restart_requested_ = false;
   std::atomic<int> shutdown_requests_{0};
+  std::atomic<bool> drain_on_quit_{false};
   std::string run_warning_;
 };

@@ -200,7 +200,7 @@ std::optional<std::string> PMissionEval::macro(const std::string& name) const {
     if (name == "MHASH_UTC") return m_mhash->utc;
     return m_mhash->posting();
   }
-  if (auto clock = clockMacro(name, MOOSRealTime())) return clock;
+  if (auto clock = clockMacro(name, MOOSPacingTime())) return clock;
   if (auto v = m_values.lookup(name)) return valueText(*v);
   return std::nullopt;
 }

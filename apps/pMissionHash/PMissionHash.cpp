@@ -1,6 +1,8 @@
 #include "PMissionHash.h"
 
 #include "MBUtils.h"
+#include "MOOSRandomSeed.h"
+#include "MOOSTime.h"
 #include "WebOption.h"
 
 namespace {
@@ -8,7 +10,7 @@ const char* const kViewerWarning =
     "pMarineViewer is running too: both post a mission hash and they will conflict";
 }
 
-PMissionHash::PMissionHash() : m_rng(std::random_device{}()) {
+PMissionHash::PMissionHash() {
   SetConfigBlockOptional();  // the guide: running without a block is normal, no warning
   SetAppSynopsis(
       "The pMissionHash app is used for generating a MISSION_HASH posting. Normally this is "
@@ -34,6 +36,7 @@ void PMissionHash::PrintHelp(std::ostream& out) const {
 
 bool PMissionHash::OnStartUp() {
   AppCastingMOOSApp::OnStartUp();
+  m_rng.seed(MOOSRandomSeed(GetAppName()));
   m_hash_var = stripBlankEnds(m_hash_var);
   m_short_var = stripBlankEnds(m_short_var);
   if (m_hash_var.empty()) {
@@ -44,7 +47,7 @@ bool PMissionHash::OnStartUp() {
     reportConfigWarning("mhash_short_var may not be mission_hash_var; the short hash is off");
     m_short_var.clear();
   }
-  m_hash = MissionHash::generate(MOOSRealTime(), m_rng);
+  m_hash = MissionHash::generate(MOOSPacingTime(), m_rng);
   registerVariables();
   return true;
 }
@@ -65,7 +68,7 @@ bool PMissionHash::OnNewMail(MOOSMSG_LIST& mail) {
   AppCastingMOOSApp::OnNewMail(mail);
   for (const CMOOSMsg& msg : mail) {
     if (msg.GetKey() == "RESET_MHASH") {
-      m_hash = MissionHash::generate(MOOSRealTime(), m_rng);
+      m_hash = MissionHash::generate(MOOSPacingTime(), m_rng);
       m_last_post = -1;
       reportEvent("Mission hash reset: " + m_hash.hash);
     } else if (msg.GetKey() == "DB_CLIENTS") {

@@ -1,6 +1,7 @@
 #include "PNodeReporter.h"
 
 #include "MBUtils.h"
+#include "MOOSRandomSeed.h"
 #include "MOOSTime.h"
 
 namespace {
@@ -125,6 +126,7 @@ void PNodeReporter::declareInterface() {
 
 bool PNodeReporter::OnStartUp() {
   AppCastingMOOSApp::OnStartUp();
+  m_reporter.seed(MOOSRandomSeed(GetAppName()));
   std::string community;
   if (!m_MissionReader.GetValue("Community", community) || community.empty())
     community = GetCommunityName();

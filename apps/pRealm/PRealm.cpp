@@ -122,7 +122,7 @@ void PRealm::OnRequest(const std::string& text) {
     reportRunWarning("Bad REALMCAST_REQ: " + text);
     return;
   }
-  if (clients_.add(*request, MOOSRealTime()))
+  if (clients_.add(*request, MOOSPacingTime()))
     reportEvent("Client " + request->client + ", new pipe: " + request->content());
 }
 
@@ -135,13 +135,13 @@ std::vector<std::string> PRealm::Channels() const {
 
 void PRealm::PostChannels() {
   const std::string value = channelsValue(shadow_->community(), Channels());
-  const double now = MOOSRealTime();
+  const double now = MOOSPacingTime();
   if (!summary_timer_.due(value, now)) return;
   if (Notify("REALMCAST_CHANNELS", value)) summary_timer_.posted(value, now);
 }
 
 void PRealm::PostCasts() {
-  const double now = MOOSRealTime();
+  const double now = MOOSPacingTime();
   const double local = MOOSTime() - m_start_time;
   RealmReportOptions options;
   options.wrap_length = static_cast<size_t>(wrap_length_);
@@ -217,7 +217,7 @@ bool PRealm::buildReport() {
 
   m_msgs << "Currently Active Clients:\n" << rule << "\n";
   TextTable active({"Client", "Active", "Content"});
-  for (const RealmClients::Active& a : clients_.active(MOOSRealTime()))
+  for (const RealmClients::Active& a : clients_.active(MOOSPacingTime()))
     active.addRow({a.client, doubleToString(a.remaining, 2), a.content});
   m_msgs << active.render();
   return true;

@@ -147,8 +147,21 @@ void PShare::readCommandLine() {
   if (i) apply(p.shortInputs(*i), "command line");
 }
 
+namespace {
+// Lock-step communities are not bridged (docs/lockstep.md): a share would carry one clock's
+// posts into a community on another clock, so neither run would repeat exactly.
+constexpr const char* kLockStepRefusal =
+    "pShare: refusing to run in a lock-step community: its clock is the MOOSDB's, and posts "
+    "shared with another community (on its own clock or on the wall clock) would make neither "
+    "run repeatable. Run the communities without LockStep, or as one community.";
+}  // namespace
+
 bool PShare::OnStartUp() {
   AppCastingMOOSApp::OnStartUp();
+  if (IsMOOSLockStep()) {
+    std::cerr << kLockStepRefusal << "\n";
+    return false;
+  }
   SetAppFreq(kAppTick, kMaxAppTick);
   SetIterateMode(kIterateMode);
   cmd_var_ = toupper(GetAppName()) + "_CMD";
@@ -284,6 +297,11 @@ void PShare::postSummaries() {
 
 bool PShare::Iterate() {
   AppCastingMOOSApp::Iterate();
+  if (InLockStep()) {  // a lock-step DB that the mission file did not announce
+    std::cerr << kLockStepRefusal << "\n";
+    RequestQuit();
+    return false;
+  }
   const double now = MOOSTime();
   if (core_) {
     for (const std::string& e : core_->takeErrors()) {

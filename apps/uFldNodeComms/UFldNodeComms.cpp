@@ -150,7 +150,7 @@ bool UFldNodeComms::OnNewMail(MOOSMSG_LIST& mail) {
 
 bool UFldNodeComms::Iterate() {
   AppCastingMOOSApp::Iterate();
-  notifyPostings(*this, m_comms->iterate(MOOSTime(), MOOSRealTime()));
+  notifyPostings(*this, m_comms->iterate(MOOSTime(), MOOSPacingTime()));
   for (const std::string& e : m_comms->takeEvents()) reportEvent(e);
   AppCastingMOOSApp::PostReport();
   return true;

@@ -9,6 +9,7 @@ UMAC::UMAC() {
       "The terminal appcast viewer: the nodes and apps heard from, and any app's appcast, "
       "asked for on demand (APPCAST_REQ) as the refresh mode says.");
   SetMissionFileRequired(false);
+  SetLockStepObserver();  // a tool outside the mission: never holds up its clock
   Interface()
       .publishes("APPCAST_REQ", "appcast requests to this community, and to all nodes")
       .publishes("APPCAST_REQ_ALL", "requests to all nodes, for uFldShoreBroker to bridge")

@@ -9,7 +9,10 @@ UMayFinish::UMayFinish() {
   SetAppSynopsis(
       "uMayFinish connects to the MOOSDB and exits when finish_var has the value finish_val "
       "(exit code 0) or when DB_UPTIME exceeds max_db_uptime (exit code 1). Exit code 2: "
-      "interrupted first; 3: could not run.");
+      "interrupted first; 3: could not run. In lock-step its exit stops the community's clock.");
+  // The run is over when uMayFinish decides: a lock-step log then ends at the same instant on
+  // every rerun (docs/lockstep.md).
+  HaltClockOnQuit();
   Params()
       .add("finish_var", m_finish_var, "the variable that says the mission is done")
       .add("finish_val", m_finish_val, "the value of finish_var that ends the wait")

@@ -80,7 +80,7 @@ bool UMemWatch::OnNewMail(MOOSMSG_LIST& mail) {
 
 bool UMemWatch::Iterate() {
   AppCastingMOOSApp::Iterate();
-  for (const MemPost& p : m_watch.sample(MOOSRealTime())) Notify(p.var, p.kb);
+  for (const MemPost& p : m_watch.sample(MOOSPacingTime())) Notify(p.var, p.kb);
   AppCastingMOOSApp::PostReport();
   return true;
 }

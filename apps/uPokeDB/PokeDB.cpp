@@ -14,6 +14,7 @@ constexpr double kWaitNotice = 2.0;     // real seconds unconnected before sayin
 
 PokeDB::PokeDB(std::vector<PokeRequest> pokes) : pokes_(std::move(pokes)) {
   SetMissionFileRequired(false);
+  SetLockStepObserver();    // a tool outside the mission: never holds up its clock
   AllowUndeclaredParams();  // it reads no configuration block (56.1)
   SetAppFreq(20);
   SetAppSynopsis(

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <iomanip>
-#include <random>
 
 #include "MBUtils.h"
+#include "MOOSRandomSeed.h"
 #include "TimerScriptParams.h"
 
 namespace {
@@ -41,8 +41,7 @@ UTimerScript::UTimerScript() {
            true)
       .add("randvar", rand_var_form, "none", "same as rand_var", rand_var, true)
       .add(
-          "condition", "logic condition", "none",
-          "must hold for the script to unfold (repeatable)",
+          "condition", "logic condition", "none", "must hold for the script to unfold (repeatable)",
           [this](const std::string& v, std::string& why) {
             LogicParseResult parsed = LogicCondition::parse(v);
             if (!parsed.ok()) return why = "bad logic condition: " + parsed.error.describe(), false;
@@ -81,8 +80,7 @@ UTimerScript::UTimerScript() {
       .add("verbose", m_verbose, "show recent posts in the terminal report")
       .add("block_on", m_block_on, "apps that must be in DB_CLIENTS before the script starts")
       .add("time_zero", "script_start | db_start", "script_start",
-           "the time event times count from",
-           [this](const std::string& v, std::string& why) {
+           "the time event times count from", [this](const std::string& v, std::string& why) {
              const std::string t = tolower(v);
              if (t != "script_start" && t != "db_start")
                return why = "expected script_start or db_start", false;
@@ -93,8 +91,9 @@ UTimerScript::UTimerScript() {
       .subscribes("EXITED_NORMALLY", "our own quit post coming back: time to exit")
       .subscribes("UTS_NEXT", "\"next\": jump to the next event")
       .subscribes("UTS_RESET", "\"true\" or \"reset\": reset the script (reset_var)")
-      .subscribes("UTS_FORWARD", "<= 0: to the next event, > 0: forward that many seconds "
-                                 "(forward_var)")
+      .subscribes("UTS_FORWARD",
+                  "<= 0: to the next event, > 0: forward that many seconds "
+                  "(forward_var)")
       .subscribes("UTS_PAUSE", "true, false or toggle (pause_var)")
       .subscribes("DB_UPTIME", "for $[DBTIME] and time_zero = db_start")
       .subscribes("DB_CLIENTS", "for block_on")
@@ -109,7 +108,7 @@ bool UTimerScript::OnStartUp() {
   if (m_config.events.empty()) reportConfigWarning("no event configured: nothing to post");
   if (m_config.reset_max >= 0 && m_config.reset_time == TimerScriptConfig::ResetTime::None)
     reportEvent("reset_max given with reset_time = none: only cued resets happen");
-  m_script = std::make_unique<TimerScript>(m_config, std::random_device{}());
+  m_script = std::make_unique<TimerScript>(m_config, MOOSRandomSeed(GetAppName()));
   registerVariables();
   return true;
 }
@@ -122,8 +121,7 @@ bool UTimerScript::OnConnectToServer() {
 
 void UTimerScript::registerVariables() {
   for (const std::string& var : {std::string("EXITED_NORMALLY"), std::string("UTS_NEXT"),
-                                 m_reset_var, m_forward_var, m_pause_var,
-                                 std::string("DB_UPTIME")})
+                                 m_reset_var, m_forward_var, m_pause_var, std::string("DB_UPTIME")})
     Register(var, 0);
   if (!m_block_on.empty()) Register("DB_CLIENTS", 0);
   for (const LogicCondition& condition : m_conditions)
@@ -139,8 +137,10 @@ bool UTimerScript::OnNewMail(MOOSMSG_LIST& mail) {
 void UTimerScript::handleMail(const CMOOSMsg& msg) {
   const std::string& key = msg.GetKey();
   const std::string text = msg.IsDouble() ? doubleToStringX(msg.GetDouble(), 6) : msg.GetString();
-  if (msg.IsDouble()) m_values.set(key, msg.GetDouble());
-  else m_values.set(key, msg.GetString());
+  if (msg.IsDouble())
+    m_values.set(key, msg.GetDouble());
+  else
+    m_values.set(key, msg.GetString());
 
   if (key == "EXITED_NORMALLY") {
     if (m_quitting && msg.GetString() == GetAppName() && msg.GetSource() == GetAppName())
@@ -162,8 +162,10 @@ void UTimerScript::handleMail(const CMOOSMsg& msg) {
     else
       reportRunWarning(key + ": expected a number, got '" + text + "'");
   } else if (key == "UTS_NEXT") {
-    if (MOOSStrCmp(text, "next")) m_script->forward(0);
-    else reportRunWarning("UTS_NEXT: expected next, got '" + text + "'");
+    if (MOOSStrCmp(text, "next"))
+      m_script->forward(0);
+    else
+      reportRunWarning("UTS_NEXT: expected next, got '" + text + "'");
   } else if (key == "DB_UPTIME" && msg.IsDouble()) {
     m_script->setDBStartTime(msg.GetTime() - msg.GetDouble());
     m_db_start_known = true;
@@ -245,10 +247,12 @@ bool UTimerScript::buildReport() {
   }
   m_msgs << "\n";
   if (!s.randomVars().empty()) {
-    m_msgs << std::left << std::setw(11) << "RandomVar" << std::setw(10) << "Type"
-           << std::setw(8) << "Min" << std::setw(8) << "Max" << "Parameters\n"
-           << std::setw(11) << "---------" << std::setw(10) << "-------" << std::setw(8)
-           << "---" << std::setw(8) << "---" << "----------\n";
+    m_msgs << std::left << std::setw(11) << "RandomVar" << std::setw(10) << "Type" << std::setw(8)
+           << "Min" << std::setw(8) << "Max"
+           << "Parameters\n"
+           << std::setw(11) << "---------" << std::setw(10) << "-------" << std::setw(8) << "---"
+           << std::setw(8) << "---"
+           << "----------\n";
     for (const ScriptRandomVar& v : s.randomVars())
       m_msgs << std::setw(11) << v.name() << std::setw(10) << v.typeText() << std::setw(8)
              << doubleToStringX(v.min(), 3) << std::setw(8) << doubleToStringX(v.max(), 3)
@@ -257,9 +261,11 @@ bool UTimerScript::buildReport() {
   }
   if (!m_verbose) return true;
   m_msgs << std::left << std::setw(9) << "P/Tot" << std::setw(8) << "P/Loc" << std::setw(10)
-         << "T/Total" << std::setw(9) << "T/Local" << "Variable/Var\n"
+         << "T/Total" << std::setw(9) << "T/Local"
+         << "Variable/Var\n"
          << std::setw(9) << "-----" << std::setw(8) << "-----" << std::setw(10) << "-------"
-         << std::setw(9) << "-------" << "------------\n";
+         << std::setw(9) << "-------"
+         << "------------\n";
   for (const ScriptPost& p : m_recent)
     m_msgs << std::setw(9) << p.total_count << std::setw(8) << p.index << std::setw(10)
            << doubleToString(p.total_time, 2) << std::setw(9) << doubleToString(p.local_time, 2)

@@ -21,6 +21,7 @@ ParamTable::Handler boolInto(bool& target) {
 XMS::XMS(XMSCommandLine command_line) : cl_(std::move(command_line)) {
   SetMissionFileRequired(false);
   SetConfigBlockOptional();  // scoping a community needs no uXMS block
+  SetLockStepObserver();     // a tool outside the mission: never holds up its clock
   SetAppSynopsis("A terminal scope on the MOOSDB: variables, their history and the processes.");
   DeclareParams();
   Interface()

@@ -1,7 +1,6 @@
 #include "HelmEngine.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
@@ -11,6 +10,7 @@
 #include "IvPFunctionPackets.h"
 #include "IvPProblem.h"
 #include "MBUtils.h"
+#include "MOOSTime.h"
 
 // A live behavior. The library handle is declared first so it is released last.
 struct HelmEngine::Slot {
@@ -34,11 +34,9 @@ struct HelmEngine::Template {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+// The reported loop, create and solve times; the stopwatch reads 0 in lock-step, where
+// reports must repeat exactly from run to run (docs/lockstep.md).
+double secondsSince(double start) { return MOOSStopwatchTime() - start; }
 
 // Times are reported at 0.01 s, the resolution of the original's.
 double centiseconds(double seconds) { return std::round(seconds * 100) / 100; }
@@ -355,7 +353,7 @@ void HelmEngine::parkIteration(HelmIterationResult& out) {
 
 void HelmEngine::driveIteration(HelmIterationResult& out, double utc_time) {
   ++m_iteration;
-  const auto loop_start = Clock::now();
+  const auto loop_start = MOOSStopwatchTime();
   if (!m_helm_started) startHelm(out);
   releaseHeldMessages(out);
 
@@ -568,7 +566,7 @@ IvPFunction* HelmEngine::runBehavior(Slot& slot, HelmIterationResult& out) {
         if (prev == BehaviorState::Idle) bhv.onIdleToRunState();
         bhv.postFlags("runflags");
       }
-      const auto start = Clock::now();
+      const auto start = MOOSStopwatchTime();
       ipf = bhv.onRunState();
       slot.create_time = secondsSince(start);
       if (ipf && ipf->size() == 0) {
@@ -627,7 +625,7 @@ std::string HelmEngine::solve(HelmIterationResult& out, const std::vector<IvPFun
     }
   }
   problem.setSeed(m_last_decision);
-  const auto start = Clock::now();
+  const auto start = MOOSStopwatchTime();
   const bool complete = problem.solve();
   solve_time = secondsSince(start);
   if (!complete) {

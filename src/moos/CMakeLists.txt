@@ -1,5 +1,5 @@
 # Message type and wire codec: no Asio here, so anything may link it cheaply.
-add_library(moos_wire STATIC MOOSMsg.cpp WireCodec.cpp)
+add_library(moos_wire STATIC MOOSMsg.cpp WireCodec.cpp LockStepProtocol.cpp)
 target_include_directories(moos_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(moos_wire PUBLIC moos_util PRIVATE project_warnings)
 

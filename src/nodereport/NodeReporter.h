@@ -43,6 +43,8 @@ class NodeReporter {
   explicit NodeReporter(NodeReporterConfig cfg = {});
   NodeReporterConfig& config() { return m_cfg; }
   void setGeodesy(const CMOOSGeodesy& g) { m_geo = g; }
+  // The blackout spread's random draws (entropy by default; fixed in lock-step).
+  void seed(uint32_t s) { m_rng.seed(s); }
 
   // Navigation input by suffix of its NAV_ variable: X, Y, LAT, LONG, SPEED, HEADING,
   // DEPTH, YAW. False for any other suffix.

@@ -108,3 +108,15 @@ foreach(case berta_as_shipped berta_linked)
   moos_add_test(mission_${case} COMMAND test_berta_fleet --run_test=${case} --color_output=no
                 --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS mission)
 endforeach()
+
+# Lock-step time (docs/lockstep.md): Alpha rerun gives the same log, in a few seconds; a slow
+# app (uClientTestApp sleeping in Iterate) changes the wall time only.
+moos_test_executable(test_lockstep_missions SOURCES test_lockstep_missions.cpp LIBS mission_harness)
+add_dependencies(test_lockstep_missions alpha uClientTestApp)
+foreach(case alpha_twice_writes_the_same_log alpha_takes_under_10_seconds
+        a_slow_app_changes_only_the_wall_time)
+  moos_add_test(mission_lockstep_${case} COMMAND test_lockstep_missions --run_test=${case}
+                --color_output=no --log_level=warning TIMEOUT 300 LABELS "mission;lockstep")
+endforeach()
+# A wall-time figure: measured with no other test running beside it.
+set_tests_properties(mission_lockstep_alpha_takes_under_10_seconds PROPERTIES RUN_SERIAL TRUE)

@@ -9,6 +9,8 @@ target_link_libraries(moos_test_support PUBLIC moos_wire moos_util PRIVATE proje
 target_sources(moos_test_support PRIVATE RecordedMOOSDB.cpp)
 # A named community's MOOSDB and a mission file for its apps.
 target_sources(moos_test_support PRIVATE CommunityMission.cpp)
+# A lock-step participant over the wire that decides when the clock moves.
+target_sources(moos_test_support PRIVATE LockStepDriver.cpp)
 # A helm holding this build's behavior plugins, for behavior tests.
 add_library(helm_test_support STATIC PluginHelm.cpp)
 target_include_directories(helm_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

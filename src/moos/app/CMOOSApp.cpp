@@ -10,8 +10,11 @@
 #include <thread>
 
 #include "InProcessComms.h"
+#include "LockStepProtocol.h"
+#include "LockStepSettings.h"
 #include "MBUtils.h"
 #include "MOOSAsyncCommClient.h"
+#include "MOOSRandomSeed.h"
 
 #ifndef MOOSIVP_VERSION
 #define MOOSIVP_VERSION "unknown"
@@ -134,6 +137,17 @@ void CMOOSApp::Configure(const std::string& name, const MissionFile& mission) {
   if (auto g = mission.globalDouble("MOOSTimeWarp"); g && *g > 0) warp = *g;
   if (block_.moos_time_warp && *block_.moos_time_warp > 0) warp = *block_.moos_time_warp;
   if (auto w = cl.timeWarp()) warp = *w;
+  // Lock-step (docs/lockstep.md): the app's clock starts where the DB's does and moves only
+  // when the DB grants a tick; the warp means nothing then. Random draws repeat too.
+  std::vector<std::string> lockstep_problems;
+  auto lockstep = LockStepSettings::fromMission(mission, &lockstep_problems);
+  for (const std::string& p : lockstep_problems) OnConfigWarning(p);
+  lockstep_configured_ = lockstep && !lockstep_observer_;
+  if (lockstep_configured_) {
+    warp = 1;
+    SetMOOSLockStep(true, lockstep->start);
+  }
+  if (lockstep) SetMOOSRandomSeedBase(lockstep->seed);
   SetMOOSTimeWarp(warp);
 
   if (auto h = mission.global("ServerHost"); h && !h->empty()) server_host_ = *h;
@@ -252,6 +266,8 @@ bool CMOOSApp::Run(const std::string& name, const std::string& mission_file) {
     options.port = server_port_;
     options.name = moos_name_;
     options.quiet = quiet_;
+    // Offered to every DB; only one whose welcome says it runs lock-step takes it up.
+    if (!lockstep_observer_) options.lockstep_period = LockStepPeriod();
     if (!client->Run(options)) return false;
   }
   bool ok = Begin();
@@ -275,7 +291,7 @@ void CMOOSApp::Attach(MOOSComms& comms) {
   comms.SetOnDisconnectCallBack([this] { OnCommsEvent(false); });
   // In mode 0 mail waits for the next tick anyway, so it need not wake the loop.
   comms.SetOnMailCallBack([this] {
-    if (iterate_mode_ != 0) Wake();
+    if (iterate_mode_ != 0 || lockstep_active_) Wake();
   });
 }
 
@@ -337,6 +353,11 @@ bool CMOOSApp::DeliverMail() {
   if (!comms_) return false;
   MOOSMSG_LIST mail;
   if (!comms_->Fetch(mail)) return false;
+  DispatchMail(mail);
+  return true;
+}
+
+void CMOOSApp::DispatchMail(MOOSMSG_LIST& mail) {
   if (sort_mail_)  // std::list::sort is stable: equal stamps keep their arrival order
     mail.sort([](const CMOOSMsg& a, const CMOOSMsg& b) { return a.GetTime() < b.GetTime(); });
   if (catch_commands_) {
@@ -351,7 +372,6 @@ bool CMOOSApp::DeliverMail() {
     }
   }
   if (!mail.empty()) OnNewMail(mail);
-  return true;
 }
 
 void CMOOSApp::DoIterate() {
@@ -372,10 +392,15 @@ void CMOOSApp::PostStatusIfDue() {
   Notify(var, MakeStatusString());
 }
 
+void CMOOSApp::Loop() {
+  if (lockstep_configured_ && LockStepLoop()) return;
+  WallClockLoop();
+}
+
 // One loop turn per wake-up: connection events first, then mail, then Iterate when due,
 // so neither mail nor Iterate can starve the other (mail is fetched whole each turn and
 // Iterate runs on its own clock).
-void CMOOSApp::Loop() {
+void CMOOSApp::WallClockLoop() {
   double warp = GetMOOSTimeWarp();
   auto period = [&](double hz) {
     return hz > 0 ? realSeconds(1.0 / (hz * warp)) : Clock::duration(0);
@@ -385,6 +410,11 @@ void CMOOSApp::Loop() {
   while (!quit_) {
     if (g_quit_signal) break;
     HandleConnectionEvents();
+    // A DB that runs lock-step though this app's mission file did not say so.
+    if (!lockstep_observer_ && comms_->InLockStep()) {
+      SetMOOSLockStep(true, MOOSTime());
+      if (LockStepLoop()) return;
+    }
     Clock::duration tick = period(app_tick_);
     Clock::duration min_gap = period(max_app_tick_);
     Clock::time_point now = Clock::now();
@@ -412,6 +442,55 @@ void CMOOSApp::Loop() {
     wake_cv_.wait_until(lock, until, [this] { return woken_ || quit_; });
     woken_ = false;
   }
+}
+
+double CMOOSApp::LockStepPeriod() const {
+  // "As fast as possible" has no meaning on a simulated clock: the MaxAppTick cap, or 100 Hz.
+  if (app_tick_ > 0) return 1.0 / app_tick_;
+  return max_app_tick_ > 0 ? 1.0 / max_app_tick_ : 0.01;
+}
+
+// Each tick: the clock moves to the granted time, the mail sent before the tick goes to
+// OnNewMail, Iterate runs (iterate modes 1 and 2 behave as mode 0: the DB ticks the app at
+// its AppTick), and the answer goes out after the tick's posts, so the DB has them first.
+bool CMOOSApp::LockStepLoop() {
+  lockstep_active_ = true;
+  while (!quit_) {
+    if (g_quit_signal) break;
+    HandleConnectionEvents();
+    if (comms_->GetLockStepLink() == MOOSComms::LockStepLink::WallClock) {
+      lockstep_active_ = false;
+      if (lockstep_configured_)
+        std::fprintf(stderr,
+                     "%s: the mission file says LockStep = true, but the MOOSDB at %s:%d does not "
+                     "run lock-step; running on the wall clock\n",
+                     app_name_.c_str(), server_host_.c_str(), server_port_);
+      lockstep_configured_ = false;
+      SetMOOSLockStep(false);
+      return false;
+    }
+    MOOSMSG_LIST fetched;
+    comms_->Fetch(fetched);
+    lockstep_inbox_.add(fetched);
+    MOOSMSG_LIST mail;
+    if (std::optional<double> t = lockstep_inbox_.takeTick(mail)) {
+      SetMOOSLockStepTime(*t);
+      DispatchMail(mail);
+      DoIterate();
+      lockstep::Done done;
+      done.period = LockStepPeriod();
+      done.leave = quit_;
+      done.halt = done.leave && halt_clock_on_quit_;
+      comms_->Notify(lockstep::kDoneVar, lockstep::encodeDone(done));
+      continue;
+    }
+    // The tick wakes this thread itself where the transport lets it read here.
+    if (comms_->ReadMailInline(std::chrono::duration<double>(kSignalPoll).count())) continue;
+    std::unique_lock<std::mutex> lock(wake_mutex_);
+    wake_cv_.wait_until(lock, Clock::now() + kSignalPoll, [this] { return woken_ || quit_; });
+    woken_ = false;
+  }
+  return true;
 }
 
 // ---- comms wrappers ---------------------------------------------------------------------
@@ -501,14 +580,19 @@ std::string CMOOSApp::MakeStatusString() {
   out << "AppErrorFlag=" << (app_error_ ? "true" : "false");
   if (app_error_) out << ",AppErrorReason=" << app_error_reason_;
   out << ",Uptime=" << MOOSTime() - start_time_;
-  ProcessMonitor::Sample s = process_monitor_.sample();
-  if (s.cpu_percent >= 0) {
-    char buf[32];
-    std::snprintf(buf, sizeof(buf), "%.4g", s.cpu_percent);
-    out << ",cpuload=" << buf;
+  if (IsMOOSLockStep()) {
+    // Loads and memory differ from run to run; lock-step reports must not.
+    out << ",cpuload=0,memory_kb=0,memory_max_kb=0";
+  } else {
+    ProcessMonitor::Sample s = process_monitor_.sample();
+    if (s.cpu_percent >= 0) {
+      char buf[32];
+      std::snprintf(buf, sizeof(buf), "%.4g", s.cpu_percent);
+      out << ",cpuload=" << buf;
+    }
+    if (s.memory_kb >= 0) out << ",memory_kb=" << s.memory_kb;
+    if (s.memory_max_kb >= 0) out << ",memory_max_kb=" << s.memory_max_kb;
   }
-  if (s.memory_kb >= 0) out << ",memory_kb=" << s.memory_kb;
-  if (s.memory_max_kb >= 0) out << ",memory_max_kb=" << s.memory_max_kb;
   out << ",MOOSName=" << app_name_;
   std::lock_guard<std::mutex> lock(names_mutex_);
   out << ",Publishing=\"";

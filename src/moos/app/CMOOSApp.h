@@ -25,6 +25,7 @@
 
 #include "AppCommandLine.h"
 #include "InterfaceTable.h"
+#include "LockStepInbox.h"
 #include "MOOSComms.h"
 #include "MOOSMsg.h"
 #include "MOOSTime.h"
@@ -118,6 +119,15 @@ class CMOOSApp {
   // An app that runs on defaults without a ProcessConfig block and says nothing when it has
   // none (pRealm, 68.2).
   void SetConfigBlockOptional() { block_optional_ = true; }
+  // Lock-step (docs/lockstep.md). An observer (a tool that watches or pokes: uXMS, uPokeDB,
+  // uQueryDB) stays out of a lock-step community's clock: it runs on the wall clock, gets
+  // its mail as it is posted, and the DB stamps its posts with the community's time.
+  void SetLockStepObserver() { lockstep_observer_ = true; }
+  // This app quitting in lock-step stops the community's clock: the run is over, and the
+  // logs end at the same instant on every rerun (uMayFinish).
+  void HaltClockOnQuit() { halt_clock_on_quit_ = true; }
+  // Ticking on a lock-step DB's clock.
+  bool InLockStep() const { return lockstep_active_; }
   const AppCommandLine& CommandLine() const { return command_line_; }
   // Main() and Run(name, file, argc, argv) set this; StartUp() users may set it themselves.
   void SetCommandLine(AppCommandLine cl) { command_line_ = std::move(cl); }
@@ -167,9 +177,15 @@ class CMOOSApp {
   bool Begin();
   void HandleConnectionEvents();
   bool DeliverMail();
+  void DispatchMail(MOOSMSG_LIST& mail);
   void DoIterate();
   void PostStatusIfDue();
   void Loop();
+  void WallClockLoop();
+  // Iterates on the DB's ticks; false (at once) if the DB turns out not to run lock-step.
+  bool LockStepLoop();
+  // The tick period this app asks a lock-step DB for, in simulated seconds.
+  double LockStepPeriod() const;
   void Wake();
   void OnCommsEvent(bool connected);
   bool RecordPost(const std::string& var, bool ok);
@@ -193,6 +209,11 @@ class CMOOSApp {
   bool block_optional_ = false;
   bool app_error_ = false;
   std::string app_error_reason_;
+  bool lockstep_observer_ = false;
+  bool lockstep_configured_ = false;  // the mission says LockStep and this app takes part
+  bool halt_clock_on_quit_ = false;
+  std::atomic<bool> lockstep_active_{false};  // read by the comms thread's mail callback
+  LockStepInbox lockstep_inbox_;
   double start_time_ = 0;
   double last_status_time_ = 0;
   BlockSettings block_;

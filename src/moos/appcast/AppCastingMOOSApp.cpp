@@ -111,7 +111,7 @@ bool AppCastingMOOSApp::OnNewMail(MOOSMSG_LIST& mail) {
 bool AppCastingMOOSApp::HandleAppCastRequest(const CMOOSMsg& msg) {
   auto request = AppCastRequest::parse(msg.GetString());
   if (!request || !request->matches(NodeName(), GetAppName())) return false;
-  requests_.add(*request, MOOSRealTime());
+  requests_.add(*request, MOOSPacingTime());
   return true;
 }
 
@@ -134,7 +134,7 @@ void AppCastingMOOSApp::PostReport(const std::string& directive) {
   if (freq > 0 && IsConnected())
     Notify(IterVarPrefix() + "_ITER_LEN", (MOOSTime() - iterate_start_) * freq);
 
-  double now = MOOSRealTime();
+  double now = MOOSPacingTime();  // real seconds, or the lock-step clock
   unsigned run_warnings = m_ac.getRunWarningCount();
   bool requested = startup_casts_ > 0 || requests_.requested(now, run_warnings);
   bool terminal = term_reporting_ && directive != "noterm";

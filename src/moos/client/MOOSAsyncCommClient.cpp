@@ -1,17 +1,24 @@
 #include "MOOSAsyncCommClient.h"
 
+#include <poll.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <boost/asio.hpp>
+#include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 #include <mutex>
 #include <optional>
 #include <thread>
 
+#include "LockStepProtocol.h"
 #include "MBUtils.h"
 #include "MOOSTime.h"
 #include "SkewEstimator.h"
@@ -26,6 +33,7 @@ namespace {
 constexpr double kHeartbeatPeriod = 1.0;  // real seconds between TIMING messages (§6.1)
 constexpr auto kHeartbeatCheck = std::chrono::milliseconds(333);
 constexpr size_t kReadChunk = 256 * 1024;
+constexpr size_t kLockStepBatchBytes = 1u << 20;  // a tick's posts beyond this go out early
 
 std::string localHostName() {
   char buf[256] = {};
@@ -62,12 +70,15 @@ class MOOSAsyncCommClient::Impl {
     return !inbox_.empty();
   }
   bool serverRequest(const std::string& what, MOOSMSG_LIST& answers, double timeout_s);
+  std::optional<size_t> readInline(double timeout_s);
 
   // Everything below the lock is shared between the caller threads and the comms thread.
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   SubscriptionSet subs_;
   bool connected_ = false;
+  // Written with connected_ under the lock, read without it (the app loop asks every turn).
+  std::atomic<LockStepLink> link_{LockStepLink::NotConnected};
   bool poisoned_ = false;
   bool running_ = false;
   bool stopping_ = false;
@@ -86,7 +97,16 @@ class MOOSAsyncCommClient::Impl {
   void onRead(uint64_t gen, size_t n);
   bool handleWelcome(const std::vector<CMOOSMsg>& msgs);
   void handlePacket(std::vector<CMOOSMsg>& msgs);
+  // Fills write_buf_ with the next packet and marks it in flight; false if there is nothing
+  // to send or a write is already in flight. Caller holds mutex_.
+  bool fillPacket(double now_real, bool honour_pacing);
   void kickWrite();
+  void writeNow();  // caller holds mutex_
+  void written(uint64_t gen, const boost::system::error_code& ec);
+  // Ends inline reading before the socket closes (caller holds `lock` on mutex_).
+  void stopInlineReads(std::unique_lock<std::mutex>& lock);
+  // Frames and queues the packets in inline_buf_; false (with `why`) on a bad packet.
+  bool takeInlinePackets(size_t& queued, std::string& why);
   void heartbeat(uint64_t gen);
   void fail(uint64_t gen, const std::string& why);
   void stamp(CMOOSMsg& m, bool keep_source = false);  // caller holds mutex_
@@ -113,7 +133,14 @@ class MOOSAsyncCommClient::Impl {
   bool writing_ = false;
   bool kick_pending_ = false;
   bool read_paused_ = false;
-  uint64_t paused_gen_ = 0;  // the connection whose reading is paused
+  uint64_t paused_gen_ = 0;     // the connection whose reading is paused
+  uint64_t connected_gen_ = 0;  // gen_ of the connection connected_ is about
+  double last_timing_real_ = 0;
+  // Lock-step: once joined, the comms thread stops reading and the app thread reads while it
+  // waits for a tick (readInline), so a tick wakes the thread that acts on it.
+  bool inline_reads_ = false;
+  bool reading_inline_ = false;  // a thread is in readInline's poll/recv
+  std::string inline_buf_;       // bytes read, not yet a whole packet (the reader's)
   MOOSMSG_LIST inbox_;
   size_t inbox_bytes_ = 0;
   int32_t next_id_ = 0;
@@ -124,7 +151,6 @@ class MOOSAsyncCommClient::Impl {
   std::string write_buf_;
   std::string read_buf_;
   std::vector<char> chunk_ = std::vector<char>(kReadChunk);
-  double last_timing_real_ = 0;
   double write_pacing_s_ = 0;
   double paced_until_real_ = 0;  // no packet before this (real time) unless a TIMING is due
   bool db_async_ = true;
@@ -139,7 +165,7 @@ bool MOOSAsyncCommClient::Impl::start(const MOOSClientOptions& options) {
   opt_ = options;
   running_ = true;
   stopping_ = false;
-  io_.restart();  // a client may be run again after Close()
+  io_.restart();       // a client may be run again after Close()
   next_retry_s_ = -1;  // the comms thread is not running: no race
   work_.emplace(io_.get_executor());
   asio::post(io_, [this] { connect(); });
@@ -157,9 +183,14 @@ void MOOSAsyncCommClient::Impl::close(bool flush_first) {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
     connected_ = false;
+    link_ = LockStepLink::NotConnected;
   }
   cv_.notify_all();
   asio::post(io_, [this] {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      stopInlineReads(lock);
+    }
     boost::system::error_code ec;
     socket_.close(ec);
     resolver_.cancel();
@@ -229,9 +260,16 @@ bool MOOSAsyncCommClient::Impl::post(CMOOSMsg& msg, bool keep_id, bool keep_sour
     ++dropped_;
   }
   stamp(msg, keep_source);  // numbered only now, so ids follow outbox order among posters
+  // A lock-step tick's posts go out in one packet with its LOCKSTEP_DONE: the DB does
+  // nothing with them before that answer (the heartbeat still sends strays).
+  const bool joined = link_ == LockStepLink::Joined;
+  const bool done = joined && msg.m_sKey == lockstep::kDoneVar;
   outbox_.push_back(msg);
   outbox_bytes_ += size;
-  requestKick();
+  if (done)
+    writeNow();
+  else if (!joined || outbox_bytes_ > kLockStepBatchBytes)
+    requestKick();
   return true;
 }
 
@@ -277,8 +315,17 @@ bool MOOSAsyncCommClient::Impl::serverRequest(const std::string& what, MOOSMSG_L
     return false;
   };
   std::unique_lock<std::mutex> lock(mutex_);
-  if (!cv_.wait_for(lock, seconds(timeout_s), [&] { return has_answer() || stopping_; }))
-    return false;
+  const auto deadline = std::chrono::steady_clock::now() + seconds(timeout_s);
+  // A lock-step client reads on the caller's thread: the answer comes only by reading.
+  while (inline_reads_ && !has_answer() && !stopping_) {
+    const double left =
+        std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0) return false;
+    lock.unlock();
+    readInline(std::min(left, 0.1));
+    lock.lock();
+  }
+  if (!cv_.wait_until(lock, deadline, [&] { return has_answer() || stopping_; })) return false;
   // All answers come in the one reply packet, which is queued whole, so they are all here.
   for (auto it = inbox_.begin(); it != inbox_.end();) {
     if (it->m_nID == MOOS_ID_SERVER_REQUEST) {
@@ -345,6 +392,15 @@ void MOOSAsyncCommClient::Impl::scheduleRetry() {
 void MOOSAsyncCommClient::Impl::fail(uint64_t gen, const std::string& why) {
   if (gen != gen_) return;
   ++gen_;  // invalidates every handler of this connection
+  bool was_connected = false;
+  {
+    // Down before the socket closes: writeNow() and readInline() use it only while connected.
+    std::unique_lock<std::mutex> lock(mutex_);
+    was_connected = connected_;
+    connected_ = false;
+    link_ = LockStepLink::NotConnected;
+    stopInlineReads(lock);
+  }
   boost::system::error_code ignored;
   socket_.close(ignored);
   handshake_timer_.cancel();
@@ -352,12 +408,9 @@ void MOOSAsyncCommClient::Impl::fail(uint64_t gen, const std::string& why) {
   pacing_timer_.cancel();
   awaiting_welcome_ = false;
   read_buf_.clear();
-  bool was_connected = false;
   bool retry = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    was_connected = connected_;
-    connected_ = false;
     // A failed write may not have reached the DB: send it again after reconnecting.
     for (auto it = inflight_.rbegin(); it != inflight_.rend(); ++it) {
       outbox_bytes_ += it->GetSizeInBytesWhenSerialised();
@@ -418,6 +471,14 @@ void MOOSAsyncCommClient::Impl::onRead(uint64_t gen, size_t n) {
   bool paused = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (link_ == LockStepLink::Joined && connected_) {
+      // Joined a lock-step clock: the app thread reads from here on, starting with the part
+      // of a packet already in.
+      inline_reads_ = true;
+      inline_buf_ = std::move(read_buf_);
+      read_buf_.clear();
+      return;
+    }
     // A full inbox stops reading until the app fetches: TCP holds the rest, nothing is lost.
     if (inbox_bytes_ > opt_.max_inbox_bytes) {
       read_paused_ = paused = true;
@@ -451,13 +512,15 @@ bool MOOSAsyncCommClient::Impl::handleWelcome(const std::vector<CMOOSMsg>& msgs)
   db_async_ = MOOSStrCmp(w.m_sVal, "asynchronous");
   std::string host = tokStringParse(w.m_sSrcAux, "hostname", ',', '=');
   bool same_host = !host.empty() && host == localHostName();
-  skew_.reset(w.m_dfVal, opt_.skew_correction && !same_host);
+  // A lock-step DB's clock has no relation to ours: nothing to correct.
+  const bool db_lockstep = tokStringParse(w.m_sSrcAux, lockstep::kWelcomeToken, ',', '=') == "true";
+  skew_.reset(w.m_dfVal, opt_.skew_correction && !same_host && !db_lockstep);
   SetMOOSSkew(skew_.skew());
   write_pacing_s_ = 0;
   paced_until_real_ = 0;
-  last_timing_real_ = 0;  // so the first packet carries a TIMING
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    last_timing_real_ = 0;  // so the first packet carries a TIMING
     community_ = w.m_sOriginatingCommunity;
     db_host_ = host;
   }
@@ -469,6 +532,7 @@ bool MOOSAsyncCommClient::Impl::handleWelcome(const std::vector<CMOOSMsg>& msgs)
   {
     std::lock_guard<std::mutex> lock(mutex_);
     connected_ = true;
+    connected_gen_ = gen_;
     // The record of subscriptions is authoritative: drop stale subscription messages and
     // put the full set in front of the mail that waited for the connection.
     for (auto it = outbox_.begin(); it != outbox_.end();) {
@@ -484,6 +548,15 @@ bool MOOSAsyncCommClient::Impl::handleWelcome(const std::vector<CMOOSMsg>& msgs)
       stamp(*it);
       outbox_bytes_ += it->GetSizeInBytesWhenSerialised();
       outbox_.push_front(std::move(*it));
+    }
+    // The join leads the first packet: the DB decides by that packet what a client is.
+    const bool joining = db_lockstep && opt_.lockstep_period > 0;
+    link_ = joining ? LockStepLink::Joined : LockStepLink::WallClock;
+    if (joining) {
+      CMOOSMsg join(MOOS_NOTIFY, lockstep::kJoinVar, opt_.lockstep_period);
+      stamp(join);
+      outbox_bytes_ += join.GetSizeInBytesWhenSerialised();
+      outbox_.push_front(std::move(join));
     }
   }
   cv_.notify_all();
@@ -512,11 +585,15 @@ void MOOSAsyncCommClient::Impl::handlePacket(std::vector<CMOOSMsg>& msgs) {
     skip = 1;
   }
   bool any = false;
+  // A lock-step app acts on its mail only at a tick: mail without one need not wake it.
+  const bool joined = link_ == LockStepLink::Joined;
+  bool wake = !joined;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     for (size_t i = skip; i < msgs.size(); ++i) {
       CMOOSMsg& m = msgs[i];
       if (m.m_cMsgType == MOOS_NULL_MSG || m.m_cMsgType == MOOS_TIMING) continue;
+      if (joined && m.m_sKey == lockstep::kTickVar) wake = true;
       inbox_bytes_ += m.GetSizeInBytesWhenSerialised();
       inbox_.push_back(std::move(m));
       any = true;
@@ -524,64 +601,174 @@ void MOOSAsyncCommClient::Impl::handlePacket(std::vector<CMOOSMsg>& msgs) {
   }
   if (any) {
     cv_.notify_all();
-    owner_.FireMail();
+    if (wake) owner_.FireMail();
   }
+}
+
+bool MOOSAsyncCommClient::Impl::fillPacket(double now_real, bool honour_pacing) {
+  if (writing_ || !connected_) return false;
+  bool timing = now_real - last_timing_real_ >= kHeartbeatPeriod;
+  if (outbox_.empty() && !timing) return false;
+  if (honour_pacing && now_real < paced_until_real_ && !timing)
+    return false;  // the pacing timer kicks again
+  write_buf_.clear();
+  moos::wire::PacketWriter packet(write_buf_);
+  if (timing) {
+    // TIMING leads the packet and carries the local clock without skew (§3.6).
+    CMOOSMsg t(MOOS_TIMING, "_async_timing", 0.0, MOOSLocalTime());
+    packet.add(t);
+    last_timing_real_ = now_real;
+  }
+  // The whole outbox as one packet, up to the packet size the DB accepts.
+  size_t budget = std::max<size_t>(opt_.max_packet_bytes, 1024) - 512;
+  size_t used = 0;
+  while (!outbox_.empty()) {
+    size_t size = outbox_.front().GetSizeInBytesWhenSerialised();
+    if (!inflight_.empty() && used + size > budget) break;
+    used += size;
+    outbox_bytes_ -= size;
+    packet.add(outbox_.front());
+    inflight_.push_back(std::move(outbox_.front()));
+    outbox_.pop_front();
+  }
+  packet.finish();
+  writing_ = true;
+  return true;
 }
 
 void MOOSAsyncCommClient::Impl::kickWrite() {
   double now_real = MOOSRealTime();
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (writing_ || !connected_) return;
-    bool timing = now_real - last_timing_real_ >= kHeartbeatPeriod;
-    if (outbox_.empty() && !timing) return;
-    if (now_real < paced_until_real_ && !timing) return;  // the pacing timer kicks again
-    write_buf_.clear();
-    moos::wire::PacketWriter packet(write_buf_);
-    if (timing) {
-      // TIMING leads the packet and carries the local clock without skew (§3.6).
-      CMOOSMsg t(MOOS_TIMING, "_async_timing", 0.0, MOOSLocalTime());
-      packet.add(t);
-      last_timing_real_ = now_real;
-    }
-    // The whole outbox as one packet, up to the packet size the DB accepts.
-    size_t budget = std::max<size_t>(opt_.max_packet_bytes, 1024) - 512;
-    size_t used = 0;
-    while (!outbox_.empty()) {
-      size_t size = outbox_.front().GetSizeInBytesWhenSerialised();
-      if (!inflight_.empty() && used + size > budget) break;
-      used += size;
-      outbox_bytes_ -= size;
-      packet.add(outbox_.front());
-      inflight_.push_back(std::move(outbox_.front()));
-      outbox_.pop_front();
-    }
-    packet.finish();
-    writing_ = true;
+    if (!fillPacket(now_real, true)) return;
   }
   cv_.notify_all();  // room in the outbox for waiting posters
   uint64_t gen = gen_;
   asio::async_write(socket_, asio::buffer(write_buf_),
-                    [this, gen](const boost::system::error_code& ec, size_t) {
-                      if (gen != gen_) return;
-                      if (ec) return fail(gen, "write: " + ec.message());
-                      {
-                        std::lock_guard<std::mutex> lock(mutex_);
-                        inflight_.clear();
-                        writing_ = false;
-                      }
-                      cv_.notify_all();
-                      // The DB may ask for consolidation (TIMING echo dval2); honour it.
-                      if (write_pacing_s_ > 0) {
-                        paced_until_real_ = MOOSRealTime() + write_pacing_s_;
-                        pacing_timer_.expires_after(seconds(write_pacing_s_));
-                        pacing_timer_.async_wait([this, gen](const boost::system::error_code& e) {
-                          if (!e && gen == gen_) kickWrite();
-                        });
-                      } else {
-                        kickWrite();
-                      }
-                    });
+                    [this, gen](const boost::system::error_code& ec, size_t) { written(gen, ec); });
+}
+
+// Lock-step: the app thread writes its tick's packet (the posts and LOCKSTEP_DONE) itself,
+// which spares waking the comms thread on every tick's way out; the comms thread finishes
+// what the socket does not take at once. fail() marks the connection down under the lock
+// before it closes the socket, so the descriptor is the connection's while we hold it.
+void MOOSAsyncCommClient::Impl::writeNow() {
+  if (!fillPacket(MOOSRealTime(), false)) return;  // a write in flight takes it up when done
+  const ssize_t n = ::send(socket_.native_handle(), write_buf_.data(), write_buf_.size(),
+                           MSG_NOSIGNAL | MSG_DONTWAIT);
+  const size_t sent = n > 0 ? static_cast<size_t>(n) : 0;
+  cv_.notify_all();  // room in the outbox; Flush() may be waiting for the write
+  if (sent == write_buf_.size()) {
+    inflight_.clear();
+    writing_ = false;
+    return;
+  }
+  const uint64_t gen = connected_gen_;
+  asio::post(io_, [this, gen, sent] {
+    if (gen != gen_) return;
+    asio::async_write(
+        socket_, asio::buffer(write_buf_.data() + sent, write_buf_.size() - sent),
+        [this, gen](const boost::system::error_code& ec, size_t) { written(gen, ec); });
+  });
+}
+
+void MOOSAsyncCommClient::Impl::stopInlineReads(std::unique_lock<std::mutex>& lock) {
+  inline_reads_ = false;
+  if (reading_inline_) {
+    // Wakes the reader's poll; it lets go of the descriptor before we close it.
+    ::shutdown(socket_.native_handle(), SHUT_RDWR);
+    cv_.wait(lock, [this] { return !reading_inline_; });
+  }
+  inline_buf_.clear();
+}
+
+std::optional<size_t> MOOSAsyncCommClient::Impl::readInline(double timeout_s) {
+  int fd = -1;
+  uint64_t gen = 0;
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (!inline_reads_ || !connected_) return std::nullopt;
+    if (reading_inline_) {  // another thread reads: its mail reaches the inbox
+      cv_.wait_for(lock, seconds(timeout_s), [this] { return !reading_inline_; });
+      return 0;
+    }
+    reading_inline_ = true;
+    fd = socket_.native_handle();
+    gen = connected_gen_;
+  }
+  pollfd p{fd, POLLIN, 0};
+  const int ready = ::poll(&p, 1, static_cast<int>(std::ceil(std::max(0.0, timeout_s) * 1000)));
+  std::string why;
+  bool lost = false;
+  size_t queued = 0;
+  if (ready > 0) {
+    const ssize_t n = ::recv(fd, chunk_.data(), chunk_.size(), MSG_DONTWAIT);
+    if (n == 0) {
+      lost = true;
+    } else if (n < 0) {
+      if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
+        lost = true;
+        why = std::strerror(errno);
+      }
+    } else {
+      inline_buf_.append(chunk_.data(), static_cast<size_t>(n));
+      lost = !takeInlinePackets(queued, why);
+      if (lost) why = "bad packet from DB: " + why;
+    }
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    reading_inline_ = false;
+  }
+  cv_.notify_all();
+  if (lost) asio::post(io_, [this, gen, why] { fail(gen, why); });
+  return queued;
+}
+
+bool MOOSAsyncCommClient::Impl::takeInlinePackets(size_t& queued, std::string& why) {
+  size_t offset = 0;
+  while (true) {
+    uint32_t total = 0;
+    std::string_view rest(inline_buf_.data() + offset, inline_buf_.size() - offset);
+    auto status = moos::wire::framePacket(rest, opt_.max_packet_bytes, total, why);
+    if (status == moos::wire::FrameStatus::Bad) return false;
+    if (status == moos::wire::FrameStatus::NeedMore) break;
+    std::vector<CMOOSMsg> msgs;
+    if (!moos::wire::decodePacket(rest.substr(0, total), msgs, why)) return false;
+    offset += total;
+    std::lock_guard<std::mutex> lock(mutex_);
+    // TIMING echoes and NULLs carry no mail; a lock-step client corrects no skew.
+    for (CMOOSMsg& m : msgs) {
+      if (m.m_cMsgType == MOOS_NULL_MSG || m.m_cMsgType == MOOS_TIMING) continue;
+      inbox_bytes_ += m.GetSizeInBytesWhenSerialised();
+      inbox_.push_back(std::move(m));
+      ++queued;
+    }
+  }
+  inline_buf_.erase(0, offset);
+  if (queued) cv_.notify_all();
+  return true;
+}
+
+void MOOSAsyncCommClient::Impl::written(uint64_t gen, const boost::system::error_code& ec) {
+  if (gen != gen_) return;
+  if (ec) return fail(gen, "write: " + ec.message());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    inflight_.clear();
+    writing_ = false;
+  }
+  cv_.notify_all();
+  // The DB may ask for consolidation (TIMING echo dval2); honour it.
+  if (write_pacing_s_ > 0) {
+    paced_until_real_ = MOOSRealTime() + write_pacing_s_;
+    pacing_timer_.expires_after(seconds(write_pacing_s_));
+    pacing_timer_.async_wait([this, gen](const boost::system::error_code& e) {
+      if (!e && gen == gen_) kickWrite();
+    });
+  } else {
+    kickWrite();
+  }
 }
 
 void MOOSAsyncCommClient::Impl::heartbeat(uint64_t gen) {
@@ -670,6 +857,10 @@ bool MOOSAsyncCommClient::UnRegister(const std::string& var_pattern,
 
 bool MOOSAsyncCommClient::Fetch(MOOSMSG_LIST& mail) { return impl_->fetch(mail); }
 
+std::optional<size_t> MOOSAsyncCommClient::ReadMailInline(double timeout_s) {
+  return impl_->readInline(timeout_s);
+}
+
 bool MOOSAsyncCommClient::HasMail() const { return impl_->hasMail(); }
 
 bool MOOSAsyncCommClient::ServerRequest(const std::string& what, MOOSMSG_LIST& answers,
@@ -681,6 +872,8 @@ bool MOOSAsyncCommClient::IsConnected() const {
   std::lock_guard<std::mutex> lock(impl_->mutex_);
   return impl_->connected_;
 }
+
+MOOSComms::LockStepLink MOOSAsyncCommClient::GetLockStepLink() const { return impl_->link_.load(); }
 
 std::string MOOSAsyncCommClient::GetCommunityName() const {
   std::lock_guard<std::mutex> lock(impl_->mutex_);

@@ -2,9 +2,10 @@
 // One comms thread runs the connection: banner and handshake, a TIMING heartbeat at the front
 // of a packet at least every second, the whole outbox written as one packet, pushed mail read
 // into a bounded inbox, skew estimation, and reconnection after the DB goes away (or is not
-// up yet): the first retry after 50 ms, the delay doubling up to ~1 s. Unlike the reference client it keeps its subscriptions across a reconnect and
-// re-sends them itself, and it never drops mail: a full inbox pauses reading (TCP back-
-// pressure) and a full outbox makes Post wait while connected.
+// up yet): the first retry after 50 ms, the delay doubling up to ~1 s. Unlike the reference client
+// it keeps its subscriptions across a reconnect and re-sends them itself, and it never drops mail:
+// a full inbox pauses reading (TCP back- pressure) and a full outbox makes Post wait while
+// connected.
 #pragma once
 
 #include <cstddef>
@@ -16,14 +17,14 @@
 struct MOOSClientOptions {
   std::string host = "localhost";
   int port = 9000;
-  std::string name;                   // the client name sent in the handshake
+  std::string name;  // the client name sent in the handshake
   // Real seconds between connection attempts: the first retry after a failed attempt waits
   // reconnect_initial_s, each further one twice as long, up to reconnect_interval_s. An app
   // started just before its MOOSDB listens thus connects within ~50 ms, not a second later.
   // A welcome from the DB starts the sequence again.
   double reconnect_interval_s = 1.0;
   double reconnect_initial_s = 0.05;
-  double handshake_timeout_s = 5.0;   // real seconds to wait for the welcome
+  double handshake_timeout_s = 5.0;  // real seconds to wait for the welcome
   // Skew correction against the DB clock; switched off by itself when the DB runs on this
   // host (the welcome's skew then only measures the DB's pre-handshake pause).
   bool skew_correction = true;
@@ -33,6 +34,9 @@ struct MOOSClientOptions {
   // posts are refused: Notify returns false).
   size_t max_packet_bytes = 64u << 20;
   bool quiet = false;  // no connection messages on stderr
+  // Lock-step (docs/lockstep.md): > 0 joins the clock of a DB whose welcome says it runs
+  // lock-step, ticking every this many simulated seconds; 0 stays out (a passive client).
+  double lockstep_period = 0;
 };
 
 class MOOSAsyncCommClient : public MOOSComms {
@@ -74,10 +78,12 @@ class MOOSAsyncCommClient : public MOOSComms {
   bool UnRegister(const std::string& var) override;
   bool UnRegister(const std::string& var_pattern, const std::string& app_pattern) override;
   bool Fetch(MOOSMSG_LIST& mail) override;
+  std::optional<size_t> ReadMailInline(double timeout_s) override;
   bool HasMail() const override;
   bool ServerRequest(const std::string& what, MOOSMSG_LIST& answers,
                      double timeout_s = 2.0) override;
   bool IsConnected() const override;
+  LockStepLink GetLockStepLink() const override;
   std::string GetCommunityName() const override;
   std::string GetMOOSName() const override;
 

@@ -4,7 +4,9 @@
 // depends on sockets.
 #pragma once
 
+#include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +38,11 @@ class MOOSComms {
   virtual bool Fetch(MOOSMSG_LIST& mail) = 0;
   // True when mail is waiting (cheap; no copy).
   virtual bool HasMail() const = 0;
+  // Lock-step (docs/lockstep.md): a transport that has joined a lock-step clock reads on the
+  // caller's thread, so that a tick wakes the app thread directly. Waits up to `timeout_s`
+  // real seconds for mail and queues it for Fetch(): the number of messages queued, or
+  // nothing if this transport does not read on the caller's thread now (wait as usual).
+  virtual std::optional<size_t> ReadMailInline(double /*timeout_s*/) { return std::nullopt; }
 
   // Asks the DB for a summary (ALL, VAR_SUMMARY, PROC_SUMMARY...) and waits up to
   // `timeout_s` real seconds for the answers. Other mail arriving meanwhile stays queued.
@@ -43,6 +50,14 @@ class MOOSComms {
                              double timeout_s = 2.0) = 0;
 
   virtual bool IsConnected() const = 0;
+  // How the connection relates to lock-step time (docs/lockstep.md). Joined: connected to a
+  // lock-step MOOSDB and taking part in its clock, so mail includes LOCKSTEP_TICK messages,
+  // which the app answers with LOCKSTEP_DONE. WallClock: connected otherwise.
+  enum class LockStepLink { NotConnected, Joined, WallClock };
+  virtual LockStepLink GetLockStepLink() const {
+    return IsConnected() ? LockStepLink::WallClock : LockStepLink::NotConnected;
+  }
+  bool InLockStep() const { return GetLockStepLink() == LockStepLink::Joined; }
   // The community named in the DB's welcome; empty before the first connection.
   virtual std::string GetCommunityName() const = 0;
   // The name this client registered with the DB.

@@ -34,6 +34,12 @@ struct DBClient {
   std::set<std::string> published;  // sorted for the summaries
   std::vector<WildcardFilter> filters;
   TimingStats timing;
+  // Lock-step (docs/lockstep.md): decided by the client's first packet after the welcome.
+  enum class StepRole : uint8_t { Undecided, Participant, Passive };
+  StepRole step_role = StepRole::Undecided;
+  // A participant's mail waits in its outbox until its next tick pushes it all in one write:
+  // it reads mail only then anyway.
+  bool hold_mail = false;
 };
 
 }  // namespace moos::db

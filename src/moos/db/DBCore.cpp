@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "LockStepProtocol.h"
 #include "MBUtils.h"
 #include "MOOSTime.h"
 #include "WildcardMatch.h"
@@ -23,12 +24,18 @@ bool isDataType(char t) { return t == MOOS_DOUBLE || t == MOOS_STRING || t == MO
 }  // namespace
 
 DBCore::DBCore(DBCoreOptions options) : options_(std::move(options)) {
+  if (options_.lockstep) {
+    lockstep_ =
+        std::make_unique<LockStepSchedule>(options_.lockstep->wait_for, kStepStatusPeriodNs);
+    options_.clock = [this] { return stepTime(); };
+  }
   if (!options_.clock) options_.clock = [] { return MOOSLocalTime(); };
   if (!options_.log) options_.log = [](const std::string&) {};
   db_name_ = "MOOSDB_" + options_.community;
   start_time_ = clockNow();
   // Publish the DB_* variables at once so they exist, typed, before any client asks.
   publishStatus();
+  if (lockstep_ && lockstep_->missing().empty()) lockStepStart();
 }
 
 DBCore::~DBCore() = default;
@@ -50,6 +57,7 @@ std::vector<DBVariable*> DBCore::sortedVariables() {
 }
 
 std::vector<DBClient*> DBCore::clientsNewestFirst() const {
+  if (lockstep_) return scheduledNewestFirst();
   std::vector<DBClient*> out;
   for (auto it = clients_.rbegin(); it != clients_.rend(); ++it) out.push_back(it->second.get());
   return out;
@@ -117,11 +125,14 @@ DBCore::Admission DBCore::admit(const std::vector<CMOOSMsg>& handshake) {
   welcome.m_dfVal = t - hello.m_dfTime;
   welcome.m_sVal = "asynchronous";
   welcome.m_sSrcAux = "hostname=" + options_.hostname;
+  if (lockstep_) welcome.m_sSrcAux += std::string(",") + lockstep::kWelcomeToken + "=true";
   welcome.m_sOriginatingCommunity = options_.community;
   c->outbox.addPacket(welcome);
   markDirty(*c);
   clients_.emplace(id, std::move(c));
-  post("DB_EVENT", "connected=" + name);
+  // In lock-step a participant is announced when it enters the schedule, a passive client
+  // never (DBLockStep.cpp).
+  if (!lockstep_) post("DB_EVENT", "connected=" + name);
   result.id = id;
   return result;
 }
@@ -135,8 +146,10 @@ void DBCore::disconnect(ClientId id) {
     std::erase_if(v->subs, [c](const Subscription& s) { return s.client == c; });
   if (!c->filters.empty()) ++filter_generation_;
   const std::string name = c->name;
+  const bool announce = lockstep_ ? lockstep_->remove(id) && !lockstep_->halted() : true;
   clients_.erase(it);
-  post("DB_EVENT", "disconnected=" + name);
+  if (announce) post("DB_EVENT", "disconnected=" + name);
+  if (lockstep_) runRounds();  // its tick may have been the last one the round waited for
 }
 
 void DBCore::handlePacket(ClientId id, std::span<CMOOSMsg> messages) {
@@ -146,6 +159,8 @@ void DBCore::handlePacket(ClientId id, std::span<CMOOSMsg> messages) {
 void DBCore::handlePacket(ClientId id, std::span<CMOOSMsg> messages, double now) {
   auto it = clients_.find(id);
   if (it == clients_.end()) return;
+  // A lock-step clock may have moved since the server read it for this batch.
+  if (lockstep_) now = stepTime();
   // Everything this packet causes is stamped with one reading of the clock.
   packet_time_ = now;
   struct Reset {
@@ -159,18 +174,24 @@ void DBCore::handlePacket(ClientId id, std::span<CMOOSMsg> messages, double now)
   // whatever mail follows joins it.
   if (c.async && !messages.empty() && messages.front().m_cMsgType == MOOS_TIMING) {
     CMOOSMsg& timing = messages.front();
-    c.timing.add((t - timing.m_dfTime) * 1000.0);
+    // In lock-step both ends read the lock-step clock: no latency to measure.
+    if (!lockstep_) c.timing.add((t - timing.m_dfTime) * 1000.0);
     timing.m_dfVal = t;
     timing.m_dfVal2 = c.pacing;
     c.outbox.startPacketWith(timing);
     markDirty(c);
     first = 1;
   }
+  if (lockstep_ && c.step_role == DBClient::StepRole::Undecided)
+    lockStepDecide(c, messages.subspan(first));
   for (size_t i = first; i < messages.size(); ++i) {
     CMOOSMsg& m = messages[i];
     switch (m.m_cMsgType) {
       case MOOS_NOTIFY:
-        notify(&c, m);
+        if (lockstep_)
+          lockStepNotify(c, m);
+        else
+          notify(&c, m);
         break;
       case MOOS_REGISTER:
         registerVar(c, m.m_sKey, m.m_dfVal);
@@ -192,6 +213,7 @@ void DBCore::handlePacket(ClientId id, std::span<CMOOSMsg> messages, double now)
     }
     if (c.cut_off) break;
   }
+  if (lockstep_) lockStepAfterPacket(c);
   if (!c.async && !c.cut_off) {
     c.outbox.replyTo(t);
     markDirty(c);
@@ -227,7 +249,7 @@ void DBCore::deliver(DBClient& c, const CMOOSMsg& msg, std::string_view& encoded
   } else {
     c.outbox.addEncoded(encoded);
   }
-  if (c.async) markDirty(c);
+  if (c.async && !c.hold_mail) markDirty(c);
 }
 
 std::shared_ptr<const std::string> DBCore::shareValue(std::string& value) {

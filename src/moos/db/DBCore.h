@@ -9,6 +9,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <unordered_map>
@@ -16,6 +17,8 @@
 
 #include "DBClient.h"
 #include "DBVariable.h"
+#include "LockStepSchedule.h"
+#include "LockStepSettings.h"
 #include "MOOSMsg.h"
 #include "ResponsePolicy.h"
 
@@ -30,6 +33,9 @@ struct DBCoreOptions {
   ResponsePolicy response;
   std::function<double()> clock;                // DB time (warped); default MOOSLocalTime
   std::function<void(const std::string&)> log;  // console lines; default: none
+  // Lock-step (docs/lockstep.md): the DB is the clock; `clock` is not used. The waited-for
+  // names include the ANTLER block's apps (the caller adds them).
+  std::optional<LockStepSettings> lockstep;
 };
 
 class DBCore {
@@ -76,6 +82,11 @@ class DBCore {
   const DBClient* client(ClientId id) const;
   double now() const { return options_.clock(); }
 
+  bool lockStep() const { return lockstep_ != nullptr; }
+  // Lock-step housekeeping on the server's sweep timer (`real_now`: any real-seconds clock):
+  // the start time-out and notes about a clock that waits for someone.
+  void lockStepPoll(double real_now);
+
  private:
   double clockNow() const { return packet_time_ >= 0 ? packet_time_ : options_.clock(); }
   DBVariable& variable(const std::string& name);
@@ -108,6 +119,20 @@ class DBCore {
   std::string procSummary(DBClient& c);
   std::vector<std::string> subscribedNames(const DBClient& c);
 
+  // Lock-step (DBLockStep.cpp). The DB_* refresh runs every 2 s of lock-step time.
+  static constexpr int64_t kStepStatusPeriodNs = 2'000'000'000;
+  double stepTime() const;
+  void lockStepDecide(DBClient& c, std::span<CMOOSMsg> messages);
+  void lockStepNotify(DBClient& c, CMOOSMsg& msg);
+  void lockStepControl(DBClient& c, const CMOOSMsg& msg);
+  void lockStepAfterPacket(DBClient& c);
+  void lockStepArrived(const std::string& name);
+  void lockStepStart();
+  void runRounds();
+  void deliverPending();
+  void grantTick(DBClient& c);
+  std::vector<DBClient*> scheduledNewestFirst() const;
+
   std::shared_ptr<const std::string> shareValue(std::string& value);
   void recycleInto(std::string& value);
 
@@ -128,6 +153,22 @@ class DBCore {
   std::map<ClientId, std::unique_ptr<DBClient>> clients_;  // ascending id = connect order
   std::vector<ClientId> dirty_;
   std::vector<std::pair<ClientId, std::string>> cut_off_;
+
+  // Lock-step state: the schedule, the participants' posts held until their round ends
+  // (then applied in sender-name order), and the poll's bookkeeping.
+  struct PendingPost {
+    ClientId from;
+    std::string sender;
+    CMOOSMsg msg;
+  };
+  std::unique_ptr<LockStepSchedule> lockstep_;
+  std::vector<PendingPost> pending_;
+  bool in_rounds_ = false;
+  bool halt_noted_ = false;
+  double poll_first_ = -1;   // real time of the first poll
+  double wait_noted_ = -1;   // real time of the last note about a waiting clock
+  int64_t wait_round_ = -1;  // the round that note was about
+  double wait_since_ = -1;   // real time that round was first seen waiting
 };
 
 }  // namespace moos::db

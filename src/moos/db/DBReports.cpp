@@ -89,7 +89,8 @@ std::string DBCore::varSummaryReport() {
 
 std::string DBCore::qosReport() const {
   std::vector<const DBClient*> byName;
-  for (const auto& [id, c] : clients_) byName.push_back(c.get());
+  for (const auto& [id, c] : clients_)
+    if (!lockstep_ || lockstep_->isScheduled(id)) byName.push_back(c.get());
   std::sort(byName.begin(), byName.end(),
             [](const DBClient* a, const DBClient* b) { return a->name < b->name; });
   std::string out;

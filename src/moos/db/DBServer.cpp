@@ -250,10 +250,9 @@ class Connection : public std::enable_shared_from_this<Connection> {
     // so idle clients do not each hold their largest packet's worth of memory.
     in_.shrinkIfIdle(kIdleBufferKeep);
     in_.reserve(kReadChunk, want_);
-    socket_.async_read_some(asio::buffer(in_.tail(), in_.freeSpace()),
-                            [self, then](const boost::system::error_code& ec, size_t n) {
-                              then(self->onRead(ec, n));
-                            });
+    socket_.async_read_some(
+        asio::buffer(in_.tail(), in_.freeSpace()),
+        [self, then](const boost::system::error_code& ec, size_t n) { then(self->onRead(ec, n)); });
   }
 
   // Each returns whether to read on.
@@ -283,8 +282,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
     direct_filled_ += n;
     if (direct_filled_ == direct_msg_.m_sVal.size()) {
       direct_ = false;
-      server_.core().handlePacket(id_, std::span<CMOOSMsg>(&direct_msg_, 1),
-                                  server_.core().now());
+      server_.core().handlePacket(id_, std::span<CMOOSMsg>(&direct_msg_, 1), server_.core().now());
     }
     return true;
   }
@@ -328,8 +326,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
           return;
         case wire::FrameStatus::NeedMore:
           want_ = total;  // room for the whole packet on the next read
-          if (stage_ == Stage::Serving && total >= kDirectReadFrom)
-            startDirectRead(pending, total);
+          if (stage_ == Stage::Serving && total >= kDirectReadFrom) startDirectRead(pending, total);
           return;
         case wire::FrameStatus::Complete:
           break;
@@ -391,11 +388,11 @@ class Connection : public std::enable_shared_from_this<Connection> {
   Clock::time_point last_progress_;
   Clock::time_point last_heard_;
   InputBuffer in_;
-  size_t want_ = 0;  // size of the packet being received, once its prefix is in
-  bool direct_ = false;     // receiving the value of direct_msg_ straight into it
-  CMOOSMsg direct_msg_;     // that packet's message, value buffer sized to the value
+  size_t want_ = 0;           // size of the packet being received, once its prefix is in
+  bool direct_ = false;       // receiving the value of direct_msg_ straight into it
+  CMOOSMsg direct_msg_;       // that packet's message, value buffer sized to the value
   size_t direct_filled_ = 0;  // bytes of the value received so far
-  double batch_time_ = 0;  // DB time of the read being consumed
+  double batch_time_ = 0;     // DB time of the read being consumed
   PacketDecoder decoder_;
   OutboundBatch out_;    // being written
   size_t out_size_ = 0;  // its wire size
@@ -453,12 +450,15 @@ void DBServer::Impl::scheduleSweep() {
     // A congested client that stopped making progress releases the others here.
     std::vector<Connection*> congested(congested_.begin(), congested_.end());
     for (Connection* c : congested) reviewCongestion(c);
+    core_.lockStepPoll(secondsSince(Clock::time_point()));
     flushAll();
     scheduleSweep();
   });
 }
 
 void DBServer::Impl::scheduleStatus() {
+  // A lock-step DB refreshes them on its own clock (DBLockStep.cpp).
+  if (core_.lockStep()) return;
   // The refresh period is in MOOS time, so it shrinks with the warp (spec §8.3).
   const double real = options_.status_period / GetMOOSTimeWarp();
   status_.expires_after(

@@ -1,9 +1,12 @@
 // A small appcasting app that proves the framework end to end for the integration tests.
 // It answers IN_VAR (double) with OUT_VAR = 2 x value and IN_STR (string) with
 // OUT_STR = "echo:<value>", both from Iterate(), so an answer shows that the mail reached
-// OnNewMail() first. Every lifecycle callback is logged on stderr as "EVENT <what>".
+// OnNewMail() first. Every lifecycle callback is logged on stderr as "EVENT <what>". With
+// iterate_sleep it is a deliberately slow app (the lock-step tests: only wall time changes).
+#include <chrono>
 #include <cstdio>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "AppCastingMOOSApp.h"
@@ -17,7 +20,8 @@ class ClientTestApp : public AppCastingMOOSApp {
         .add("in_var", in_var_, "double input; answered on out_var with twice its value")
         .add("out_var", out_var_, "output of in_var")
         .add("in_str", in_str_, "string input; answered on out_str with echo:<value>")
-        .add("out_str", out_str_, "output of in_str");
+        .add("out_str", out_str_, "output of in_str")
+        .add("iterate_sleep", iterate_sleep_, "real seconds each Iterate() sleeps");
     Interface()
         .subscribes("IN_VAR", "doubles to double")
         .subscribes("IN_STR", "strings to echo")
@@ -56,6 +60,8 @@ class ClientTestApp : public AppCastingMOOSApp {
   }
   bool Iterate() override {
     AppCastingMOOSApp::Iterate();
+    if (iterate_sleep_ > 0)
+      std::this_thread::sleep_for(std::chrono::duration<double>(iterate_sleep_));
     if (!pending_double_.empty() || !pending_string_.empty()) log("iterate-with-mail");
     for (double d : pending_double_) Notify(out_var_, 2 * d);
     for (const std::string& s : pending_string_) Notify(out_str_, "echo:" + s);
@@ -82,6 +88,7 @@ class ClientTestApp : public AppCastingMOOSApp {
   std::vector<double> pending_double_;
   std::vector<std::string> pending_string_;
   int mail_count_ = 0;
+  double iterate_sleep_ = 0;
 };
 
 }  // namespace

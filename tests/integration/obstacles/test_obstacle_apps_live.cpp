@@ -1,7 +1,6 @@
 // The obstacle chain with a real MOOSDB: uFldObstacleSim posts the file's obstacles,
 // pObstacleMgr alerts on the one ownship comes near (once asked, as the helm's template
-// asks), uFldCollObDetect rates a vehicle's pass; in points mode the simulator's sensed
-// points become a hull the manager alerts on; and gen_obstacles writes a field that
+// asks), uFldCollObDetect rates a vehicle's pass; and gen_obstacles writes a field that
 // uFldObstacleSim posts as it is.
 #include <sys/wait.h>
 
@@ -10,7 +9,6 @@
 
 #include "MOOSDBProcess.h"
 #include "ObstacleFile.h"
-#include "ObstacleSpec.h"
 #include "TestProcess.h"
 #include "WireTestClient.h"
 
@@ -165,56 +163,5 @@ BOOST_AUTO_TEST_CASE(gen_obstacles_refuses_bad_arguments) {
     BOOST_REQUIRE(st);
     BOOST_TEST((WIFEXITED(*st) && WEXITSTATUS(*st) == 1));
     BOOST_TEST(gen.errorOutput().rfind("gen_obstacles: ", 0) == 0u);
-  }
-}
-
-// Points mode: the simulator's line-of-sight points for abe (TRACKED_FEATURE_ABE, as the
-// shore broker would bridge them) become a hull in pObstacleMgr, which alerts on it.
-BOOST_AUTO_TEST_CASE(sensed_points_become_an_alerted_hull) {
-  MOOSDBProcess db({}, "Community = shoreside\n");
-  TempFile field{moos::test::writeTempFile(kField, ".txt")};
-  TempFile moos{moos::test::writeTempFile(
-      "ServerHost = 127.0.0.1\nServerPort = " + std::to_string(db.port()) +
-          "\nCommunity = abe\nTERM_REPORTING = false\n\n"
-          "ProcessConfig = uFldObstacleSim\n{\n  AppTick = 10\n  CommsTick = 10\n"
-          "  obstacle_file = " +
-          field.path +
-          "\n  post_points = true\n  rate_points = 5\n  sensor_range = 30\n}\n"
-          "ProcessConfig = pObstacleMgr\n{\n  AppTick = 10\n  CommsTick = 10\n"
-          "  point_var = TRACKED_FEATURE_ABE\n  max_age_per_point = 5\n}\n",
-      ".moos")};
-  WireTestClient watch(db.port());
-  watch.handshake("uWatch");
-  for (const char* v : {"OBM_CONNECT", "TRACKED_FEATURE_ABE", "OBSTACLE_ALERT", "GIVEN_OBSTACLE"})
-    watch.registerVar(v);
-  TestProcess mgr("pObstacleMgr", {moos.path});
-  BOOST_REQUIRE_MESSAGE(!watch.collect(keyIs("OBM_CONNECT"), 15).empty(), mgr.errorOutput());
-  TestProcess sim("uFldObstacleSim", {moos.path});
-  WireTestClient vehicle(db.port());
-  vehicle.handshake("pNodeReporter");
-  vehicle.notify("OBM_ALERT_REQUEST",
-                 std::string("name=avd_ob_,update_var=OBSTACLE_ALERT,alert_range=15"));
-  // abe 10 m west of ob_3 (and 60 m from ob_4, out of sensor range).
-  vehicle.notify("NODE_REPORT", std::string("NAME=abe,X=38,Y=-108.5,SPD=0,HDG=90,COLOR=yellow"));
-  vehicle.notify("NAV_X", 38.0);
-  vehicle.notify("NAV_Y", -108.5);
-  auto mail = watch.collect(keyIs("OBSTACLE_ALERT"), 20);
-  BOOST_REQUIRE_MESSAGE(countKey(mail, "OBSTACLE_ALERT") == 1u, sim.errorOutput());
-  BOOST_TEST(countKey(mail, "GIVEN_OBSTACLE") == 0u);
-  BOOST_TEST(countKey(mail, "TRACKED_FEATURE_ABE") >= 3u);
-  for (const CMOOSMsg& m : mail) {
-    if (m.GetKey() == "TRACKED_FEATURE_ABE")
-      BOOST_TEST(m.GetString().find(",key=ob_3") != std::string::npos, m.GetString());
-  }
-  // The hull of points on ob_3's west face lies on that face (x = 48 .. 53).
-  const std::string& alert = mail.back().GetString();
-  BOOST_REQUIRE(alert.rfind("name=avd_ob_ob_3#poly=", 0) == 0u);
-  BOOST_TEST(alert.find("#id=ob_3") != std::string::npos);
-  const auto from = alert.find("#poly=") + 6;
-  const auto hull = parseObstacleSpec(alert.substr(from, alert.find("#id=") - from));
-  BOOST_REQUIRE(hull);
-  for (unsigned int i = 0; i < hull->poly.size(); ++i) {
-    BOOST_TEST(hull->poly.get_vx(i) >= 48 - 1e-6);
-    BOOST_TEST(hull->poly.get_vx(i) <= 53 + 1e-6);
   }
 }

@@ -8,6 +8,8 @@ moos_unit_test(test_param_table SOURCES test_param_table.cpp LIBS moos_app LABEL
 moos_unit_test(test_app_command_line SOURCES test_app_command_line.cpp LIBS moos_app
                LABELS "unit;moosapp")
 moos_unit_test(test_moos_app SOURCES test_moos_app.cpp LIBS moos_app LABELS "unit;moosapp")
+moos_unit_test(test_lockstep_inbox SOURCES test_lockstep_inbox.cpp LIBS moos_app
+               LABELS "unit;moosapp;lockstep")
 moos_unit_test(test_appcast SOURCES test_appcast.cpp LIBS moos_appcast LABELS "unit;moosapp")
 moos_unit_test(test_appcast_request SOURCES test_appcast_request.cpp LIBS moos_appcast
                LABELS "unit;moosapp")

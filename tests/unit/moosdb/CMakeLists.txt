@@ -1,4 +1,5 @@
 moos_unit_test(test_db_core SOURCES test_db_core.cpp LIBS moos_db_core LABELS unit)
+moos_unit_test(test_db_lockstep SOURCES test_db_lockstep.cpp LIBS moos_db_core LABELS "unit;lockstep")
 moos_unit_test(test_client_outbox SOURCES test_client_outbox.cpp LIBS moos_db_core LABELS unit)
 moos_unit_test(test_byte_size SOURCES test_byte_size.cpp LIBS moos_db_core LABELS unit)
 moos_unit_test(test_packet_decoder SOURCES test_packet_decoder.cpp LIBS moos_db_core LABELS unit)

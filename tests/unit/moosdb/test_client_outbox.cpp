@@ -3,24 +3,14 @@
 #include <boost/test/unit_test.hpp>
 
 #include "ClientOutbox.h"
+#include "DecodedMail.h"
 #include "WireCodec.h"
 
 using moos::db::ClientOutbox;
 
 namespace {
 std::vector<std::vector<CMOOSMsg>> packets(const std::string& bytes) {
-  std::vector<std::vector<CMOOSMsg>> out;
-  std::string_view rest(bytes);
-  while (!rest.empty()) {
-    uint32_t total = 0;
-    std::string why;
-    BOOST_REQUIRE(moos::wire::framePacket(rest, 1u << 30, total, why) ==
-                  moos::wire::FrameStatus::Complete);
-    out.emplace_back();
-    BOOST_REQUIRE(moos::wire::decodePacket(rest.substr(0, total), out.back(), why));
-    rest.remove_prefix(total);
-  }
-  return out;
+  return decodedPackets(bytes);
 }
 std::string take(ClientOutbox& box) {
   moos::db::OutboundBatch batch;

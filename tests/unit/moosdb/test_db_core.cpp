@@ -4,6 +4,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "DBCore.h"
+#include "DecodedMail.h"
 #include "WireCodec.h"
 
 using namespace moos::db;
@@ -38,23 +39,7 @@ struct Fixture {
   }
 
   // Every message the client is owed, packet boundaries dropped.
-  std::vector<CMOOSMsg> take(ClientId id) {
-    std::vector<ClientId> dirty;
-    db->takeDirty(dirty);
-    std::string bytes;
-    db->takeReady(id, bytes);
-    std::vector<CMOOSMsg> out;
-    std::string_view rest(bytes);
-    while (!rest.empty()) {
-      uint32_t total = 0;
-      std::string why;
-      BOOST_REQUIRE(moos::wire::framePacket(rest, 1u << 30, total, why) ==
-                    moos::wire::FrameStatus::Complete);
-      BOOST_REQUIRE_MESSAGE(moos::wire::decodePacket(rest.substr(0, total), out, why), why);
-      rest.remove_prefix(total);
-    }
-    return out;
-  }
+  std::vector<CMOOSMsg> take(ClientId id) { return takeMail(*db, id); }
 
   std::vector<CMOOSMsg> takeKey(ClientId id, const std::string& key) {
     std::vector<CMOOSMsg> out;
