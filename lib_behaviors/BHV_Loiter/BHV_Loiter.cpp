@@ -5,6 +5,7 @@
 #include "AngleUtils.h"
 #include "BuildUtils.h"
 #include "CourseSpeedCoupling.h"
+#include "GeomUtils.h"
 #include "MBUtils.h"
 #include "OwnshipPosition.h"
 #include "ViewPointMarker.h"
@@ -157,6 +158,9 @@ void BHV_Loiter::postStatus(double osx, double osy) {
   postMessage(suffixed("LOITER_INDEX"), static_cast<double>(index));
   postMessage(suffixed("LOITER_ACQUIRE"), acquire ? 1.0 : 0.0);
   postMessage(suffixed("LOITER_MODE"), m_engine.getMode());
+  // The distance to the vertex headed for, as the original posts it each iteration.
+  const XYPoint target = m_engine.getTarget();
+  postMessage(suffixed("LOITER_DIST_TO_VERT"), distPointToPoint(osx, osy, target.x(), target.y()));
   const double dist = m_engine.getDistToPoly();
   postMessage(suffixed("LOITER_DIST_TO_POLY"), round1(dist));
   // "At present speed and trajectory": along the present heading to the boundary. With no
@@ -175,21 +179,27 @@ void BHV_Loiter::postStatus(double osx, double osy) {
 }
 
 void BHV_Loiter::postViewPolygon() {
-  XYPolygon poly = m_engine.getPolygon();
-  if (poly.get_label().empty()) poly.set_label(m_us_name + "_" + m_descriptor);
+  // In traversal order and labelled <vehicle>_<behavior> unless a `label` hint says
+  // otherwise, whatever the polygon's own label, as the original's (Delta's DUDLEY_LOITER
+  // polygon is posted as henry_loiter).
+  XYPolygon poly = m_engine.getTraversalPolygon();
+  poly.set_label(m_us_name + "_" + m_descriptor);
   m_hints.apply(poly);
   postMessage("VIEW_POLYGON", poly.get_spec());
 }
 
 void BHV_Loiter::postViewPoint(bool active) {
-  XYPoint next = viewPointMarker(m_engine.empty() ? XYPoint(0, 0) : m_engine.getTarget(),
-                                 m_us_name, "nextpt", "loiter", m_descriptor, active);
+  XYPoint next = viewPointMarker(m_engine.empty() ? XYPoint(0, 0) : m_engine.getTarget(), m_us_name,
+                                 "nextpt", "loiter", m_descriptor, active);
   m_hints.apply(next, "nextpt_");
   postMessage("VIEW_POINT", next.get_spec());
 }
 
 void BHV_Loiter::onIdleState() {
-  if (!m_idle && !m_engine.empty()) postViewPoint(false);
+  if (!m_idle && !m_engine.empty()) {
+    postViewPoint(false);
+    postMessage(suffixed("LOITER_MODE"), "idle");  // as the original, on leaving the loiter
+  }
   m_idle = true;
 }
 
@@ -198,10 +208,11 @@ void BHV_Loiter::onCompleteState() { postViewPoint(false); }
 IvPFunction* BHV_Loiter::buildFunction(double osx, double osy) {
   const XYPoint next = m_engine.getTarget();
   const double speed = m_speed.get();
-  ZAIC_PEAK spd(subDomain(m_domain, "speed"), "speed");
-  setCruiseSpeedPeak(spd, speed);
+  const IvPDomain speed_domain = subDomain(m_domain, "speed");
+  ZAIC_PEAK spd(speed_domain, "speed");
+  setLoiterSpeedPeak(spd, speed, speed_domain.getVarDelta(0));
   ZAIC_PEAK crs(subDomain(m_domain, "course"), "course");
-  setTransitCoursePeak(crs, relAng(osx, osy, next.x(), next.y()));
+  setLoiterCoursePeak(crs, relAng(osx, osy, next.x(), next.y()));
   std::string warnings;
   IvPFunction* ipf = coupleCourseSpeed(crs, spd, 50, warnings);
   if (!ipf) postWMessage("ZAIC problems: " + warnings);

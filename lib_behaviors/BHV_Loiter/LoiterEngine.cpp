@@ -42,11 +42,15 @@ void LoiterEngine::rebuildOrder() {
   m_engine.setRepeatForever(true);
 }
 
-unsigned int LoiterEngine::toPolyIndex(unsigned int i) const {
-  return m_order_reversed ? m_poly.size() - 1 - i : i;
-}
+unsigned int LoiterEngine::getCurrVertex() const { return m_engine.getCurrIndex(); }
 
-unsigned int LoiterEngine::getCurrVertex() const { return toPolyIndex(m_engine.getCurrIndex()); }
+XYPolygon LoiterEngine::getTraversalPolygon() const {
+  XYPolygon out = m_poly;
+  out.clear();
+  const XYSegList& order = m_engine.getSegList();
+  for (unsigned int i = 0; i < order.size(); ++i) out.add_vertex(order.get_point(i));
+  return out;
+}
 
 XYPoint LoiterEngine::getTarget() const { return m_engine.getPoint(); }
 
@@ -56,10 +60,10 @@ std::string LoiterEngine::getMode() const {
          (m_internal ? "internal" : "external");
 }
 
-unsigned int LoiterEngine::approachExternal(double osx, double osy) const {
+unsigned int LoiterEngine::smoothestEntry(const XYSegList& order, bool clockwise, double osx,
+                                          double osy, double& turn) {
   // The smoothest entry: the vertex where the turn from the approach line onto the next
   // edge, in the loiter direction, is least. For a circle that is the tangent point.
-  const XYSegList& order = m_engine.getSegList();
   const unsigned int n = order.size();
   unsigned int best = 0;
   double best_turn = std::numeric_limits<double>::max();
@@ -69,15 +73,21 @@ unsigned int LoiterEngine::approachExternal(double osx, double osy) const {
     const XYPoint b = order.get_point((j + 1) % n);
     const double in = relAng(osx, osy, a.x(), a.y());
     const double out = relAng(a.x(), a.y(), b.x(), b.y());
-    const double turn = m_clockwise ? angle360(out - in) : angle360(in - out);
+    const double t = clockwise ? angle360(out - in) : angle360(in - out);
     const double dist = distPointToPoint(osx, osy, a.x(), a.y());
-    if (turn < best_turn - 1e-9 || (std::fabs(turn - best_turn) <= 1e-9 && dist < best_dist)) {
+    if (t < best_turn - 1e-9 || (std::fabs(t - best_turn) <= 1e-9 && dist < best_dist)) {
       best = j;
-      best_turn = turn;
+      best_turn = t;
       best_dist = dist;
     }
   }
+  turn = best_turn;
   return best;
+}
+
+unsigned int LoiterEngine::approachExternal(double osx, double osy) const {
+  double turn = 0;
+  return smoothestEntry(m_engine.getSegList(), m_clockwise, osx, osy, turn);
 }
 
 unsigned int LoiterEngine::approachInternal(double osx, double osy) const {
@@ -147,6 +157,13 @@ void LoiterEngine::update(double osx, double osy) {
     if (j != m_engine.getCurrIndex()) m_engine.setCurrIndex(j);
     m_approach_chosen = true;
   }
+  // Acquisition ends on reaching the stable zone, not the approach vertex (the guide says
+  // the vertex; the original's logs switch to stable 10 m out: Charlie 8 s, Delta 15 s
+  // before the vertex). The vertex chosen stays the target.
+  if (m_acquire && stable_zone && m_approach_chosen) {
+    m_acquire = false;
+    m_stable_once = true;
+  }
 
   const unsigned int capture_before = m_engine.getCaptureHits();
   const unsigned int total_before = m_engine.getTotalHits();
@@ -163,6 +180,17 @@ void LoiterEngine::update(double osx, double osy) {
 }
 
 bool LoiterEngine::bestClockwise(const XYPolygon& poly, double osx, double osy, double heading) {
+  if (poly.size() > 2 && !poly.contains(osx, osy)) {
+    XYSegList cw, ccw;
+    for (unsigned int i = 0; i < poly.size(); ++i) cw.add_vertex(poly.get_point(i));
+    if (!poly.is_clockwise()) cw.reverse();
+    ccw = cw;
+    ccw.reverse();
+    double cw_turn = 0, ccw_turn = 0;
+    smoothestEntry(cw, true, osx, osy, cw_turn);
+    smoothestEntry(ccw, false, osx, osy, ccw_turn);
+    if (std::fabs(cw_turn - ccw_turn) > 1e-6) return cw_turn < ccw_turn;
+  }
   // Compass frame (x east, y north): a heading that turns the vehicle's bearing from the
   // centre clockwise has a negative cross product with the radius vector.
   const double rx = osx - poly.get_centroid_x();

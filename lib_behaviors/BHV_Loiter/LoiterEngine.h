@@ -39,24 +39,32 @@ class LoiterEngine {
   bool inAcquireMode() const { return m_acquire; }
   // stable, acquiring_external, acquiring_internal, recovering_external, recovering_internal.
   std::string getMode() const;
-  // The target vertex, by its index in the polygon as given.
+  // The target vertex, by its index in the traversal order (the polygon reversed for the
+  // other direction), as the original's LOITER_INDEX counts.
   unsigned int getCurrVertex() const;
+  // The polygon in traversal order, as the original's VIEW_POLYGON shows it.
+  XYPolygon getTraversalPolygon() const;
   XYPoint getTarget() const;
   unsigned int getCaptureHits() const { return m_capture_hits; }
   unsigned int getNonmonoHits() const { return m_nonmono_hits; }
   // Distance to the polygon, 0 inside or on it.
   double getDistToPoly() const { return m_dist_to_poly; }
 
-  // The direction for `clockwise = best`: the sense in which the heading turns about the
-  // polygon's centre, clockwise when the vehicle heads straight at it (or away).
+  // The direction for `clockwise = best`. From outside the polygon, the one whose
+  // smoothest entry turns least onto the polygon, as the original chooses (Delta: from
+  // (0,0) heading 180 it loiters clockwise, entering at (38,-72) with a 28 degree turn
+  // where counter-clockwise needs 44). Otherwise, and on a tie, the sense in which the
+  // heading turns about the polygon's centre, clockwise when it heads straight at it.
   static bool bestClockwise(const XYPolygon& poly, double osx, double osy, double heading);
 
  private:
   void rebuildOrder();
   unsigned int approachExternal(double osx, double osy) const;
+  // The entry vertex (index in `order`) with the least turn onto the next edge from
+  // (osx,osy), for traversal in `order` in the given direction; `turn` gets that turn.
+  static unsigned int smoothestEntry(const XYSegList& order, bool clockwise, double osx, double osy,
+                                     double& turn);
   unsigned int approachInternal(double osx, double osy) const;
-  // Vertex i in traversal order back to the polygon's own numbering.
-  unsigned int toPolyIndex(unsigned int i) const;
 
   XYPolygon m_poly;
   WaypointEngine m_engine;  // the vertices in traversal order, cycling forever

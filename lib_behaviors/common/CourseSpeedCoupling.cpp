@@ -24,3 +24,12 @@ void setTransitCoursePeak(ZAIC_PEAK& crs, double course) {
   crs.setParams(course, 0, 180, 50, 0, 100);
   crs.setValueWrap(true);
 }
+
+void setLoiterSpeedPeak(ZAIC_PEAK& spd, double speed, double speed_step) {
+  spd.setParams(speed, 0.99 * speed_step, 0, 0, 0, 100);
+}
+
+void setLoiterCoursePeak(ZAIC_PEAK& crs, double course) {
+  crs.setParams(course, 0, 180, 0, 0, 100);
+  crs.setValueWrap(true);
+}

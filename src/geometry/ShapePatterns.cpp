@@ -55,7 +55,9 @@ XYPolygon buildRadialPoly(double x, double y, double radius, unsigned int pts, d
   for (unsigned int i = 0; i < pts; ++i) {
     double vx = 0;
     double vy = 0;
-    projectPoint(90.0 + 360.0 * i / pts, radius, x, y, vx, vy);
+    // Clockwise from half a step east of north, as the original lays them out (its logs'
+    // VIEW_POLYGONs: Delta's 8 points start at bearing 22.5, Charlie's 6 at 30).
+    projectPoint(180.0 / pts + 360.0 * i / pts, radius, x, y, vx, vy);
     poly.add_vertex(vx, vy);
   }
   if (snap > 0) poly.apply_snap(snap);
@@ -85,12 +87,16 @@ XYSegList buildBowtie(double x, double y, double height, const std::vector<doubl
   if (!(height > 0) || widths.empty()) return out;
   for (double w : widths)
     if (!(w > 0)) return XYSegList();
+  // As the original lays it out (its Delta log's VIEW_SEGLIST): a lobe on each side of
+  // (x, y), left then right, each from the inner width out along the bottom edge, to the
+  // outermost width at mid height, and back in along the top; the legs between the lobes
+  // cross at the centre.
   const double h = height / 2;
-  for (double w : widths) {
-    out.add_vertex(x - w / 2, y + h);
-    out.add_vertex(x + w / 2, y - h);
-    out.add_vertex(x + w / 2, y + h);
-    out.add_vertex(x - w / 2, y - h);
+  const size_t n = widths.size();
+  for (const double side : {-1.0, 1.0}) {
+    for (size_t i = 0; i + 1 < n; ++i) out.add_vertex(x + side * widths[i], y - h);
+    out.add_vertex(x + side * widths[n - 1], y);
+    for (size_t i = n - 1; i-- > 0;) out.add_vertex(x + side * widths[i], y + h);
   }
   return out;
 }

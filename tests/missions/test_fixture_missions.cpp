@@ -126,8 +126,8 @@ BOOST_AUTO_TEST_CASE(delta) {
   BOOST_REQUIRE_MESSAGE(reach(Point{20, -80}, 25, 90), "the vehicle never reached the loiter");
   poke(run.launched(), {"SURVEY=true"});
   // The bow tie's first two corners, in order (capture radius 8).
-  BOOST_REQUIRE_MESSAGE(reach(Point{75, -70}, 8, 90), "the survey never reached (75,-70)");
-  BOOST_REQUIRE_MESSAGE(reach(Point{85, -90}, 8, 60), "the survey never reached (85,-90)");
+  BOOST_REQUIRE_MESSAGE(reach(Point{70, -90}, 8, 90), "the survey never reached (70,-90)");
+  BOOST_REQUIRE_MESSAGE(reach(Point{55, -90}, 8, 60), "the survey never reached (55,-90)");
   poke(run.launched(), {"RETURN=true"});
   BOOST_REQUIRE_MESSAGE(run.waitForValue("DEPLOY", "false", 120), "the vehicle never got home");
   const auto log = run.finish({"NAV_X", "NAV_Y", "NAV_DEPTH", "BHV_ERROR", "DEPLOY"});
@@ -138,9 +138,11 @@ BOOST_AUTO_TEST_CASE(delta) {
   for (const LogEntry& e : log)
     if (e.var == "DEPLOY" && e.val == "false" && e.time > 1) home_at = std::min(home_at, e.time);
   noBehaviorErrors(log, home_at);
+  // Up to the return's end: then the helm stops deciding and the vehicle coasts down
+  // (the original's sinks to 9.5 m, its elevator left at 13).
   double deepest = 0;
   for (const LogEntry& e : log)
-    if (e.var == "NAV_DEPTH") deepest = std::max(deepest, std::stod(e.val));
+    if (e.var == "NAV_DEPTH" && e.time < home_at) deepest = std::max(deepest, std::stod(e.val));
   BOOST_CHECK_MESSAGE(deepest <= 8.0, "the 7 m ceiling (tolerance 1) was passed: " << deepest);
   const std::vector<Point> t = track(log);
   BOOST_REQUIRE(!t.empty());

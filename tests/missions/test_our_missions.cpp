@@ -161,7 +161,7 @@ BOOST_AUTO_TEST_CASE(delta) {
   for (const LogEntry& e : log)
     if (e.var == "WPT_HIT") hits.push_back(e.val);
   BOOST_REQUIRE_MESSAGE(hits.size() >= 2u, "the bow tie survey hit " << hits.size() << " points");
-  BOOST_TEST(hits.front() == "75,-70");
+  BOOST_TEST(hits.front() == "70,-90");  // the bow tie's first corner (docs/geometry.md)
   checkGradedRun(log, hits, 1);
 }
 

@@ -1,5 +1,6 @@
 #include "PluginHelm.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -7,6 +8,7 @@
 
 #include "BehaviorFileReader.h"
 #include "BehaviorLibraryLoader.h"
+#include "XYFormatUtils.h"
 
 IvPDomain courseSpeedDomain(unsigned int speed_points, bool optional_depth) {
   IvPDomain domain;
@@ -79,4 +81,12 @@ std::string fixtureMissionFile(const std::string& rel) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+bool isRingAround(const std::string& spec, double x, double y, double radius) {
+  const XYPolygon ring = string_to_poly(spec);
+  if (ring.size() < 3) return false;
+  for (unsigned int i = 0; i < ring.size(); ++i)
+    if (std::fabs(std::hypot(ring.get_vx(i) - x, ring.get_vy(i) - y) - radius) > 0.5) return false;
+  return true;
 }

@@ -50,6 +50,9 @@ class PluginHelm {
 // example "s4_delta/delta.bhv"); throws std::runtime_error when it cannot be read. Only
 // for test executables registered NEEDS_SHARED.
 std::string fixtureMissionFile(const std::string& rel);
+// Whether `spec` is a VIEW_POLYGON ring of `radius` around (x, y), within 0.5 m (for the
+// circles StationKeep draws).
+bool isRingAround(const std::string& spec, double x, double y, double radius);
 // Every value posted to `var` in the iteration, in order, as text.
 std::vector<std::string> postsOf(const HelmIterationResult& result, const std::string& var);
 // The last value posted to `var` in the iteration that contains `contains`, "" if none.

@@ -32,8 +32,12 @@ BOOST_AUTO_TEST_CASE(guide_radial) {
   BOOST_TEST(p.is_convex());
   BOOST_TEST(p.is_clockwise());
   BOOST_TEST(p.get_label() == "foxtrot");
-  // First vertex due east of the centre, then clockwise, snapped to whole metres.
-  BOOST_TEST(p.get_spec() == "pts={60,40:30,-12:-30,-12:-60,40:-30,92:30,92},label=foxtrot");
+  // Clockwise from bearing 30 (half a step east of north), snapped to whole metres, as
+  // the original lays radial polygons out (Charlie's and Delta's reference logs).
+  BOOST_TEST(p.get_spec() == "pts={30,92:60,40:30,-12:-30,-12:-60,40:-30,92},label=foxtrot");
+  // Delta's 8 points around (20,-80), radius 20: the original's VIEW_POLYGON.
+  BOOST_TEST(string_to_poly("radial:: x=20, y=-80, radius=20, pts=8, snap=1").get_spec() ==
+             "pts={28,-62:38,-72:38,-88:28,-98:12,-98:2,-88:2,-72:12,-62}");
 }
 
 BOOST_AUTO_TEST_CASE(guide_ellipse_and_rads_equivalent) {

@@ -63,24 +63,20 @@ BOOST_AUTO_TEST_CASE(lawnmower_unrotated) {
   BOOST_TEST(s.get_vx(25) == -90.0);
 }
 
-// The Delta mission's survey (s4_delta/delta.bhv): nested bow ties, our documented shape.
+// The Delta mission's survey (s4_delta/delta.bhv), as the original lays it out (its
+// reference log's VIEW_SEGLIST): pts={70,-90:55,-90:50,-80:55,-70:70,-70:90,-90:105,-90:
+// 110,-80:105,-70:90,-70}.
 BOOST_AUTO_TEST_CASE(delta_bowtie) {
   XYSegList s = string_to_seglist(
       "format=bowtie, label=dudley_bowtie, x=80, y=-80, wid1=10, wid2=25, wid3=30, height=20");
-  BOOST_REQUIRE(s.size() == 12u);
+  BOOST_REQUIRE(s.size() == 10u);
   BOOST_TEST(s.get_label() == "dudley_bowtie");
-  // First bow tie, 10 wide: top-left, bottom-right, top-right, bottom-left.
-  BOOST_TEST(s.get_vx(0) == 75.0);
-  BOOST_TEST(s.get_vy(0) == -70.0);
-  BOOST_TEST(s.get_vx(1) == 85.0);
-  BOOST_TEST(s.get_vy(1) == -90.0);
-  BOOST_TEST(s.get_vx(2) == 85.0);
-  BOOST_TEST(s.get_vy(2) == -70.0);
-  BOOST_TEST(s.get_vx(3) == 75.0);
-  BOOST_TEST(s.get_vy(3) == -90.0);
-  // The widest, 30: its corners span x 65..95.
-  BOOST_TEST(s.get_vx(8) == 65.0);
-  BOOST_TEST(s.get_vx(9) == 95.0);
+  const double expected[10][2] = {{70, -90}, {55, -90},  {50, -80},  {55, -70},  {70, -70},
+                                  {90, -90}, {105, -90}, {110, -80}, {105, -70}, {90, -70}};
+  for (unsigned int i = 0; i < 10; ++i) {
+    BOOST_TEST(s.get_vx(i) == expected[i][0]);
+    BOOST_TEST(s.get_vy(i) == expected[i][1]);
+  }
   // Missing height, a bad width, or no width at all: refused.
   BOOST_TEST(string_to_seglist("format=bowtie, x=0, y=0, wid1=10").size() == 0u);
   BOOST_TEST(string_to_seglist("format=bowtie, x=0, y=0, wid1=-1, height=5").size() == 0u);

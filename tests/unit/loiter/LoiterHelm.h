@@ -10,6 +10,7 @@
 
 #include "AngleUtils.h"
 #include "PluginHelm.h"
+#include "XYFormatUtils.h"
 #include "XYPolygon.h"
 
 // A vehicle under a helm holding this build's plugins: it turns and speeds up instantly to
@@ -47,23 +48,24 @@ inline double vertexBearing(const XYPolygon& poly, const std::string& index) {
 }
 
 // Flies `iterations` steps and returns the successive vertex bearings LOITER_INDEX names
-// once stable.
-inline std::vector<double> stableVertexBearings(LoiterHelm& h, const XYPolygon& poly,
-                                                int iterations) {
+// once stable, in the polygon as the behavior posts it (VIEW_POLYGON, traversal order).
+inline std::vector<double> stableVertexBearings(LoiterHelm& h, int iterations) {
   std::vector<double> out;
   std::string prev;
   for (int i = 0; i < iterations; ++i) {
     h.step();
     const std::string index = h.latest["LOITER_INDEX"];
     if (index != prev && h.latest["LOITER_ACQUIRE"] == "0")
-      out.push_back(vertexBearing(poly, index));
+      out.push_back(vertexBearing(string_to_poly(h.latest["VIEW_POLYGON"]), index));
     prev = index;
   }
   return out;
 }
 
+// Each step is `step` degrees about the centroid, within the 3 degrees snapping to whole
+// metres leaves between vertices.
 inline void checkTurns(const std::vector<double>& bearings, double step) {
   BOOST_REQUIRE_GE(bearings.size(), 4u);
   for (size_t i = 1; i < bearings.size(); ++i)
-    BOOST_CHECK_CLOSE(angle180(bearings[i] - bearings[i - 1]), step, 1);
+    BOOST_CHECK_SMALL(angle180(bearings[i] - bearings[i - 1] - step), 3.0);
 }

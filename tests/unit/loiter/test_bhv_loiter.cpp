@@ -21,7 +21,8 @@ BOOST_AUTO_TEST_CASE(post_suffix_center_updates_and_alt_speed) {
   BOOST_CHECK(!h.post("LOITER_DIST_TO_POLY_HENRY").empty());
   BOOST_CHECK(h.post("LOITER_INDEX").empty());
   BOOST_CHECK_CLOSE(h.last.decision["speed"], 2, 1e-6);
-  BOOST_CHECK(h.post("VIEW_POLYGON").find("label=Lima") != std::string::npos);
+  // Named after the vehicle and behavior, not the polygon's own label, as the original.
+  BOOST_CHECK(h.post("VIEW_POLYGON").find("label=charlie_loiter") != std::string::npos);
   // Guide defaults of the hints.
   BOOST_CHECK(h.post("VIEW_POLYGON").find("vertex_color=dodger_blue") != std::string::npos);
 
@@ -67,7 +68,8 @@ BOOST_AUTO_TEST_CASE(center_activate_centres_on_the_vehicle) {
 
 BOOST_AUTO_TEST_CASE(bad_configuration_names_the_line) {
   const std::pair<const char*, const char*> bad[] = {
-      {"polygon = 0,0:10,10:0,10:10,0", "test.bhv: Line 3: polygon = 0,0:10,10:0,10:10,0"},  // crossed
+      {"polygon = 0,0:10,10:0,10:10,0",
+       "test.bhv: Line 3: polygon = 0,0:10,10:0,10:10,0"},  // crossed
       {"clockwise = sometimes", "test.bhv: Line 3: clockwise = sometimes"},
       {"acquire_dist = -1", "test.bhv: Line 3: acquire_dist = -1"},
       {"center_assign = here", "test.bhv: Line 3: center_assign = here"},

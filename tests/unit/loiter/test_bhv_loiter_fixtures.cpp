@@ -40,7 +40,8 @@ BOOST_AUTO_TEST_CASE(charlie_block_loiters_counter_clockwise) {
       std::regex_match(h.post("LOITER_REPORT"),
                        std::regex("index=[0-5],capture_hits=0,nonmono_hits=0,acquire_mode=true")));
   // The course points at the vertex the behavior names.
-  const XYPolygon poly = string_to_poly("format=radial, x=0, y=-75, radius=40, pts=6, snap=1");
+  // LOITER_INDEX counts in the traversal order VIEW_POLYGON shows.
+  const XYPolygon poly = string_to_poly(h.post("VIEW_POLYGON"));
   const unsigned int i = std::stoul(h.post("LOITER_INDEX"));
   const double to_vertex = relAng(0, 0, poly.get_vx(i), poly.get_vy(i));
   BOOST_CHECK_LE(std::fabs(angle180(h.last.decision["course"] - to_vertex)), 1.0);
@@ -51,7 +52,7 @@ BOOST_AUTO_TEST_CASE(charlie_block_loiters_counter_clockwise) {
   BOOST_CHECK(view.find("vertex_color=invisible") != std::string::npos);
   BOOST_CHECK(h.post("VIEW_POINT").find("vertex_color=yellow") != std::string::npos);
 
-  checkTurns(stableVertexBearings(h, poly, 600), -60);
+  checkTurns(stableVertexBearings(h, 600), -60);
   BOOST_CHECK_EQUAL(h.latest["LOITER_MODE"], "stable");
   BOOST_CHECK(std::regex_match(
       h.latest["LOITER_REPORT"],
@@ -60,7 +61,7 @@ BOOST_AUTO_TEST_CASE(charlie_block_loiters_counter_clockwise) {
 
   // UP_LOITER = clockwise=true, as Charlie's button does.
   h.mail("UP_LOITER", "clockwise=true");
-  checkTurns(stableVertexBearings(h, poly, 600), 60);
+  checkTurns(stableVertexBearings(h, 600), 60);
 
   // Leaving the mode erases the next point.
   h.mail("MODE", "RETURNING");
@@ -80,9 +81,9 @@ BOOST_AUTO_TEST_CASE(delta_block_picks_the_direction_it_is_heading) {
     h.heading = start_heading;
     h.step();
     BOOST_REQUIRE(h.last.decided);
-    BOOST_CHECK(h.post("VIEW_POLYGON").find("label=DUDLEY_LOITER") != std::string::npos);
-    const XYPolygon poly = string_to_poly("format=radial, x=20, y=-80, radius=20, pts=8, snap=1");
-    checkTurns(stableVertexBearings(h, poly, 400), start_heading == 90 ? -45 : 45);
+    // Named after the vehicle and behavior, not the polygon (the original: henry_loiter).
+    BOOST_CHECK(h.post("VIEW_POLYGON").find("label=charlie_loiter") != std::string::npos);
+    checkTurns(stableVertexBearings(h, 400), start_heading == 90 ? -45 : 45);
   }
 }
 

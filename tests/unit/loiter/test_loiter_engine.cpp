@@ -43,8 +43,9 @@ struct Sim {
   }
 };
 
+// The vertex's bearing from the centre; the engine numbers vertices in traversal order.
 double bearingFromCenter(const LoiterEngine& e, unsigned int vertex) {
-  const XYPolygon& p = e.getPolygon();
+  const XYPolygon p = e.getTraversalPolygon();
   return relAng(p.get_centroid_x(), p.get_centroid_y(), p.get_vx(vertex), p.get_vy(vertex));
 }
 

@@ -34,8 +34,8 @@ BOOST_AUTO_TEST_CASE(speed_falls_linearly_inside_the_outer_radius) {
   BOOST_CHECK(inner.find("label=charlie_sk_inner") != std::string::npos);
   BOOST_CHECK(inner.find("edge_color=light_blue") != std::string::npos);
   BOOST_CHECK(inner.find("vertex_color=red") != std::string::npos);
-  BOOST_CHECK(inner.find("pts={4,0:") != std::string::npos);  // radius 4 east of (0,0)
-  BOOST_CHECK(lastPost(r, "VIEW_POLYGON", "_outer").find("pts={15,0:") != std::string::npos);
+  BOOST_CHECK(isRingAround(inner, 0, 0, 4));
+  BOOST_CHECK(isRingAround(lastPost(r, "VIEW_POLYGON", "_outer"), 0, 0, 15));
   // Beyond the outer radius, east of the point: transit speed 2.5, heading west.
   r = h.stepAt(40, 0);
   BOOST_REQUIRE(r.decided);
@@ -97,7 +97,7 @@ BOOST_AUTO_TEST_CASE(present_position_update_fixes_the_point_once) {
   h->mail("STATION_UPDATES", "station_pt=present_position");
   auto r = h->stepAt(-20, 7);
   BOOST_CHECK_EQUAL(r.decision["speed"], 0);
-  BOOST_CHECK(lastPost(r, "VIEW_POLYGON", "_inner").find("pts={-16,7:") != std::string::npos);
+  BOOST_CHECK(isRingAround(lastPost(r, "VIEW_POLYGON", "_inner"), -20, 7, 4));
   r = h->stepAt(-20, 37);  // 30 m north of the point taken: back south at transit speed
   BOOST_CHECK_EQUAL(r.decision["course"], 180);
   BOOST_CHECK_CLOSE(r.decision["speed"], 2.5, 1e-6);
@@ -120,7 +120,7 @@ BOOST_AUTO_TEST_CASE(passive_mode_hibernates_and_reseeks) {
   auto r = h.stepAt(0, -30);
   BOOST_CHECK_EQUAL(lastPost(r, "PSKEEP_MODE"), "SEEKING_STATION");
   BOOST_CHECK_CLOSE(r.decision["speed"], 2.5, 1e-6);
-  BOOST_CHECK(lastPost(r, "VIEW_POLYGON", "_hibernation").find("pts={25,0:") != std::string::npos);
+  BOOST_CHECK(isRingAround(lastPost(r, "VIEW_POLYGON", "_hibernation"), 0, 0, 25));
   const std::string outer = lastPost(r, "VIEW_POLYGON", "_outer");
   BOOST_CHECK(outer.find("edge_color=khaki") != std::string::npos);
   BOOST_CHECK(outer.find("vertex_size=3") != std::string::npos);
@@ -144,14 +144,16 @@ BOOST_AUTO_TEST_CASE(inconsistent_settings_are_reconciled_not_rejected) {
       " inner_radius = 20\n outer_radius = 10\n outer_speed = 3\n transit_speed = 2\n");
   auto r = h->stepAt(0, -21);
   BOOST_CHECK_CLOSE(r.decision["speed"], 3, 1e-6);  // transit raised to outer_speed
-  BOOST_CHECK(lastPost(r, "VIEW_POLYGON", "_outer").find("pts={20,0:") != std::string::npos);
+  BOOST_CHECK(isRingAround(lastPost(r, "VIEW_POLYGON", "_outer"), 0, 0, 20));
 }
 
 BOOST_AUTO_TEST_CASE(bad_values_are_config_errors_naming_the_parameter) {
   const std::pair<const char*, const char*> cases[] = {
-      {"station_pt = here", "test.bhv: Line 4: station_pt = here (expected x,y or present_position)"},
+      {"station_pt = here",
+       "test.bhv: Line 4: station_pt = here (expected x,y or present_position)"},
       {"inner_radius = -3", "test.bhv: Line 4: inner_radius = -3 (expected a non-negative number)"},
-      {"center_activate = maybe", "test.bhv: Line 4: center_activate = maybe (expected true or false)"},
+      {"center_activate = maybe",
+       "test.bhv: Line 4: center_activate = maybe (expected true or false)"},
       {"swing_time = soon", "test.bhv: Line 4: swing_time = soon (expected a number)"},
       {"visual_hints = edge_color",
        "test.bhv: Line 4: visual_hints = edge_color (expected name=value pairs)"},

@@ -44,5 +44,5 @@ BOOST_AUTO_TEST_CASE(charlie_block_center_activates_with_swing_time) {
   h.mail("MODE", "STATION-KEEPING");
   r = h.stepAt(300, 300);
   BOOST_CHECK_EQUAL(r.decision["speed"], 0);
-  BOOST_CHECK(lastPost(r, "VIEW_POLYGON", "_outer").find("pts={310,300:") != std::string::npos);
+  BOOST_CHECK(isRingAround(lastPost(r, "VIEW_POLYGON", "_outer"), 300, 300, 10));
 }
