@@ -101,7 +101,7 @@ bool UFldCollObDetect::buildReport() {
   const ObstacleEncounters& d = *m_detector;
   const ObstacleEncounterSettings& s = d.settings();
   const std::string bar(44, '=');
-  m_msgs << bar << "=\n";
+  m_msgs << bar << "\n";
   m_msgs << "Configuration:                              \n";
   m_msgs << "  Obstacles: " << d.obstacleCount() << "\n";
   m_msgs << "  Collision Dist: " << doubleToStringX(s.collision_dist) << "\n";
@@ -118,14 +118,15 @@ bool UFldCollObDetect::buildReport() {
   for (const auto& [pair, dist] : d.currentEncounters())
     m_msgs << "  " << pair << ": " << doubleToString(dist, 1) << "\n";
   m_msgs << bar << "\n";
-  // How many encounters came closer than each threshold.
+  // How many encounters came closer than each threshold (no rows before the first).
   ReportTable table({{"Thresh", "Count", "Total", "Pct"}});
   const auto& h = d.history();
   for (double thresh : {s.collision_dist, s.near_miss_dist, s.encounter_dist}) {
+    if (h.empty()) break;
     unsigned int n = 0;
     for (const ObstacleEncounter& e : h)
       if (e.dist < thresh) ++n;
-    const std::string pct = h.empty() ? "-" : doubleToString(100.0 * n / h.size(), 1);
+    const std::string pct = doubleToString(100.0 * n / h.size(), 1);
     table.addRow({doubleToStringX(thresh), uintToString(n), uintToString(h.size()), pct});
   }
   m_msgs << table.text();

@@ -1,5 +1,6 @@
 #include "UFldObstacleSim.h"
 
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <random>
@@ -8,7 +9,6 @@
 #include "MBUtils.h"
 #include "MOOSTime.h"
 #include "PostingSink.h"
-#include "ReportTable.h"
 
 UFldObstacleSim::UFldObstacleSim() {
   SetAppSynopsis(
@@ -161,11 +161,22 @@ bool UFldObstacleSim::buildReport() {
   m_msgs << "  Newly Exited :  " << boolToString(sim.newlyExited()) << "\n";
   m_msgs << "  Reset Tstamp :  " << doubleToString(sim.resetTime(), 0) << "\n";
   m_msgs << "  Reset Total  :  " << sim.resetTotal() << "\n\n\n";
-  ReportTable table(
-      {{"Obs", "Obs", "Points", "Given"}, {"Key", "Duration", "Published", "Published"}});
+  // The original's table: each column as wide as its widest cell, dashes the full width.
+  std::vector<std::vector<std::string>> rows = {{"Obs", "Obs", "Points", "Given"},
+                                                {"Key", "Duration", "Published", "Published"}};
   for (const ObstacleSimulator::Obstacle& o : sim.obstacles())
-    table.addRow({o.spec.label(), doubleToString(o.spec.duration, 1), uintToString(o.points_posted),
-                  uintToString(o.given_posted)});
-  m_msgs << table.text();
+    rows.push_back({o.spec.label(), doubleToString(o.spec.duration, 1),
+                    uintToString(o.points_posted), uintToString(o.given_posted)});
+  std::vector<size_t> width(4, 0);
+  for (const auto& r : rows)
+    for (size_t c = 0; c < 4; ++c) width[c] = std::max(width[c], r[c].size());
+  rows.insert(rows.begin() + 2, std::vector<std::string>());
+  for (size_t c = 0; c < 4; ++c) rows[2].push_back(std::string(width[c], '-'));
+  for (const auto& r : rows) {
+    std::string line;
+    for (size_t c = 0; c < 4; ++c)
+      line += c + 1 < 4 ? r[c] + std::string(width[c] - r[c].size() + 2, ' ') : r[c];
+    m_msgs << line << "\n";
+  }
   return true;
 }

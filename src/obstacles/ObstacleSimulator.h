@@ -93,7 +93,7 @@ class ObstacleSimulator {
   unsigned int m_obstacles_posted = 0;
   bool m_reset_pending = false;
   bool m_newly_exited = false;
-  bool m_was_clear = false;
+  bool m_was_clear = true;  // no vehicle is clear of the region
   double m_reset_time = -1;
   unsigned int m_reset_total = 0;
   unsigned int m_next_id = 0;

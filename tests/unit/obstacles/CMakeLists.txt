@@ -8,3 +8,7 @@ moos_unit_test(test_avoid_obstacle_behavior SOURCES test_avoid_obstacle_behavior
                LIBS avoid_obstacle_bhv helm_test_support LABELS unit obstacles
                ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}")
 add_dependencies(test_avoid_obstacle_behavior behaviors)
+# The apps through InProcessComms, with the Bo-Alpha mission's blocks.
+moos_unit_test(test_obstacle_apps SOURCES test_obstacle_apps.cpp
+               LIBS pobstaclemgr_app ufldobstaclesim_app ufldcollobdetect_app
+               LABELS unit obstacles)
