@@ -23,7 +23,8 @@ bool RunLog::read(const std::string& path, const NamePatternList& keep, std::str
       m_variables.insert(last_var);
     }
     if (!keep.matchesName(entry.var)) continue;
-    m_posts.push_back({entry.timestamp, last_var, std::string(trimmedValue(entry))});
+    m_posts.push_back({entry.timestamp, last_var, std::string(sourceApp(entry.src)),
+                       std::string(trimmedValue(entry))});
   }
   if (reader.readFailed()) {
     error = reader.error();

@@ -14,6 +14,7 @@
 struct LogPost {
   double time = 0;  // the log's time column: seconds since that run's pLogger started
   std::string var;
+  std::string app;    // the posting process, without the source's ":aux" parts
   std::string value;  // trailing blanks removed
 };
 

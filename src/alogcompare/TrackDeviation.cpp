@@ -7,6 +7,10 @@
 
 namespace {
 
+// The original stamps a simulator iteration's posts alike; a client whose posts are stamped
+// one by one puts microseconds between its x and y.
+constexpr double kPairGap = 0.01;
+
 double segmentDistance(const TrackPoint& p, const TrackPoint& a, const TrackPoint& b) {
   const double dx = b.x - a.x;
   const double dy = b.y - a.y;
@@ -29,8 +33,9 @@ std::vector<TrackPoint> trackOf(const RunLog& log, const std::string& xvar, cons
       x = std::atof(p.value.c_str());
       x_time = p.time;
       have_x = true;
-    } else if (p.var == yvar && have_x && p.time == x_time && p.time >= from) {
+    } else if (p.var == yvar && have_x && p.time - x_time <= kPairGap && p.time >= from) {
       out.push_back({p.time - align, x, std::atof(p.value.c_str())});
+      have_x = false;
     }
   }
   return out;

@@ -15,8 +15,8 @@ struct TrackPoint {
   double y = 0;
 };
 
-// The positions (`xvar`, `yvar` posted at the same time) in log times [from, to], timed
-// from `align`.
+// The positions (`xvar`, then `yvar` within 10 ms) in log times [from, to], timed from
+// `align`.
 std::vector<TrackPoint> trackOf(const RunLog& log, const std::string& xvar, const std::string& yvar,
                                 double align, double from, double to);
 

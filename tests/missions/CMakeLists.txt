@@ -48,6 +48,16 @@ add_dependencies(test_app_missions alpha uTimerScript pEchoVar pDeadManPost)
 moos_add_test(mission_alpha_deadman COMMAND test_app_missions --run_test=alpha_deadman
               --color_output=no --log_level=warning TIMEOUT 300 LABELS mission)
 
+# The fixture missions run as the original's reference runs were (HOW.md) and compared with
+# their logs (alogcompare's library), one CTest test each.
+moos_test_executable(test_reference_runs SOURCES test_reference_runs.cpp
+                     LIBS mission_harness alog_compare)
+add_dependencies(test_reference_runs alpha uSimMarine pMarinePID uTimerScript behaviors)
+foreach(case alpha bravo charlie delta)
+  moos_add_test(mission_reference_${case} COMMAND test_reference_runs --run_test=${case}
+                --color_output=no --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS mission)
+endforeach()
+
 # Behavior spawning and the standby helm (guide ch. 19, 20): Echo, and Kilo with its primary
 # hung and crashed, timed against the original's reference logs; one CTest test each.
 moos_test_executable(test_spawn_standby_missions SOURCES test_spawn_standby_missions.cpp

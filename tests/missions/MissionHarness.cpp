@@ -280,8 +280,9 @@ void noBehaviorErrors(const std::vector<LogEntry>& log, double until) {
     if (e.var == "BHV_ERROR" && e.time < until) BOOST_ERROR("BHV_ERROR: " << e.val);
 }
 
-FixtureRun::FixtureRun(const std::string& mission, const std::string& warp)
-    : moos_file(copyFixtureMission(mission, dir.path, {"pMarineViewer"})),
+FixtureRun::FixtureRun(const std::string& mission, const std::string& warp,
+                       const std::vector<std::string>& left_out)
+    : moos_file(copyFixtureMission(mission, dir.path, left_out)),
       port(freePort()),
       antler(
           startAntler(dir.path, moos_file, warp, port, mission + "_" + std::to_string(getpid()))),
@@ -313,6 +314,22 @@ std::vector<LogEntry> FixtureRun::finish(const std::vector<std::string>& vars) {
   const std::string alog = findAlog(dir.path);
   BOOST_REQUIRE_MESSAGE(!alog.empty(), "no .alog in " << dir.path);
   return readLog(alog, vars);
+}
+
+std::string referenceAlog(const std::string& mission, const std::string& dir) {
+  const fs::path folder = fs::path(env("MOOSIVP_SHARED")) / "fixtures" / "logs" / mission;
+  std::string packed;
+  for (const auto& e : fs::directory_iterator(folder)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() > 8 && name.compare(name.size() - 8, 8, ".alog.gz") == 0) packed = e.path();
+  }
+  BOOST_REQUIRE_MESSAGE(!packed.empty(), "no .alog.gz in " << folder);
+  const std::string out = dir + "/" + mission + "_reference.alog";
+  TestProcess gunzip("/bin/sh", {"-c", "exec gzip -dc '" + packed + "' > '" + out + "'"});
+  const auto status = gunzip.waitExit(60);
+  BOOST_REQUIRE_MESSAGE(status && WIFEXITED(*status) && WEXITSTATUS(*status) == 0,
+                        "cannot unpack " << packed);
+  return out;
 }
 
 }  // namespace mission_test

@@ -95,7 +95,10 @@ void noBehaviorErrors(const std::vector<LogEntry>& log, double until = 1e300);
 // One fixture mission launched headless in a scratch folder (viewer left out) on a free
 // port and its own community, with an operator connection to its DB.
 struct FixtureRun {
-  FixtureRun(const std::string& mission, const std::string& warp);
+  // `left_out`: the Run lines dropped from the copy (the viewer; the reference runs'
+  // HOW.md drop others too).
+  FixtureRun(const std::string& mission, const std::string& warp,
+             const std::vector<std::string>& left_out = {"pMarineViewer"});
 
   // The helm is up and parked, then the viewer's DEPLOY button.
   void deploy();
@@ -112,5 +115,9 @@ struct FixtureRun {
   StopGuard guard;
   std::unique_ptr<moos::test::WireTestClient> op;
 };
+
+// The original's reference log of a fixture mission ($MOOSIVP_SHARED/fixtures/logs/
+// <mission>/, HOW.md there says how it was run), unpacked into `dir`: its path there.
+std::string referenceAlog(const std::string& mission, const std::string& dir);
 
 }  // namespace mission_test
