@@ -90,6 +90,10 @@ UFldCollisionDetect::UFldCollisionDetect() {
 bool UFldCollisionDetect::OnStartUp() {
   AppCastingMOOSApp::OnStartUp();
   for (const auto& w : m_detector.enforceRangeOrder()) reportConfigWarning(w);
+  double lat = 0, lon = 0;
+  if (m_MissionReader.GetValue("LatOrigin", lat) && m_MissionReader.GetValue("LongOrigin", lon) &&
+      m_geodesy.Initialise(lat, lon))
+    m_detector.setGeodesy(&m_geodesy);
   registerVariables();
   return true;
 }

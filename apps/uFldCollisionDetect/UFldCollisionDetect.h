@@ -11,6 +11,7 @@
 #include "CollisionDetector.h"
 #include "LogicCondition.h"
 #include "LogicVariables.h"
+#include "MOOSGeodesy.h"
 
 class UFldCollisionDetect : public AppCastingMOOSApp {
  public:
@@ -28,6 +29,7 @@ class UFldCollisionDetect : public AppCastingMOOSApp {
   bool conditionsHold() const;
 
   CollisionDetector m_detector;
+  CMOOSGeodesy m_geodesy;  // from the mission's LatOrigin/LongOrigin, when it has them
   std::vector<LogicCondition> m_conditions;
   LogicValueMap m_values;  // the conditions' variables as last heard
   bool m_started = false;

@@ -50,7 +50,8 @@ Postings CollisionDetector::startupPostings() const {
 }
 
 bool CollisionDetector::handleNodeReport(const std::string& report, double now) {
-  const std::optional<ContactRecord> r = contactFromReport(report);
+  const std::optional<ContactRecord> r =
+      contactFromReport(report, CoordPolicy::LazyLatLon, m_geodesy);
   if (!r) return false;
   if (inGroups(m_settings.reject_groups, r->group)) return true;
   Vehicle& v = m_vehicles[r->name];

@@ -15,6 +15,8 @@
 #include "MotionState.h"
 #include "Posting.h"
 
+class CMOOSGeodesy;
+
 struct CollisionDetectorSettings {
   double encounter_range = 20;
   double near_miss_range = 6;
@@ -60,6 +62,9 @@ class CollisionDetector {
   // COLLISION_DETECT_PARAMS and the zero totals, posted at start-up.
   Postings startupPostings() const;
 
+  // Local coordinates for reports that carry only LAT/LON (a shoreside hears the vehicles'
+  // reports as their pShare sends them: Berta's have no X/Y). May stay null.
+  void setGeodesy(const CMOOSGeodesy* geodesy) { m_geodesy = geodesy; }
   // False when the report cannot be read; reports of reject groups are dropped (true).
   bool handleNodeReport(const std::string& report, double now);
   // One iteration; with `active` false (the conditions do not hold) ranges are followed
@@ -89,6 +94,7 @@ class CollisionDetector {
   void postFlags(const std::vector<MissionFlag>& flags, const Encounter& e, Postings& out) const;
 
   CollisionDetectorSettings m_settings;
+  const CMOOSGeodesy* m_geodesy = nullptr;
   std::map<std::string, Vehicle> m_vehicles;
   std::map<std::pair<std::string, std::string>, PairTrack> m_pairs;
   EncounterCounts m_totals;

@@ -85,14 +85,17 @@ moos_add_test(mission_alpha_with_viewer COMMAND test_viewer_mission --color_outp
               --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS "mission;viewer")
 
 # The contact side's missions (tests/missions/test_contact_missions.cpp): our COLREGS
-# mission (missions/m3_colregs).
-moos_test_executable(test_contact_missions SOURCES test_contact_missions.cpp
+# mission (missions/m3_colregs), and the original's Berta without its white_list by its own
+# launch.sh in a network namespace (tests/missions/FleetLaunch).
+moos_test_executable(test_contact_missions SOURCES test_contact_missions.cpp FleetLaunch.cpp
                      LIBS mission_harness contacts)
 add_dependencies(test_contact_missions alpha behaviors pShare pShareHub pHostInfo uFldNodeBroker
                  uFldShoreBroker uFldNodeComms uTimerScript nsplug pContactMgrV20
-                 uFldCollisionDetect)
+                 uFldCollisionDetect pickpos ktm uProcessWatch pRealm uLoadWatch uMemWatch)
 moos_add_test(mission_colregs COMMAND test_contact_missions --run_test=colregs --color_output=no
               --log_level=warning TIMEOUT 300 LABELS mission)
+moos_add_test(mission_berta_encounters COMMAND test_contact_missions --run_test=berta_nowhitelist
+              --color_output=no --log_level=message NEEDS_SHARED TIMEOUT 400 LABELS mission)
 
 # Obstacles: our single-vehicle field (missions/s1_alpha_obstacles) and the original's Bo-Alpha
 # fleet from its own scripts in a network namespace; one CTest test each.

@@ -3,8 +3,11 @@
 // UCD_REPORT, per-vehicle counts, groups, and the range order enforced.
 #include <boost/test/unit_test.hpp>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 #include "CollisionDetector.h"
+#include "MOOSGeodesy.h"
 
 namespace {
 
@@ -151,4 +154,30 @@ BOOST_AUTO_TEST_CASE(jitter_after_the_closest_point_is_one_encounter) {
     t += 1;
   }
   BOOST_CHECK_EQUAL(d.totals().encounters, 2u);
+}
+
+BOOST_AUTO_TEST_CASE(reports_with_only_lat_lon_are_placed_by_the_mission_origin) {
+  // As a shoreside hears Berta's vehicles: LAT/LON, no X/Y.
+  CMOOSGeodesy geo;
+  BOOST_REQUIRE(geo.Initialise(43.8253, -70.3304));
+  CollisionDetector d;
+  d.setGeodesy(&geo);
+  const auto at = [&](const std::string& name, double x, double y, double t) {
+    double lat = 0, lon = 0;
+    BOOST_REQUIRE(geo.UTM2LatLong(x, y, lat, lon));
+    std::ostringstream r;
+    r << std::setprecision(12) << "NAME=" << name << ",LAT=" << lat << ",LON=" << lon
+      << ",SPD=2,HDG=0,TIME=" << t;
+    BOOST_REQUIRE(d.handleNodeReport(r.str(), t));
+  };
+  for (double t = 0; t <= 100; t += 0.5) {
+    at("abe", -100 + 2 * t, 0, t);
+    at("ben", 100 - 2 * t, 12, t);
+    d.iterate(t, true);
+  }
+  BOOST_REQUIRE_EQUAL(d.encounters().size(), 1u);
+  BOOST_CHECK_CLOSE(d.encounters()[0].cpa, 12, 1);
+  // Without an origin such a report cannot be placed.
+  CollisionDetector no_origin;
+  BOOST_CHECK(!no_origin.handleNodeReport("NAME=abe,LAT=43.8253,LON=-70.3304,SPD=2,HDG=0", 0));
 }
