@@ -48,6 +48,17 @@ UFldObstacleSim::UFldObstacleSim() {
   t.add("reuse_ids", s.reuse_ids, "false: a reset field gets new labels");
   t.add("sensor_range", s.sensor_range, 0, 1e9, "range (m) at which sensor points are generated");
   t.add("post_visuals", s.post_visuals, "VIEW_POLYGON and VIEW_POINT posts");
+  t.add("drift_vector", "heading,speed", "0,0",
+        "ours: every obstacle drifts (degrees, m/s) and is re-posted each drift_repost m",
+        [&s](const std::string& v, std::string& why) {
+          std::string rest = v;
+          const std::string heading = biteStringX(rest, ',');
+          if (!setDoubleOnString(s.drift_heading, heading) ||
+              !setNonNegDoubleOnString(s.drift_speed, stripBlankEnds(rest)))
+            return why = "expected heading,speed", false;
+          return true;
+        });
+  t.add("drift_repost", s.drift_repost, 0.01, 1e9, "m a drifting obstacle moves between posts");
   t.add("app_logging", "true|false|file", "false", "accepted; this app keeps no log of its own",
         [](const std::string&, std::string&) { return true; });
   Interface()
@@ -55,6 +66,7 @@ UFldObstacleSim::UFldObstacleSim() {
       .subscribes("VEHICLE_CONNECT, OBM_CONNECT", "re-post everything")
       .subscribes("UFOS_RESET", "reset the field once every vehicle is clear")
       .subscribes("UFOS_POINT_SIZE", "bigger, smaller or a size for the drawn points")
+      .subscribes("UFOS_DRIFT", "heading,speed: the obstacles' drift (ours)")
       .publishes("KNOWN_OBSTACLE", "pts={..},label=..,duration=.. (ground truth, shoreside)")
       .publishes("GIVEN_OBSTACLE", "the same, for the vehicles (not in points mode)")
       .publishes("TRACKED_FEATURE_<VNAME>", "x=..,y=..,key=<label> (points mode)")
@@ -93,8 +105,8 @@ bool UFldObstacleSim::OnConnectToServer() {
 }
 
 void UFldObstacleSim::registerVariables() {
-  for (const char* v :
-       {"NODE_REPORT", "VEHICLE_CONNECT", "OBM_CONNECT", "UFOS_RESET", "UFOS_POINT_SIZE"})
+  for (const char* v : {"NODE_REPORT", "VEHICLE_CONNECT", "OBM_CONNECT", "UFOS_RESET",
+                        "UFOS_POINT_SIZE", "UFOS_DRIFT"})
     Register(v, 0);
 }
 
@@ -110,6 +122,9 @@ bool UFldObstacleSim::OnNewMail(MOOSMSG_LIST& mail) {
     } else if (key == "UFOS_RESET") {
       m_sim->requestReset();
       reportEvent("Reset requested: " + msg.GetAsString());
+    } else if (key == "UFOS_DRIFT") {
+      if (!m_sim->handleDrift(msg.GetAsString()))
+        reportRunWarning("Bad UFOS_DRIFT: " + msg.GetAsString());
     } else if (key == "UFOS_POINT_SIZE") {
       if (!m_sim->handlePointSize(msg.GetAsString()))
         reportRunWarning("Bad UFOS_POINT_SIZE: " + msg.GetAsString());

@@ -66,6 +66,32 @@ bool ObstacleSimulator::handlePointSize(const std::string& value) {
   return setPosDoubleOnString(m_settings.point_size, v);
 }
 
+bool ObstacleSimulator::handleDrift(const std::string& value) {
+  std::string rest = value;
+  const std::string heading = biteStringX(rest, ',');
+  double h = 0, v = 0;
+  if (!setDoubleOnString(h, heading) || !setNonNegDoubleOnString(v, stripBlankEnds(rest)))
+    return false;
+  m_settings.drift_heading = angle360(h);
+  m_settings.drift_speed = v;
+  return true;
+}
+
+void ObstacleSimulator::drift(double now) {
+  const double dt = m_drift_time < 0 ? 0 : now - m_drift_time;
+  m_drift_time = now;
+  const double d = m_settings.drift_speed * dt;
+  if (d <= 0) return;
+  double dx = 0, dy = 0;
+  projectPoint(m_settings.drift_heading, d, 0, 0, dx, dy);
+  for (Obstacle& o : m_obstacles) {
+    o.spec.poly.shift_horz(dx);
+    o.spec.poly.shift_vert(dy);
+  }
+  m_drifted += d;
+  if (m_drifted >= m_settings.drift_repost) m_repost = true;
+}
+
 double ObstacleSimulator::minRegionRange() const {
   if (m_vehicles.empty() || m_field.region.size() < 3) return -1;
   double least = -1;
@@ -90,12 +116,14 @@ Postings ObstacleSimulator::iterate(double now) {
   m_newly_exited = clear && !m_was_clear;
   m_was_clear = clear;
   if (m_reset_pending && clear && resetNow(now, out)) m_repost = true;
+  drift(now);
 
   if (m_settings.refresh_interval > 0 && now - m_last_post >= m_settings.refresh_interval)
     m_repost = true;
   if (m_repost) {
     m_repost = false;
     m_last_post = now;
+    m_drifted = 0;
     postAll(out);
   }
   if (m_settings.post_points) postPoints(out);

@@ -33,6 +33,12 @@ struct ObstacleSimSettings {
   bool reuse_ids = true;
   double sensor_range = 50;
   bool post_visuals = true;
+  // Drifting (ours; the guide's obstacles may "drift", 58.3.2 and 61.5.1): every obstacle
+  // moves at drift_speed m/s towards drift_heading, and is posted again once it has moved
+  // drift_repost metres since its last post.
+  double drift_heading = 0;
+  double drift_speed = 0;
+  double drift_repost = 0.5;
 };
 
 class ObstacleSimulator {
@@ -50,6 +56,8 @@ class ObstacleSimulator {
   void requestReset() { m_reset_pending = true; }
   // UFOS_POINT_SIZE: bigger, smaller or a size; false otherwise.
   bool handlePointSize(const std::string& value);
+  // UFOS_DRIFT: "heading,speed" (degrees, m/s); false otherwise.
+  bool handleDrift(const std::string& value);
 
   Postings iterate(double now);
 
@@ -77,6 +85,7 @@ class ObstacleSimulator {
 
  private:
   void takeField(std::vector<ObstacleSpec> specs);
+  void drift(double now);
   void postAll(Postings& out);
   void postPoints(Postings& out);
   bool resetNow(double now, Postings& out);
@@ -98,4 +107,6 @@ class ObstacleSimulator {
   unsigned int m_reset_total = 0;
   unsigned int m_next_id = 0;
   unsigned long m_point_count = 0;
+  double m_drift_time = -1;
+  double m_drifted = 0;  // metres moved since the last post
 };

@@ -146,3 +146,21 @@ BOOST_AUTO_TEST_CASE(reset_waits_for_every_vehicle_to_clear_the_region) {
   sim.iterate(103);
   BOOST_TEST(sim.resetTotal() == 2u);
 }
+
+BOOST_AUTO_TEST_CASE(drifting_obstacles_move_and_are_posted_again) {
+  ObstacleSimSettings s;
+  s.post_visuals = false;
+  s.drift_heading = 90;  // east
+  s.drift_speed = 0.2;
+  ObstacleSimulator sim(s, twoObstacles(), 1);
+  BOOST_TEST(valuesOf(sim.iterate(0), "GIVEN_OBSTACLE").size() == 2u);
+  BOOST_TEST(sim.iterate(2).empty());                             // 0.4 m: not yet
+  const auto moved = valuesOf(sim.iterate(3), "GIVEN_OBSTACLE");  // 0.6 m
+  BOOST_REQUIRE(moved.size() == 2u);
+  BOOST_TEST(moved[0].rfind("pts={20.6,-20:25.6,-20:", 0) == 0u, moved[0]);
+  BOOST_TEST(sim.handleDrift("180, 1"));
+  BOOST_TEST(!sim.handleDrift("south"));
+  const auto south = valuesOf(sim.iterate(4), "GIVEN_OBSTACLE");
+  BOOST_REQUIRE(south.size() == 2u);
+  BOOST_TEST(south[0].rfind("pts={20.6,-21:25.6,-21:", 0) == 0u, south[0]);
+}
