@@ -8,3 +8,5 @@ moos_unit_test(test_pnodereporter_app SOURCES test_pnodereporter_app.cpp LIBS pn
 moos_unit_test(test_alpha_blocks SOURCES test_alpha_blocks.cpp
                LIBS usimmarine_app pmarinepid_app pnodereporter_app LABELS unit vehicle
                NEEDS_SHARED)
+moos_unit_test(test_depth_loop SOURCES test_depth_loop.cpp LIBS marine_sim marine_pid
+               LABELS unit vehicle)
