@@ -624,19 +624,8 @@ std::string MarineViewer::settingsJson() const {
 
 std::string MarineViewer::statusJson(double now) const {
   std::string j = "{\"t\":\"status\",\"time\":" + jsonNum(now - GetAppStartTime()) +
-                  ",\"warp\":" + jsonNum(GetMOOSTimeWarp()) + ",\"active\":";
-  if (const Scene::Vehicle* v = scene_.vehicle(scene_.activeVehicle())) {
-    const NodeRecord& r = v->record;
-    j += "{\"name\":" + jsonStr(r.name) + ",\"type\":" + jsonStr(r.type) +
-         ",\"x\":" + jsonNum(v->x) + ",\"y\":" + jsonNum(v->y);
-    if (r.lat) j += ",\"lat\":" + doubleToStringX(*r.lat, 8);
-    if (r.lon) j += ",\"lon\":" + doubleToStringX(*r.lon, 8);
-    j += ",\"spd\":" + jsonNum(r.speed.value_or(0)) + ",\"hdg\":" + jsonNum(r.heading.value_or(0)) +
-         ",\"dep\":" + jsonNum(r.depth.value_or(0)) + ",\"age\":" + jsonNum(now - v->received) +
-         "}";
-  } else {
-    j += "null";
-  }
+                  ",\"warp\":" + jsonNum(GetMOOSTimeWarp()) +
+                  ",\"active\":" + activeVehicleJson(scene_, now);
   j += ",\"scope\":{\"var\":" + jsonStr(scope_var_);
   if (auto it = scope_values_.find(scope_var_); it != scope_values_.end())
     j += ",\"time\":" + jsonNum(it->second.first - GetAppStartTime()) +
@@ -702,14 +691,8 @@ HttpResponse MarineViewer::serveHttp(const HttpRequest& req) {
   if (req.path == "/background.png" && image_) return {200, "image/png", image_png_, {}};
   if (req.path == "/state.json") {
     std::lock_guard<std::mutex> lock(mutex_);
-    std::string j = "{\"vehicles\":{";
-    bool first = true;
-    for (const auto& [name, v] : scene_.vehicles()) {
-      j += std::string(first ? "" : ",") + jsonStr(name) + ":{\"x\":" + jsonNum(v.x) +
-           ",\"y\":" + jsonNum(v.y) + "}";
-      first = false;
-    }
-    j += "},\"shapes\":" + std::to_string(scene_.shapes().size()) +
+    std::string j = "{\"vehicles\":" + vehiclePositionsJson(scene_);
+    j += ",\"shapes\":" + std::to_string(scene_.shapes().size()) +
          ",\"pages\":" + std::to_string(server_ ? server_->clientCount() : 0) +
          ",\"posts\":" + std::to_string(posts_made_) + "}";
     return {200, "application/json", j, {}};

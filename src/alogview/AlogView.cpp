@@ -460,20 +460,9 @@ std::string AlogView::settingsJson() const {
 }
 
 std::string AlogView::statusJson() const {
-  const Scene& scene = replay_->scene();
   std::string j = "{\"t\":\"status\",\"time\":" + jt(time_) +
-                  ",\"warp\":" + (playing_ ? jn(warp_) : js("paused")) + ",\"active\":";
-  if (const Scene::Vehicle* v = scene.vehicle(scene.activeVehicle())) {
-    const NodeRecord& r = v->record;
-    j += "{\"name\":" + js(r.name) + ",\"type\":" + js(r.type) + ",\"x\":" + jn(v->x) +
-         ",\"y\":" + jn(v->y);
-    if (r.lat) j += ",\"lat\":" + doubleToStringX(*r.lat, 8);
-    if (r.lon) j += ",\"lon\":" + doubleToStringX(*r.lon, 8);
-    j += ",\"spd\":" + jn(r.speed.value_or(0)) + ",\"hdg\":" + jn(r.heading.value_or(0)) +
-         ",\"dep\":" + jn(r.depth.value_or(0)) + ",\"age\":" + jn(time_ - v->received) + "}";
-  } else {
-    j += "null";
-  }
+                  ",\"warp\":" + (playing_ ? jn(warp_) : js("paused")) +
+                  ",\"active\":" + activeVehicleJson(replay_->scene(), time_);
   return j + ",\"scope\":{}}";
 }
 
@@ -650,14 +639,9 @@ HttpResponse AlogView::serveHttp(const HttpRequest& req) {
     std::string j = "{\"time\":" + jt(time_) + ",\"playing\":" + (playing_ ? "true" : "false") +
                     ",\"warp\":" + jn(warp_) + ",\"start\":" + jt(startTime()) +
                     ",\"end\":" + jt(endTime()) + ",\"progress\":" + jn(logs_.progress()) +
-                    ",\"pages\":" + std::to_string(clients_.size()) + ",\"vehicles\":{";
-    bool first = true;
-    for (const auto& [name, v] : replay_->scene().vehicles()) {
-      j += std::string(first ? "" : ",") + js(name) + ":{\"x\":" + jn(v.x) + ",\"y\":" + jn(v.y) +
-           "}";
-      first = false;
-    }
-    return {200, "application/json", j + "}}", {}};
+                    ",\"pages\":" + std::to_string(clients_.size()) +
+                    ",\"vehicles\":" + vehiclePositionsJson(replay_->scene());
+    return {200, "application/json", j + "}", {}};
   }
   return {404, "text/plain; charset=utf-8", "not found: " + req.path, {}};
 }

@@ -2,6 +2,7 @@
 
 #include "DrawList.h"
 #include "GeoShapes.h"
+#include "MBUtils.h"
 #include "VehicleShapes.h"
 
 std::string vehicleOutlinesJson() {
@@ -55,5 +56,43 @@ std::string pageSettingsJson(const SceneSettings& s,
   }
   text("datum_color_hex", colorOr(s.datum_color, {1, 0, 0}).hex());
   for (const auto& [name, value] : more) text(name, value);
+  return out + "}";
+}
+
+std::string activeVehicleJson(const Scene& scene, double now) {
+  const Scene::Vehicle* v = scene.vehicle(scene.activeVehicle());
+  if (!v) return "null";
+  const NodeRecord& r = v->record;
+  std::string out = "{\"name\":";
+  auto num = [&out](const char* name, double value) {
+    out += std::string(",\"") + name + "\":";
+    appendJsonNumber(out, value);
+  };
+  appendJsonString(out, r.name);
+  out += ",\"type\":";
+  appendJsonString(out, r.type);
+  num("x", v->x);
+  num("y", v->y);
+  // Degrees want more digits than appendJsonNumber's centimetres.
+  if (r.lat) out += ",\"lat\":" + doubleToStringX(*r.lat, 8);
+  if (r.lon) out += ",\"lon\":" + doubleToStringX(*r.lon, 8);
+  num("spd", r.speed.value_or(0));
+  num("hdg", r.heading.value_or(0));
+  num("dep", r.depth.value_or(0));
+  num("age", now - v->received);
+  return out + "}";
+}
+
+std::string vehiclePositionsJson(const Scene& scene) {
+  std::string out = "{";
+  for (const auto& [name, v] : scene.vehicles()) {
+    if (out.size() > 1) out += ",";
+    appendJsonString(out, name);
+    out += ":{\"x\":";
+    appendJsonNumber(out, v.x);
+    out += ",\"y\":";
+    appendJsonNumber(out, v.y);
+    out += "}";
+  }
   return out + "}";
 }
