@@ -7,15 +7,24 @@ if(NOT CLANGXX)
   return()
 endif()
 
-set(FUZZ_INCLUDES -I${CMAKE_SOURCE_DIR}/src/moos -I${CMAKE_SOURCE_DIR}/src/moos/db
-                  -I${CMAKE_SOURCE_DIR}/src/util)
-set(FUZZ_LIB_SOURCES
-  ${CMAKE_SOURCE_DIR}/src/moos/MOOSMsg.cpp ${CMAKE_SOURCE_DIR}/src/moos/WireCodec.cpp
-  ${CMAKE_SOURCE_DIR}/src/util/MBUtils.cpp ${CMAKE_SOURCE_DIR}/src/util/WildcardMatch.cpp
-  ${CMAKE_SOURCE_DIR}/src/util/MOOSTime.cpp
-  ${CMAKE_SOURCE_DIR}/src/moos/db/PacketDecoder.cpp ${CMAKE_SOURCE_DIR}/src/moos/db/DBCore.cpp
-  ${CMAKE_SOURCE_DIR}/src/moos/db/DBReports.cpp ${CMAKE_SOURCE_DIR}/src/moos/db/ClientOutbox.cpp
-  ${CMAKE_SOURCE_DIR}/src/moos/db/ResponsePolicy.cpp ${CMAKE_SOURCE_DIR}/src/moos/db/TimingStats.cpp)
+# The DB core and what it links, taken from the libraries themselves so that a file added to
+# one of them is fuzzed too (the clang build is outside the project's targets).
+set(FUZZ_INCLUDES)
+set(FUZZ_LIB_SOURCES)
+foreach(lib moos_db_core moos_wire moos_lockstep moos_config moos_util)
+  get_target_property(dir ${lib} SOURCE_DIR)
+  get_target_property(sources ${lib} SOURCES)
+  list(APPEND FUZZ_INCLUDES -I${dir})
+  foreach(source ${sources})
+    if(IS_ABSOLUTE ${source})
+      list(APPEND FUZZ_LIB_SOURCES ${source})
+    else()
+      list(APPEND FUZZ_LIB_SOURCES ${dir}/${source})
+    endif()
+  endforeach()
+endforeach()
+# nsplug's command-line program is not what the DB reads of a mission file.
+list(FILTER FUZZ_LIB_SOURCES EXCLUDE REGEX "/NsplugTool\\.cpp$")
 
 set(FUZZ_CORPUS ${CMAKE_CURRENT_BINARY_DIR}/seed_corpus)
 add_custom_command(OUTPUT ${FUZZ_CORPUS}/seed0000

@@ -28,7 +28,7 @@ struct ParamSpec {
   // apply_keyed gets the key ("" for the bare name) in place of `apply`.
   bool keyed = false;
   std::function<bool(const std::string& key, const std::string& value, std::string& why)>
-      apply_keyed;
+      apply_keyed{};
   std::string shownName() const { return keyed ? name + ":<key>" : name; }
 };
 
