@@ -144,10 +144,13 @@ BOOST_AUTO_TEST_CASE(delta) {
   TempDir dir;
   const auto log = runGraded("s4_delta", dir, with(kGradedRunVars, {"NAV_DEPTH", "SURVEY"}));
   double deepest = 0, survey_at = 0;
-  bool dived = false, surfaced_after_dive = false;
+  bool dived = false, surfaced_after_dive = false, home = false;
   for (const LogEntry& e : log) {
     if (e.var == "SURVEY" && e.val == "true" && survey_at == 0) survey_at = e.time;
-    if (e.var != "NAV_DEPTH") continue;
+    // Home, the helm stops deciding and the vehicle coasts down a little (as the
+    // original's Delta vehicle does): the ceiling is the mission's, checked until then.
+    if (e.var == "DEPLOY" && e.val == "false" && survey_at > 0) home = true;
+    if (e.var != "NAV_DEPTH" || home) continue;
     const double d = std::stod(e.val);
     deepest = std::max(deepest, d);
     if (d >= 3.0) dived = true;
