@@ -15,9 +15,6 @@
 
 namespace {
 
-// Messages a page may queue before the app thread has read them; beyond this a page is
-// flooding and its messages are dropped.
-constexpr size_t kMaxInbox = 1000;
 // A page with this many bytes still unwritten is sent nothing new until it drains.
 constexpr size_t kMaxQueuedBytes = 4u << 20;
 constexpr int kDefaultHttpPort = 9080;
@@ -257,21 +254,13 @@ bool MarineViewer::OnStartUp() {
   scene_.setTimeWarp(GetMOOSTimeWarp());
   loadImages();
 
-  auto queue = [this](uint64_t client, PageMessage m) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (inbox_.size() < kMaxInbox) inbox_.emplace_back(client, std::move(m));
-  };
   auto makeServer = [&](int port) {
     WebServerOptions opt;
     opt.bind = http_bind_;
     opt.port = port;
     server_ = std::make_unique<WebServer>(opt);
     server_->onHttp([this](const HttpRequest& r) { return serveHttp(r); });
-    server_->onOpen([queue](uint64_t c) { queue(c, {{"t", "open"}}); });
-    server_->onClose([queue](uint64_t c) { queue(c, {{"t", "close"}}); });
-    server_->onMessage([queue](uint64_t c, const std::string& text) {
-      if (auto m = parsePageMessage(text)) queue(c, std::move(*m));
-    });
+    inbox_.listen(*server_);
   };
   makeServer(http_port_);
   std::string why;
@@ -519,13 +508,11 @@ void MarineViewer::handlePageMessage(uint64_t client, const PageMessage& m) {
 
 bool MarineViewer::Iterate() {
   AppCastingMOOSApp::Iterate();
-  std::deque<std::pair<uint64_t, PageMessage>> inbox;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    inbox.swap(inbox_);
     scene_.update(MOOSTime());
   }
-  for (const auto& [client, m] : inbox) handlePageMessage(client, m);
+  for (const auto& [client, m] : inbox_.take()) handlePageMessage(client, m);
   if (requests_ && IsConnected()) {
     const RefreshMode mode = refreshModeFromString(refresh_mode_).value_or(RefreshMode::Events);
     for (const RequestPost& p : requests_->periodic(mode, sel_node_, sel_app_, MOOSRealTime()))

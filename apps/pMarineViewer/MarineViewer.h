@@ -5,7 +5,6 @@
 // stale vehicles and answers appcast requests, so a headless viewer costs little.
 #pragma once
 
-#include <deque>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -16,6 +15,7 @@
 #include "AppCastTree.h"
 #include "AppCastingMOOSApp.h"
 #include "GeoImage.h"
+#include "PageInbox.h"
 #include "PageMessage.h"
 #include "Scene.h"
 #include "SceneRenderer.h"
@@ -64,10 +64,10 @@ class MarineViewer : public AppCastingMOOSApp {
   SceneView currentView(int w, int h) const;
   std::vector<std::string> vehicleNames() const;
 
-  // Guarded by mutex_: the scene and what the server thread reads or queues.
+  PageInbox inbox_;
+  // Guarded by mutex_: the scene and what the server thread reads.
   mutable std::mutex mutex_;
   Scene scene_;
-  std::deque<std::pair<uint64_t, PageMessage>> inbox_;
   std::map<uint64_t, SceneStream::Client> clients_;
   std::optional<SceneView> page_view_;
   int page_w_ = 0, page_h_ = 0;

@@ -9,8 +9,6 @@
 
 namespace {
 
-constexpr size_t kMaxInbox = 1000;
-
 // The viewer page with the map and the fields taken away: the panes are the page.
 std::string macViewPage() {
   const PageAsset* a = findPageAsset("/index.html");
@@ -110,13 +108,7 @@ bool UMACView::OnStartUp() {
       return {200, std::string(a->content_type), std::string(a->body), {}};
     return {404, "text/plain; charset=utf-8", "not found: " + r.path, {}};
   });
-  auto queue = [this](uint64_t c, PageMessage m) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (inbox_.size() < kMaxInbox) inbox_.emplace_back(c, std::move(m));
-  };
-  server_->onMessage([queue](uint64_t c, const std::string& text) {
-    if (auto m = parsePageMessage(text)) queue(c, std::move(*m));
-  });
+  inbox_.listen(*server_);
   std::string why;
   if (!server_->start(&why)) {
     reportRunWarning(why);
@@ -186,12 +178,7 @@ void UMACView::handlePageMessage(uint64_t client, const PageMessage& m) {
 
 bool UMACView::Iterate() {
   AppCastingMOOSApp::Iterate();
-  std::deque<std::pair<uint64_t, PageMessage>> inbox;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    inbox.swap(inbox_);
-  }
-  for (const auto& [client, m] : inbox) handlePageMessage(client, m);
+  for (const auto& [client, m] : inbox_.take()) handlePageMessage(client, m);
   if (requests_ && IsConnected()) {
     const RefreshMode mode = refreshModeFromString(refresh_mode_).value_or(RefreshMode::Events);
     for (const RequestPost& p :

@@ -5,15 +5,14 @@
 // WebSocket and are carried out on the app thread.
 #pragma once
 
-#include <deque>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <ostream>
 #include <string>
 
 #include "AppCastingMOOSApp.h"
 #include "MacViewPanes.h"
+#include "PageInbox.h"
 #include "PageMessage.h"
 #include "ViewerRequests.h"
 #include "WebServer.h"
@@ -41,9 +40,8 @@ class UMACView : public AppCastingMOOSApp {
 
   MacViewPanes panes_;
   std::unique_ptr<ViewerRequests> requests_;
+  PageInbox inbox_;  // before server_: it outlives the server thread that fills it
   std::unique_ptr<WebServer> server_;
-  std::mutex mutex_;  // the inbox, filled by the server thread
-  std::deque<std::pair<uint64_t, PageMessage>> inbox_;
   bool changed_ = true;
   double last_sent_ = 0;
 

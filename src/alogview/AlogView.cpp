@@ -15,7 +15,6 @@
 
 namespace {
 
-constexpr size_t kMaxInbox = 1000;
 constexpr size_t kMaxQueuedBytes = 4u << 20;
 constexpr size_t kHistoryRows = 25;    // VarPlot rows before and after the present
 constexpr size_t kPaneEvents = 40;     // warnings, errors, life events, mode changes shown
@@ -253,14 +252,7 @@ bool AlogView::serve(std::string& why) {
   o.port = opt_.http_port;
   server_ = std::make_unique<WebServer>(o);
   server_->onHttp([this](const HttpRequest& r) { return serveHttp(r); });
-  auto queue = [this](uint64_t client, PageMessage m) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (inbox_.size() < kMaxInbox) inbox_.emplace_back(client, std::move(m));
-  };
-  server_->onClose([queue](uint64_t c) { queue(c, {{"t", "close"}}); });
-  server_->onMessage([queue](uint64_t c, const std::string& text) {
-    if (auto m = parsePageMessage(text)) queue(c, std::move(*m));
-  });
+  inbox_.listen(*server_);
   if (!server_->start(&why)) {
     server_.reset();
     return false;
@@ -274,9 +266,7 @@ void AlogView::stop() {
 
 void AlogView::tick(double real_now) {
   std::lock_guard<std::mutex> lock(mutex_);
-  std::deque<std::pair<uint64_t, PageMessage>> inbox;
-  inbox.swap(inbox_);
-  for (const auto& [client, m] : inbox) handlePageMessage(client, m);
+  for (const auto& [client, m] : inbox_.take()) handlePageMessage(client, m);
   const double dt = last_real_ < 0 ? 0 : std::clamp(real_now - last_real_, 0.0, 1.0);
   last_real_ = real_now;
   if (playing_) {

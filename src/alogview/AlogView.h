@@ -10,7 +10,6 @@
 #pragma once
 
 #include <cstdint>
-#include <deque>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -23,6 +22,7 @@
 #include "GeoImage.h"
 #include "HelmTimeline.h"
 #include "IpfTimeline.h"
+#include "PageInbox.h"
 #include "PageMessage.h"
 #include "ReplayLogs.h"
 #include "SceneRenderer.h"
@@ -113,8 +113,8 @@ class AlogView {
   std::optional<double> region_zoom_, region_pan_x_, region_pan_y_;
 
   mutable std::mutex mutex_;
+  PageInbox inbox_;  // before server_: it outlives the server thread that fills it
   std::unique_ptr<WebServer> server_;
-  std::deque<std::pair<uint64_t, PageMessage>> inbox_;
   std::map<uint64_t, Client> clients_;
   std::optional<SceneView> page_view_;
   int page_w_ = 0, page_h_ = 0;

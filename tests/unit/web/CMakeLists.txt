@@ -1,0 +1,2 @@
+# src/web's page pieces the viewers share (pMarineViewer, alogview, uMACView).
+moos_unit_test(test_web_page SOURCES test_page_inbox.cpp LIBS web LABELS unit web)
