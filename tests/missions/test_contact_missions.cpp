@@ -178,7 +178,8 @@ BOOST_AUTO_TEST_CASE(colregs) {
   const auto encounters = encountersIn(readLog(shore_log, {"NODE_REPORT"}), "abe", "ben");
   BOOST_REQUIRE_EQUAL(encounters.size(), 2u);
   for (const EncounterSeen& e : encounters)
-    BOOST_TEST_MESSAGE("encounter at t=" << e.rated.time << ": closest approach " << e.rated.cpa
+    BOOST_TEST_MESSAGE("encounter at t=" << doubleToStringX(e.rated.time, 1)
+                                         << ": closest approach " << doubleToStringX(e.rated.cpa, 2)
                                          << " m");
   const Sample& head_on = encounters[0].closest;
   BOOST_TEST(ContactRelation::between(head_on.a, head_on.b).cn_port_of_os,
@@ -293,11 +294,12 @@ BOOST_AUTO_TEST_CASE(berta_nowhitelist, *boost::unit_test::precondition(namespac
   const auto abe_lives = livesOf(abe, logStart(abe_log), "avdcol_ben", "BHV_AvdColregsV22");
   const auto ben_lives = livesOf(ben, logStart(ben_log), "avdcol_abe", "BHV_AvdColregsV22");
   // At least two crossings: the swaps at 360 s and 540 s (the one at 180 s swaps too when
-  // the shore broker numbered abe first).
+  // the shore broker numbered abe first, as in the original's run; ours does in some runs).
   BOOST_TEST(encounters.size() >= 2u);
   for (const EncounterSeen& e : encounters) {
-    BOOST_TEST_MESSAGE("berta encounter at shoreside t=" << e.closest.t << ": closest approach "
-                                                         << e.rated.cpa << " m");
+    BOOST_TEST_MESSAGE("berta encounter at shoreside t="
+                       << doubleToStringX(e.closest.t, 1) << ": closest approach "
+                       << doubleToStringX(e.rated.cpa, 2) << " m");
     BOOST_TEST(e.rated.cpa > 10, "closest approach " << e.rated.cpa << " m at t=" << e.closest.t);
     const double at = shore_start + e.closest.t;
     for (const auto* lives : {&abe_lives, &ben_lives}) {
