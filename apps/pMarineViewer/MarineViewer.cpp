@@ -466,12 +466,10 @@ void MarineViewer::handlePageMessage(uint64_t client, const PageMessage& m) {
     const auto side = pageText(m, "side") == "right" ? ClickContexts::kRight : ClickContexts::kLeft;
     post(contexts_.click(side, pageText(m, "key"), info), client);
   } else if (t == "view") {
-    auto cx = pageNumber(m, "cx"), cy = pageNumber(m, "cy"), mpp = pageNumber(m, "mpp");
-    if (!cx || !cy || !mpp || *mpp <= 0) return;
+    auto view = pageViewOf(m);
+    if (!view) return;
     std::lock_guard<std::mutex> lock(mutex_);
-    page_view_ = SceneView{*cx, *cy, *mpp};
-    page_w_ = static_cast<int>(pageNumber(m, "w").value_or(0));
-    page_h_ = static_cast<int>(pageNumber(m, "h").value_or(0));
+    page_view_ = view;
   } else if (t == "set") {
     const std::string name = pageText(m, "name"), value = pageText(m, "value");
     if (name == "refresh_mode") {
@@ -644,34 +642,18 @@ std::string MarineViewer::appcastJson() const {
          ",\"report\":" + jsonStr(report) + "}";
 }
 
-SceneView MarineViewer::currentView(int w, int h) const {
-  if (page_view_) {
-    SceneView v = *page_view_;
-    // The same area as the page shows, at the picture's size.
-    if (page_w_ > 0 && page_h_ > 0) v.mpp *= std::max(double(page_w_) / w, double(page_h_) / h);
-    return v;
-  }
-  return fitView(sceneBounds(scene_), w, h);
-}
-
-Image MarineViewer::snapshot(int w, int h, const std::optional<SceneView>& given) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  const SceneView v = given ? *given : currentView(w, h);
-  return renderer_.render(scene_, v, w, h, MOOSTime());
-}
-
 HttpResponse MarineViewer::serveHttp(const HttpRequest& req) {
   if (req.method != "GET") return {405, "text/plain; charset=utf-8", "GET only", {}};
   if (const PageAsset* a = findPageAsset(req.path))
     return {200, std::string(a->content_type), std::string(a->body), {}};
   if (req.path == "/snapshot.png") {
-    const int w = static_cast<int>(std::clamp(queryNumber(req, "w").value_or(800), 16.0, 4096.0));
-    const int h = static_cast<int>(std::clamp(queryNumber(req, "h").value_or(600), 16.0, 4096.0));
-    const auto cx = queryNumber(req, "cx"), cy = queryNumber(req, "cy"),
-               mpp = queryNumber(req, "mpp");
-    std::optional<SceneView> given;
-    if (cx && cy && mpp && *mpp > 0) given = SceneView{*cx, *cy, *mpp};
-    Image img = snapshot(w, h, given);
+    Image img;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const SnapshotAsk ask = snapshotAsk(req, page_view_);
+      const SceneView v = ask.view ? *ask.view : fitView(sceneBounds(scene_), ask.w, ask.h);
+      img = renderer_.render(scene_, v, ask.w, ask.h, MOOSTime());
+    }
     if (img.empty()) return {503, "text/plain; charset=utf-8", "OSMesa could not render", {}};
     return {200, "image/png", encodePng(img), {}};
   }

@@ -17,6 +17,7 @@
 #include "GeoImage.h"
 #include "PageInbox.h"
 #include "PageMessage.h"
+#include "PageView.h"
 #include "Scene.h"
 #include "SceneRenderer.h"
 #include "SceneStream.h"
@@ -60,8 +61,6 @@ class MarineViewer : public AppCastingMOOSApp {
   std::string settingsJson() const;
   std::string statusJson(double now) const;
   std::string appcastJson() const;
-  Image snapshot(int w, int h, const std::optional<SceneView>& given);
-  SceneView currentView(int w, int h) const;
   std::vector<std::string> vehicleNames() const;
 
   PageInbox inbox_;
@@ -69,8 +68,7 @@ class MarineViewer : public AppCastingMOOSApp {
   mutable std::mutex mutex_;
   Scene scene_;
   std::map<uint64_t, SceneStream::Client> clients_;
-  std::optional<SceneView> page_view_;
-  int page_w_ = 0, page_h_ = 0;
+  std::optional<PageView> page_view_;
   std::shared_ptr<GeoImage> image_;
   std::string image_png_;
   SceneRenderer renderer_;

@@ -371,11 +371,7 @@ void AlogView::handlePageMessage(uint64_t client, const PageMessage& m) {
     replay_->scene().settingsChanged();
     if (server_) server_->broadcast(settingsJson());
   } else if (t == "view") {
-    auto cx = pageNumber(m, "cx"), cy = pageNumber(m, "cy"), mpp = pageNumber(m, "mpp");
-    if (!cx || !cy || !mpp || *mpp <= 0) return;
-    page_view_ = SceneView{*cx, *cy, *mpp};
-    page_w_ = static_cast<int>(pageNumber(m, "w").value_or(0));
-    page_h_ = static_cast<int>(pageNumber(m, "h").value_or(0));
+    if (auto view = pageViewOf(m)) page_view_ = view;
   } else if (t == "cmd") {
     const std::string cmd = pageText(m, "c");
     if (cmd == "cycle_active") replay_->scene().cycleActiveVehicle();
@@ -608,19 +604,10 @@ HttpResponse AlogView::serveHttp(const HttpRequest& req) {
     return {200, std::string(a->content_type), std::string(a->body), {}};
   std::lock_guard<std::mutex> lock(mutex_);
   if (req.path == "/snapshot.png") {
-    const int w = static_cast<int>(std::clamp(queryNumber(req, "w").value_or(800), 16.0, 4096.0));
-    const int h = static_cast<int>(std::clamp(queryNumber(req, "h").value_or(600), 16.0, 4096.0));
-    const auto cx = queryNumber(req, "cx"), cy = queryNumber(req, "cy"),
-               mpp = queryNumber(req, "mpp");
-    // The view asked for, else the page's (as pMarineViewer's snapshot), else a fit.
-    SceneView v = viewFor(replay_->scene(), w, h);
-    if (cx && cy && mpp && *mpp > 0) {
-      v = SceneView{*cx, *cy, *mpp};
-    } else if (page_view_) {
-      v = *page_view_;
-      if (page_w_ > 0 && page_h_ > 0) v.mpp *= std::max(double(page_w_) / w, double(page_h_) / h);
-    }
-    Image img = renderer_.render(replay_->scene(), v, w, h, time_);
+    // The view asked for, else the page's (as pMarineViewer's snapshot), else the start's.
+    const SnapshotAsk ask = snapshotAsk(req, page_view_);
+    const SceneView v = ask.view ? *ask.view : viewFor(replay_->scene(), ask.w, ask.h);
+    Image img = renderer_.render(replay_->scene(), v, ask.w, ask.h, time_);
     if (img.empty()) return {503, "text/plain; charset=utf-8", "OSMesa could not render", {}};
     return {200, "image/png", encodePng(img), {}};
   }

@@ -24,6 +24,7 @@
 #include "IpfTimeline.h"
 #include "PageInbox.h"
 #include "PageMessage.h"
+#include "PageView.h"
 #include "ReplayLogs.h"
 #include "SceneRenderer.h"
 #include "SceneReplay.h"
@@ -116,8 +117,7 @@ class AlogView {
   PageInbox inbox_;  // before server_: it outlives the server thread that fills it
   std::unique_ptr<WebServer> server_;
   std::map<uint64_t, Client> clients_;
-  std::optional<SceneView> page_view_;
-  int page_w_ = 0, page_h_ = 0;
+  std::optional<PageView> page_view_;
 
   double time_ = 0;
   bool playing_ = false;
