@@ -6,22 +6,18 @@
 #include "MBUtils.h"
 #include "MOOSTime.h"
 #include "PageAssets.h"
+#include "ViewerPage.h"
 
 namespace {
 
 // The viewer page with the map and the fields taken away: the panes are the page.
 std::string macViewPage() {
-  const PageAsset* a = findPageAsset("/index.html");
-  std::string html = a ? std::string(a->body) : std::string("<html><body></body></html>");
-  const std::string style =
-      "<style>#mapwrap, #bottom, #menu-action-wrap, #menu-context-wrap, .menu { display: none; }"
-      " #infocast { width: 100% !important; display: flex !important; }"
-      " #nodes, #apps { height: 18%; }</style>\n";
-  const size_t head = html.find("</head>");
-  html.insert(head == std::string::npos ? 0 : head, style);
-  const size_t title = html.find("<title>pMarineViewer</title>");
-  if (title != std::string::npos) html.replace(title, 28, "<title>uMACView</title>");
-  return html;
+  return viewerPage("uMACView",
+                    "<style>#mapwrap, #bottom, #menu-action-wrap, #menu-context-wrap, .menu { "
+                    "display: none; }"
+                    " #infocast { width: 100% !important; display: flex !important; }"
+                    " #nodes, #apps { height: 18%; }</style>\n",
+                    "");
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "PngCodec.h"
 #include "RegionInfo.h"
 #include "ScenePageJson.h"
+#include "ViewerPage.h"
 
 namespace {
 
@@ -58,15 +59,9 @@ std::string sampleJson(const IpfSample& s) {
 
 // The page is viewer.js's, with alogview's script and style added.
 std::string replayPage() {
-  const PageAsset* a = findPageAsset("/index.html");
-  std::string html = a ? std::string(a->body) : std::string("<html><body></body></html>");
-  const std::string add =
-      "<link rel=\"stylesheet\" href=\"alogview.css\">\n<script src=\"alogview.js\"></script>\n";
-  const size_t body = html.rfind("</body>");
-  html.insert(body == std::string::npos ? html.size() : body, add);
-  const size_t title = html.find("<title>pMarineViewer</title>");
-  if (title != std::string::npos) html.replace(title, 28, "<title>alogview</title>");
-  return html;
+  return viewerPage("alogview", "",
+                    "<link rel=\"stylesheet\" href=\"alogview.css\">\n"
+                    "<script src=\"alogview.js\"></script>\n");
 }
 
 }  // namespace

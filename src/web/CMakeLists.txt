@@ -9,6 +9,7 @@ add_custom_command(OUTPUT ${generated}
                            ${CMAKE_CURRENT_SOURCE_DIR}/EmbedAssets.cmake
                    DEPENDS ${assets} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedAssets.cmake
                    COMMENT "Embedding the page assets" VERBATIM)
-add_library(web STATIC WebServer.cpp PageInbox.cpp PageMessage.cpp PageView.cpp ${generated})
+add_library(web STATIC WebServer.cpp PageInbox.cpp PageMessage.cpp PageView.cpp ViewerPage.cpp
+                ${generated})
 target_include_directories(web PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(web PUBLIC scene Threads::Threads PRIVATE Boost::headers Boost::json project_warnings)
