@@ -20,7 +20,7 @@ std::string fixed2(double v) { return doubleToString(v, 2); }
 
 AvoidObstacleBehavior::AvoidObstacleBehavior(IvPDomain domain)
     : IvPBehavior(subDomain(domain, "course,speed")) {
-  addInfoVars("NAV_X, NAV_Y, NAV_SPEED, OBM_RESOLVED");
+  addInfoVars("NAV_X, NAV_Y, NAV_SPEED, NAV_HEADING, OBM_RESOLVED");
 }
 
 double AvoidObstacleBehavior::priorityFraction(double range, double inner, double outer,
@@ -64,6 +64,7 @@ bool AvoidObstacleBehavior::setParam(std::string param, std::string value) {
     m_max_util_cpa = 2 * d;
     return true;
   }
+  if (param == "turn_radius") return setNonNegDoubleOnString(m_turn_radius, value);
   if (param == "pwt_inner_dist") return setNonNegDoubleOnString(m_pwt_inner, value);
   if (param == "pwt_outer_dist") return setNonNegDoubleOnString(m_pwt_outer, value);
   if (param == "completed_dist") return setPosDoubleOnString(m_completed_dist, value);
@@ -182,6 +183,10 @@ IvPFunction* AvoidObstacleBehavior::onRunState() {
   bool oks = false;
   const double speed = getBufferDoubleVal("NAV_SPEED", oks);
   model.os_speed = oks ? std::max(0.0, speed) : 0;
+  // The turn onto each course: without a heading, straight lines from ownship.
+  bool okh = false;
+  model.os_heading = getBufferDoubleVal("NAV_HEADING", okh);
+  model.turn_radius = okh ? m_turn_radius : 0;
   // Ownship within a buffer: the buffer is drawn in short of ownship, else every candidate
   // would rate alike (the worst) and the function would say nothing.
   const double inside = std::max(0.0, m_range - kBufferMargin);

@@ -59,6 +59,9 @@ class AvoidObstacleBehavior : public IvPBehavior {
   double m_pwt_inner = 10;
   double m_pwt_outer = 50;
   double m_completed_dist = 50;
+  // Ours: the radius (m) of the turn from ownship's heading onto a candidate course (the
+  // original models the turn with the helm's platform model, pmgen); 0: straight lines.
+  double m_turn_radius = 5;
   Grade m_grade = Grade::Linear;
   bool m_draw_buff_min = true;
   bool m_draw_buff_max = true;

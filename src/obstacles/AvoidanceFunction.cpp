@@ -3,9 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <vector>
 
+#include "AngleUtils.h"
+#include "GeomUtils.h"
+
 namespace {
+
+// The turn's sampling when building (the exact utility samples twenty times finer).
+constexpr double kArcStepDeg = 1;
 
 double ramp(const AvoidanceModel& m, double cpa) {
   if (cpa <= m.min_util_cpa) return 0;
@@ -74,26 +81,30 @@ class Convex {
   std::vector<double> m_x, m_y;
 };
 
-// The ray from ownship along one course: its closest approach to the obstacle (distance
+// A ray from (ox, oy) along one course: its closest approach to the obstacle (distance
 // `least` at `at` metres along), as the vertices and the ray's origin decide it.
 struct Ray {
+  double ox = 0, oy = 0, range = 0;  // origin and its distance to the obstacle
   double dx = 0, dy = 0;
   double at = 0, least = 0;
 };
 
-Ray castRay(const AvoidanceModel& m, const Convex& p, double range, double course) {
+Ray castRay(const Convex& p, double ox, double oy, double range, double course) {
   Ray r;
+  r.ox = ox;
+  r.oy = oy;
+  r.range = range;
   const double rad = course * std::numbers::pi / 180;
   r.dx = std::sin(rad);
   r.dy = std::cos(rad);
-  const double hit = p.hit(m.os_x, m.os_y, r.dx, r.dy);
+  const double hit = p.hit(ox, oy, r.dx, r.dy);
   if (hit >= 0) {
     r.at = hit;  // enters the obstacle there
     return r;
   }
   r.least = range;
   for (size_t i = 0; i < p.size(); ++i) {
-    const double vx = p.x(i) - m.os_x, vy = p.y(i) - m.os_y;
+    const double vx = p.x(i) - ox, vy = p.y(i) - oy;
     const double t = vx * r.dx + vy * r.dy;
     if (t <= 0) continue;
     const double d = std::abs(vx * r.dy - vy * r.dx);
@@ -105,13 +116,120 @@ Ray castRay(const AvoidanceModel& m, const Convex& p, double range, double cours
   return r;
 }
 
-double cpaAlong(const AvoidanceModel& m, const Convex& p, const Ray& r, double range,
-                double length) {
+// The CPA over the ray's first `length` metres.
+double cpaAlong(const AvoidanceModel& m, const Convex& p, const Ray& r, double length) {
   if (length >= r.at) return r.least;
   // Before the ray's closest approach the distance only shrinks: the CPA is at the end.
-  if (range - length >= m.max_util_cpa) return m.max_util_cpa;
-  return p.dist(m.os_x + r.dx * length, m.os_y + r.dy * length);
+  if (r.range - length >= m.max_util_cpa) return m.max_util_cpa;
+  return p.dist(r.ox + r.dx * length, r.oy + r.dy * length);
 }
+
+// The turns a vehicle makes from its heading, to either side, at turn_radius: at each step
+// of `step_deg` the point reached and the least distance to the obstacle so far.
+class TurnArcs {
+ public:
+  TurnArcs(const AvoidanceModel& m, const Convex& p, double step_deg) : m_step(step_deg) {
+    const int n = static_cast<int>(std::ceil(180 / step_deg)) + 1;
+    for (int side : {0, 1}) {
+      const double sign = side == 0 ? 1 : -1;  // right (clockwise), left
+      // The centre is abeam on the turning side; a turn by `a` puts the vehicle at the
+      // centre plus the radius towards heading (h - 90 * sign + a * sign).
+      double cx = 0, cy = 0;
+      projectPoint(m.os_heading + 90 * sign, m.turn_radius, m.os_x, m.os_y, cx, cy);
+      double least = 1e300;
+      for (int k = 0; k < n; ++k) {
+        const double a = std::min(180.0, k * step_deg);
+        Point pt;
+        projectPoint(m.os_heading - 90 * sign + a * sign, m.turn_radius, cx, cy, pt.x, pt.y);
+        pt.dist = p.dist(pt.x, pt.y);
+        least = std::min(least, pt.dist);
+        pt.least = least;
+        m_arcs[side].push_back(pt);
+      }
+    }
+  }
+
+  // The path of `course`: the arc turning the shorter way from the heading to it, then
+  // straight on from where the arc ends.
+  struct Path {
+    const TurnArcs* arcs = nullptr;
+    int side = 0;
+    double turn_deg = 0;  // the arc's angle
+    double arc_len = 0;
+    Ray ray;  // from the arc's end
+  };
+  Path path(const AvoidanceModel& m, const Convex& p, double course) const {
+    Path out;
+    out.arcs = this;
+    const double delta = angle180(course - m.os_heading);
+    out.side = delta >= 0 ? 0 : 1;
+    out.turn_deg = std::abs(delta);
+    out.arc_len = m.turn_radius * out.turn_deg * std::numbers::pi / 180;
+    const Point& end = at(out.side, out.turn_deg);
+    out.ray = castRay(p, end.x, end.y, end.dist, course);
+    return out;
+  }
+  // The least distance over the first `length` metres of a path.
+  double cpa(const AvoidanceModel& m, const Convex& p, const Path& path, double length) const {
+    if (length <= path.arc_len) {
+      // The sample at or past the length: it never rates the path safer than it is.
+      const double deg = length / m.turn_radius * 180 / std::numbers::pi;
+      return at(path.side, deg, true).least;
+    }
+    return std::min(at(path.side, path.turn_deg).least,
+                    cpaAlong(m, p, path.ray, length - path.arc_len));
+  }
+
+ private:
+  struct Point {
+    double x = 0, y = 0, dist = 0, least = 0;
+  };
+  const Point& at(int side, double deg, bool round_up = false) const {
+    const auto& arc = m_arcs[side];
+    const double k = deg / m_step;
+    const size_t i = static_cast<size_t>(round_up ? std::ceil(k - 1e-9) : std::round(k));
+    return arc[std::min(i, arc.size() - 1)];
+  }
+  double m_step;
+  std::vector<Point> m_arcs[2];
+};
+
+// Each course's CPA as a function of the length sailed: straight from ownship, or with
+// turn_radius > 0 along the turn onto the course first.
+class PathModel {
+ public:
+  PathModel(const AvoidanceModel& m, const Convex& p, double arc_step_deg)
+      : m_m(m), m_p(p), m_range(p.dist(m.os_x, m.os_y)) {
+    if (m.turn_radius > 0) m_arcs.emplace(m, p, arc_step_deg);
+  }
+  double range() const { return m_range; }
+
+  struct Course {
+    Ray straight;
+    std::optional<TurnArcs::Path> turn;
+    double least = 0;  // over the whole path: a bound for every length
+  };
+  Course course(double course) const {
+    Course c;
+    if (m_arcs) {
+      c.turn = m_arcs->path(m_m, m_p, course);
+      c.least = std::min(m_arcs->cpa(m_m, m_p, *c.turn, c.turn->arc_len), c.turn->ray.least);
+    } else {
+      c.straight = castRay(m_p, m_m.os_x, m_m.os_y, m_range, course);
+      c.least = c.straight.least;
+    }
+    return c;
+  }
+  double cpa(const Course& c, double length) const {
+    return c.turn ? m_arcs->cpa(m_m, m_p, *c.turn, length) : cpaAlong(m_m, m_p, c.straight, length);
+  }
+
+ private:
+  const AvoidanceModel& m_m;
+  const Convex& m_p;
+  double m_range;
+  std::optional<TurnArcs> m_arcs;
+};
 
 // A run of speed points [lo, hi] whose utility is a*index + b.
 struct Run {
@@ -159,9 +277,9 @@ bool sameRuns(const std::vector<Run>& x, const std::vector<Run>& y, double tol) 
 
 double avoidanceUtility(const AvoidanceModel& m, double course, double speed) {
   const Convex p(m.obstacle);
-  const double range = p.dist(m.os_x, m.os_y);
+  const PathModel paths(m, p, 0.05);  // the turn sampled finely: the reference
   const double length = std::max({0.0, speed, m.os_speed}) * m.allowable_ttc;
-  return ramp(m, cpaAlong(m, p, castRay(m, p, range, course), range, length));
+  return ramp(m, paths.cpa(paths.course(course), length));
 }
 
 AvoidanceBuild buildAvoidanceFunction(const IvPDomain& domain, const AvoidanceModel& m,
@@ -179,7 +297,8 @@ AvoidanceBuild buildAvoidanceFunction(const IvPDomain& domain, const AvoidanceMo
   const int nc = static_cast<int>(domain.getVarPoints(ci));
   const int ns = static_cast<int>(domain.getVarPoints(si));
   const Convex p(m.obstacle);
-  const double range = p.dist(m.os_x, m.os_y);
+  const PathModel paths(m, p, kArcStepDeg);
+  const double range = paths.range();
   const double reach = std::max({0.0, domain.getVal(si, ns - 1), m.os_speed}) * m.allowable_ttc;
   if (range - reach >= m.max_util_cpa || range <= 0) {
     out.flat = true;  // out of reach at any speed, or already inside: all candidates alike
@@ -193,11 +312,11 @@ AvoidanceBuild buildAvoidanceFunction(const IvPDomain& domain, const AvoidanceMo
   std::vector<double> u(ns);
   double lo_u = 100, hi_u = 0;
   for (int c = 0; c < nc; ++c) {
-    const Ray r = castRay(m, p, range, domain.getVal(ci, c));
-    if (r.least >= m.max_util_cpa) {
+    const PathModel::Course path = paths.course(domain.getVal(ci, c));
+    if (path.least >= m.max_util_cpa) {
       std::fill(u.begin(), u.end(), 100.0);
     } else {
-      for (int s = 0; s < ns; ++s) u[s] = ramp(m, cpaAlong(m, p, r, range, lengths[s]));
+      for (int s = 0; s < ns; ++s) u[s] = ramp(m, paths.cpa(path, lengths[s]));
     }
     lo_u = std::min(lo_u, *std::min_element(u.begin(), u.end()));
     hi_u = std::max(hi_u, *std::max_element(u.begin(), u.end()));

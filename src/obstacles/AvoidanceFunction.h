@@ -7,10 +7,16 @@
 // ownship's speed: slowing down does not clear an obstacle ahead, turning does (the original
 // holds its speed and turns, its Bo-Alpha log shows).
 //
+// A vehicle cannot take a new course at once: with a turn radius the path of a candidate is
+// the turn from ownship's heading onto the course (the shorter way, as the autopilot turns),
+// then the straight run; a course whose turn sweeps through the obstacle rates low although
+// its straight line is clear.
+//
 // The function is built piece by piece from exact values, not sampled by the Reflector:
-// per course the CPA of the ray is found from the obstacle's vertices (the distance from a
-// point moving along the ray is convex, so its least value over the first L metres is at
-// L or at the ray's closest approach), the speed axis is cut into runs that a straight line
+// per course the CPA of the straight part is found from the obstacle's vertices (the
+// distance from a point moving along a ray is convex, so its least value over the first L
+// metres is at L or at the ray's closest approach), the turns to either side are sampled
+// once per degree for all courses, the speed axis is cut into runs that a straight line
 // fits within `tolerance`, and neighbouring courses with the same runs share pieces. A few
 // hundred pieces result near an obstacle, one per course band elsewhere.
 #pragma once
@@ -29,6 +35,10 @@ struct AvoidanceModel {
   double max_util_cpa = 16;
   double allowable_ttc = 20;  // seconds
   double os_speed = 0;        // ownship's speed now (m/s)
+  // With turn_radius > 0 a candidate's path first turns from os_heading onto its course,
+  // the shorter way round, on this radius (m); then runs straight. 0: straight from ownship.
+  double os_heading = 0;
+  double turn_radius = 0;
 };
 
 // The exact utility (0..100) of holding `course` (degrees) at `speed` (m/s).

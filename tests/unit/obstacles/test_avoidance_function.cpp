@@ -108,3 +108,55 @@ BOOST_AUTO_TEST_CASE(a_domain_without_course_and_speed_is_an_error) {
   BOOST_TEST(!b.function);
   BOOST_TEST(b.error == "the domain must be course and speed");
 }
+
+// The collision our Bo-Alpha run once had: ben 4.7 m east of ob_2 heading 165 (south), and
+// the helm asked for 307 (north-west), clear in a straight line, reached by the autopilot
+// turning right through west, into the obstacle. With the turn in the model that course
+// rates low and the turn the other way (towards 60, east) rates well.
+BOOST_AUTO_TEST_CASE(a_turn_through_the_obstacle_rates_low) {
+  AvoidanceModel m;
+  m.obstacle = string_to_poly("pts={82,-65:87,-70:87,-76:82,-81:76,-81:71,-76:71,-70:76,-65}");
+  m.os_x = 90.4;
+  m.os_y = -66.8;
+  // The behavior's buffers there: min_util_cpa_dist 3, max_util_cpa_dist 7 drawn in to 1 m
+  // short of ownship (4.72 m off).
+  m.min_util_cpa = 3;
+  m.max_util_cpa = 3.72;
+  m.allowable_ttc = 5;
+  m.os_speed = 1.3;
+  AvoidanceModel straight = m;
+  m.os_heading = 165;
+  m.turn_radius = 5;
+  BOOST_TEST(avoidanceUtility(straight, 307, 1.4) >= 95);  // the straight line is clear
+  BOOST_TEST(avoidanceUtility(m, 307, 1.4) <= 5);
+  BOOST_TEST(avoidanceUtility(m, 60, 1.4) >= 95);
+  AvoidanceBuild b = buildAvoidanceFunction(courseSpeed(), m);
+  BOOST_REQUIRE(b.function);
+  std::unique_ptr<IvPFunction> f(b.function);
+  BOOST_TEST(pieceValue(*f, 307, 1.4) <= 5);
+  BOOST_TEST(pieceValue(*f, 60, 1.4) >= 95);
+}
+
+BOOST_AUTO_TEST_CASE(turning_pieces_agree_with_the_exact_utility) {
+  const IvPDomain dom = courseSpeed();
+  for (double heading : {90.0, 165.0, 300.0}) {
+    AvoidanceModel m = boAlphaModel();
+    m.os_heading = heading;
+    m.turn_radius = 5;
+    m.os_speed = 1.4;
+    AvoidanceBuild b = buildAvoidanceFunction(dom, m, 0.5);
+    BOOST_REQUIRE(b.function);
+    std::unique_ptr<IvPFunction> f(b.function);
+    double worst = 0;
+    for (int c = 0; c < 360; ++c)
+      for (int s = 0; s < 21; ++s) {
+        const double exact = avoidanceUtility(m, c, dom.getVal(1, s));
+        // Built pieces sample the turn per degree and err low only (never safer).
+        const double err = pieceValue(*f, c, dom.getVal(1, s)) - exact;
+        worst = std::max(worst, err);
+        BOOST_TEST(err <= 1.5,
+                   "heading " << heading << " course " << c << " speed " << dom.getVal(1, s));
+      }
+    BOOST_TEST(f->size() < 800, "pieces " << f->size());
+  }
+}
