@@ -153,6 +153,18 @@ BOOST_AUTO_TEST_CASE(start_pose_forms) {
   BOOST_REQUIRE(partial);
   BOOST_TEST(partial->heading == 270.0);
   BOOST_TEST(partial->x == 100.0);
+  // Bare numbers by position (x, y, heading, speed, depth), alone or after named fields as
+  // the original's m2_berta writes its start_pos.
+  auto bare = parseVehiclePose("10,20,90,1.5", VehicleState{});
+  BOOST_REQUIRE(bare);
+  BOOST_TEST(bare->y == 20.0);
+  BOOST_TEST(bare->speed == 1.5);
+  auto mixed = parseVehiclePose("x=180,y=0,heading=180, 0", VehicleState{});
+  BOOST_REQUIRE(mixed);
+  BOOST_TEST(mixed->x == 180.0);
+  BOOST_TEST(mixed->heading == 180.0);
+  BOOST_TEST(mixed->speed == 0.0);
+  BOOST_TEST(!parseVehiclePose("1,2,3,4,5,6", *s));  // a sixth field has no position
   BOOST_TEST(!parseVehiclePose("x=1, warp=3", *s));
   BOOST_TEST(!parseVehiclePose("x=abc", *s));
   BOOST_TEST(!parseVehiclePose("", *s));
