@@ -27,6 +27,7 @@
 
 #include "HeadlessBrowser.h"
 #include "MOOSDBProcess.h"
+#include "ServedPort.h"
 #include "TestProcess.h"
 #include "WireTestClient.h"
 
@@ -145,11 +146,8 @@ int main(int argc, char* argv[]) {
     TestProcess viewer("pMarineViewer", {mission});
     if (!viewer.waitForOutput("serving http://", 20))
       throw std::runtime_error("viewer did not start");
-    std::smatch m;
-    const std::string out = viewer.output();
-    std::regex_search(out, m, std::regex(R"(serving http://[0-9.]+:(\d+)/)"));
-    const int port = std::stoi(m[1]);
-    const std::string base = "http://127.0.0.1:" + std::string(m[1]);
+    const int port = servedPort(viewer.output()).value_or(0);
+    const std::string base = "http://127.0.0.1:" + std::to_string(port);
 
     WireTestClient feed(db.port());
     feed.handshake("bench_feed");

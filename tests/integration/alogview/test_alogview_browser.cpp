@@ -4,9 +4,10 @@
 #include <boost/test/unit_test.hpp>
 #include <fstream>
 #include <memory>
-#include <regex>
 
 #include "HeadlessBrowser.h"
+#include "NeedsChromium.h"
+#include "ServedPort.h"
 #include "SyntheticLog.h"
 #include "TestProcess.h"
 
@@ -41,10 +42,7 @@ struct World {
                                              std::vector<std::string>{log.path, "--http_port=0"});
     if (!alogview->waitForOutput("serving http://", 20))
       throw std::runtime_error("alogview did not serve: " + alogview->errorOutput());
-    std::smatch m;
-    const std::string out = alogview->output();
-    std::regex_search(out, m, std::regex(R"(serving http://[0-9.]+:(\d+)/)"));
-    port = std::stoi(m[1]);
+    port = servedPort(alogview->output()).value_or(0);
     browser = std::make_unique<HeadlessBrowser>(1280, 900);
     browser->navigate("http://127.0.0.1:" + std::to_string(port) + "/");
     if (!browser->waitUntil("window.alv && alv.state.replay && alv.state.replay.complete", 20))
@@ -57,14 +55,6 @@ World& world() {
   static World w;
   return w;
 }
-
-struct NeedsChromium {
-  boost::test_tools::assertion_result operator()(boost::unit_test::test_unit_id) const {
-    boost::test_tools::assertion_result r(HeadlessBrowser::available());
-    r.message() << "chromium is not installed (scripts/setup.sh installs it)";
-    return r;
-  }
-};
 
 }  // namespace
 

@@ -3,10 +3,11 @@
 // appcast, which refreshes.
 #include <boost/test/unit_test.hpp>
 #include <fstream>
-#include <regex>
 
 #include "HeadlessBrowser.h"
 #include "LiveMission.h"
+#include "NeedsChromium.h"
+#include "ServedPort.h"
 #include "TestProcess.h"
 
 using namespace moos::test;
@@ -29,14 +30,6 @@ ProcessConfig = pEchoVar
 }
 )";
 
-struct NeedsChromium {
-  boost::test_tools::assertion_result operator()(boost::unit_test::test_unit_id) const {
-    boost::test_tools::assertion_result r(HeadlessBrowser::available());
-    r.message() << "chromium is not installed (scripts/setup.sh installs it)";
-    return r;
-  }
-};
-
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_page_shows_the_nodes_apps_and_a_live_report,
@@ -46,11 +39,10 @@ BOOST_AUTO_TEST_CASE(the_page_shows_the_nodes_apps_and_a_live_report,
   TestProcess view{"uMACView", {mission.path}};
   TestProcess echo{"pEchoVar", {mission.path}};
   BOOST_REQUIRE_MESSAGE(view.waitForOutput("serving http://", 20), view.errorOutput());
-  std::smatch m;
-  const std::string out = view.output();
-  BOOST_REQUIRE(std::regex_search(out, m, std::regex(R"(serving http://[0-9.]+:(\d+)/)")));
+  const auto port = servedPort(view.output());
+  BOOST_REQUIRE(port);
   HeadlessBrowser b(1100, 800);
-  b.navigate("http://127.0.0.1:" + std::string(m[1]) + "/");
+  b.navigate("http://127.0.0.1:" + std::to_string(*port) + "/");
   BOOST_TEST(b.waitUntil("document.title.includes('uMACView')", 10), b.evaluate("document.title"));
   BOOST_REQUIRE(
       b.waitUntil("Array.from(document.querySelectorAll('#apps div')).some(d => "

@@ -11,6 +11,8 @@
 
 #include "HeadlessBrowser.h"
 #include "LiveMission.h"
+#include "NeedsChromium.h"
+#include "ServedPort.h"
 #include "TestProcess.h"
 
 using namespace moos::test;
@@ -57,10 +59,7 @@ struct World {
   World() {
     if (!viewer.waitForOutput("serving http://", 20))
       throw std::runtime_error("pMarineViewer did not serve: " + viewer.errorOutput());
-    std::smatch m;
-    const std::string out = viewer.output();
-    std::regex_search(out, m, std::regex(R"(serving http://[0-9.]+:(\d+)/)"));
-    http_port = std::stoi(m[1]);
+    http_port = servedPort(viewer.output()).value_or(0);
     browser = std::make_unique<HeadlessBrowser>(1280, 800);
     browser->navigate("http://127.0.0.1:" + std::to_string(http_port) + "/");
     if (!browser->waitUntil("window.pmv && pmv.stats.messages > 0", 20))
@@ -122,14 +121,6 @@ World& world() {
   static World w;
   return w;
 }
-
-struct NeedsChromium {
-  boost::test_tools::assertion_result operator()(boost::unit_test::test_unit_id) const {
-    boost::test_tools::assertion_result r(HeadlessBrowser::available());
-    r.message() << "chromium is not installed (scripts/setup.sh installs it)";
-    return r;
-  }
-};
 
 }  // namespace
 
