@@ -96,7 +96,8 @@ BOOST_AUTO_TEST_CASE(charlie) {
   BOOST_REQUIRE_MESSAGE(run.waitForValue("STATION_KEEP", "true", 90),
                         "the return never ended in STATION_KEEP = true");
   // Station keeping: after 30 s to settle, the vehicle stays near the arrival point (15,0)
-  // for the next minute (outer_radius 10, the return's capture radius 3).
+  // for the next minute (outer_radius 10, the return's capture radius 3). The original's own
+  // run (fixture log s3_charlie) swings out to 16.1 m on its first turn back, so 18 m.
   double t0 = 0, worst = 0;
   BOOST_REQUIRE(waitFor(*run.op, [&](const CMOOSMsg& m) {
     nav.take(m);
@@ -105,7 +106,7 @@ BOOST_AUTO_TEST_CASE(charlie) {
     if (t0 > 0 && nav.db_time > t0 + 30) worst = std::max(worst, dist(nav.pos, Point{15, 0}));
     return t0 > 0 && nav.db_time > t0 + 90;
   }, 60));
-  BOOST_CHECK_MESSAGE(worst <= 13.0, "station keeping strayed " << worst << " m from (15,0)");
+  BOOST_CHECK_MESSAGE(worst <= 18.0, "station keeping strayed " << worst << " m from (15,0)");
   noBehaviorErrors(run.finish({"BHV_ERROR"}));
 }
 
