@@ -35,6 +35,23 @@ constexpr auto kPoll = std::chrono::milliseconds(5);
 
 }  // namespace
 
+double cpuSeconds(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Fields 14 and 15 (utime, stime) in clock ticks, counted after the ")" that ends the
+  // command name (which may hold spaces).
+  const size_t close = text.rfind(')');
+  if (close == std::string::npos) return 0;
+  std::istringstream rest(text.substr(close + 2));
+  std::string field;
+  double utime = 0, stime = 0;
+  for (int i = 3; i <= 15 && rest >> field; ++i) {
+    if (i == 14) utime = std::stod(field);
+    if (i == 15) stime = std::stod(field);
+  }
+  return (utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
 std::string binaryPath(const std::string& program) {
   if (program.find('/') != std::string::npos) return program;
   const char* bin = std::getenv("MOOSIVP_BIN");

@@ -59,4 +59,8 @@ class TestProcess {
 // Path of a program in $MOOSIVP_BIN.
 std::string binaryPath(const std::string& program);
 
+// CPU seconds (user + system) process `pid` has used so far, from /proc (0 once it is gone),
+// for benchmarks that report a program's load.
+double cpuSeconds(pid_t pid);
+
 }  // namespace moos::test
