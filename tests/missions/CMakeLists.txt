@@ -133,3 +133,17 @@ foreach(case alpha_twice_writes_the_same_log alpha_takes_under_10_seconds
 endforeach()
 # A wall-time figure: measured with no other test running beside it.
 set_tests_properties(mission_lockstep_alpha_takes_under_10_seconds PROPERTIES RUN_SERIAL TRUE)
+
+# pMissionMatrix (docs/pmissionmatrix.md): 8 lock-step Alphas 4 at a time, half failing; and
+# two of the original's Berta fleets side by side in network namespaces (NEEDS_SHARED).
+moos_test_executable(test_matrix_missions SOURCES test_matrix_missions.cpp LIBS mission_harness)
+add_dependencies(test_matrix_missions alpha pMissionMatrix)
+moos_add_test(mission_matrix_alpha COMMAND test_matrix_missions --color_output=no
+              --log_level=warning TIMEOUT 300 LABELS "mission;matrix")
+moos_test_executable(test_matrix_fixture SOURCES test_matrix_fixture.cpp
+                     LIBS mission_harness missionmatrix)
+add_dependencies(test_matrix_fixture alpha pMissionMatrix uQueryDB ktm nsplug pickpos pShare
+                 pHostInfo uFldNodeBroker uFldShoreBroker uFldNodeComms uTimerScript
+                 uProcessWatch pRealm uLoadWatch uMemWatch uSimMarine pMarinePID behaviors)
+moos_add_test(mission_matrix_berta COMMAND test_matrix_fixture --color_output=no
+              --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS "mission;matrix")

@@ -1,0 +1,2 @@
+add_executable(pMissionMatrix main.cpp)
+target_link_libraries(pMissionMatrix PRIVATE missionmatrix antler project_warnings)
