@@ -531,6 +531,7 @@ void HelmEngine::spawnFromUpdates(HelmIterationResult& out) {
       }
       IvPBehavior& bhv = *slot->bhv;
       bhv.ignoreUpdateOnce(update);
+      bhv.setTemplateName(tmpl.name);
       m_life_events.push_back(
           LifeEvent{now, m_iteration, bhv.getDescriptor(), tmpl.type, "spawn", update});
       bhv.postFlags("spawnflags");

@@ -138,7 +138,8 @@ void IvPBehavior::checkUpdates() {
       const std::string param = biteStringX(value, '=');
       if (param.empty()) continue;
       if (tolower(param) == "name") {
-        for_us = value == m_descriptor;
+        for_us = value == m_descriptor ||
+                 (!m_template_name.empty() && m_template_name + value == m_descriptor);
         continue;
       }
       pairs.emplace_back(param, value);

@@ -66,6 +66,9 @@ class IvPBehavior {
   // An `updates` string applied verbatim at spawn time is not applied again by
   // checkUpdates() in the same iteration.
   void ignoreUpdateOnce(const std::string& update) { m_ignore_update = update; }
+  // A behavior spawned from a template is named the template's name plus the name an update
+  // gave; later updates address it by either (the original's avdcol_ + name=ben).
+  void setTemplateName(const std::string& name) { m_template_name = name; }
   std::vector<VarDataPair> takeMessages();
   void setRunState(BehaviorState state, double time);
   BehaviorState getRunState() const { return m_state; }
@@ -150,6 +153,7 @@ class IvPBehavior {
   std::map<std::string, std::string> m_post_mapping;
   std::string m_update_var;
   std::string m_ignore_update;
+  std::string m_template_name;
   std::string m_templating = "disallowed";
   std::string m_param_error;
   int m_good_updates = 0;

@@ -364,6 +364,24 @@ BOOST_AUTO_TEST_CASE(post_mapping_and_duplication_filter) {
   BOOST_CHECK(posted(r, "HEARD", "x"));
 }
 
+// A spawned behavior (template avd_ + name=ben: avd_ben) takes later updates that name it
+// either way, as the original's contact behaviors do (CONTACT_INFO name=ben after the spawn).
+BOOST_AUTO_TEST_CASE(spawned_behavior_takes_updates_by_its_short_name) {
+  HelmOptions o;
+  o.start_in_drive = true;
+  HelmFixture f(
+      "Behavior = BHV_TestSpeed\n{\n name = avd_\n templating = spawn\n updates = INFO\n}\n", o);
+  f.mail("INFO", "name=ben # speed=2");
+  auto r = f.step();
+  BOOST_CHECK(posted(r, "DESIRED_SPEED", "2"));
+  f.mail("INFO", "name=ben # speed=1");
+  r = f.step();
+  BOOST_CHECK(posted(r, "DESIRED_SPEED", "1"));
+  BOOST_CHECK_EQUAL(f.helm->getBehaviorNames().size(), 1u);
+  f.mail("INFO", "name=avd_ben # speed=3");
+  BOOST_CHECK(posted(f.step(), "DESIRED_SPEED", "3"));
+}
+
 BOOST_AUTO_TEST_CASE(spawning_from_templates) {
   HelmOptions o;
   o.start_in_drive = true;
@@ -764,8 +782,9 @@ BOOST_AUTO_TEST_CASE(malconfig_names_each_problem_on_bhv_error) {
       "Behavior = BHV_TestSpeed\n{\n name = b\n speed = fast\n}\n");
   auto r = f.step();
   BOOST_CHECK(posted(r, "IVPHELM_STATE", "MALCONFIG"));
-  BOOST_CHECK((postsOf(r, "BHV_ERROR") ==
-               std::vector<std::string>{"test.bhv: Line 4: pwt = -1", "test.bhv: Line 9: speed = fast"}));
+  BOOST_CHECK(
+      (postsOf(r, "BHV_ERROR") ==
+       std::vector<std::string>{"test.bhv: Line 4: pwt = -1", "test.bhv: Line 9: speed = fast"}));
   r = f.step();
   BOOST_CHECK(postsOf(r, "BHV_ERROR").empty());
   BOOST_CHECK(posted(r, "IVPHELM_STATE", "MALCONFIG"));
