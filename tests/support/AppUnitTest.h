@@ -1,13 +1,14 @@
 // For unit tests of AppCastingMOOSApp subclasses driven through InProcessComms: a mission
 // text holding one app block, the app's appcast as a user sees it (empty if the app declines
-// to build one), the values it posted to a variable, and a substring test that reads well in
-// BOOST_TEST(contains(t, "..."), t).
+// to build one), the values it posted to a variable, and (TextContains.h) a substring test
+// that reads well in BOOST_TEST(contains(t, "..."), t).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "InProcessComms.h"
+#include "TextContains.h"
 
 namespace moos::test {
 
@@ -29,10 +30,6 @@ inline std::vector<std::string> postedValues(const InProcessComms& comms, const 
   std::vector<std::string> out;
   for (const CMOOSMsg& m : comms.PostedTo(var)) out.push_back(m.GetAsString());
   return out;
-}
-
-inline bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 }  // namespace moos::test

@@ -6,14 +6,13 @@
 
 #include "HelmRun.h"
 #include "PtyProcess.h"
+#include "TextContains.h"
 
 using namespace helmtest;
 
-namespace {
+using moos::test::contains;
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+namespace {
 
 // The last screen drawn: each starts by clearing the terminal.
 std::string lastScreen(const std::string& out) {

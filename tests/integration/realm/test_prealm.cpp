@@ -6,17 +6,16 @@
 #include "CommunityMission.h"
 #include "RealmCast.h"
 #include "TestProcess.h"
+#include "TextContains.h"
 #include "WatchCast.h"
 #include "WireTestClient.h"
 
 using moos::test::TestProcess;
 using moos::test::WireTestClient;
 
-namespace {
+using moos::test::contains;
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+namespace {
 
 struct Community {
   moos::test::CommunityMission m{"realmtest",

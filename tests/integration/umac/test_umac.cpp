@@ -9,16 +9,15 @@
 #include "CommunityMission.h"
 #include "PtyProcess.h"
 #include "TestProcess.h"
+#include "TextContains.h"
 #include "WireTestClient.h"
 
 using moos::test::TestProcess;
 using moos::test::WireTestClient;
 
-namespace {
+using moos::test::contains;
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+namespace {
 
 // A community "umactest" with uProcessWatch watching for a process that never comes, so its
 // appcast carries a run warning.

@@ -1,20 +1,14 @@
 #include <boost/test/unit_test.hpp>
 
+#include "AppUnitTest.h"
 #include "InProcessComms.h"
 #include "UMAC.h"
 #include "appcast_samples.h"
 
+using moos::test::contains;
+
 namespace {
 const char* kMission = "Community = shoreside\nProcessConfig = uMAC\n{\n  AppTick = 4\n}\n";
-
-std::vector<std::string> values(const InProcessComms& comms, const std::string& var) {
-  std::vector<std::string> out;
-  for (const CMOOSMsg& m : comms.PostedTo(var)) out.push_back(m.GetAsString());
-  return out;
-}
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 struct Started {
   UMAC app;
@@ -36,39 +30,41 @@ BOOST_AUTO_TEST_CASE(asks_everyone_at_start_and_every_new_node) {
   Started s;
   BOOST_TEST(s.comms.Subscriptions().has("APPCAST"));
   const std::string all = "node=all,app=all,duration=3.0,key=uMAC_12:all,thresh=any";
-  BOOST_TEST(values(s.comms, "APPCAST_REQ").front() == all);
-  BOOST_TEST(values(s.comms, "APPCAST_REQ_ALL").front() == all);
+  BOOST_TEST(moos::test::postedValues(s.comms, "APPCAST_REQ").front() == all);
+  BOOST_TEST(moos::test::postedValues(s.comms, "APPCAST_REQ_ALL").front() == all);
   // The events mode's standing request for run warnings went out too.
-  BOOST_TEST(has(values(s.comms, "APPCAST_REQ").back(), "key=uMAC_12:app,thresh=run_warning"));
+  BOOST_TEST(contains(moos::test::postedValues(s.comms, "APPCAST_REQ").back(),
+                      "key=uMAC_12:app,thresh=run_warning"));
 
   s.hear(makeCast("abe", "pHelmIvP", 3));
-  BOOST_TEST(values(s.comms, "APPCAST_REQ_ABE") ==
+  BOOST_TEST(moos::test::postedValues(s.comms, "APPCAST_REQ_ABE") ==
              std::vector<std::string>{"node=abe,app=all,duration=3.0,key=uMAC_12:all,thresh=any"});
   s.hear(makeCast("abe", "pNodeReporter", 3));
-  BOOST_TEST(values(s.comms, "APPCAST_REQ_ABE").size() == 1u);  // only a new node is asked
+  BOOST_TEST(moos::test::postedValues(s.comms, "APPCAST_REQ_ABE").size() ==
+             1u);  // only a new node is asked
 }
 
 BOOST_AUTO_TEST_CASE(keys_pick_a_node_and_an_app_and_the_screen_follows) {
   Started s;
   s.hear(makeCast("shoreside", "pLogger", 1));
   s.hear(makeCast("abe", "pHelmIvP", 5, 0, 1, "Helm Decision: DRIVE\n"));
-  BOOST_TEST(has(s.app.Screen(), "uMAC_12: Nodes (2)"), s.app.Screen());
-  BOOST_TEST(has(s.app.Screen(), "b   abe        1   0   1"), s.app.Screen());
+  BOOST_TEST(contains(s.app.Screen(), "uMAC_12: Nodes (2)"), s.app.Screen());
+  BOOST_TEST(contains(s.app.Screen(), "b   abe        1   0   1"), s.app.Screen());
   s.app.Type("b");
-  BOOST_TEST(has(s.app.Screen(), "uMAC_12: Node: abe"), s.app.Screen());
+  BOOST_TEST(contains(s.app.Screen(), "uMAC_12: Node: abe"), s.app.Screen());
   s.app.Type("a");
-  BOOST_TEST(has(s.app.Screen(), "Helm Decision: DRIVE"), s.app.Screen());
+  BOOST_TEST(contains(s.app.Screen(), "Helm Decision: DRIVE"), s.app.Screen());
   s.hear(makeCast("abe", "pHelmIvP", 6, 0, 1, "Helm Decision: PARK\n"));
-  BOOST_TEST(has(s.app.Screen(), "Helm Decision: PARK"), s.app.Screen());
-  BOOST_TEST(has(s.app.Screen(), "Total AppCasts: 3"));
+  BOOST_TEST(contains(s.app.Screen(), "Helm Decision: PARK"), s.app.Screen());
+  BOOST_TEST(contains(s.app.Screen(), "Total AppCasts: 3"));
 }
 
 BOOST_AUTO_TEST_CASE(paused_on_the_command_line_sends_only_the_discovery_request) {
   Started s({"uMAC", "--paused"});
   BOOST_TEST((s.app.View().refresh == RefreshMode::Paused));
-  BOOST_TEST(values(s.comms, "APPCAST_REQ") ==
+  BOOST_TEST(moos::test::postedValues(s.comms, "APPCAST_REQ") ==
              std::vector<std::string>{"node=all,app=all,duration=3.0,key=uMAC_12:all,thresh=any"});
-  BOOST_TEST(has(s.app.Screen(), "PAUSED"));
+  BOOST_TEST(contains(s.app.Screen(), "PAUSED"));
 }
 
 BOOST_AUTO_TEST_CASE(mail_that_is_not_an_appcast_is_ignored) {

@@ -5,6 +5,9 @@
 
 #include "HelmScope.h"
 #include "HelmScopeReport.h"
+#include "TextContains.h"
+
+using moos::test::contains;
 
 namespace {
 
@@ -23,10 +26,6 @@ CMOOSMsg stringMsg(const std::string& var, const std::string& value, double time
   m.SetSourceAux(aux);
   m.m_sOriginatingCommunity = "alpha";
   return m;
-}
-
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 HelmScopeFrame frame(double utc = 17979051106.17) { return {"alpha", utc}; }
@@ -59,28 +58,29 @@ BOOST_AUTO_TEST_CASE(the_report_shows_the_helm_as_the_guides_listing) {
   scope.handleMail(stringMsg("IVPHELM_STATE", "DRIVE"), 0);
   scope.handleMail(stringMsg("IVPHELM_SUMMARY", kFirstSummary), 0);
   const std::string r = helmScopeReport(scope, frame());
-  BOOST_TEST(has(r, "(alpha)(PAUSED)===== uHelmScope Report ===== DRIVE (1)\n"), r);
-  BOOST_TEST(has(r, "  Helm Iteration: 1\n  IvP Functions:  1\n  Mode(s):\n"), r);
-  BOOST_TEST(has(r, "    SolveTime: 0.00 (max=0.00)\n    CreateTime: 0.00 (max=0.00)\n"), r);
-  BOOST_TEST(has(r, "    Halted: false (0 warnings)\n"), r);
-  BOOST_TEST(has(r,
-                 "  Helm Decision: [speed,0,4,41] [course,0,359,360]\n    speed = 1.2\n"
-                 "    course = 109\n"),
+  BOOST_TEST(contains(r, "(alpha)(PAUSED)===== uHelmScope Report ===== DRIVE (1)\n"), r);
+  BOOST_TEST(contains(r, "  Helm Iteration: 1\n  IvP Functions:  1\n  Mode(s):\n"), r);
+  BOOST_TEST(contains(r, "    SolveTime: 0.00 (max=0.00)\n    CreateTime: 0.00 (max=0.00)\n"), r);
+  BOOST_TEST(contains(r, "    Halted: false (0 warnings)\n"), r);
+  BOOST_TEST(contains(r,
+                      "  Helm Decision: [speed,0,4,41] [course,0,359,360]\n    speed = 1.2\n"
+                      "    course = 109\n"),
              r);
-  BOOST_TEST(has(r,
-                 "  Behaviors Active: ----- (1)\n    waypt_survey [10.00] (pwt=100) (pcs=30) "
-                 "(cpu=0) (upd=0/0)\n"),
+  BOOST_TEST(contains(r,
+                      "  Behaviors Active: ----- (1)\n    waypt_survey [10.00] (pwt=100) (pcs=30) "
+                      "(cpu=0) (upd=0/0)\n"),
              r);
-  BOOST_TEST(has(r, "  Behaviors Running: ----- (0)\n"), r);
+  BOOST_TEST(contains(r, "  Behaviors Running: ----- (0)\n"), r);
   // Concise by default: the idle ones on one line.
-  BOOST_TEST(has(r, "  Behaviors Idle: ----- (2)\n    waypt_return [10.00], const_speed [10.00]\n"),
-             r);
-  BOOST_TEST(has(r, "  Behaviors Completed: ----- (0)\n"), r);
+  BOOST_TEST(
+      contains(r, "  Behaviors Idle: ----- (2)\n    waypt_return [10.00], const_speed [10.00]\n"),
+      r);
+  BOOST_TEST(contains(r, "  Behaviors Completed: ----- (0)\n"), r);
   HelmScope one_per_line;
   one_per_line.handleMail(stringMsg("IVPHELM_SUMMARY", kFirstSummary), 0);
   one_per_line.onKey('b');
-  BOOST_TEST(has(helmScopeReport(one_per_line, frame()),
-                 "    waypt_return [10.00] (upd=0/0)\n    const_speed [10.00] (upd=0/0)\n"));
+  BOOST_TEST(contains(helmScopeReport(one_per_line, frame()),
+                      "    waypt_return [10.00] (upd=0/0)\n    const_speed [10.00] (upd=0/0)\n"));
 }
 
 BOOST_AUTO_TEST_CASE(the_moosdb_scope_lists_the_variables_with_their_sources) {
@@ -92,15 +92,15 @@ BOOST_AUTO_TEST_CASE(the_moosdb_scope_lists_the_variables_with_their_sources) {
               scope.subscriptions().end()));
   scope.handleMail(stringMsg("DEPLOY", "true", 125.05, "pMarineViewer"), 100);
   std::string r = helmScopeReport(scope, frame());
-  BOOST_TEST(has(r, "# MOOSDB-SCOPE ----- (Hit '#' to en/disable)\n#\n# VarName"), r);
-  BOOST_TEST(has(r, "# DEPLOY   pMarineViewer  25.05  alpha   \"true\"\n"), r);
-  BOOST_TEST(has(r, "# MISSION  n/a            n/a    n/a\n"), r);
+  BOOST_TEST(contains(r, "# MOOSDB-SCOPE ----- (Hit '#' to en/disable)\n#\n# VarName"), r);
+  BOOST_TEST(contains(r, "# DEPLOY   pMarineViewer  25.05  alpha   \"true\"\n"), r);
+  BOOST_TEST(contains(r, "# MISSION  n/a            n/a    n/a\n"), r);
   scope.onKey('v');  // virgins off
-  BOOST_TEST(!has(helmScopeReport(scope, frame()), "# MISSION"));
+  BOOST_TEST(!contains(helmScopeReport(scope, frame()), "# MISSION"));
   scope.onKey('t');  // truncation on
-  BOOST_TEST(has(helmScopeReport(scope, frame()), "pMari..iewer"));
+  BOOST_TEST(contains(helmScopeReport(scope, frame()), "pMari..iewer"));
   scope.onKey('#');
-  BOOST_TEST(!has(helmScopeReport(scope, frame()), "MOOSDB-SCOPE"));
+  BOOST_TEST(!contains(helmScopeReport(scope, frame()), "MOOSDB-SCOPE"));
 }
 
 BOOST_AUTO_TEST_CASE(the_behavior_posts_are_grouped_by_behavior) {
@@ -115,15 +115,15 @@ BOOST_AUTO_TEST_CASE(the_behavior_posts_are_grouped_by_behavior) {
                    0);
   scope.handleMail(stringMsg("DESIRED_SPEED", "1.2", 84, "pHelmIvP", ""), 0);  // the helm's own
   const std::string r = helmScopeReport(scope, frame());
-  BOOST_TEST(has(r, "@ BEHAVIOR-POSTS TO MOOSDB ----- (Hit '@' to en/disable)\n@\n"), r);
-  BOOST_TEST(has(r, "@ BHV_STATUS  waypt_return  1     name=waypt_return,partition=idle"), r);
-  BOOST_TEST(has(r, "@ -----\n@ WPT_INDEX   waypt_survey  1     0\n"), r);
-  BOOST_TEST(has(r, "@ WPT_STAT    waypt_survey  84"), r);
-  BOOST_TEST(!has(r, "DESIRED_SPEED"));
+  BOOST_TEST(contains(r, "@ BEHAVIOR-POSTS TO MOOSDB ----- (Hit '@' to en/disable)\n@\n"), r);
+  BOOST_TEST(contains(r, "@ BHV_STATUS  waypt_return  1     name=waypt_return,partition=idle"), r);
+  BOOST_TEST(contains(r, "@ -----\n@ WPT_INDEX   waypt_survey  1     0\n"), r);
+  BOOST_TEST(contains(r, "@ WPT_STAT    waypt_survey  84"), r);
+  BOOST_TEST(!contains(r, "DESIRED_SPEED"));
   scope.onKey('t');
-  BOOST_TEST(has(helmScopeReport(scope, frame()), "name=waypt_return,p..te=idle,updates=n/a"));
+  BOOST_TEST(contains(helmScopeReport(scope, frame()), "name=waypt_return,p..te=idle,updates=n/a"));
   scope.onKey('@');
-  BOOST_TEST(!has(helmScopeReport(scope, frame()), "BEHAVIOR-POSTS"));
+  BOOST_TEST(!contains(helmScopeReport(scope, frame()), "BEHAVIOR-POSTS"));
 }
 
 BOOST_AUTO_TEST_CASE(the_keys_change_the_refresh_and_content_modes) {
@@ -140,11 +140,11 @@ BOOST_AUTO_TEST_CASE(the_keys_change_the_refresh_and_content_modes) {
   BOOST_TEST(scope.reportDue());  // streaming: each new summary
   scope.onKey('h');
   BOOST_TEST((scope.refresh() == HelmScopeRefresh::Paused));
-  BOOST_TEST(has(helmScopeReport(scope, frame()),
-                 "Hit 'r' to resume outputs, or SPACEBAR for a single update"));
+  BOOST_TEST(contains(helmScopeReport(scope, frame()),
+                      "Hit 'r' to resume outputs, or SPACEBAR for a single update"));
   scope.onKey('R');
   BOOST_TEST((scope.refresh() == HelmScopeRefresh::Unthrottled));
-  BOOST_TEST(has(helmScopeReport(scope, frame()), "(alpha)(STREAMING-FAST)"));
+  BOOST_TEST(contains(helmScopeReport(scope, frame()), "(alpha)(STREAMING-FAST)"));
   BOOST_TEST(!scope.onKey('Q'));
 }
 
@@ -159,17 +159,18 @@ BOOST_AUTO_TEST_CASE(the_warnings_life_events_and_modes_screens) {
       stringMsg("IVPHELM_MODESET", "---,ACTIVE#---,INACTIVE#ACTIVE,SURVEYING#ACTIVE,RETURNING"), 0);
   scope.handleMail(stringMsg("IVPHELM_SUMMARY", "iter=3,modes=MODE@ACTIVE:SURVEYING"), 0);
   scope.onKey('w');
-  BOOST_TEST(has(helmScopeReport(scope, frame()), "  [8.90] waypt_return: No waypts given\n"));
+  BOOST_TEST(contains(helmScopeReport(scope, frame()), "  [8.90] waypt_return: No waypts given\n"));
   scope.onKey('l');
   const std::string life = helmScopeReport(scope, frame());
-  BOOST_TEST(has(life, "35.03"), life);
-  BOOST_TEST(has(life, "waypt_survey"), life);
-  BOOST_TEST(has(life, "BHV_Waypoint"), life);
+  BOOST_TEST(contains(life, "35.03"), life);
+  BOOST_TEST(contains(life, "waypt_survey"), life);
+  BOOST_TEST(contains(life, "BHV_Waypoint"), life);
   scope.onKey('m');
   const std::string modes = helmScopeReport(scope, frame());
-  BOOST_TEST(has(modes, "  ACTIVE  <==\n    SURVEYING  <==\n    RETURNING\n  INACTIVE\n"), modes);
+  BOOST_TEST(contains(modes, "  ACTIVE  <==\n    SURVEYING  <==\n    RETURNING\n  INACTIVE\n"),
+             modes);
   scope.onKey('d');
-  BOOST_TEST(has(helmScopeReport(scope, frame()), "Mode(s): MODE@ACTIVE:SURVEYING"));
+  BOOST_TEST(contains(helmScopeReport(scope, frame()), "Mode(s): MODE@ACTIVE:SURVEYING"));
 }
 
 BOOST_AUTO_TEST_CASE(truncation_cuts_in_the_middle_or_at_the_end) {

@@ -3,6 +3,9 @@
 #include <boost/test/unit_test.hpp>
 
 #include "MacViewPanes.h"
+#include "TextContains.h"
+
+using moos::test::contains;
 
 namespace {
 
@@ -16,10 +19,6 @@ AppCast cast(const std::string& node, const std::string& app, unsigned iter, boo
   return c;
 }
 
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_panes_count_and_show_what_was_picked) {
@@ -30,22 +29,22 @@ BOOST_AUTO_TEST_CASE(the_panes_count_and_show_what_was_picked) {
   BOOST_TEST(p.add(cast("bravo", "pHelmIvP", 1, false)));  // a new node changes the panes
   p.add(cast("alpha", "pHelmIvP", 2, false));
   std::string j = p.json();
-  BOOST_TEST(has(j,
-                 "\"nodes\":[{\"name\":\"alpha\",\"ac\":3,\"cw\":0,\"rw\":1},"
-                 "{\"name\":\"bravo\",\"ac\":1,\"cw\":0,\"rw\":0}]"),
+  BOOST_TEST(contains(j,
+                      "\"nodes\":[{\"name\":\"alpha\",\"ac\":3,\"cw\":0,\"rw\":1},"
+                      "{\"name\":\"bravo\",\"ac\":1,\"cw\":0,\"rw\":0}]"),
              j);
-  BOOST_TEST(has(j,
-                 "\"apps\":[{\"name\":\"pHelmIvP\",\"ac\":2,\"cw\":0,\"rw\":0},"
-                 "{\"name\":\"uSimMarine\",\"ac\":1,\"cw\":0,\"rw\":1}]"),
+  BOOST_TEST(contains(j,
+                      "\"apps\":[{\"name\":\"pHelmIvP\",\"ac\":2,\"cw\":0,\"rw\":0},"
+                      "{\"name\":\"uSimMarine\",\"ac\":1,\"cw\":0,\"rw\":1}]"),
              j);
-  BOOST_TEST(has(j, "\"report\":\"\""), j);  // no app picked yet
+  BOOST_TEST(contains(j, "\"report\":\"\""), j);  // no app picked yet
   p.select("alpha", "uSimMarine");
   j = p.json();
-  BOOST_TEST(has(j, "Report of uSimMarine on alpha"), j);
-  BOOST_TEST(has(j, "something is late"), j);
+  BOOST_TEST(contains(j, "Report of uSimMarine on alpha"), j);
+  BOOST_TEST(contains(j, "something is late"), j);
   // Another node's update does not change what is shown; the shown node's does.
   BOOST_TEST(!p.add(cast("bravo", "pHelmIvP", 2, false)));
   BOOST_TEST(p.add(cast("alpha", "uSimMarine", 2, false)));
   p.select("bravo", "");
-  BOOST_TEST(has(p.json(), "\"apps\":[{\"name\":\"pHelmIvP\",\"ac\":2"));
+  BOOST_TEST(contains(p.json(), "\"apps\":[{\"name\":\"pHelmIvP\",\"ac\":2"));
 }

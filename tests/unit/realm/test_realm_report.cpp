@@ -1,7 +1,10 @@
 #include <boost/test/unit_test.hpp>
 
 #include "RealmReport.h"
+#include "TextContains.h"
 #include "realm_test_mail.h"
+
+using moos::test::contains;
 
 namespace {
 struct Fixture {
@@ -25,45 +28,42 @@ struct Fixture {
     return out;
   }
 };
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 }  // namespace
 
 BOOST_FIXTURE_TEST_CASE(default_report_has_both_blocks_and_every_column, Fixture) {
   const std::string t = text();
   BOOST_TEST(t.rfind(std::string(67, '=') + "\npProxonoi", 0) == 0u, t);
-  BOOST_TEST(has(t, "ben (33)\n"), t);
-  BOOST_TEST(has(t,
-                 "\nSubscriptions\n=============\n"
-                 "Variable     Source         Time    Comm       Value\n"
-                 "-----------  -------------  ------  ---------  -----\n"),
+  BOOST_TEST(contains(t, "ben (33)\n"), t);
+  BOOST_TEST(contains(t,
+                      "\nSubscriptions\n=============\n"
+                      "Variable     Source         Time    Comm       Value\n"
+                      "-----------  -------------  ------  ---------  -----\n"),
              t);
-  BOOST_TEST(has(t, "APPCAST_REQ  uMAC_5533      111.44  shoreside  node=all,app=all,"), t);
-  BOOST_TEST(has(t, "NAV_X        uSimMarineX    111.69  ben        5408\n"), t);
-  BOOST_TEST(has(t, "PROX_CLEAR   -              never   -          -\n"), t);
-  BOOST_TEST(has(t, "\nPublications\n============\n"), t);
-  BOOST_TEST(has(t, "APPCAST             pProxonoi  26.28  ben   formatted report\n"), t);
-  BOOST_TEST(has(t, "PROXONOI_PID        pProxonoi  -0.42  ben   63498\n"), t);
-  BOOST_TEST(has(t, "PPROXONOI_ITER_GAP  -          never  -     -\n"), t);
+  BOOST_TEST(contains(t, "APPCAST_REQ  uMAC_5533      111.44  shoreside  node=all,app=all,"), t);
+  BOOST_TEST(contains(t, "NAV_X        uSimMarineX    111.69  ben        5408\n"), t);
+  BOOST_TEST(contains(t, "PROX_CLEAR   -              never   -          -\n"), t);
+  BOOST_TEST(contains(t, "\nPublications\n============\n"), t);
+  BOOST_TEST(contains(t, "APPCAST             pProxonoi  26.28  ben   formatted report\n"), t);
+  BOOST_TEST(contains(t, "PROXONOI_PID        pProxonoi  -0.42  ben   63498\n"), t);
+  BOOST_TEST(contains(t, "PPROXONOI_ITER_GAP  -          never  -     -\n"), t);
 }
 
 BOOST_FIXTURE_TEST_CASE(format_flags_drop_columns_rows_and_blocks, Fixture) {
   options.format.show_source = false;
   options.format.show_community = false;
   std::string t = text();
-  BOOST_TEST(has(t, "Variable     Time    Value\n"), t);
-  BOOST_TEST(has(t, "NAV_X        111.69  5408\n"), t);
+  BOOST_TEST(contains(t, "Variable     Time    Value\n"), t);
+  BOOST_TEST(contains(t, "NAV_X        111.69  5408\n"), t);
   options.format.mask = true;
   t = text();
-  BOOST_TEST(!has(t, "PROX_CLEAR"), t);
-  BOOST_TEST(has(t, "NAV_X"), t);
+  BOOST_TEST(!contains(t, "PROX_CLEAR"), t);
+  BOOST_TEST(contains(t, "NAV_X"), t);
   options.format.show_subscriptions = false;
   t = text();
-  BOOST_TEST(!has(t, "Subscriptions"), t);
-  BOOST_TEST(has(t, "Publications"), t);
+  BOOST_TEST(!contains(t, "Subscriptions"), t);
+  BOOST_TEST(contains(t, "Publications"), t);
   options.format.utc = true;
-  BOOST_TEST(has(text(), "PROXONOI_PID  999.58"), text());  // PPROXONOI_ITER_GAP masked
+  BOOST_TEST(contains(text(), "PROXONOI_PID  999.58"), text());  // PPROXONOI_ITER_GAP masked
 }
 
 BOOST_FIXTURE_TEST_CASE(long_values_wrap_or_are_cut, Fixture) {
@@ -72,14 +72,14 @@ BOOST_FIXTURE_TEST_CASE(long_values_wrap_or_are_cut, Fixture) {
   options.wrap_length = 20;
   options.format.wrap = true;
   std::string t = text();
-  BOOST_TEST(has(t,
-                 "NODE_REPORT  39.22   NAME=abe,X=5327,Y=-1\n"
-                 "                     769,SPD=0,HDG=287,TY\n"
-                 "                     PE=kayak\n"),
+  BOOST_TEST(contains(t,
+                      "NODE_REPORT  39.22   NAME=abe,X=5327,Y=-1\n"
+                      "                     769,SPD=0,HDG=287,TY\n"
+                      "                     PE=kayak\n"),
              t);
   options.format.wrap = false;
   options.format.trunc = true;
   options.trunc_length = 12;
   t = text();
-  BOOST_TEST(has(t, "NODE_REPORT  39.22   NAME=abe,X=5...\n"), t);
+  BOOST_TEST(contains(t, "NODE_REPORT  39.22   NAME=abe,X=5...\n"), t);
 }

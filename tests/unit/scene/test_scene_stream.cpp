@@ -3,14 +3,11 @@
 
 #include "Scene.h"
 #include "SceneStream.h"
+#include "TextContains.h"
 
-namespace {
+using moos::test::contains;
 
-bool has(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 BOOST_AUTO_TEST_CASE(a_page_gets_the_whole_scene_then_only_what_changed) {
   Scene scene;
@@ -18,22 +15,22 @@ BOOST_AUTO_TEST_CASE(a_page_gets_the_whole_scene_then_only_what_changed) {
   scene.handleMail("NODE_REPORT_LOCAL", "NAME=abe,X=1,Y=2,HDG=90,TYPE=kayak", "", 0);
   SceneStream::Client c;
   std::string first = SceneStream::update(scene, 0, c);
-  BOOST_TEST(has(first, "\"full\":true"));
-  BOOST_TEST(has(first, "\"polygon:p\""));
-  BOOST_TEST(has(first, "\"vehicle:abe\""));
-  BOOST_TEST(has(first, "\"trail:abe\""));
+  BOOST_TEST(contains(first, "\"full\":true"));
+  BOOST_TEST(contains(first, "\"polygon:p\""));
+  BOOST_TEST(contains(first, "\"vehicle:abe\""));
+  BOOST_TEST(contains(first, "\"trail:abe\""));
   BOOST_TEST(SceneStream::update(scene, 0.1, c).empty());
 
   scene.handleMail("NODE_REPORT_LOCAL", "NAME=abe,X=3,Y=4,HDG=90,TYPE=kayak", "", 0.25);
   std::string second = SceneStream::update(scene, 0.25, c);
-  BOOST_TEST(has(second, "\"full\":false"));
-  BOOST_TEST(has(second, "\"vehicle:abe\""));
-  BOOST_TEST(!has(second, "\"polygon:p\""));
-  BOOST_TEST(has(second, "\"app\":{\"trail:abe\":[3,4]}"));
+  BOOST_TEST(contains(second, "\"full\":false"));
+  BOOST_TEST(contains(second, "\"vehicle:abe\""));
+  BOOST_TEST(!contains(second, "\"polygon:p\""));
+  BOOST_TEST(contains(second, "\"app\":{\"trail:abe\":[3,4]}"));
 
   scene.handleMail("VIEW_POLYGON", "pts={0,0},active=false,label=p", "", 0.3);
   std::string third = SceneStream::update(scene, 0.3, c);
-  BOOST_TEST(has(third, "\"del\":[\"polygon:p\"]"));
+  BOOST_TEST(contains(third, "\"del\":[\"polygon:p\"]"));
 }
 
 BOOST_AUTO_TEST_CASE(a_vehicle_new_to_the_page_comes_with_its_trail_item) {
@@ -42,10 +39,10 @@ BOOST_AUTO_TEST_CASE(a_vehicle_new_to_the_page_comes_with_its_trail_item) {
   SceneStream::update(scene, 0, c);  // the page's first, empty, scene
   scene.handleMail("NODE_REPORT_LOCAL", "NAME=abe,X=1,Y=2,HDG=90,TYPE=kayak", "", 1);
   std::string msg = SceneStream::update(scene, 1, c);
-  BOOST_TEST(has(msg, "\"trail:abe\":{"));
-  BOOST_TEST(!has(msg, "\"app\":{\"trail"));
+  BOOST_TEST(contains(msg, "\"trail:abe\":{"));
+  BOOST_TEST(!contains(msg, "\"app\":{\"trail"));
   scene.handleMail("NODE_REPORT_LOCAL", "NAME=abe,X=5,Y=2,HDG=90,TYPE=kayak", "", 2);
-  BOOST_TEST(has(SceneStream::update(scene, 2, c), "\"app\":{\"trail:abe\":[5,2]}"));
+  BOOST_TEST(contains(SceneStream::update(scene, 2, c), "\"app\":{\"trail:abe\":[5,2]}"));
 }
 
 BOOST_AUTO_TEST_CASE(a_settings_change_sends_everything_again) {
@@ -57,8 +54,8 @@ BOOST_AUTO_TEST_CASE(a_settings_change_sends_everything_again) {
   scene.settings().set("point_viewable_all", "false", why);
   scene.settingsChanged();
   std::string msg = SceneStream::update(scene, 0, c);
-  BOOST_TEST(has(msg, "\"full\":true"));
-  BOOST_TEST(!has(msg, "point:a"));
+  BOOST_TEST(contains(msg, "\"full\":true"));
+  BOOST_TEST(!contains(msg, "point:a"));
 }
 
 BOOST_AUTO_TEST_CASE(pulses_are_resent_while_they_fade_then_dropped) {
@@ -66,9 +63,9 @@ BOOST_AUTO_TEST_CASE(pulses_are_resent_while_they_fade_then_dropped) {
   scene.handleMail("VIEW_RANGE_PULSE", "x=0,y=0,radius=50,duration=4,label=ping", "", 10);
   SceneStream::Client c;
   SceneStream::update(scene, 10, c);
-  BOOST_TEST(has(SceneStream::update(scene, 11, c), "range_pulse:ping"));
-  BOOST_TEST(has(SceneStream::update(scene, 12, c), "range_pulse:ping"));
+  BOOST_TEST(contains(SceneStream::update(scene, 11, c), "range_pulse:ping"));
+  BOOST_TEST(contains(SceneStream::update(scene, 12, c), "range_pulse:ping"));
   scene.update(14.5);
   std::string gone = SceneStream::update(scene, 14.5, c);
-  BOOST_TEST(has(gone, "\"del\":[\"range_pulse:ping\"]"));
+  BOOST_TEST(contains(gone, "\"del\":[\"range_pulse:ping\"]"));
 }

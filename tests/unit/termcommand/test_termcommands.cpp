@@ -3,6 +3,9 @@
 #include <boost/test/unit_test.hpp>
 
 #include "TermCommands.h"
+#include "TextContains.h"
+
+using moos::test::contains;
 
 namespace {
 
@@ -17,19 +20,15 @@ TermCommands alpha() {
   return t;
 }
 
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_start_up_table_lists_every_cue_with_quoted_strings) {
   TermCommands t = alpha();
   BOOST_TEST(t.commands().size() == 6u);
   const std::string s = t.screen();
-  BOOST_TEST(has(s, "  Cue             VarName               VarValue\n"), s);
-  BOOST_TEST(has(s, "  override_true   MOOS_MANUAL_OVERRIDE  \"true\"\n"), s);
-  BOOST_TEST(has(s, "  return_false    RETURN                \"false\"\n"), s);
+  BOOST_TEST(contains(s, "  Cue             VarName               VarValue\n"), s);
+  BOOST_TEST(contains(s, "  override_true   MOOS_MANUAL_OVERRIDE  \"true\"\n"), s);
+  BOOST_TEST(contains(s, "  return_false    RETURN                \"false\"\n"), s);
   BOOST_TEST(s.ends_with("\n> "), s);
 }
 
@@ -37,7 +36,7 @@ BOOST_AUTO_TEST_CASE(typing_narrows_tab_completes_and_a_full_cue_is_selected) {
   TermCommands t = alpha();
   t.type("o");
   BOOST_TEST(t.matches().size() == 2u);
-  BOOST_TEST(!has(t.screen(), "deploy_true"));
+  BOOST_TEST(!contains(t.screen(), "deploy_true"));
   BOOST_TEST(t.screen().ends_with("> o"));
   t.type("\t");
   BOOST_TEST(t.input() == "override_");
@@ -45,8 +44,8 @@ BOOST_AUTO_TEST_CASE(typing_narrows_tab_completes_and_a_full_cue_is_selected) {
   BOOST_TEST(t.input() == "override_false");
   BOOST_REQUIRE(t.selected());
   const std::string s = t.screen();
-  BOOST_TEST(has(s, "override_false  MOOS_MANUAL_OVERRIDE  \"false\" <-- SELECT"), s);
-  BOOST_TEST(!has(s, "override_true"), s);
+  BOOST_TEST(contains(s, "override_false  MOOS_MANUAL_OVERRIDE  \"false\" <-- SELECT"), s);
+  BOOST_TEST(!contains(s, "override_true"), s);
   // A cue no command starts with: an empty table, ENTER posts nothing.
   TermCommands u = alpha();
   u.type("xyz");
@@ -93,8 +92,8 @@ BOOST_AUTO_TEST_CASE(values_are_typed_as_the_poke_tools_type_them) {
   BOOST_TEST(!c[1].poke.valueAt(0).is_double);
   BOOST_TEST(c[1].poke.valueAt(0).sval == "42");
   BOOST_TEST(c[2].value == "points=1,2:3,4 # repeat --> x");
-  BOOST_TEST(has(t.screen(), "  spd    DESIRED_SPEED  1.5\n"), t.screen());
-  BOOST_TEST(has(t.screen(), "\"42\""));
+  BOOST_TEST(contains(t.screen(), "  spd    DESIRED_SPEED  1.5\n"), t.screen());
+  BOOST_TEST(contains(t.screen(), "\"42\""));
   BOOST_TEST(!t.add("no arrows here", why));
   BOOST_TEST(!t.add("cue --> two words --> x", why));
   BOOST_REQUIRE(t.add("spd --> DESIRED_SPEED --> 2", why));  // the later mapping wins
