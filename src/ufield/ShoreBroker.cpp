@@ -1,5 +1,7 @@
 #include "ShoreBroker.h"
 
+#include <algorithm>
+
 #include "MBUtils.h"
 #include "PShareRoutes.h"
 
@@ -23,6 +25,12 @@ void ShoreBroker::handleHostInfo(const std::string& spec) {
   if (!r.complete()) return;
   host_ = r;
   host_valid_ = true;
+  std::vector<std::pair<std::string, double>> early;
+  early.swap(early_pings_);
+  for (const auto& [ping_spec, when] : early) {
+    --pings_;  // counted when it came
+    handlePing(ping_spec, when);
+  }
 }
 
 ShoreBroker::VNode* ShoreBroker::findNode(const std::string& name) {
@@ -35,9 +43,16 @@ bool ShoreBroker::handlePing(const std::string& spec, double now) {
   ++pings_;
   const HostRecord ping = HostRecord::parse(spec);
   std::string why;
-  if (!host_valid_)
+  if (!host_valid_) {
     why = "no valid PHI_HOST_INFO of this shore yet";
-  else if (!ping.complete())
+    auto same = std::find_if(early_pings_.begin(), early_pings_.end(), [&](const auto& e) {
+      return HostRecord::parse(e.first).community == ping.community;
+    });
+    if (same == early_pings_.end())
+      early_pings_.emplace_back(spec, now);
+    else
+      *same = {spec, now};
+  } else if (!ping.complete())
     why = "incomplete ping: " + spec;
   else if (!sameTimeWarp(ping.timewarp, config_.time_warp))
     why = "time warp " + ping.timewarp + " differs from " + doubleToStringX(config_.time_warp, 6);

@@ -90,6 +90,10 @@ class ShoreBroker {
   HostRecord host_;
   bool host_valid_ = false;
   std::vector<VNode> nodes_;  // in order of discovery
+  // Pings that came before this shore's own host information, in order of arrival (the
+  // latest of each community), handled once it comes: a node's $N follows its first ping,
+  // not the race between pHostInfo and the vehicles.
+  std::vector<std::pair<std::string, double>> early_pings_;
   std::set<std::string> bridge_vars_;
   PShareOutputSummary summary_;
   unsigned summaries_ = 0;

@@ -45,6 +45,23 @@ BOOST_AUTO_TEST_CASE(pings_are_not_answered_without_the_shores_own_host_info) {
   BOOST_TEST(b.pingsReceived() == 1u);
 }
 
+// Pings that come before the shore's own host information are handled when it comes, in the
+// order they came: the first vehicle to ping is node 1 ($N), whichever ping follows.
+BOOST_AUTO_TEST_CASE(early_pings_are_numbered_in_the_order_they_came) {
+  ShoreBroker b(config());
+  b.handlePing(ping("abe", "9481", 5), 5);
+  b.handlePing(ping("ben", "9482", 5.5), 5.5);
+  b.handlePing(ping("abe", "9481", 6), 6);  // again: keeps abe's place
+  BOOST_TEST(b.nodes().empty());
+  b.handleHostInfo(kShoreInfo);
+  BOOST_REQUIRE_EQUAL(b.nodes().size(), 2u);
+  BOOST_TEST(b.nodes()[0].name == "abe");
+  BOOST_TEST(b.nodes()[0].index == 1u);
+  BOOST_TEST(b.nodes()[1].name == "ben");
+  BOOST_TEST(b.nodes()[1].index == 2u);
+  BOOST_TEST(b.pingsReceived() == 3u);
+}
+
 BOOST_AUTO_TEST_CASE(a_new_node_gets_its_bridges_once_with_macros_expanded) {
   ShoreBroker b(config());
   b.handleHostInfo(kShoreInfo);
