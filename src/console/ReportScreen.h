@@ -1,8 +1,9 @@
-// Where a terminal viewer's reports go (uXMS, uMAC). On a terminal each report replaces the
-// last (screen cleared, cursor home); into a pipe or a file reports follow one another,
-// each after a blank line, so a script or a test reads them in order. It also paces them:
-// a viewer asks intervalPassed() before drawing again, so a busy DB cannot make it redraw
-// faster than a person can read (term_report_interval, 0.6 s of real time by default).
+// Where a terminal viewer's reports go (uXMS, uMAC, uHelmScope, uTermCommand). On a terminal
+// each report replaces the last (screen cleared, cursor home); into a pipe or a file reports
+// follow one another, each after a blank line, so a script or a test reads them in order. It
+// also paces them: a viewer asks intervalPassed() before drawing again, so a busy DB cannot
+// make it redraw faster than a person can read (term_report_interval, 0.6 s of real time by
+// default).
 #pragma once
 
 #include <cstdio>
