@@ -3,7 +3,7 @@
 # community. They need every program the mission launches (the `alpha` target, missions/).
 
 # What every mission test shares (MissionHarness.h).
-add_library(mission_harness STATIC MissionHarness.cpp)
+add_library(mission_harness STATIC MissionHarness.cpp FleetLaunch.cpp)
 target_include_directories(mission_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mission_harness PUBLIC moos_test_support moos_test_main
                       PRIVATE project_warnings)
@@ -87,7 +87,7 @@ moos_add_test(mission_alpha_with_viewer COMMAND test_viewer_mission --color_outp
 # The contact side's missions (tests/missions/test_contact_missions.cpp): our COLREGS
 # mission (missions/m3_colregs), and the original's Berta without its white_list by its own
 # launch.sh in a network namespace (tests/missions/FleetLaunch).
-moos_test_executable(test_contact_missions SOURCES test_contact_missions.cpp FleetLaunch.cpp
+moos_test_executable(test_contact_missions SOURCES test_contact_missions.cpp
                      LIBS mission_harness contacts)
 add_dependencies(test_contact_missions alpha behaviors pShare pShareHub pHostInfo uFldNodeBroker
                  uFldShoreBroker uFldNodeComms uTimerScript nsplug pContactMgrV20
@@ -111,16 +111,14 @@ moos_add_test(mission_alpha_obstacles COMMAND test_obstacle_missions --run_test=
 moos_add_test(mission_bo_alpha COMMAND test_obstacle_missions --run_test=bo_alpha
               --color_output=no --log_level=message NEEDS_SHARED TIMEOUT 420 LABELS mission)
 
-# The original's Berta fleet (m2_berta) by its own launch.sh, as shipped and without its
-# white_list, in a network namespace of its own (fixed ports).
+# The original's Berta fleet (m2_berta) as shipped, by its own launch.sh in a network
+# namespace of its own (fixed ports).
 moos_test_executable(test_berta_fleet SOURCES test_berta_fleet.cpp LIBS mission_harness)
 add_dependencies(test_berta_fleet alpha behaviors nsplug pickpos ktm pShare pHostInfo
                  uFldNodeBroker uFldShoreBroker uFldNodeComms uTimerScript uProcessWatch
-                 pRealm uLoadWatch uMemWatch)
-foreach(case berta_as_shipped berta_linked)
-  moos_add_test(mission_${case} COMMAND test_berta_fleet --run_test=${case} --color_output=no
-                --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS mission)
-endforeach()
+                 pRealm uLoadWatch uMemWatch pMarineViewer)
+moos_add_test(mission_berta_as_shipped COMMAND test_berta_fleet --color_output=no
+              --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS mission)
 
 # Lock-step time (docs/lockstep.md): Alpha rerun gives the same log, in a few seconds; a slow
 # app (uClientTestApp sleeping in Iterate) changes the wall time only.
