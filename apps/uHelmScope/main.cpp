@@ -3,7 +3,6 @@
 #include <string>
 #include <vector>
 
-#include "AppCommandLine.h"
 #include "SessionName.h"
 #include "UHelmScope.h"
 
@@ -11,11 +10,7 @@ int main(int argc, char* argv[]) {
   HelmScopeCommandLine cl = HelmScopeCommandLine::parse({argv + 1, argv + argc});
   std::vector<std::string> args = {argv[0]};
   for (const std::string& a : cl.framework) args.push_back(a);
-  const AppCommandLine parsed = AppCommandLine::parse(args);
-  // Several scopes may watch one DB, which refuses a name twice (47.5).
-  if (parsed.alias.empty() && !parsed.options.count("moos_app_name") &&
-      !parsed.variables.count("moos_name"))
-    args.push_back("--moos_name=" + randomSessionName("uHelmScope", 10000));
+  nameSessionUnlessNamed(args, "uHelmScope", 10000);  // several scopes may watch one DB
   std::vector<char*> cargs;
   for (std::string& a : args) cargs.push_back(a.data());
   cargs.push_back(nullptr);

@@ -31,9 +31,7 @@ int main(int argc, char* argv[]) {
     promptForServer(server, std::cin, std::cout);
   if (server.host) args.push_back(hostArgument(*server.host));
   if (server.port) args.push_back(portArgument(*server.port));
-  // Several viewers may watch one DB, which refuses a name twice (90.3.1).
-  if (cl.alias.empty() && !cl.options.count("moos_app_name") && !cl.variables.count("moos_name"))
-    args.push_back("--moos_name=" + randomSessionName("uMAC", 9999));
+  nameSessionUnlessNamed(args, "uMAC", 9999);  // several viewers may watch one DB
 
   std::vector<char*> cargs;
   for (std::string& a : args) cargs.push_back(a.data());

@@ -3,4 +3,4 @@
 # pipe, paced), session names.
 add_library(console STATIC ConsoleInput.cpp ReportScreen.cpp SessionName.cpp)
 target_include_directories(console PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(console PRIVATE project_warnings)
+target_link_libraries(console PRIVATE moos_app project_warnings)
