@@ -102,7 +102,6 @@ bool UFldNodeBroker::Iterate() {
 
 bool UFldNodeBroker::buildReport() {
   const NodeBroker& b = *m_broker;
-  const HostRecord& h = b.host();
   const std::string bar(59, '=');
   m_msgs << "  Total OK  PHI_HOST_INFO      received: " << b.hostInfoOk() << "\n";
   m_msgs << "  Total BAD PHI_HOST_INFO      received: " << b.hostInfoBad() << "\n";
@@ -110,11 +109,7 @@ bool UFldNodeBroker::buildReport() {
   m_msgs << "  Total          PSHARE_CMD      posted: " << b.pshareCmdsPosted() << "\n";
   m_msgs << "  Total BAD NODE_BROKER_ACK    received: " << b.badAcks() << "\n\n";
   m_msgs << bar << "\n      Vehicle Node Information:\n" << bar << "\n\n";
-  m_msgs << "     Community: " << h.community << "\n";
-  m_msgs << "        HostIP: " << h.hostip << "\n";
-  m_msgs << "   Port MOOSDB: " << h.port_db << "\n";
-  m_msgs << "     Time Warp: " << h.timewarp << "\n";
-  m_msgs << "       IRoutes: " << h.pshare_iroutes << "\n\n";
+  m_msgs << b.host().reportLines() << "\n";
   m_msgs << bar << "\n      Shoreside Node(s) Information:\n" << bar << "\n\n";
   auto row = [this](const std::string& a, const std::string& r, const std::string& s,
                     const std::string& k, const std::string& ip, const std::string& w) {

@@ -146,18 +146,13 @@ bool UFldShoreBroker::Iterate() {
 
 bool UFldShoreBroker::buildReport() {
   const ShoreBroker& b = *m_broker;
-  const HostRecord& h = b.host();
   const std::string bar(59, '=');
   m_msgs << "\n Total PHI_HOST_INFO    received: " << b.hostInfoReceived() << "\n";
   m_msgs << " Total NODE_BROKER_PING received: " << b.pingsReceived() << "\n";
   m_msgs << " Total NODE_BROKER_ACK    posted: " << b.acksPosted() << "\n";
   m_msgs << " Total PSHARE_CMD         posted: " << b.pshareCmdsPosted() << "\n\n";
   m_msgs << bar << "\n            Shoreside Node(s) Information:\n" << bar << "\n\n";
-  m_msgs << "     Community: " << h.community << "\n";
-  m_msgs << "        HostIP: " << h.hostip << "\n";
-  m_msgs << "   Port MOOSDB: " << h.port_db << "\n";
-  m_msgs << "     Time Warp: " << h.timewarp << "\n";
-  m_msgs << "       IRoutes: " << h.pshare_iroutes << "\n\n";
+  m_msgs << b.host().reportLines() << "\n";
   m_msgs << bar << "\n             Vehicle Node Information:\n" << bar << "\n\n";
   auto row = [this](const std::string& n, const std::string& ip, const std::string& st,
                     const std::string& el, const std::string& r, const std::string& sk) {

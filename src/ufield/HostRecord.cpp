@@ -72,3 +72,9 @@ bool sameTimeWarp(const std::string& a, double b) {
   double w = 0;
   return setDoubleOnString(w, a) && std::fabs(w - b) < 1e-6;
 }
+
+std::string HostRecord::reportLines() const {
+  return "     Community: " + community + "\n        HostIP: " + hostip +
+         "\n   Port MOOSDB: " + port_db + "\n     Time Warp: " + timewarp +
+         "\n       IRoutes: " + pshare_iroutes + "\n";
+}

@@ -35,6 +35,10 @@ struct HostRecord {
   std::string hostInfoSpec() const;
   std::string pingSpec() const;
   std::string ackSpec() const;
+  // The lines both brokers' appcasts give their own node, right-aligned labels as the
+  // original's: "     Community: abe\n        HostIP: ...\n   Port MOOSDB: ...\n" then
+  // "     Time Warp: ...\n       IRoutes: ...\n".
+  std::string reportLines() const;
 };
 
 // Time warps are compared as numbers so "10" and "10.0" agree.

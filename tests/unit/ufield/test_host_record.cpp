@@ -61,3 +61,12 @@ BOOST_AUTO_TEST_CASE(same_host_ignores_the_ping_time) {
   b.hostip = "other";
   BOOST_TEST(!a.sameHost(b));
 }
+
+BOOST_AUTO_TEST_CASE(the_brokers_report_lines_align_their_labels) {
+  const HostRecord r = HostRecord::parse(
+      "community=abe,hostip=10.0.0.5,port_db=9471,port_udp=9481,pshare_iroutes=10.0.0.5:9481,"
+      "timewarp=10");
+  BOOST_TEST(r.reportLines() ==
+             "     Community: abe\n        HostIP: 10.0.0.5\n   Port MOOSDB: 9471\n"
+             "     Time Warp: 10\n       IRoutes: 10.0.0.5:9481\n");
+}
