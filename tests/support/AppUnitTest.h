@@ -25,6 +25,14 @@ std::string appcastText(App& app) {
   return cast ? cast->getFormattedString() : "";
 }
 
+// The app's configuration warnings, one per line ("" when there are none).
+template <class App>
+std::string configWarningText(const App& app) {
+  std::string text;
+  for (const std::string& w : app.GetAppCast().getConfigWarnings()) text += w + "\n";
+  return text;
+}
+
 // What the app posted to `var`, oldest first, each value as text.
 inline std::vector<std::string> postedValues(const InProcessComms& comms, const std::string& var) {
   std::vector<std::string> out;

@@ -17,18 +17,9 @@ using moos::test::contains;
 using moos::test::postedValues;
 
 namespace {
-MissionFile mission(const std::string& community, const std::string& app,
-                    const std::string& block) {
-  return MissionFile::fromString(
-      "ServerHost = localhost\nServerPort = 9000\nCommunity = " + community +
-          "\nTERM_REPORTING = false\nProcessConfig = " + app + "\n{\n" + block + "}\n",
-      "t.moos");
-}
-
-std::string configWarnings(const AppCastingMOOSApp& app) {
-  std::string text;
-  for (const std::string& w : app.GetAppCast().getConfigWarnings()) text += w + "\n";
-  return text;
+// The block in a mission of its own, as a file would hold it.
+MissionFile mission(const std::string& app, const std::string& block) {
+  return MissionFile::fromString(moos::test::blockMission(app, block), "t.moos");
 }
 
 // The lines of the appcast's report body.
@@ -67,7 +58,7 @@ BOOST_AUTO_TEST_CASE(obstacle_sim_with_the_bo_alpha_block) {
   InProcessComms comms("uFldObstacleSim", "shoreside");
   BOOST_REQUIRE(app.StartUp(
       "uFldObstacleSim",
-      mission("shoreside", "uFldObstacleSim",
+      mission("uFldObstacleSim",
               "  AppTick = 1\n  CommsTick = 1\n  obstacle_file = " + file.path +
                   "\n  draw_region = true\n  region_edge_color = gray50\n"
                   "  poly_fill_color = invisible\n  poly_vert_color = green\n"
@@ -75,7 +66,7 @@ BOOST_AUTO_TEST_CASE(obstacle_sim_with_the_bo_alpha_block) {
                   "  min_duration = 400\n  max_duration = 500\n  refresh_interval = 200\n"
                   "  post_points = false\n  point_size = 4\n  reuse_ids = false\n"),
       comms));
-  BOOST_TEST(app.GetAppCast().getConfigWarningCount() == 0u, configWarnings(app));
+  BOOST_TEST(app.GetAppCast().getConfigWarningCount() == 0u, moos::test::configWarningText(app));
   comms.Connect();
   app.Step();
   BOOST_TEST(postedValues(comms, "PLOGGER_CMD") ==
@@ -137,7 +128,7 @@ BOOST_AUTO_TEST_CASE(coll_ob_detect_with_the_bo_alpha_block) {
   InProcessComms comms("uFldCollObDetect", "shoreside");
   BOOST_REQUIRE(app.StartUp(
       "uFldCollObDetect",
-      mission("shoreside", "uFldCollObDetect",
+      mission("uFldCollObDetect",
               "  AppTick    = 2\n  CommsTick  = 2\n\n  collision_dist = 1\n"
               "  near_miss_dist = 5\n  encounter_dist = 14\n\n"
               "  encounter_flag = OB_TOTAL_ENCOUNTERS=$ENC_CNT\n"
@@ -149,7 +140,7 @@ BOOST_AUTO_TEST_CASE(coll_ob_detect_with_the_bo_alpha_block) {
               "  near_miss_flag = OB_NEAR_MISS_FULL = vname=$VNAME,ob=$ID,dist=$DIST\n"
               "  collision_flag = OB_COLLISION_FULL = vname=$VNAME,ob=$ID,dist=$DIST\n"),
       comms));
-  BOOST_TEST(app.GetAppCast().getConfigWarningCount() == 0u, configWarnings(app));
+  BOOST_TEST(app.GetAppCast().getConfigWarningCount() == 0u, moos::test::configWarningText(app));
   comms.Connect();
   std::istringstream obstacles(kObstacles);
   std::string line;
@@ -191,7 +182,7 @@ BOOST_AUTO_TEST_CASE(obstacle_mgr_with_the_bo_alpha_block) {
   ObstacleMgr app;
   InProcessComms comms("pObstacleMgr", "abe");
   BOOST_REQUIRE(app.StartUp("pObstacleMgr",
-                            mission("abe", "pObstacleMgr",
+                            mission("pObstacleMgr",
                                     "  AppTick   = 4\n  CommsTick = 4\n\n"
                                     "  point_var = TRACKED_FEATURE\n\n"
                                     "  obstacles_color = invisible\n\n"
@@ -199,7 +190,7 @@ BOOST_AUTO_TEST_CASE(obstacle_mgr_with_the_bo_alpha_block) {
                                     "  given_max_duration = 1000\n\n"
                                     "  general_alert = update_var=GEN_ALERT, alert_range=40000\n"),
                             comms));
-  BOOST_TEST(app.GetAppCast().getConfigWarningCount() == 0u, configWarnings(app));
+  BOOST_TEST(app.GetAppCast().getConfigWarningCount() == 0u, moos::test::configWarningText(app));
   comms.Connect();
   comms.Deliver("NAV_X", -10.0);
   comms.Deliver("NAV_Y", -30.0);
