@@ -19,18 +19,6 @@ namespace {
 constexpr size_t kMaxQueuedBytes = 4u << 20;
 constexpr int kDefaultHttpPort = 9080;
 
-std::string jsonStr(const std::string& s) {
-  std::string out;
-  appendJsonString(out, s);
-  return out;
-}
-
-std::string jsonNum(double v) {
-  std::string out;
-  appendJsonNumber(out, v);
-  return out;
-}
-
 const std::vector<std::string>& fontSizes() {
   static const std::vector<std::string> v = {"xlarge", "large", "medium", "small", "xsmall"};
   return v;
@@ -544,7 +532,7 @@ void MarineViewer::sendToClients() {
 
 std::string MarineViewer::helloJson() const {
   std::string j = "{\"t\":\"hello\",\"title\":" +
-                  jsonStr("pMarineViewer " + GetMOOSName() + " (" + m_host_community + ")");
+                  jsonString("pMarineViewer " + GetMOOSName() + " (" + m_host_community + ")");
   j += ",\"outlines\":" + vehicleOutlinesJson();
   j += ",\"buttons\":[";
   bool first = true;
@@ -552,20 +540,22 @@ std::string MarineViewer::helloJson() const {
     std::string tip;
     for (const std::string& p : b.pairs) tip += (tip.empty() ? "" : " # ") + p;
     j += std::string(first ? "" : ",") + "{\"i\":" + std::to_string(i) +
-         ",\"label\":" + jsonStr(b.label.empty() ? "button_" + std::to_string(i) : b.label) +
-         ",\"tip\":" + jsonStr(tip) + "}";
+         ",\"label\":" + jsonString(b.label.empty() ? "button_" + std::to_string(i) : b.label) +
+         ",\"tip\":" + jsonString(tip) + "}";
     first = false;
   }
   j += "],\"actions\":[";
   first = true;
   for (const ViewerActions::Item& a : actions_.items()) {
-    j += std::string(first ? "" : ",") + "{\"label\":" + jsonStr(a.poke.var + "=" + a.poke.value) +
-         ",\"key\":" + jsonStr(a.key) + ",\"sep\":" + (a.separator_after ? "true" : "false") + "}";
+    j += std::string(first ? "" : ",") +
+         "{\"label\":" + jsonString(a.poke.var + "=" + a.poke.value) +
+         ",\"key\":" + jsonString(a.key) + ",\"sep\":" + (a.separator_after ? "true" : "false") +
+         "}";
     first = false;
   }
   auto list = [](const std::vector<std::string>& v) {
     std::string s = "[";
-    for (size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + jsonStr(v[i]);
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + jsonString(v[i]);
     return s + "]";
   };
   j += "],\"left\":" + list(contexts_.keys(ClickContexts::kLeft));
@@ -578,26 +568,28 @@ std::string MarineViewer::helloJson() const {
   for (const std::string& r : receivers) {
     auto labels = commander_.labels(r, vehicleNames());
     if (labels.empty()) continue;
-    j += std::string(first ? "" : ",") + jsonStr(r) + ":" + list(labels);
+    j += std::string(first ? "" : ",") + jsonString(r) + ":" + list(labels);
     first = false;
   }
   j += "},\"infocast\":{\"viewable\":" + std::string(infocast_viewable_ ? "true" : "false") +
-       ",\"width\":" + jsonNum(infocast_width_) + ",\"height\":" + jsonNum(infocast_height_) +
-       ",\"content\":" + jsonStr(content_mode_) + ",\"scheme\":" + jsonStr(appcast_color_scheme_) +
-       "}";
+       ",\"width\":" + jsonNumber(infocast_width_) + ",\"height\":" + jsonNumber(infocast_height_) +
+       ",\"content\":" + jsonString(content_mode_) +
+       ",\"scheme\":" + jsonString(appcast_color_scheme_) + "}";
   j += ",\"full_screen\":" + std::string(scene_.settings().full_screen ? "true" : "false");
   const SceneSettings& s = scene_.settings();
   if (s.view_center)
-    j += ",\"view\":{\"cx\":" + jsonNum(s.view_center->first) +
-         ",\"cy\":" + jsonNum(s.view_center->second) + ",\"mpp\":" + jsonNum(0.5 / s.zoom) + "}";
+    j += ",\"view\":{\"cx\":" + jsonNumber(s.view_center->first) +
+         ",\"cy\":" + jsonNumber(s.view_center->second) + ",\"mpp\":" + jsonNumber(0.5 / s.zoom) +
+         "}";
   else if (image_)
-    j += ",\"view\":{\"cx\":" + jsonNum((image_->x_west + image_->x_east) / 2 + s.pan_x) +
-         ",\"cy\":" + jsonNum((image_->y_south + image_->y_north) / 2 + s.pan_y) +
-         ",\"mpp\":" + jsonNum((image_->x_east - image_->x_west) / 1000 / s.zoom) + "}";
+    j += ",\"view\":{\"cx\":" + jsonNumber((image_->x_west + image_->x_east) / 2 + s.pan_x) +
+         ",\"cy\":" + jsonNumber((image_->y_south + image_->y_north) / 2 + s.pan_y) +
+         ",\"mpp\":" + jsonNumber((image_->x_east - image_->x_west) / 1000 / s.zoom) + "}";
   if (image_)
-    j += ",\"background\":{\"url\":\"/background.png\",\"x_west\":" + jsonNum(image_->x_west) +
-         ",\"x_east\":" + jsonNum(image_->x_east) + ",\"y_south\":" + jsonNum(image_->y_south) +
-         ",\"y_north\":" + jsonNum(image_->y_north) + "}";
+    j += ",\"background\":{\"url\":\"/background.png\",\"x_west\":" + jsonNumber(image_->x_west) +
+         ",\"x_east\":" + jsonNumber(image_->x_east) +
+         ",\"y_south\":" + jsonNumber(image_->y_south) +
+         ",\"y_north\":" + jsonNumber(image_->y_north) + "}";
   return j + "}";
 }
 
@@ -608,19 +600,19 @@ std::string MarineViewer::settingsJson() const {
 }
 
 std::string MarineViewer::statusJson(double now) const {
-  std::string j = "{\"t\":\"status\",\"time\":" + jsonNum(now - GetAppStartTime()) +
-                  ",\"warp\":" + jsonNum(GetMOOSTimeWarp()) +
+  std::string j = "{\"t\":\"status\",\"time\":" + jsonNumber(now - GetAppStartTime()) +
+                  ",\"warp\":" + jsonNumber(GetMOOSTimeWarp()) +
                   ",\"active\":" + activeVehicleJson(scene_, now);
-  j += ",\"scope\":{\"var\":" + jsonStr(scope_var_);
+  j += ",\"scope\":{\"var\":" + jsonString(scope_var_);
   if (auto it = scope_values_.find(scope_var_); it != scope_values_.end())
-    j += ",\"time\":" + jsonNum(it->second.first - GetAppStartTime()) +
-         ",\"value\":" + jsonStr(it->second.second);
+    j += ",\"time\":" + jsonNumber(it->second.first - GetAppStartTime()) +
+         ",\"value\":" + jsonString(it->second.second);
   return j + "}}";
 }
 
 std::string MarineViewer::appcastJson() const {
   auto counts = [](const std::string& name, unsigned ac, unsigned cw, unsigned rw) {
-    return "{\"name\":" + jsonStr(name) + ",\"ac\":" + std::to_string(ac) +
+    return "{\"name\":" + jsonString(name) + ",\"ac\":" + std::to_string(ac) +
            ",\"cw\":" + std::to_string(cw) + ",\"rw\":" + std::to_string(rw) + "}";
   };
   std::string j = "{\"t\":\"appcast\",\"nodes\":[";
@@ -638,8 +630,8 @@ std::string MarineViewer::appcastJson() const {
     if (const AppCastTree::App* a = tree_.app(sel_node_, sel_app_))
       report = a->latest.getFormattedString();
   }
-  return j + "],\"node\":" + jsonStr(sel_node_) + ",\"app\":" + jsonStr(sel_app_) +
-         ",\"report\":" + jsonStr(report) + "}";
+  return j + "],\"node\":" + jsonString(sel_node_) + ",\"app\":" + jsonString(sel_app_) +
+         ",\"report\":" + jsonString(report) + "}";
 }
 
 HttpResponse MarineViewer::serveHttp(const HttpRequest& req) {

@@ -22,18 +22,8 @@ constexpr size_t kPaneEvents = 40;     // warnings, errors, life events, mode ch
 constexpr size_t kPlotBuckets = 600;   // LogPlot points
 constexpr double kPaneInterval = 0.2;  // real seconds between pane updates while playing
 
-std::string js(const std::string& s) {
-  std::string out;
-  appendJsonString(out, s);
-  return out;
-}
-
-std::string jn(double v) {
-  if (std::isnan(v)) return "null";
-  std::string out;
-  appendJsonNumber(out, v);
-  return out;
-}
+// NaN (no value) as null, where jsonNumber writes 0.
+std::string jn(double v) { return std::isnan(v) ? "null" : jsonNumber(v); }
 
 // Numbers that need more digits than appendJsonNumber's (times, UTC).
 std::string jt(double v) { return std::isfinite(v) ? doubleToStringX(v, 3) : "null"; }
@@ -41,14 +31,15 @@ std::string jt(double v) { return std::isfinite(v) ? doubleToStringX(v, 3) : "nu
 std::string events(const std::vector<HelmTimeline::Event>& list, double shift) {
   std::string out = "[";
   for (size_t i = 0; i < list.size(); ++i)
-    out += (i ? ",[" : "[") + jt(list[i].t + shift) + "," + js(list[i].text) + "]";
+    out += (i ? ",[" : "[") + jt(list[i].t + shift) + "," + jsonString(list[i].text) + "]";
   return out + "]";
 }
 
 std::string sampleJson(const IpfSample& s) {
-  std::string j = "{\"name\":" + js(s.behavior) + ",\"pwt\":" + jn(s.pwt) +
-                  ",\"pcs\":" + std::to_string(s.pieces) + ",\"xv\":" + js(s.x_var) +
-                  ",\"yv\":" + js(s.y_var) + ",\"min\":" + jn(s.min) + ",\"max\":" + jn(s.max);
+  std::string j = "{\"name\":" + jsonString(s.behavior) + ",\"pwt\":" + jn(s.pwt) +
+                  ",\"pcs\":" + std::to_string(s.pieces) + ",\"xv\":" + jsonString(s.x_var) +
+                  ",\"yv\":" + jsonString(s.y_var) + ",\"min\":" + jn(s.min) +
+                  ",\"max\":" + jn(s.max);
   auto list = [](const std::vector<double>& v) {
     std::string out = "[";
     for (size_t i = 0; i < v.size(); ++i) out += (i ? "," : "") + jn(v[i]);
@@ -419,7 +410,7 @@ void AlogView::sendUpdates(double real_now) {
 }
 
 std::string AlogView::helloJson() const {
-  std::string j = "{\"t\":\"hello\",\"title\":" + js("alogview");
+  std::string j = "{\"t\":\"hello\",\"title\":" + jsonString("alogview");
   j += ",\"outlines\":" + vehicleOutlinesJson();
   j += ",\"buttons\":[],\"actions\":[],\"left\":[],\"right\":[],\"scope\":[],\"commander\":{}";
   j += ",\"infocast\":{\"viewable\":false,\"width\":30,\"height\":75,\"content\":\"appcast\","
@@ -442,7 +433,7 @@ std::string AlogView::settingsJson() const {
 
 std::string AlogView::statusJson() const {
   std::string j = "{\"t\":\"status\",\"time\":" + jt(time_) +
-                  ",\"warp\":" + (playing_ ? jn(warp_) : js("paused")) +
+                  ",\"warp\":" + (playing_ ? jn(warp_) : jsonString("paused")) +
                   ",\"active\":" + activeVehicleJson(replay_->scene(), time_);
   return j + ",\"scope\":{}}";
 }
@@ -457,12 +448,12 @@ std::string AlogView::replayJson(bool with_nodes) const {
     j += ",\"nodes\":[";
     for (size_t i = 0; i < logs_.size(); ++i) {
       const AlogFileIndex& log = logs_.log(i);
-      j += (i ? ",{" : "{") + std::string("\"name\":") + js(logs_.name(i)) +
+      j += (i ? ",{" : "{") + std::string("\"name\":") + jsonString(logs_.name(i)) +
            ",\"helm\":" + (helms_[i]->hasHelm() ? "true" : "false") +
            ",\"ipf\":" + (log.entries("BHV_IPF").empty() ? "false" : "true") + ",\"vars\":[";
       bool first = true;
       for (const auto& [name, info] : log.variables()) {
-        j += (first ? "[" : ",[") + js(name) + "," + (info.numeric ? "1" : "0") + "]";
+        j += (first ? "[" : ",[") + jsonString(name) + "," + (info.numeric ? "1" : "0") + "]";
         first = false;
       }
       j += "]}";
@@ -474,7 +465,7 @@ std::string AlogView::replayJson(bool with_nodes) const {
 
 std::string AlogView::helmJson(const std::string& node) {
   auto i = logOf(node);
-  if (!i) return "{\"t\":\"helm\",\"node\":" + js(node) + "}";
+  if (!i) return "{\"t\":\"helm\",\"node\":" + jsonString(node) + "}";
   const double shift = logs_.shift(*i);
   const double local = time_ - shift;
   HelmTimeline& h = *helms_[*i];
@@ -484,30 +475,33 @@ std::string AlogView::helmJson(const std::string& node) {
   const double now_utc =
       sum.number("utc_time") + (s.summary_time >= 0 ? local - s.summary_time : 0);
   std::string j =
-      "{\"t\":\"helm\",\"node\":" + js(node) + ",\"time\":" + jt(time_) +
-      ",\"state\":" + js(s.helm_state) + ",\"iter\":" + js(sum.field("iter")) +
-      ",\"ofnum\":" + js(sum.field("ofnum")) + ",\"halted\":" + js(sum.field("halted")) +
-      ",\"warnings\":" + js(sum.field("warnings")) + ",\"domain\":" +
-      js(domainText(sum.field("ivpdomain").empty() ? s.domain : sum.field("ivpdomain")));
+      "{\"t\":\"helm\",\"node\":" + jsonString(node) + ",\"time\":" + jt(time_) +
+      ",\"state\":" + jsonString(s.helm_state) + ",\"iter\":" + jsonString(sum.field("iter")) +
+      ",\"ofnum\":" + jsonString(sum.field("ofnum")) +
+      ",\"halted\":" + jsonString(sum.field("halted")) +
+      ",\"warnings\":" + jsonString(sum.field("warnings")) + ",\"domain\":" +
+      jsonString(domainText(sum.field("ivpdomain").empty() ? s.domain : sum.field("ivpdomain")));
   j += ",\"modes\":[";
   const auto modes = sum.modes();
-  for (size_t k = 0; k < modes.size(); ++k) j += (k ? "," : "") + js(modes[k]);
+  for (size_t k = 0; k < modes.size(); ++k) j += (k ? "," : "") + jsonString(modes[k]);
   j += "],\"decision\":[";
   for (size_t k = 0; k < sum.decision().size(); ++k)
-    j += (k ? ",[" : "[") + js(sum.decision()[k].first) + "," + js(sum.decision()[k].second) + "]";
+    j += (k ? ",[" : "[") + jsonString(sum.decision()[k].first) + "," +
+         jsonString(sum.decision()[k].second) + "]";
   j += "],\"groups\":{";
   bool first = true;
   for (const std::string& g : HelmSummaryState::groups()) {
-    j += (first ? "" : ",") + js(g) + ":[";
+    j += (first ? "" : ",") + jsonString(g) + ":[";
     first = false;
     const auto list = sum.behaviors(g);
     for (size_t k = 0; k < list.size(); ++k) {
       const SummaryBehavior& b = list[k];
       const double secs = b.since > 1e6 ? now_utc - b.since : b.since;
-      j += (k ? ",{" : "{") + std::string("\"name\":") + js(b.name) +
+      j += (k ? ",{" : "{") + std::string("\"name\":") + jsonString(b.name) +
            ",\"secs\":" + jn(std::max(0.0, secs)) +
-           ",\"upd\":" + js(b.updates.empty() ? "n/a" : b.updates) + ",\"pwt\":" + js(b.pwt) +
-           ",\"pcs\":" + js(b.pieces) + ",\"cpu\":" + js(b.cpu) + "}";
+           ",\"upd\":" + jsonString(b.updates.empty() ? "n/a" : b.updates) +
+           ",\"pwt\":" + jsonString(b.pwt) + ",\"pcs\":" + jsonString(b.pieces) +
+           ",\"cpu\":" + jsonString(b.cpu) + "}";
     }
     j += "]";
   }
@@ -526,18 +520,18 @@ std::string AlogView::helmJson(const std::string& node) {
 
 std::string AlogView::ipfJson(const std::string& node) {
   auto i = logOf(node);
-  if (!i) return "{\"t\":\"ipf\",\"node\":" + js(node) + "}";
+  if (!i) return "{\"t\":\"ipf\",\"node\":" + jsonString(node) + "}";
   const double local = time_ - logs_.shift(*i);
   const IpfFrame f = ipfs_[*i]->frameAt(local);
   const HelmTimeline::State s = helms_[*i]->stateAt(local);
-  std::string j = "{\"t\":\"ipf\",\"node\":" + js(node) +
+  std::string j = "{\"t\":\"ipf\",\"node\":" + jsonString(node) +
                   ",\"iter\":" + std::to_string(f.iteration) +
                   ",\"time\":" + jt(f.time < 0 ? -1 : f.time + logs_.shift(*i)) + ",\"decision\":{";
   bool first = true;
   for (const auto& [var, value] : s.summary.decision()) {
     double d = 0;
     if (!setDoubleOnString(d, value)) continue;
-    j += (first ? "" : ",") + js(var) + ":" + jn(d);
+    j += (first ? "" : ",") + jsonString(var) + ":" + jn(d);
     first = false;
   }
   j += "},\"functions\":[";
@@ -564,20 +558,20 @@ std::string AlogView::varsJson(const std::vector<std::pair<std::string, std::str
     std::string out = "[";
     for (size_t k = 0; k < list.size(); ++k) {
       const HistoryRow& r = list[k];
-      out += (k ? ",[" : "[") + jt(r.time) + "," + js(r.node) + "," + js(r.var) + "," +
-             js(r.source) + "," + js(r.aux) + "," + js(r.value) + "]";
+      out += (k ? ",[" : "[") + jt(r.time) + "," + jsonString(r.node) + "," + jsonString(r.var) +
+             "," + jsonString(r.source) + "," + jsonString(r.aux) + "," + jsonString(r.value) + "]";
     }
     return out + "]";
   };
   std::string j = "{\"t\":\"vars\",\"time\":" + jt(time_) + ",\"vars\":[";
   for (size_t k = 0; k < vars.size(); ++k)
-    j += (k ? ",[" : "[") + js(vars[k].first) + "," + js(vars[k].second) + "]";
+    j += (k ? ",[" : "[") + jsonString(vars[k].first) + "," + jsonString(vars[k].second) + "]";
   return j + "],\"past\":" + rows(past) + ",\"future\":" + rows(future) + "}";
 }
 
 std::string AlogView::plotJson(int side, const std::string& node, const std::string& var) {
-  std::string j = "{\"t\":\"plot\",\"side\":" + js(side ? "right" : "left") +
-                  ",\"node\":" + js(node) + ",\"var\":" + js(var);
+  std::string j = "{\"t\":\"plot\",\"side\":" + jsonString(side ? "right" : "left") +
+                  ",\"node\":" + jsonString(node) + ",\"var\":" + jsonString(var);
   auto i = logOf(node);
   if (!i) return j + "}";
   const PlotSeries s = plotSeries(logs_.log(*i), historyOf(*i, var), logs_.shift(*i), startTime(),

@@ -46,6 +46,18 @@ void appendJsonNumber(std::string& out, double v) {
   out += buf;
 }
 
+std::string jsonString(const std::string& s) {
+  std::string out;
+  appendJsonString(out, s);
+  return out;
+}
+
+std::string jsonNumber(double v) {
+  std::string out;
+  appendJsonNumber(out, v);
+  return out;
+}
+
 void appendJsonString(std::string& out, const std::string& s) {
   out += '"';
   for (unsigned char c : s) {

@@ -46,4 +46,8 @@ void appendJson(std::string& out, const Primitive& p);
 void appendJson(std::string& out, const DrawItem& item);
 // A JSON string literal, quotes included.
 void appendJsonString(std::string& out, const std::string& s);
+// Centimetres for large values, four significant digits for small ones; 0 if not finite.
 void appendJsonNumber(std::string& out, double v);
+// The same as a value, for messages built by concatenation.
+std::string jsonString(const std::string& s);
+std::string jsonNumber(double v);
