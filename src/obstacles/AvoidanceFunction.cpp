@@ -275,11 +275,26 @@ bool sameRuns(const std::vector<Run>& x, const std::vector<Run>& y, double tol) 
 
 }  // namespace
 
-double avoidanceUtility(const AvoidanceModel& m, double course, double speed) {
-  const Convex p(m.obstacle);
-  const PathModel paths(m, p, 0.05);  // the turn sampled finely: the reference
+struct AvoidanceUtility::Impl {
+  explicit Impl(const AvoidanceModel& model)
+      : m(model), p(m.obstacle), paths(m, p, kArcStepDeg / 20) {}
+  AvoidanceModel m;
+  Convex p;
+  PathModel paths;
+};
+
+AvoidanceUtility::AvoidanceUtility(const AvoidanceModel& model)
+    : m_impl(std::make_unique<Impl>(model)) {}
+AvoidanceUtility::~AvoidanceUtility() = default;
+
+double AvoidanceUtility::operator()(double course, double speed) const {
+  const AvoidanceModel& m = m_impl->m;
   const double length = std::max({0.0, speed, m.os_speed}) * m.allowable_ttc;
-  return ramp(m, paths.cpa(paths.course(course), length));
+  return ramp(m, m_impl->paths.cpa(m_impl->paths.course(course), length));
+}
+
+double avoidanceUtility(const AvoidanceModel& m, double course, double speed) {
+  return AvoidanceUtility(m)(course, speed);
 }
 
 AvoidanceBuild buildAvoidanceFunction(const IvPDomain& domain, const AvoidanceModel& m,

@@ -21,6 +21,7 @@
 // hundred pieces result near an obstacle, one per course band elsewhere.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "IvPDomain.h"
@@ -41,7 +42,21 @@ struct AvoidanceModel {
   double turn_radius = 0;
 };
 
-// The exact utility (0..100) of holding `course` (degrees) at `speed` (m/s).
+// The exact utility (0..100) of holding `course` (degrees) at `speed` (m/s), the turn
+// sampled twenty times finer than the built function does. Made once per model, asked for
+// any number of candidates.
+class AvoidanceUtility {
+ public:
+  explicit AvoidanceUtility(const AvoidanceModel& model);
+  ~AvoidanceUtility();
+  AvoidanceUtility(const AvoidanceUtility&) = delete;
+  AvoidanceUtility& operator=(const AvoidanceUtility&) = delete;
+  double operator()(double course, double speed) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
 double avoidanceUtility(const AvoidanceModel& model, double course, double speed);
 
 struct AvoidanceBuild {

@@ -72,9 +72,10 @@ BOOST_AUTO_TEST_CASE(pieces_agree_with_the_exact_utility) {
     BOOST_REQUIRE(b.function);
     std::unique_ptr<IvPFunction> f(b.function);
     double worst = 0;
+    const AvoidanceUtility utility(m);
     for (int c = 0; c < 360; ++c)
       for (int s = 0; s < 21; ++s) {
-        const double exact = avoidanceUtility(m, c, dom.getVal(1, s));
+        const double exact = utility(c, dom.getVal(1, s));
         worst = std::max(worst, std::abs(pieceValue(*f, c, dom.getVal(1, s)) - exact));
       }
     BOOST_TEST(worst <= 1.5, "ownship y " << y);
@@ -147,16 +148,20 @@ BOOST_AUTO_TEST_CASE(turning_pieces_agree_with_the_exact_utility) {
     AvoidanceBuild b = buildAvoidanceFunction(dom, m, 0.5);
     BOOST_REQUIRE(b.function);
     std::unique_ptr<IvPFunction> f(b.function);
-    double worst = 0;
+    // Built pieces sample the turn per degree, on the side of danger: above the exact value
+    // by the fitting tolerance at most, below it by little.
+    double over = 0, under = 0;
+    const AvoidanceUtility utility(m);
     for (int c = 0; c < 360; ++c)
       for (int s = 0; s < 21; ++s) {
-        const double exact = avoidanceUtility(m, c, dom.getVal(1, s));
-        // Built pieces sample the turn per degree and err low only (never safer).
-        const double err = pieceValue(*f, c, dom.getVal(1, s)) - exact;
-        worst = std::max(worst, err);
-        BOOST_TEST(err <= 1.5,
-                   "heading " << heading << " course " << c << " speed " << dom.getVal(1, s));
+        const double err = pieceValue(*f, c, dom.getVal(1, s)) - utility(c, dom.getVal(1, s));
+        over = std::max(over, err);
+        under = std::min(under, err);
       }
+    BOOST_TEST(over <= 1.5, "heading " << heading);
+    BOOST_TEST(under >= -3, "heading " << heading);
+    BOOST_TEST_MESSAGE("heading " << heading << ": pieces " << f->size() << ", error " << under
+                                  << " .. " << over);
     BOOST_TEST(f->size() < 800, "pieces " << f->size());
   }
 }
