@@ -7,11 +7,6 @@
 //
 //   bench_viewer            full run (20 s a phase)
 //   bench_viewer --quick    a few seconds a phase (the CTest smoke run)
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -54,30 +49,6 @@ std::string report(int i, double t) {
                 i, cx + 40 * std::cos(a), cy + 40 * std::sin(a),
                 std::fmod(360 + 90 - a * 180 / M_PI - 90, 360.0), t);
   return buf;
-}
-
-// The body of GET `target` on 127.0.0.1:`port` (HTTP/1.0, so the server closes at the end).
-std::string httpGet(int port, const std::string& target) {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(static_cast<uint16_t>(port));
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
-    close(fd);
-    throw std::runtime_error("cannot connect to the viewer");
-  }
-  const std::string req = "GET " + target + " HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n";
-  if (write(fd, req.data(), req.size()) != static_cast<ssize_t>(req.size())) {
-    close(fd);
-    throw std::runtime_error("cannot send the request");
-  }
-  std::string reply;
-  char buf[65536];
-  for (ssize_t n; (n = read(fd, buf, sizeof buf)) > 0;) reply.append(buf, static_cast<size_t>(n));
-  close(fd);
-  const size_t body = reply.find("\r\n\r\n");
-  return body == std::string::npos ? "" : reply.substr(body + 4);
 }
 
 void postShapes(WireTestClient& c) {

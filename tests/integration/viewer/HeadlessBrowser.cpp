@@ -43,6 +43,8 @@ std::string base64Decode(const std::string& in) {
   return out;
 }
 
+}  // namespace
+
 std::string httpGet(int port, const std::string& target) {
   asio::io_context io;
   tcp::socket socket(io);
@@ -56,8 +58,6 @@ std::string httpGet(int port, const std::string& target) {
   http::read(socket, buf, res);
   return res.body();
 }
-
-}  // namespace
 
 struct HeadlessBrowser::Session {
   asio::io_context io;

@@ -50,4 +50,8 @@ class HeadlessBrowser {
   std::string profile_dir_;
 };
 
+// The body of GET `target` from 127.0.0.1:`port` (the viewers' /state.json and
+// /snapshot.png, and Chromium's /json/list); throws when nothing answers there.
+std::string httpGet(int port, const std::string& target);
+
 }  // namespace moos::test
