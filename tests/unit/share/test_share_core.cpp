@@ -129,7 +129,7 @@ BOOST_AUTO_TEST_CASE(a_repeated_frame_is_imported_once) {
   bravo.input("route=localhost:9201");
   InProcessTransport raw(bus);
   CMOOSMsg m = from("pA", CMOOSMsg(MOOS_NOTIFY, "X", 1.0, 5.0));
-  const LcmEndpoint to = sendEndpoint(*parseRoute("localhost:9201", {}, testResolver()).route, {});
+  const LcmEndpoint to = sendEndpoint(testRoute("localhost:9201"), {});
   std::string error;
   for (uint64_t seq : {1, 2, 2, 4, 3, 3}) raw.publish(to, encodeShareFrame(77, seq, m), error);
   BOOST_TEST(bravo.got().size() == 4u);

@@ -9,8 +9,6 @@
 
 namespace {
 
-ShareRoute route(const std::string& text) { return *parseRoute(text, {}, testResolver()).route; }
-
 CMOOSMsg small() {
   CMOOSMsg m;
   m.m_nID = 7;
@@ -135,24 +133,25 @@ BOOST_AUTO_TEST_CASE(sequence_streams_are_per_sender_and_channel) {
 
 BOOST_AUTO_TEST_CASE(point_routes_on_udpm_ttl_by_host) {
   TransportSettings udpm;
-  LcmEndpoint e = sendEndpoint(route("localhost:9201"), udpm);
+  LcmEndpoint e = sendEndpoint(testRoute("localhost:9201"), udpm);
   BOOST_TEST(e.url == "udpm://239.255.76.67:9201?ttl=0&recv_buf_size=4194304");
   BOOST_TEST(e.channel == "pshare/127.0.0.1:9201");
-  e = sendEndpoint(route("192.168.1.5:9200"), udpm);
+  e = sendEndpoint(testRoute("192.168.1.5:9200"), udpm);
   BOOST_TEST(e.url == "udpm://239.255.76.67:9200?ttl=1&recv_buf_size=4194304");
   BOOST_TEST(e.channel == "pshare/192.168.1.5:9200");
   // A listener shares the LCM instance of loopback sends to its port.
-  e = listenEndpoint(route("localhost:9201"), udpm);
+  e = listenEndpoint(testRoute("localhost:9201"), udpm);
   BOOST_TEST(e.url == "udpm://239.255.76.67:9201?ttl=0&recv_buf_size=4194304");
   BOOST_TEST(e.channel == "pshare/[0-9.]+:9201");
 }
 
 BOOST_AUTO_TEST_CASE(multicast_routes_on_their_group) {
   TransportSettings udpm;
-  LcmEndpoint e = sendEndpoint(route("multicast_8"), udpm);
+  LcmEndpoint e = sendEndpoint(testRoute("multicast_8"), udpm);
   BOOST_TEST(e.url == "udpm://224.1.1.11:24468?ttl=1&recv_buf_size=4194304");
   BOOST_TEST(e.channel == "pshare/224.1.1.11:24468");
-  BOOST_TEST(listenEndpoint(route("multicast_8"), udpm).channel == "pshare/224\\.1\\.1\\.11:24468");
+  BOOST_TEST(listenEndpoint(testRoute("multicast_8"), udpm).channel ==
+             "pshare/224\\.1\\.1\\.11:24468");
 }
 
 BOOST_AUTO_TEST_CASE(tcpq_sends_everything_through_the_hub) {
@@ -160,8 +159,8 @@ BOOST_AUTO_TEST_CASE(tcpq_sends_everything_through_the_hub) {
   auto s = TransportSettings::parse("tcpq://localhost:7701", testResolver(), error);
   BOOST_REQUIRE(s);
   BOOST_TEST(s->text() == "tcpq://127.0.0.1:7701");  // resolved: LCM 1.3.1 would not
-  BOOST_TEST(sendEndpoint(route("192.168.1.5:9200"), *s).url == "tcpq://127.0.0.1:7701");
-  BOOST_TEST(sendEndpoint(route("multicast_8"), *s).channel == "pshare/224.1.1.11:24468");
+  BOOST_TEST(sendEndpoint(testRoute("192.168.1.5:9200"), *s).url == "tcpq://127.0.0.1:7701");
+  BOOST_TEST(sendEndpoint(testRoute("multicast_8"), *s).channel == "pshare/224.1.1.11:24468");
   BOOST_TEST(TransportSettings::parse("tcpq", testResolver(), error)->hub == "127.0.0.1:7700");
   BOOST_TEST(TransportSettings::parse("", testResolver(), error)->text() == "udpm");
   BOOST_TEST(!TransportSettings::parse("zmq://x", testResolver(), error));

@@ -22,8 +22,6 @@ void addLine(OutputTable& t, const std::string& line, double now) {
   for (const ShareSpec& s : r.outputs) t.add(s, now);
 }
 
-ShareRoute route(const std::string& text) { return *parseRoute(text, {}, testResolver()).route; }
-
 CMOOSMsg mail(const std::string& key, double value, const std::string& source = "pApp") {
   CMOOSMsg m(MOOS_NOTIFY, key, value, 1.0);
   m.SetSource(source);
@@ -174,30 +172,30 @@ BOOST_AUTO_TEST_CASE(routing_table_lists_standard_and_wildcard_routes) {
 }
 
 BOOST_AUTO_TEST_CASE(white_list_admits_matching_names_only) {
-  InputRoute in{route("localhost:9201"), {"DEPLOY", "MOOS_MANUAL_*", "NODE_?"}};
+  InputRoute in{testRoute("localhost:9201"), {"DEPLOY", "MOOS_MANUAL_*", "NODE_?"}};
   BOOST_TEST(in.admits("DEPLOY"));
   BOOST_TEST(in.admits("MOOS_MANUAL_OVERRIDE"));
   BOOST_TEST(in.admits("NODE_A"));
   BOOST_TEST(!in.admits("NODE_REPORT"));
   BOOST_TEST(!in.admits("deploy"));  // case matters
-  const InputRoute open{route("localhost:9201"), {}};
+  const InputRoute open{testRoute("localhost:9201"), {}};
   BOOST_TEST(open.admits("ANYTHING"));
 }
 
 BOOST_AUTO_TEST_CASE(second_listener_on_a_port_is_refused) {
   InputTable t;
-  BOOST_TEST(t.add(route("localhost:9201"), {}) == "");
-  BOOST_TEST(t.add(route("192.168.1.5:9201"), {}) ==
+  BOOST_TEST(t.add(testRoute("localhost:9201"), {}) == "");
+  BOOST_TEST(t.add(testRoute("192.168.1.5:9201"), {}) ==
              "Error ::Listener already listening on 192.168.1.5:9201");
-  BOOST_TEST(t.add(route("multicast_8"), {}) == "");
-  BOOST_TEST(t.add(route("multicast_8"), {}) ==
+  BOOST_TEST(t.add(testRoute("multicast_8"), {}) == "");
+  BOOST_TEST(t.add(testRoute("multicast_8"), {}) ==
              "Error ::Listener already listening on 224.1.1.11:24468:multicast_8");
 }
 
 BOOST_AUTO_TEST_CASE(inputs_match_frames_by_port_and_host) {
   InputTable t;
-  t.add(route("localhost:9201"), {});
-  t.add(route("multicast_8"), {});
+  t.add(testRoute("localhost:9201"), {});
+  t.add(testRoute("multicast_8"), {});
   BOOST_TEST(t.find("127.0.0.1", 9201, true) != nullptr);
   BOOST_TEST(t.find("10.0.0.2", 9201, true) != nullptr);   // any address of this machine
   BOOST_TEST(t.find("10.0.0.3", 9201, false) == nullptr);  // another machine's frame
@@ -208,10 +206,10 @@ BOOST_AUTO_TEST_CASE(inputs_match_frames_by_port_and_host) {
 
 BOOST_AUTO_TEST_CASE(input_summary_sorted_by_host_then_port) {
   InputTable t;
-  t.add(route("localhost:9480"), {});
-  t.add(route("multicast_8"), {});
-  t.add(route("192.168.1.22:9200"), {});
-  t.add(route("localhost:9300"), {});
+  t.add(testRoute("localhost:9480"), {});
+  t.add(testRoute("multicast_8"), {});
+  t.add(testRoute("192.168.1.22:9200"), {});
+  t.add(testRoute("localhost:9300"), {});
   BOOST_TEST(t.summary() ==
              "192.168.1.22:9200,224.1.1.11:24468:multicast_8,localhost:9300,localhost:9480");
 }
