@@ -69,6 +69,13 @@ foreach(case echo kilo_hang kilo_crash)
                 --color_output=no --log_level=warning NEEDS_SHARED TIMEOUT 120 LABELS mission)
 endforeach()
 
+# The fixture Alpha with our pMarineViewer in it, watched and deployed from headless Chromium.
+moos_test_executable(test_viewer_mission SOURCES test_viewer_mission.cpp
+                     LIBS mission_harness headless_browser)
+add_dependencies(test_viewer_mission alpha pMarineViewer)
+moos_add_test(mission_alpha_with_viewer COMMAND test_viewer_mission --color_output=no
+              --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS "mission;viewer")
+
 # Our fleet mission (missions/m1_fleet): a shoreside and two vehicles linked by pShare and the
 # uField brokers.
 moos_test_executable(test_fleet_mission SOURCES test_fleet_mission.cpp LIBS mission_harness)
@@ -77,12 +84,14 @@ add_dependencies(test_fleet_mission alpha nsplug pShare pShareHub pHostInfo uFld
 moos_add_test(mission_fleet COMMAND test_fleet_mission --color_output=no --log_level=warning
               TIMEOUT 300 LABELS mission)
 
-# The fixture Alpha with our pMarineViewer in it, watched and deployed from headless Chromium.
-moos_test_executable(test_viewer_mission SOURCES test_viewer_mission.cpp
-                     LIBS mission_harness headless_browser)
-add_dependencies(test_viewer_mission alpha pMarineViewer)
-moos_add_test(mission_alpha_with_viewer COMMAND test_viewer_mission --color_output=no
-              --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS "mission;viewer")
+# The original's Berta fleet (m2_berta) as shipped, by its own launch.sh in a network
+# namespace of its own (fixed ports).
+moos_test_executable(test_berta_fleet SOURCES test_berta_fleet.cpp LIBS mission_harness)
+add_dependencies(test_berta_fleet alpha behaviors nsplug pickpos ktm pShare pHostInfo
+                 uFldNodeBroker uFldShoreBroker uFldNodeComms uTimerScript uProcessWatch
+                 pRealm uLoadWatch uMemWatch pMarineViewer)
+moos_add_test(mission_berta_as_shipped COMMAND test_berta_fleet --color_output=no
+              --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS mission)
 
 # The contact side's missions (tests/missions/test_contact_missions.cpp): our COLREGS
 # mission (missions/m3_colregs), and the original's Berta without its white_list by its own
@@ -110,15 +119,6 @@ moos_add_test(mission_alpha_obstacles COMMAND test_obstacle_missions --run_test=
               --color_output=no --log_level=message TIMEOUT 300 LABELS mission)
 moos_add_test(mission_bo_alpha COMMAND test_obstacle_missions --run_test=bo_alpha
               --color_output=no --log_level=message NEEDS_SHARED TIMEOUT 420 LABELS mission)
-
-# The original's Berta fleet (m2_berta) as shipped, by its own launch.sh in a network
-# namespace of its own (fixed ports).
-moos_test_executable(test_berta_fleet SOURCES test_berta_fleet.cpp LIBS mission_harness)
-add_dependencies(test_berta_fleet alpha behaviors nsplug pickpos ktm pShare pHostInfo
-                 uFldNodeBroker uFldShoreBroker uFldNodeComms uTimerScript uProcessWatch
-                 pRealm uLoadWatch uMemWatch pMarineViewer)
-moos_add_test(mission_berta_as_shipped COMMAND test_berta_fleet --color_output=no
-              --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS mission)
 
 # Lock-step time (docs/lockstep.md): Alpha rerun gives the same log, in a few seconds; a slow
 # app (uClientTestApp sleeping in Iterate) changes the wall time only.

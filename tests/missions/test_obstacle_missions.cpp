@@ -9,23 +9,14 @@
 //     Both vehicles cross the obstacle field on their loiter legs and come home to station
 //     keeping with no collision per uFldCollObDetect (the original's run: 9 encounters, 3 near
 //     misses, 0 collisions).
-#include <sys/wait.h>
-
 #include <boost/test/unit_test.hpp>
-#include <chrono>
 #include <cmath>
-#include <filesystem>
-#include <functional>
 #include <set>
-#include <thread>
 
+#include "FleetLaunch.h"
 #include "MissionHarness.h"
-#include "NetNamespace.h"
 
 using namespace mission_test;
-using moos::test::NetNamespace;
-using moos::test::TestProcess;
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -43,78 +34,6 @@ size_t spawnsOf(const std::vector<LogEntry>& log, const std::string& prefix) {
         e.val.find("event=spawn") != std::string::npos)
       ++n;
   return n;
-}
-
-// A fleet mission of the original, run from its own scripts in a copy of its folder inside
-// a network namespace; stopped with ktm on every way out.
-struct FleetScriptRun {
-  FleetScriptRun(const std::string& mission, const std::string& launch_args) : ns(mission) {
-    copyFixtureMission(mission, dir.path, {});
-    for (const auto& e : fs::directory_iterator(dir.path))
-      if (e.path().extension() == ".sh")
-        fs::permissions(e.path(), fs::perms::owner_exec, fs::perm_options::add);
-    TestProcess launch("/bin/ip", inNamespace("./launch.sh " + launch_args));
-    const auto status = launch.waitExit(90);
-    BOOST_REQUIRE_MESSAGE(status && WIFEXITED(*status) && WEXITSTATUS(*status) == 0,
-                          "launch.sh: " << launch.output() << launch.errorOutput());
-  }
-  ~FleetScriptRun() { stop(); }
-  void stop() {
-    TestProcess ktm("ktm", {"--dir=" + dir.path, "--grace=5"});
-    ktm.waitExit(60);
-  }
-
-  std::vector<std::string> inNamespace(const std::string& command) const {
-    return {"netns",
-            "exec",
-            ns.name(),
-            "/bin/bash",
-            "-c",
-            "cd '" + dir.path + "' && PATH='" + env("MOOSIVP_BIN") + "':\"$PATH\" && " + command};
-  }
-  void poke(const std::string& community, const std::string& pairs) {
-    TestProcess p("/bin/ip", inNamespace("uPokeDB targ_" + community + ".moos " + pairs));
-    const auto status = p.waitExit(30);
-    BOOST_REQUIRE_MESSAGE(status && WIFEXITED(*status) && WEXITSTATUS(*status) == 0,
-                          "uPokeDB: " << p.output() << p.errorOutput());
-  }
-  // The community's log (LOG_ABE_..., XLOG_SHORESIDE_...), once pLogger has made it.
-  std::string alog(const std::string& prefix) const {
-    for (const auto& e : fs::recursive_directory_iterator(dir.path))
-      if (e.path().extension() == ".alog" && e.path().filename().string().rfind(prefix, 0) == 0)
-        return e.path().string();
-    return "";
-  }
-  // Reads the growing log until `done` holds for its entries of `vars`, or time runs out.
-  bool waitForLog(const std::string& prefix, const std::vector<std::string>& vars,
-                  const std::function<bool(const std::vector<LogEntry>&)>& done, double timeout_s) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (std::chrono::steady_clock::now() < end) {
-      const std::string path = alog(prefix);
-      if (!path.empty() && done(readLog(path, vars))) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the file grows
-    }
-    return false;
-  }
-  bool lastIs(const std::string& prefix, const std::string& var, const std::string& value,
-              double timeout_s) {
-    return waitForLog(
-        prefix, {var},
-        [&](const std::vector<LogEntry>& log) {
-          return !log.empty() && log.back().val.find(value) != std::string::npos;
-        },
-        timeout_s);
-  }
-
-  TempDir dir;
-  NetNamespace ns;
-};
-
-boost::test_tools::assertion_result namespacesAvailable(boost::unit_test::test_unit_id) {
-  const std::string why = NetNamespace::unavailable();
-  boost::test_tools::assertion_result result(why.empty());
-  result.message() << why;
-  return result;
 }
 
 std::set<std::string> reportedNames(const std::vector<LogEntry>& log) {
@@ -158,10 +77,10 @@ BOOST_AUTO_TEST_CASE(alpha_obstacles) {
 }
 
 BOOST_AUTO_TEST_CASE(bo_alpha, *boost::unit_test::precondition(namespacesAvailable)) {
-  FleetScriptRun run("m34_bo_alpha", "--nogui --xlaunched 10");
-  BOOST_REQUIRE_MESSAGE(run.lastIs("LOG_ABE", "IVPHELM_STATE", "PARK", 60) &&
-                            run.lastIs("LOG_BEN", "IVPHELM_STATE", "PARK", 60),
-                        "the helms never parked");
+  FleetLaunch run("m34_bo_alpha", "10", {}, [](const std::string&) {});
+  BOOST_REQUIRE_MESSAGE(
+      run.helmState("LOG_ABE", "PARK", 60) && run.helmState("LOG_BEN", "PARK", 60),
+      "the helms never parked");
   BOOST_REQUIRE_MESSAGE(run.waitForLog(
                             "XLOG_SHORESIDE", {"NODE_REPORT"},
                             [](const auto& log) {
@@ -184,7 +103,13 @@ BOOST_AUTO_TEST_CASE(bo_alpha, *boost::unit_test::precondition(namespacesAvailab
       600.0 / 10 + 60));
   run.poke("shoreside", "RETURN_ALL=true STATION_KEEP_ALL=false");
   for (const char* v : {"LOG_ABE", "LOG_BEN"})
-    BOOST_CHECK_MESSAGE(run.lastIs(v, "MODE", "STATION-KEEPING", 60),
+    BOOST_CHECK_MESSAGE(run.waitForLog(
+                            v, {"MODE"},
+                            [](const std::vector<LogEntry>& log) {
+                              return !log.empty() &&
+                                     log.back().val.find("STATION-KEEPING") != std::string::npos;
+                            },
+                            60),
                         v << " never came home to station keeping");
   run.stop();
 

@@ -9,16 +9,13 @@
 //                        obstacles alerted around ownship so 20 behaviors are spawned and
 //                        active: CPU per iteration (mean and worst), pieces per function.
 // --quick runs each briefly (the CTest smoke run).
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <fstream>
 #include <iostream>
 #include <random>
-#include <sstream>
 #include <string>
 #include <thread>
 
@@ -79,19 +76,6 @@ void managerEngine(double sim_seconds) {
             << " posts=" << posts << "\n";
 }
 
-double processCpuSeconds(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::istringstream fields(text.substr(text.rfind(')') + 2));
-  std::string f;
-  double utime = 0, stime = 0;
-  for (int i = 3; i <= 15 && fields >> f; ++i) {
-    if (i == 14) utime = std::stod(f);
-    if (i == 15) stime = std::stod(f);
-  }
-  return (utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
-}
-
 void managerApp(double seconds) {
   using moos::test::MOOSDBProcess;
   using moos::test::TestProcess;
@@ -114,7 +98,7 @@ void managerApp(double seconds) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> jitter(-3, 3);
   std::uniform_int_distribution<int> pick(0, 49);
-  const double cpu0 = processCpuSeconds(mgr.pid());
+  const double cpu0 = moos::test::cpuSeconds(mgr.pid());
   const auto start = std::chrono::steady_clock::now();
   long sent = 0;
   for (int packet = 0; packet < seconds * 100; ++packet) {
@@ -130,7 +114,7 @@ void managerApp(double seconds) {
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double cpu = processCpuSeconds(mgr.pid()) - cpu0;
+  const double cpu = moos::test::cpuSeconds(mgr.pid()) - cpu0;
   // Its appcasts (one per iteration while asked for) count what it took in: read them until
   // the count reaches what was sent, or stops growing for good. (A reader made now: the DB
   // drops a client that stays silent for 5 s, as one would while the points go out.)

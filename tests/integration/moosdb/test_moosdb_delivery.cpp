@@ -179,6 +179,7 @@ BOOST_AUTO_TEST_CASE(wildcard_by_variable) {
   BOOST_TEST(only(mail, "WB_X").empty());
   // '?' matches exactly one character.
   sub.wildcardRegister("Q?", "*");
+  sync(sub);  // the pattern is in place before QA is written
   pub.notify("QA", 1.0);
   pub.notify("QAB", 1.0);
   pub.notify("WA_END2", 5.0);

@@ -5,23 +5,19 @@
 #include <sys/wait.h>
 
 #include <boost/test/unit_test.hpp>
-#include <cstdio>
 
 #include "MOOSDBProcess.h"
 #include "ObstacleFile.h"
+#include "TempFile.h"
 #include "TestProcess.h"
 #include "WireTestClient.h"
 
 using moos::test::MOOSDBProcess;
+using moos::test::TempFile;
 using moos::test::TestProcess;
 using moos::test::WireTestClient;
 
 namespace {
-struct TempFile {
-  std::string path;
-  ~TempFile() { std::remove(path.c_str()); }
-};
-
 const char* kField =
     "# two obstacles\n"
     "region    = pts={30,-20:30,-140:120,-140:120,-20}\n"
