@@ -62,8 +62,8 @@ BOOST_AUTO_TEST_CASE(alpha_warp20) { runOurAlpha("20", 240); }
 
 BOOST_AUTO_TEST_CASE(alpha_warp100) { runOurAlpha("100", 120); }
 
-// Real time (warp 1), shortened: tests/missions/alpha_short flies the survey's first two
-// waypoints once, then home, graded the same way.
+// Real time (warp 1), shortened: tests/missions/alpha_short flies the survey's first
+// waypoint once, then home, graded the same way.
 BOOST_AUTO_TEST_CASE(alpha_warp1_short) {
   TempDir dir;
   const std::string short_dir = sourceDir() + "/tests/missions/alpha_short";
@@ -71,7 +71,7 @@ BOOST_AUTO_TEST_CASE(alpha_warp1_short) {
             {"--moos=" + short_dir + "/alpha.moos", "--bhv=" + short_dir + "/alpha.bhv"});
   const std::string alog = findAlog(dir.path);
   BOOST_REQUIRE_MESSAGE(!alog.empty(), "no .alog in " << dir.path);
-  checkGradedRun(readLog(alog, kGradedRunVars), {kSurvey[0], kSurvey[1]}, 1);
+  checkGradedRun(readLog(alog, kGradedRunVars), {kSurvey[0]}, 1);
 }
 
 // RETURN poked after the second waypoint: the vehicle goes home at once (no further

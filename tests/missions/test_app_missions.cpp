@@ -1,5 +1,6 @@
 // Missions of ours that put the small documented apps to work, each run by its launch.sh
-// headless at warp 20 in a scratch folder on a free port, as a user runs it.
+// headless in lock-step (docs/lockstep.md) in a scratch folder on a free port, as a user
+// runs it.
 //
 // s1_alpha_deadman: the Alpha vehicle kept on its survey by a heartbeat (uTimerScript ->
 // pEchoVar -> CONTINUE_MISSION) that stops after a minute; pDeadManPost recalls it and it
@@ -28,7 +29,7 @@ size_t count(const std::vector<LogEntry>& log, const std::string& var) {
 
 BOOST_AUTO_TEST_CASE(alpha_deadman) {
   TempDir dir;
-  runLaunch("s1_alpha_deadman", dir.path, "20", 240);
+  runLaunch("s1_alpha_deadman", dir.path, "20", 240, {"--lockstep"});
   BOOST_TEST(slurp(dir.path + "/results.txt").find("grade=pass") != std::string::npos);
   const std::string alog = findAlog(dir.path);
   BOOST_REQUIRE_MESSAGE(!alog.empty(), "no .alog in " << dir.path);

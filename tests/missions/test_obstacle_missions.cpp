@@ -1,5 +1,6 @@
 // Missions with obstacles, headless:
-//   - alpha_obstacles: our missions/s1_alpha_obstacles, one vehicle surveying across a field
+//   - alpha_obstacles: our missions/s1_alpha_obstacles in lock-step, one vehicle surveying across a
+//   field
 //     gen_obstacles made; pMissionEval's pass, and from the log: every obstacle met, none hit;
 //   - bo_alpha: the original's Bo-Alpha fleet (../shared/fixtures/missions/m34_bo_alpha)
 //     launched by its own `launch.sh --nogui --xlaunched 10` with our programs on PATH, in a
@@ -55,7 +56,7 @@ int crossings(const std::vector<Point>& t, double at) {
 
 BOOST_AUTO_TEST_CASE(alpha_obstacles) {
   TempDir dir;
-  runLaunch("s1_alpha_obstacles", dir.path, "20", 240);
+  runLaunch("s1_alpha_obstacles", dir.path, "20", 240, {"--lockstep"});
   const std::vector<LogEntry> log =
       readLog(findAlog(dir.path),
               {"OB_TOTAL_ENCOUNTERS", "OB_TOTAL_COLLISIONS", "OB_GLOBAL_MIN", "IVPHELM_LIFE_EVENT",

@@ -1,8 +1,8 @@
-// Our Bravo-, Charlie- and Delta-like missions (missions/s2_bravo, s3_charlie, s4_delta), each
-// run by its own launch.sh headless at warp 20 in a scratch folder on a free port, as a user
-// runs it; pMissionEval's grade must be pass, and the log must show what the mission is
-// for: the modes' survey and return (Bravo), a full loiter turn then station keeping
-// (Charlie), the dive under the ceiling and the periodic surfacing (Delta). Also: a
+// Our Bravo-, Charlie- and Delta-like missions (missions/s2_bravo, s3_charlie, s4_delta),
+// each run by its own launch.sh headless in lock-step (docs/lockstep.md) in a scratch folder
+// on a free port, as a user runs it; pMissionEval's grade must be pass, and the log must show
+// what the mission is for: the modes' survey and return (Bravo), a full loiter turn then station
+// keeping (Charlie), the dive under the ceiling and the periodic surfacing (Delta). Also: a
 // launch.sh stopped by SIGTERM takes its whole mission down with it.
 #include <dirent.h>
 #include <signal.h>
@@ -26,7 +26,7 @@ namespace {
 
 std::vector<LogEntry> runGraded(const std::string& mission, TempDir& dir,
                                 const std::vector<std::string>& vars) {
-  runLaunch(mission, dir.path, "20", 240);
+  runLaunch(mission, dir.path, "20", 240, {"--lockstep"});
   BOOST_TEST(slurp(dir.path + "/results.txt").find("grade=pass") != std::string::npos);
   const std::string alog = findAlog(dir.path);
   BOOST_REQUIRE_MESSAGE(!alog.empty(), "no .alog in " << dir.path);
