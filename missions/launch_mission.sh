@@ -124,19 +124,10 @@ trap 'stop_mission' EXIT
 "$bin/uMayFinish" "$name.moos" --max_time="$max_time" > mayfinish.log 2>&1 &
 mayfinish_pid=$!
 wait "$mayfinish_pid"
-finish_rc=$?
+finish=$(finish_of $?)
 mayfinish_pid=""
-case $finish_rc in
-  0) finish=evaluated ;;
-  1) finish=timed_out ;;
-  *) finish=error_$finish_rc ;;
-esac
 stop_mission
 
 grade=$(grade_of results.txt)
 echo "dir=$dir port=$port community=$community grade=$grade finish=$finish"
-case $grade in
-  pass) exit 0 ;;
-  fail) exit 1 ;;
-  *) exit 2 ;;
-esac
+exit_for_grade "$grade"

@@ -37,3 +37,21 @@ grade_of() {
   fi
   echo "$grade"
 }
+
+# What uMayFinish's exit code says of the run: evaluated, timed_out or error_<code>.
+finish_of() {
+  case $1 in
+    0) echo evaluated ;;
+    1) echo timed_out ;;
+    *) echo "error_$1" ;;
+  esac
+}
+
+# The launch scripts' exit status for a grade: 0 pass, 1 fail, 2 otherwise.
+exit_for_grade() {
+  case $1 in
+    pass) exit 0 ;;
+    fail) exit 1 ;;
+    *) exit 2 ;;
+  esac
+}

@@ -3,6 +3,8 @@
 add_library(tiled_alog STATIC TiledAlog.cpp)
 target_include_directories(tiled_alog PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tiled_alog PUBLIC alog PRIVATE project_warnings)
+add_executable(write_tiled_alog write_tiled_alog.cpp)
+target_link_libraries(write_tiled_alog PRIVATE tiled_alog project_warnings)
 add_executable(bench_alog bench_alog.cpp)
 target_link_libraries(bench_alog PRIVATE tiled_alog project_warnings)
 add_custom_target(bench_alog_run

@@ -7,18 +7,13 @@
 # Prints key=value lines.
 #   tests/bench/missions/alpha_bench.sh [WARPS...]   (default: 100 200 400 800 1600)
 set -uo pipefail
-here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../../.." && pwd)
-bin=${MOOSIVP_BIN:-$root/build/bin}
-bin=$(cd "$bin" && pwd)
-export MOOSIVP_BIN=$bin
+# shellcheck source=../bench_env.sh
+. "$(dirname "$0")/../bench_env.sh"
 launch=$root/missions/s1_alpha/launch.sh
 warps=("$@")
 ((${#warps[@]})) || warps=(100 200 400 800 1600)
 work=$(mktemp -d "${TMPDIR:-/tmp}/alpha_bench.XXXXXX")
 trap 'rm -rf "$work"' EXIT
-
-now() { date +%s.%N; }
 
 # run WARP -> sets wall, rc, dir
 run() {
@@ -26,7 +21,7 @@ run() {
   local t0; t0=$(now)
   "$launch" "$1" --nogui --dir="$dir" > "$work/out_$1.txt" 2>&1
   rc=$?
-  wall=$(echo "$(now) - $t0" | bc -l)
+  wall=$(since "$t0")
   launch_t0=$t0
 }
 
