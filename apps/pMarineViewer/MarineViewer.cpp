@@ -44,11 +44,15 @@ MarineViewer::MarineViewer() {
       .subscribes("VIEW_GRID, VIEW_GRID_CONFIG, VIEW_GRID_DELTA", "convex grids")
       .subscribes("TRAIL_RESET", "a vehicle name: clears its trail")
       .subscribes("APPCAST", "the appcasts of every app, for the infocast panes")
+      .subscribes("REALMCAST, WATCHCAST, REALMCAST_CHANNELS",
+                  "pRealm's casts and channels, for the realmcast panes")
       .subscribes("<scope variables>", "the scope fields")
       .publishes("HELM_MAP_CLEAR, PMV_CONNECT", "0, once on connecting")
       .publishes("REGION_INFO", "datum, image, zoom and pan, at start-up and for new vehicles")
       .publishes("MVIEWER_LCLICK, MVIEWER_RCLICK", "x=,y=,lat=,lon=,vname=,counter= of a click")
       .publishes("APPCAST_REQ, APPCAST_REQ_<NODE>", "appcast requests, as uMAC posts them")
+      .publishes("REALMCAST_REQ, REALMCAST_REQ_<NODE>, REALMCAST_REQ_ALL",
+                 "realmcast requests, while the realmcast pane is shown")
       .publishes("MVIEWER_UNHANDLED_MAIL", "mail the viewer could not parse")
       .publishes("PLOGGER_CMD", "COPY_FILE_REQUEST of the image, with log_the_image=true")
       .publishes("<buttons, actions, contexts>", "what the configuration names");
@@ -199,25 +203,17 @@ void MarineViewer::declareParams() {
     t.add(n, infocast_width_, 20, 70, "infocast panes' width, percent of the window");
   for (const char* n : {"infocast_height", "appcast_height"})
     t.add(n, infocast_height_, 30, 90, "the report pane's height, percent of the window");
-  for (const char* n :
-       {"realmcast_show_source", "realmcast_show_community", "realmcast_show_subscriptions",
-        "realmcast_show_masked", "realmcast_wrap_content", "realmcast_trunc_content",
-        "realmcast_time_format_utc"}) {
-    const bool def = std::string(n).find("show") != std::string::npos;
-    ui_settings_[n] = def ? "true" : "false";
-    t.add(n, "bool", ui_settings_[n], "realmcast pane option (46.10.6)",
-          [this, n](const std::string& v, std::string&) {
-            bool b = false;
-            if (!setBooleanOnString(b, stripBlankEnds(v))) return false;
-            ui_settings_[n] = b ? "true" : "false";
-            return true;
-          });
+  for (const std::string& n : RealmPane::optionNames()) {
+    const bool on_by_default = n.find("show") != std::string::npos;
+    t.add(n, "bool", on_by_default ? "true" : "false", "realmcast pane switch (46.10.6)",
+          [this, n](const std::string& v, std::string&) { return realm_.setOption(n, v); });
   }
-  t.add("realmcast_channel", "string", "", "the watch cluster shown first",
-        [this](const std::string& v, std::string&) {
-          return ui_settings_["realmcast_channel"] = v, true;
-        });
-  t.add("watch_cluster", watch_clusters_, "key=<k>, vars=A:B:... (46.10.7)");
+  t.add("realmcast_channel", "string", "", "the channel or watch cluster shown first",
+        [this](const std::string& v, std::string&) { return realm_.setFirstChannel(v), true; });
+  t.add(
+      "watch_cluster", "key=<k>, vars=A:B:...", "",
+      "a watch cluster (46.10.7); lines with one key add to it",
+      [this](const std::string& v, std::string& why) { return realm_.addCluster(v, why); }, true);
 }
 
 void MarineViewer::PrintHelp(std::ostream& out) const {
@@ -308,6 +304,7 @@ void MarineViewer::registerVariables() {
       Register(v, 0);
   }
   Register("APPCAST", 0);
+  for (const char* v : {"REALMCAST", "WATCHCAST", "REALMCAST_CHANNELS"}) Register(v, 0);
   Register("PHI_HOST_INFO", 0);
   for (const std::string& v : scope_vars_) Register(v, 0);
   if (!scope_vars_.empty()) scope_var_ = scope_vars_.front();
@@ -319,6 +316,10 @@ bool MarineViewer::OnConnectToServer() {
   Notify("HELM_MAP_CLEAR", 0.0);
   Notify("PMV_CONNECT", 0.0);
   requests_ = std::make_unique<ViewerRequests>(GetMOOSName(), GetCommunityName());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    realm_.setHome(GetCommunityName(), GetAppStartTime());
+  }
   for (const RequestPost& p : requests_->startUp()) Notify(p.var, p.value);
   postRegionInfo();
   if (log_the_image_ && image_) {
@@ -362,6 +363,7 @@ bool MarineViewer::OnNewMail(MOOSMSG_LIST& mail) {
         }
         continue;
       }
+      if (realm_.mail(key, value)) continue;
       if (!msg.IsString()) continue;
       const Scene::Mail r = scene_.handleMail(key, value, msg.GetCommunity(), now);
       if (r == Scene::Mail::Bad) {
@@ -422,6 +424,8 @@ void MarineViewer::handlePageMessage(uint64_t client, const PageMessage& m) {
     }
     server_->send(client, settingsJson());  // takes the lock itself
     server_->send(client, appcastJson());
+    std::lock_guard<std::mutex> lock(mutex_);
+    server_->send(client, realm_.json());
   } else if (t == "button") {
     if (auto i = pageNumber(m, "i")) post(buttons_.press(static_cast<int>(*i), MOOSTime()), client);
   } else if (t == "action") {
@@ -462,6 +466,32 @@ void MarineViewer::handlePageMessage(uint64_t client, const PageMessage& m) {
     const std::string name = pageText(m, "name"), value = pageText(m, "value");
     if (name == "refresh_mode") {
       if (refreshModeFromString(value)) refresh_mode_ = tolower(value);
+    } else if (name == "content_mode") {
+      // "a" switches between the two, as in the original.
+      if (value == "toggle")
+        content_mode_ = content_mode_ == "appcast" ? "realmcast" : "appcast";
+      else if (value == "appcast" || value == "realmcast")
+        content_mode_ = value;
+      appcast_changed_ = true;
+      std::lock_guard<std::mutex> lock(mutex_);
+      realm_.changed = true;
+    } else if (name == "infocast_viewable") {
+      bool b = !infocast_viewable_;
+      if (value == "toggle" || setBooleanOnString(b, value)) infocast_viewable_ = b;
+    } else if (name == "realmcast_color_scheme" || name == "appcast_color_scheme") {
+      static const std::vector<std::string> schemes = {"indigo", "beige", "hillside", "white",
+                                                       "default"};
+      std::string& scheme =
+          name == "appcast_color_scheme" ? appcast_color_scheme_ : realmcast_color_scheme_;
+      auto it = std::find(schemes.begin(), schemes.end(), scheme);
+      if (value == "cycle")
+        scheme = it == schemes.end() || it + 1 == schemes.end() ? schemes[0] : *(it + 1);
+      else if (std::find(schemes.begin(), schemes.end(), value) != schemes.end())
+        scheme = value;
+    } else if (std::find(RealmPane::optionNames().begin(), RealmPane::optionNames().end(), name) !=
+               RealmPane::optionNames().end()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      realm_.setOption(name, value);
     } else {
       std::lock_guard<std::mutex> lock(mutex_);
       std::string why;
@@ -482,6 +512,9 @@ void MarineViewer::handlePageMessage(uint64_t client, const PageMessage& m) {
     sel_node_ = pageText(m, "node");
     sel_app_ = pageText(m, "app");
     appcast_changed_ = true;
+  } else if (t == "rselect") {
+    std::lock_guard<std::mutex> lock(mutex_);
+    realm_.select(pageText(m, "node"), pageText(m, "channel"));
   } else if (t == "scope") {
     scope_var_ = pageText(m, "var");
     if (std::find(scope_vars_.begin(), scope_vars_.end(), scope_var_) == scope_vars_.end() &&
@@ -503,6 +536,12 @@ bool MarineViewer::Iterate() {
     const RefreshMode mode = refreshModeFromString(refresh_mode_).value_or(RefreshMode::Events);
     for (const RequestPost& p : requests_->periodic(mode, sel_node_, sel_app_, MOOSRealTime()))
       Notify(p.var, p.value);
+    std::vector<RequestPost> realm;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      realm = realm_.requests(realmShown(), MOOSRealTime());
+    }
+    for (const RequestPost& p : realm) Notify(p.var, p.value);
   }
   sendToClients();
   AppCastingMOOSApp::PostReport();
@@ -523,11 +562,21 @@ void MarineViewer::sendToClients() {
     last_status_sent_ = real;
     server_->broadcast(statusJson(now));
   }
+  if (content_mode_ == "realmcast" && realm_.changed && real - last_realm_sent_ >= 0.3) {
+    realm_.changed = false;
+    last_realm_sent_ = real;
+    server_->broadcast(realm_.json());
+  }
   if (appcast_changed_ && real - last_appcast_sent_ >= 0.3) {
     appcast_changed_ = false;
     last_appcast_sent_ = real;
     server_->broadcast(appcastJson());
   }
+}
+
+bool MarineViewer::realmShown() const {
+  return content_mode_ == "realmcast" && infocast_viewable_ && refresh_mode_ != "paused" &&
+         server_ && server_->clientCount() > 0;
 }
 
 std::string MarineViewer::helloJson() const {
@@ -574,7 +623,8 @@ std::string MarineViewer::helloJson() const {
   j += "},\"infocast\":{\"viewable\":" + std::string(infocast_viewable_ ? "true" : "false") +
        ",\"width\":" + jsonNumber(infocast_width_) + ",\"height\":" + jsonNumber(infocast_height_) +
        ",\"content\":" + jsonString(content_mode_) +
-       ",\"scheme\":" + jsonString(appcast_color_scheme_) + "}";
+       ",\"scheme\":" + jsonString(appcast_color_scheme_) +
+       ",\"realm_scheme\":" + jsonString(realmcast_color_scheme_) + "}";
   j += ",\"full_screen\":" + std::string(scene_.settings().full_screen ? "true" : "false");
   const SceneSettings& s = scene_.settings();
   if (s.view_center)
@@ -596,7 +646,12 @@ std::string MarineViewer::helloJson() const {
 std::string MarineViewer::settingsJson() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return "{\"t\":\"settings\",\"values\":" +
-         pageSettingsJson(scene_.settings(), {{"refresh_mode", refresh_mode_}}) + "}";
+         pageSettingsJson(scene_.settings(),
+                          {{"refresh_mode", refresh_mode_},
+                           {"content_mode", content_mode_},
+                           {"appcast_color_scheme", appcast_color_scheme_},
+                           {"realmcast_color_scheme", realmcast_color_scheme_}}) +
+         "}";
 }
 
 std::string MarineViewer::statusJson(double now) const {
@@ -655,7 +710,7 @@ HttpResponse MarineViewer::serveHttp(const HttpRequest& req) {
     std::string j = "{\"vehicles\":" + vehiclePositionsJson(scene_);
     j += ",\"shapes\":" + std::to_string(scene_.shapes().size()) +
          ",\"pages\":" + std::to_string(server_ ? server_->clientCount() : 0) +
-         ",\"posts\":" + std::to_string(posts_made_) + "}";
+         ",\"posts\":" + std::to_string(posts_made_) + ",\"realmcast\":" + realm_.json() + "}";
     return {200, "application/json", j, {}};
   }
   return {404, "text/plain; charset=utf-8", "not found: " + req.path, {}};

@@ -18,6 +18,7 @@
 #include "PageInbox.h"
 #include "PageMessage.h"
 #include "PageView.h"
+#include "RealmPane.h"
 #include "Scene.h"
 #include "SceneRenderer.h"
 #include "SceneStream.h"
@@ -61,6 +62,9 @@ class MarineViewer : public AppCastingMOOSApp {
   std::string settingsJson() const;
   std::string statusJson(double now) const;
   std::string appcastJson() const;
+  // The realmcast pane is shown (and its requests renewed) in the realmcast content mode,
+  // with the panes viewable, a page open and the refresh mode not paused.
+  bool realmShown() const;
   std::vector<std::string> vehicleNames() const;
 
   PageInbox inbox_;
@@ -81,13 +85,15 @@ class MarineViewer : public AppCastingMOOSApp {
   ClickContexts contexts_;
   Commander commander_;
   std::vector<std::string> scope_vars_;
-  std::vector<std::string> watch_clusters_;
   std::string content_mode_ = "appcast";
   std::string refresh_mode_ = "events";
   bool infocast_viewable_ = true;
   double infocast_width_ = 30, infocast_height_ = 75;
   std::string appcast_color_scheme_ = "indigo", realmcast_color_scheme_ = "hillside";
   std::map<std::string, std::string> ui_settings_;  // accepted page-look settings, by name
+  // Guarded by mutex_ (/state.json reads it): realmcasts, watchcasts, the pane's choices.
+  RealmPane realm_{"pmv"};
+  double last_realm_sent_ = 0;
   bool log_the_image_ = false;
   bool node_report_unc_ = false;
   std::vector<std::string> image_notes_;

@@ -253,7 +253,13 @@
     parent.appendChild(d);
   }
   function counts(r) { return " " + r.ac + " " + r.cw + " " + r.rw; }
+  // The infocast panes show the appcasts or pRealm's realmcasts (content_mode, "a"); the
+  // viewer sends both kinds of message and the page draws the one chosen.
+  let lastAppcast = null, lastRealm = null;
+  function realmMode() { return settings.content_mode === "realmcast"; }
   function onAppcast(m) {
+    lastAppcast = m;
+    if (realmMode()) return;
     selNode = m.node; selApp = m.app;
     const nodes = document.getElementById("nodes"), apps = document.getElementById("apps");
     nodes.textContent = ""; apps.textContent = "";
@@ -266,6 +272,48 @@
       paneRow(apps, a.name + counts(a), (a.name === m.app ? "sel " : "") + (a.rw ? "warn" : ""),
               () => send({ t: "select", node: m.node, app: a.name }));
     document.getElementById("report").textContent = m.report;
+  }
+  // Nodes, then the watch cluster keys; the node's channels (RC: realmcasts received) or the
+  // cluster's variables; the realmcast or the cluster's table; the seven format switches.
+  const realmSwitches = [["realmcast_show_source", "Source"], ["realmcast_show_community", "Comm"],
+                         ["realmcast_show_subscriptions", "Subs"], ["realmcast_show_masked", "Mask"],
+                         ["realmcast_wrap_content", "Wrap"], ["realmcast_trunc_content", "Trunc"],
+                         ["realmcast_time_format_utc", "UTC"]];
+  function onRealmcast(m) {
+    lastRealm = m;
+    if (!realmMode()) return;
+    const nodes = document.getElementById("nodes"), apps = document.getElementById("apps");
+    nodes.textContent = ""; apps.textContent = "";
+    paneRow(nodes, "Node", "", null);
+    for (const n of m.nodes)
+      paneRow(nodes, n.name, (n.name === m.node ? "sel " : "") + (n.cluster ? "cluster" : ""),
+              () => send({ t: "rselect", node: n.name, channel: "" }));
+    const cluster = m.nodes.some((n) => n.cluster && n.name === m.node);
+    paneRow(apps, cluster ? "Variable" : "Channel  RC", "", null);
+    for (const c of m.channels)
+      paneRow(apps, c.name + (cluster ? "" : "  " + c.count), c.name === m.channel ? "sel" : "",
+              () => send({ t: "rselect", node: m.node, channel: c.name }));
+    document.getElementById("report").textContent = m.lines.join("\n");
+    const b = document.getElementById("realm-buttons"); b.textContent = "";
+    for (const [name, label] of realmSwitches) {
+      const e = document.createElement("button");
+      e.textContent = label; e.id = "rc-" + name; e.className = m.format[name] ? "on" : "";
+      e.onclick = () => toggle(name);
+      b.appendChild(e);
+    }
+  }
+  function showContent() {
+    const realm = realmMode();
+    const pane = document.getElementById("infocast");
+    pane.dataset.scheme = realm ? settings.realmcast_color_scheme : settings.appcast_color_scheme;
+    document.getElementById("realm-buttons").classList.toggle("hidden", !realm);
+    if (realm && lastRealm) onRealmcast(lastRealm);
+    if (!realm && lastAppcast) onAppcast(lastAppcast);
+  }
+  function setInfocastViewable(on) {
+    document.getElementById("infocast").classList.toggle("hidden", !on);
+    send({ t: "set", name: "infocast_viewable", value: on ? "true" : "false" });
+    dirty = true;
   }
   function menuItem(menu, text, state, onclick) {
     const d = document.createElement("div");
@@ -302,9 +350,15 @@
     menuItem(vm, "clear all trails (ctrl+9)", null, () => send({ t: "cmd", c: "clear_trails" }));
     const ic = document.getElementById("menu-infocast"); ic.textContent = "";
     const pane = document.getElementById("infocast");
-    menuItem(ic, "infocast_viewable (a)", !pane.classList.contains("hidden"), () => { pane.classList.toggle("hidden"); buildMenus(); dirty = true; });
+    menuItem(ic, "infocast_viewable (ctrl+a)", !pane.classList.contains("hidden"), () => { setInfocastViewable(pane.classList.contains("hidden")); buildMenus(); });
+    for (const c of ["appcast", "realmcast"])
+      menuItem(ic, "content_mode=" + c + " (a)", settings.content_mode === c, () => send({ t: "set", name: "content_mode", value: c }));
     for (const r of ["paused", "events", "streaming"])
       menuItem(ic, "refresh_mode=" + r, settings.refresh_mode === r, () => send({ t: "set", name: "refresh_mode", value: r }));
+    for (const [name] of realmSwitches)
+      menuItem(ic, name, lastRealm ? !!lastRealm.format[name] : null, () => toggle(name));
+    for (const [name, key] of [["appcast_color_scheme", "alt+a"], ["realmcast_color_scheme", "alt+A"]])
+      menuItem(ic, name + "=" + settings[name] + " (" + key + ")", null, () => send({ t: "set", name: name, value: "cycle" }));
   }
   function fullScreen(on) {
     settings.full_screen = on;
@@ -383,7 +437,8 @@
     else if (m.t === "scene") onScene(m);
     else if (m.t === "status") onStatus(m);
     else if (m.t === "appcast") onAppcast(m);
-    else if (m.t === "settings") { settings = m.values; buildMenus(); dirty = true; }
+    else if (m.t === "realmcast") { onRealmcast(m); buildMenus(); }
+    else if (m.t === "settings") { settings = m.values; buildMenus(); showContent(); dirty = true; }
     else if (m.t === "posted") {
       const log = document.getElementById("cmd-log");
       log.textContent = m.pokes.join("\n") + "\n" + log.textContent.slice(0, 4000);
@@ -444,7 +499,9 @@
     else if (k === "h" || k === "H") toggle("hash_viewable");
     else if (k === "b" || k === "B") toggle("tiff_viewable");
     else if (k === "f" || k === "F") fullScreen(!settings.full_screen);
-    else if (k === "a" || k === "A") { document.getElementById("infocast").classList.toggle("hidden"); dirty = true; }
+    else if ((k === "a" || k === "A") && ev.ctrlKey) setInfocastViewable(document.getElementById("infocast").classList.contains("hidden"));
+    else if ((k === "a" || k === "A") && ev.altKey) send({ t: "set", name: k === "a" ? "appcast_color_scheme" : "realmcast_color_scheme", value: "cycle" });
+    else if (k === "a" || k === "A") send({ t: "set", name: "content_mode", value: "toggle" });
     else if (k === "c") { userMoved = false; send({ t: "set", name: "center_view", value: "average" }); }
     else if (k === "C") { userMoved = false; send({ t: "set", name: "center_view", value: "active" }); }
     else if (k === "k" && ev.altKey) send({ t: "cmd", c: "remove_stale" });
@@ -466,6 +523,7 @@
     settings: () => settings,
     report: () => document.getElementById("report").textContent,
     appSelection: () => ({ node: selNode, app: selApp }),
+    realmcast: () => lastRealm,
     setContinuous: (on) => { continuous = on; },
     send: send,
     on: (type, fn) => { handlers[type] = fn; },

@@ -8,3 +8,8 @@ target_link_libraries(headless_browser PUBLIC moos_test_support PRIVATE Boost::h
 moos_unit_test(test_viewer_browser SOURCES test_viewer_browser.cpp
                LIBS headless_browser live_mission LABELS "integration;viewer" TIMEOUT 180)
 add_dependencies(test_viewer_browser MOOSDB pMarineViewer pEchoVar)
+
+# The realmcast pane with our pRealm (users guide 46.10.5-46.10.7).
+moos_unit_test(test_viewer_realmcast SOURCES test_viewer_realmcast.cpp
+               LIBS headless_browser live_mission LABELS "integration;viewer" TIMEOUT 180)
+add_dependencies(test_viewer_realmcast MOOSDB pMarineViewer pEchoVar pRealm)

@@ -157,3 +157,20 @@ BOOST_FIXTURE_TEST_CASE(appcasts_fill_the_tree_the_page_reads, App) {
   // The viewer asked the new node for its appcasts.
   BOOST_TEST(!posted("APPCAST_REQ").empty());
 }
+
+BOOST_FIXTURE_TEST_CASE(realmcasts_reach_the_page_state_and_a_headless_viewer_asks_for_none, App) {
+  comms.Deliver("REALMCAST_CHANNELS", "node=alpha#channels=MOOSDB_alpha,pHelmIvP,");
+  RealmCast cast{"alpha", "pHelmIvP", 1, {"pHelmIvP   alpha (1)", "DEPLOY  2.00  true"}};
+  comms.Deliver("REALMCAST", cast.serialize());
+  app.Step();
+  app.handlePageMessage(0, {{"t", "set"}, {"name", "content_mode"}, {"value", "toggle"}});
+  app.handlePageMessage(0, {{"t", "rselect"}, {"node", "alpha"}, {"channel", "pHelmIvP"}});
+  app.Step();
+  const HttpResponse state = app.serveHttp({"GET", "/state.json", "/state.json", {}, ""});
+  BOOST_TEST(state.body.find("\"channel\":\"pHelmIvP\",\"lines\":[\"pHelmIvP   alpha (1)\","
+                             "\"DEPLOY  2.00  true\"]") != std::string::npos,
+             state.body);
+  // No page is open: nothing is shown, so nothing is asked of pRealm.
+  BOOST_TEST(posted("REALMCAST_REQ").empty());
+  BOOST_TEST(posted("REALMCAST_REQ_ALPHA").empty());
+}
