@@ -4,7 +4,10 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <regex>
 #include <stdexcept>
+
+#include "WireTestClient.h"
 
 namespace moos::test {
 
@@ -41,6 +44,21 @@ MOOSDBProcess::MOOSDBProcess(const std::vector<std::string>& extra_args,
 MOOSDBProcess::~MOOSDBProcess() {
   process_.reset();
   if (!mission_path_.empty()) std::remove(mission_path_.c_str());
+}
+
+bool waitSubscribed(const MOOSDBProcess& db, const std::string& app, const std::string& var,
+                    double timeout_s) {
+  WireTestClient c(db.port());
+  c.handshake("watch_" + app);
+  c.registerVar("DB_RWSUMMARY");
+  const std::regex subscribed("(^|,)" + app + "=([^&]*:)?" + var + "[:&]");
+  auto mail = c.collect(
+      [&](const CMOOSMsg& m) {
+        return m.GetKey() == "DB_RWSUMMARY" && std::regex_search(m.GetString(), subscribed);
+      },
+      timeout_s);
+  return !mail.empty() && mail.back().GetKey() == "DB_RWSUMMARY" &&
+         std::regex_search(mail.back().GetString(), subscribed);
 }
 
 }  // namespace moos::test

@@ -39,4 +39,9 @@ class MOOSDBProcess {
 // removes it (MOOSDBProcess does for its mission file).
 std::string writeTempFile(const std::string& text, const std::string& suffix);
 
+// Waits until the DB's DB_RWSUMMARY shows `app` subscribed to `var`, so that what is posted
+// next reaches it (an app's registration and its first posts race a test's own posts).
+bool waitSubscribed(const MOOSDBProcess& db, const std::string& app, const std::string& var,
+                    double timeout_s);
+
 }  // namespace moos::test

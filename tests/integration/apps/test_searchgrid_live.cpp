@@ -28,6 +28,7 @@ BOOST_AUTO_TEST_CASE(reports_count_up_cells_and_reset_clears_them) {
              "pts={-50,-40:-10,0:100,0:100,-100:50,-150:-50,-100},cell_size=5,"
              "cell_vars=x:0:y:0:z:0,cell_min=x:0,cell_max=x:50,label=psg");
 
+  BOOST_REQUIRE(waitSubscribed(db, "pSearchGrid", "NODE_REPORT_LOCAL", 10));
   // A vehicle sitting in cell 211 (the guide's example block), reported 5 times.
   for (int i = 0; i < 5; ++i)
     obs.client().notify("NODE_REPORT_LOCAL", "NAME=abe,X=-2,Y=-12,SPD=0,HDG=0,TYPE=kayak");

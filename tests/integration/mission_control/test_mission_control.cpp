@@ -17,6 +17,7 @@
 
 using moos::test::MOOSDBProcess;
 using moos::test::TestProcess;
+using moos::test::waitSubscribed;
 using moos::test::WireTestClient;
 namespace fs = std::filesystem;
 
@@ -68,22 +69,6 @@ CMOOSMsg waitFor(WireTestClient& c, const std::string& var, double timeout_s) {
        c.collect([&](const CMOOSMsg& m) { return m.GetKey() == var; }, timeout_s))
     if (m.GetKey() == var) return m;
   return {};
-}
-
-// Waits until DB_RWSUMMARY shows `app` subscribed to `var`, so what is posted next reaches it.
-bool waitSubscribed(const MOOSDBProcess& db, const std::string& app, const std::string& var,
-                    double timeout_s) {
-  WireTestClient c(db.port());
-  c.handshake("watch_" + app);
-  c.registerVar("DB_RWSUMMARY");
-  const std::regex subscribed("(^|,)" + app + "=([^&]*:)?" + var + "[:&]");
-  auto mail = c.collect(
-      [&](const CMOOSMsg& m) {
-        return m.GetKey() == "DB_RWSUMMARY" && std::regex_search(m.GetString(), subscribed);
-      },
-      timeout_s);
-  return !mail.empty() && mail.back().GetKey() == "DB_RWSUMMARY" &&
-         std::regex_search(mail.back().GetString(), subscribed);
 }
 
 // The probes stamp their posts with this process's clock; warped like the apps', so mail
