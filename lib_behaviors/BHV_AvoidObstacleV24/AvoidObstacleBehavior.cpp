@@ -180,6 +180,7 @@ IvPFunction* AvoidObstacleBehavior::onRunState() {
   model.os_y = y;
   model.obstacle = m_obstacle;
   model.allowable_ttc = m_allowable_ttc;
+  model.min_path = m_max_util_cpa;  // never less than the outer buffer's depth
   bool oks = false;
   const double speed = getBufferDoubleVal("NAV_SPEED", oks);
   model.os_speed = oks ? std::max(0.0, speed) : 0;
@@ -193,6 +194,14 @@ IvPFunction* AvoidObstacleBehavior::onRunState() {
   model.min_util_cpa = std::min(m_min_util_cpa, inside);
   model.max_util_cpa = std::max(model.min_util_cpa, std::min(m_max_util_cpa, inside));
   AvoidanceBuild build = buildAvoidanceFunction(m_domain, model);
+  if (build.flat && build.level < 100 && m_range > 0) {
+    // No candidate keeps off the buffers (close in and facing the obstacle, no turn clears
+    // them): rated by how far each stays off the polygon itself, rather than saying nothing
+    // and leaving the vehicle to the other behaviors (Bo-Alpha: straight through it).
+    model.min_util_cpa = 0;
+    model.max_util_cpa = m_range;
+    build = buildAvoidanceFunction(m_domain, model);
+  }
   if (!build.error.empty()) {
     postWMessage("AvoidObstacle: " + build.error);
     return nullptr;

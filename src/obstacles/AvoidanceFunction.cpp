@@ -273,6 +273,11 @@ bool sameRuns(const std::vector<Run>& x, const std::vector<Run>& y, double tol) 
   return true;
 }
 
+// The stretch a candidate at `speed` is rated over.
+double pathLength(const AvoidanceModel& m, double speed) {
+  return std::max(std::max({0.0, speed, m.os_speed}) * m.allowable_ttc, m.min_path);
+}
+
 }  // namespace
 
 struct AvoidanceUtility::Impl {
@@ -289,8 +294,7 @@ AvoidanceUtility::~AvoidanceUtility() = default;
 
 double AvoidanceUtility::operator()(double course, double speed) const {
   const AvoidanceModel& m = m_impl->m;
-  const double length = std::max({0.0, speed, m.os_speed}) * m.allowable_ttc;
-  return ramp(m, m_impl->paths.cpa(m_impl->paths.course(course), length));
+  return ramp(m, m_impl->paths.cpa(m_impl->paths.course(course), pathLength(m, speed)));
 }
 
 double avoidanceUtility(const AvoidanceModel& m, double course, double speed) {
@@ -314,15 +318,15 @@ AvoidanceBuild buildAvoidanceFunction(const IvPDomain& domain, const AvoidanceMo
   const Convex p(m.obstacle);
   const PathModel paths(m, p, kArcStepDeg);
   const double range = paths.range();
-  const double reach = std::max({0.0, domain.getVal(si, ns - 1), m.os_speed}) * m.allowable_ttc;
+  const double reach = pathLength(m, domain.getVal(si, ns - 1));
   if (range - reach >= m.max_util_cpa || range <= 0) {
     out.flat = true;  // out of reach at any speed, or already inside: all candidates alike
+    out.level = range <= 0 ? 0 : 100;
     return out;
   }
 
   std::vector<double> lengths(ns);
-  for (int s = 0; s < ns; ++s)
-    lengths[s] = std::max({0.0, domain.getVal(si, s), m.os_speed}) * m.allowable_ttc;
+  for (int s = 0; s < ns; ++s) lengths[s] = pathLength(m, domain.getVal(si, s));
   std::vector<std::vector<Run>> runs(nc);
   std::vector<double> u(ns);
   double lo_u = 100, hi_u = 0;
@@ -339,6 +343,7 @@ AvoidanceBuild buildAvoidanceFunction(const IvPDomain& domain, const AvoidanceMo
   }
   if (hi_u - lo_u <= tolerance) {
     out.flat = true;
+    out.level = lo_u;
     return out;
   }
 

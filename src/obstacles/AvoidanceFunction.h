@@ -4,8 +4,8 @@
 // at or under min_util_cpa rates 0 (the inner buffer counts as the obstacle), at or over
 // max_util_cpa 100, linearly in between. A candidate that would only come close after the
 // allowable time is not penalized. Candidates slower than ownship is now are rated at
-// ownship's speed: slowing down does not clear an obstacle ahead, turning does (the original
-// holds its speed and turns, its Bo-Alpha log shows).
+// ownship's speed, and none over less than min_path: slowing down does not clear an obstacle
+// ahead, turning does (the original holds its speed and turns, its Bo-Alpha log shows).
 //
 // A vehicle cannot take a new course at once: with a turn radius the path of a candidate is
 // the turn from ownship's heading onto the course (the shorter way, as the autopilot turns),
@@ -36,6 +36,11 @@ struct AvoidanceModel {
   double max_util_cpa = 16;
   double allowable_ttc = 20;  // seconds
   double os_speed = 0;        // ownship's speed now (m/s)
+  // The least stretch any candidate is rated over (m), however slow it and ownship are. A
+  // vehicle turns on about the same radius at any speed, so crawling does not make a course
+  // at the obstacle safer: rated over speed x allowable_ttc alone, a vehicle slowed to
+  // 0.2 m/s found the course straight at it clear (1 m in 5 s) and crept in (Bo-Alpha).
+  double min_path = 0;
   // With turn_radius > 0 a candidate's path first turns from os_heading onto its course,
   // the shorter way round, on this radius (m); then runs straight. 0: straight from ownship.
   double os_heading = 0;
@@ -62,6 +67,7 @@ double avoidanceUtility(const AvoidanceModel& model, double course, double speed
 struct AvoidanceBuild {
   IvPFunction* function = nullptr;  // caller owns it; null when flat or on error
   bool flat = false;                // every candidate rates the same: nothing to say
+  double level = 100;               // when flat, what they rate (0: none keeps off the buffer)
   std::string error;                // domain without course and speed, bad polygon...
 };
 

@@ -5,7 +5,7 @@ foreach(t obstacle_file obstacle_generator obstacle_geometry point_cluster obsta
 endforeach()
 # The AvoidObstacle behavior, as a class and through the helm with this build's plugins.
 moos_unit_test(test_avoid_obstacle_behavior SOURCES test_avoid_obstacle_behavior.cpp
-               LIBS avoid_obstacle_bhv helm_test_support LABELS unit obstacles
+               LIBS avoid_obstacle_bhv helm_test_support marine_sim marine_pid LABELS unit obstacles
                ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}")
 add_dependencies(test_avoid_obstacle_behavior behaviors)
 # The apps through InProcessComms, with the Bo-Alpha mission's blocks.

@@ -6,6 +6,8 @@
 
 #include "AvoidObstacleBehavior.h"
 #include "GeomUtils.h"
+#include "MarinePIDController.h"
+#include "MarineSimModel.h"
 #include "PluginHelm.h"
 #include "XYFormatUtils.h"
 
@@ -92,6 +94,61 @@ BOOST_AUTO_TEST_CASE(a_spawned_instance_steers_a_vehicle_around_the_obstacle) {
   BOOST_TEST(x >= 110);                                    // got past
   BOOST_TEST(least >= 1.5, "closest approach " << least);  // 2.1 m here
   BOOST_TEST(died);                                        // beyond completed_dist on the far side
+}
+
+// Bo-Alpha's collision, closed loop as the mission runs it (helm 4 Hz, pMarinePID and
+// uSimMarine at 10 Hz, the mission's gains): ben on its way home to (150,-130), slowed to
+// 0.2 m/s by its AvoidCollision with abe, 9 m off ob_2 and heading at it. Rated over 0.2 m/s
+// x 5 s = 1 m of path, the course straight at the obstacle looked clear: the vehicle crept
+// to 0.6 m, where no turn on its radius cleared the buffers any more, the function came out
+// flat and the waypoint took it through (docs/avoid-obstacle.md).
+BOOST_AUTO_TEST_CASE(a_slow_vehicle_heading_home_past_ob_2_does_not_hit_it) {
+  const char* ob2 = "pts={82,-65:87,-70:87,-76:82,-81:76,-81:71,-76:71,-70:76,-65}";
+  Helm h(
+      "Behavior = BHV_AvoidObstacleV24\n{\n name = avd_ob_\n pwt = 500\n"
+      " templating = spawn\n updates = OBSTACLE_ALERT\n use_refinery = true\n"
+      " allowable_ttc = 5\n min_util_cpa_dist = 3\n max_util_cpa_dist = 7\n"
+      " pwt_outer_dist = 15\n pwt_inner_dist = 5\n completed_dist = 15\n}\n"
+      "Behavior = BHV_Waypoint\n{\n name = home\n pwt = 100\n speed = 1.3\n"
+      " radius = 3.0\n nm_radius = 15.0\n point = 150,-130\n lead = 8\n}\n");
+  const XYPolygon poly = string_to_poly(ob2);
+  MarineSimModel sim;
+  sim.params().generation = SimGeneration::Legacy;
+  ThrustMap map;
+  map.clear();
+  map.addPair(100, 5);
+  sim.setThrustMap(map);
+  sim.setState({61.6, -72.3, 108.8, 0.19, 0});
+  MarinePIDController pid;
+  MarinePIDConfig c;
+  c.yaw = {0.4, 0, 0.1, 0.07, 100};
+  c.speed_factor = 20;
+  c.helm_stale_time = 0;
+  c.nav_stale_time = 0;
+  pid.setConfig(c);
+  h.mail("OBSTACLE_ALERT", std::string("name=avd_ob_ob_2#poly=") + ob2 + ",label=ob_2#id=ob_2");
+  double least = 1e9;
+  Actuators act;
+  for (int k = 1; k <= 10 * 240; ++k) {  // 240 s at 10 Hz, the helm every 0.25 s
+    const double t = k * 0.1;
+    const VehicleState s = sim.state();
+    if (k % 5 == 0 || k == 1) {
+      h.mail("NAV_HEADING", s.heading);
+      h.mail("NAV_SPEED", s.speed);
+      const auto r = h.stepAt(s.x, s.y, k == 1 ? 0.25 : 0.5);
+      if (r.decided) {
+        pid.setDesiredHeading(r.decision.at("course"), t);
+        pid.setDesiredSpeed(r.decision.at("speed"), t);
+      }
+    }
+    pid.setNavHeading(s.heading, t);
+    pid.setNavSpeed(s.speed, t);
+    if (auto cmd = pid.step(t)) act = {cmd->thrust, cmd->rudder, 0};
+    sim.propagate(0.1, act);
+    least = std::min(least, poly.dist_to_poly(sim.state().x, sim.state().y));
+  }
+  BOOST_TEST(least >= 1.0, "closest approach " << least);  // 3.3 m here, 0 before
+  BOOST_TEST(sim.state().x > 100);                         // and on its way home past it
 }
 
 BOOST_AUTO_TEST_CASE(a_resolved_obstacle_ends_its_behavior) {

@@ -98,8 +98,40 @@ BOOST_AUTO_TEST_CASE(an_obstacle_out_of_reach_gives_no_function) {
   m.os_x = -100;  // 148 m away, 20 m reachable in 5 s
   AvoidanceBuild b = buildAvoidanceFunction(courseSpeed(), m);
   BOOST_TEST(b.flat);
+  BOOST_TEST(b.level == 100);  // every candidate clear
   BOOST_TEST(!b.function);
   BOOST_TEST(b.error.empty());
+}
+
+// Slowed to 0.2 m/s 5 m off the obstacle, heading at it: over 0.2 m/s x 5 s = 1 m the course
+// straight at it keeps clear of the buffers; rated over at least the outer buffer's 7 m it
+// does not, at any speed, while a course away does.
+BOOST_AUTO_TEST_CASE(a_crawl_at_the_obstacle_is_rated_over_the_least_path) {
+  AvoidanceModel m = boAlphaModel();
+  m.os_x = 43;
+  m.os_speed = 0.2;
+  m.min_util_cpa = 1;
+  BOOST_TEST(avoidanceUtility(m, 90, 0.2) == 50);  // the creep the Bo-Alpha vehicle took
+  m.min_path = 7;
+  BOOST_TEST(avoidanceUtility(m, 90, 0.2) == 0);
+  BOOST_TEST(avoidanceUtility(m, 90, 0) == 0);
+  BOOST_TEST(avoidanceUtility(m, 270, 0.2) > 60);  // its CPA is where it is now, 5 m
+}
+
+// Inside the buffers and facing the obstacle with a turn radius no turn clears: every
+// candidate rates 0, which the build says (level 0) so that the behavior can rate by the
+// polygon itself instead of saying nothing.
+BOOST_AUTO_TEST_CASE(a_flat_function_says_what_every_candidate_rates) {
+  AvoidanceModel m = boAlphaModel();
+  m.os_x = 47;  // 1 m west of the polygon, heading east at it
+  m.os_heading = 90;
+  m.turn_radius = 5;
+  m.os_speed = 1.2;
+  m.min_path = 7;
+  AvoidanceBuild b = buildAvoidanceFunction(courseSpeed(), m);
+  BOOST_TEST(b.flat);
+  BOOST_TEST(b.level == 0);
+  BOOST_TEST(!b.function);
 }
 
 BOOST_AUTO_TEST_CASE(a_domain_without_course_and_speed_is_an_error) {
