@@ -61,10 +61,7 @@ void FleetLaunch::poke(const std::string& community, const std::string& pairs) {
 }
 
 std::string FleetLaunch::alog(const std::string& prefix) const {
-  for (const auto& e : fs::recursive_directory_iterator(dir.path))
-    if (e.path().extension() == ".alog" && e.path().filename().string().rfind(prefix, 0) == 0)
-      return e.path().string();
-  return "";
+  return findAlog(dir.path, prefix);
 }
 
 bool FleetLaunch::waitForLog(const std::string& prefix, const std::vector<std::string>& vars,

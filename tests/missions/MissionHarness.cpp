@@ -153,9 +153,10 @@ void poke(const std::string& mission_file, const std::vector<std::string>& pairs
                         "uPokeDB failed: " << p.output() << p.errorOutput());
 }
 
-std::string findAlog(const std::string& dir) {
+std::string findAlog(const std::string& dir, const std::string& prefix) {
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.path().extension() == ".alog") return e.path().string();
+    if (e.path().extension() == ".alog" && e.path().filename().string().rfind(prefix, 0) == 0)
+      return e.path().string();
   return "";
 }
 

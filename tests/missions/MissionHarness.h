@@ -71,7 +71,9 @@ struct LogEntry {
   std::string var;
   std::string val;
 };
-std::string findAlog(const std::string& dir);
+// The first .alog under `dir` whose name starts with `prefix` (LOG_ABE, XLOG_SHORESIDE: pLogger
+// names the file as its folder); "" when there is none yet.
+std::string findAlog(const std::string& dir, const std::string& prefix = "");
 // The log's entries for `vars`, sorted by time, read with our aloggrep.
 std::vector<LogEntry> readLog(const std::string& alog, const std::vector<std::string>& vars);
 

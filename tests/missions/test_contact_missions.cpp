@@ -16,7 +16,6 @@
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -34,18 +33,8 @@
 #include "RelativeMotion.h"
 
 using namespace mission_test;
-namespace fs = std::filesystem;
 
 namespace {
-
-// The .alog under `dir` in the folder pLogger named with `prefix` (LOG_abe_..., XLOG_...).
-std::string alogOf(const std::string& dir, const std::string& prefix) {
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.path().extension() == ".alog" &&
-        e.path().parent_path().filename().string().rfind(prefix, 0) == 0)
-      return e.path().string();
-  return "";
-}
 
 // Both vehicles' states at one moment, from node reports in one log's time base.
 struct Sample {
@@ -138,8 +127,9 @@ BOOST_AUTO_TEST_CASE(colregs) {
   TempDir dir;
   runLaunch("m3_colregs", dir.path, "20", 240);
   BOOST_TEST(slurp(dir.path + "/results.txt").find("grade=pass") != std::string::npos);
-  const std::string abe_log = alogOf(dir.path, "LOG_abe"), ben_log = alogOf(dir.path, "LOG_ben"),
-                    shore_log = alogOf(dir.path, "XLOG_SHORESIDE");
+  const std::string abe_log = findAlog(dir.path, "LOG_abe"),
+                    ben_log = findAlog(dir.path, "LOG_ben"),
+                    shore_log = findAlog(dir.path, "XLOG_SHORESIDE");
   BOOST_REQUIRE(!abe_log.empty() && !ben_log.empty() && !shore_log.empty());
   const std::vector<std::string> vars{"COLREGS_AVOID_MODE_BEN", "COLREGS_AVOID_MODE_ABE",
                                       "DESIRED_HEADING", "IVPHELM_LIFE_EVENT", "BHV_ERROR"};

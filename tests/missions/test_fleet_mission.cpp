@@ -5,7 +5,6 @@
 // vehicles' node reports at the shoreside, the shoreside's DEPLOY_ALL reaching both helms,
 // each vehicle's survey in order and its arrival home.
 #include <boost/test/unit_test.hpp>
-#include <filesystem>
 #include <set>
 #include <string>
 #include <vector>
@@ -13,18 +12,8 @@
 #include "MissionHarness.h"
 
 using namespace mission_test;
-namespace fs = std::filesystem;
 
 namespace {
-
-// The .alog under `dir` in the folder pLogger named with `prefix` (LOG_abe_..., XLOG_...).
-std::string alogOf(const std::string& dir, const std::string& prefix) {
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.path().extension() == ".alog" &&
-        e.path().parent_path().filename().string().rfind(prefix, 0) == 0)
-      return e.path().string();
-  return "";
-}
 
 struct Vehicle {
   std::string name;
@@ -39,7 +28,7 @@ BOOST_AUTO_TEST_CASE(fleet) {
   runLaunch("m1_fleet", dir.path, "20", 240);
   BOOST_TEST(slurp(dir.path + "/results.txt").find("grade=pass") != std::string::npos);
 
-  const std::string shore = alogOf(dir.path, "XLOG_SHORESIDE");
+  const std::string shore = findAlog(dir.path, "XLOG_SHORESIDE");
   BOOST_REQUIRE_MESSAGE(!shore.empty(), "no shoreside .alog in " << dir.path);
   std::set<std::string> reported;
   bool deploy_all = false;
@@ -55,7 +44,7 @@ BOOST_AUTO_TEST_CASE(fleet) {
   for (const Vehicle& v : {Vehicle{"abe", {"20,-30", "20,-100", "60,-100"}, {0, 0}},
                            Vehicle{"ben", {"120,-30", "120,-100", "80,-100"}, {100, 0}}}) {
     BOOST_TEST_CONTEXT(v.name) {
-      const std::string alog = alogOf(dir.path, "LOG_" + v.name);
+      const std::string alog = findAlog(dir.path, "LOG_" + v.name);
       BOOST_REQUIRE_MESSAGE(!alog.empty(), "no .alog of " << v.name);
       const auto log = readLog(alog, {"DEPLOY", "WPT_HIT", "WPT_HIT_POS", "RETURN_HOME_POS",
                                       "IVPHELM_STATE", "BHV_ERROR"});
