@@ -558,19 +558,24 @@ void MarineViewer::sendToClients() {
     std::string msg = SceneStream::update(scene_, now, client);
     if (!msg.empty()) server_->send(id, std::move(msg));
   }
+  // Only to pages that have had their hello: a page opened a moment ago would otherwise
+  // take a status for its first message, before it knows the buttons or the title.
+  const auto toGreeted = [&](const std::string& text) {
+    for (const auto& entry : clients_) server_->send(entry.first, text);
+  };
   if (real - last_status_sent_ >= 0.25) {
     last_status_sent_ = real;
-    server_->broadcast(statusJson(now));
+    toGreeted(statusJson(now));
   }
   if (content_mode_ == "realmcast" && realm_.changed && real - last_realm_sent_ >= 0.3) {
     realm_.changed = false;
     last_realm_sent_ = real;
-    server_->broadcast(realm_.json());
+    toGreeted(realm_.json());
   }
   if (appcast_changed_ && real - last_appcast_sent_ >= 0.3) {
     appcast_changed_ = false;
     last_appcast_sent_ = real;
-    server_->broadcast(appcastJson());
+    toGreeted(appcastJson());
   }
 }
 
