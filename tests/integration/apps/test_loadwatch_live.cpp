@@ -31,8 +31,9 @@ BOOST_AUTO_TEST_CASE(a_lagging_app_is_warned_about_after_its_forgiven_offense) {
   obs.client().notify("PFOOBAR_ITER_GAP", 3.0);
   BOOST_REQUIRE(obs.waitForValue("LOAD_WARNING", "PFOOBAR ITER_GAP 3 over thresh 2", 10));
   BOOST_REQUIRE(obs.waitForValue("ULW_BREACH_COUNT", "1", 10));
-  BOOST_TEST(obs.latest("ULW_BREACH") == "true");
-  BOOST_TEST(obs.latest("ULW_BREACH_LIST") == "PFOOBAR");
+  // Posted in the same iteration as the count, maybe after it.
+  BOOST_TEST(obs.waitForValue("ULW_BREACH", "true", 10));
+  BOOST_TEST(obs.waitForValue("ULW_BREACH_LIST", "PFOOBAR", 10));
 
   obs.client().notify("APPCAST_REQ", "node=alpha,app=uLoadWatch,duration=30,key=t,thresh=any");
   BOOST_REQUIRE(obs.waitFor(
