@@ -57,6 +57,11 @@ foreach(case alpha bravo charlie delta)
   moos_add_test(mission_reference_${case} COMMAND test_reference_runs --run_test=${case}
                 --color_output=no --log_level=warning NEEDS_SHARED TIMEOUT 300 LABELS mission)
 endforeach()
+# Delta's depth is held by the pitch PID at 20 Hz on the simulator's 10 Hz, at warp 10 as the
+# reference was run: 200 iterations a wall second, and its elevator limit cycle follows how
+# regularly the apps are scheduled. Alongside another mission on two cores its mean depth
+# came out 1 m off the original's (once in CI); on its own it holds within 0.5 m.
+set_tests_properties(mission_reference_delta PROPERTIES RUN_SERIAL TRUE)
 
 # Behavior spawning and the standby helm (guide ch. 19, 20): Echo, and Kilo with its primary
 # hung and crashed, timed against the original's reference logs; one CTest test each.
