@@ -66,25 +66,111 @@ function(moos_add_test name)
 endfunction()
 
 # moos_unit_test(<name> SOURCES <files...> LIBS <targets...> [NEEDS_SHARED] [OPTIMIZED]
+#                [INCLUDES <dirs...>] [DEPENDS <targets...>]
 #                [TIMEOUT <s>] [LABELS <labels...>] [ENV <VAR=value...>])
-# One Boost.Test executable per call, registered with CTest under its own name. A test
-# executable that reads ../shared holds only cases that do (NEEDS_SHARED), so a clone without
-# the folder still runs every other case.
+# A Boost.Test test registered with CTest under its own name. A test that reads ../shared
+# holds only cases that do (NEEDS_SHARED), so a clone without the folder still runs every
+# other case. INCLUDES are include folders of its own, DEPENDS targets it runs (plugins,
+# programs) that must be built first.
+#
+# The tests of one folder of tests/unit compile into one executable, unit_<folder>, from one
+# generated translation unit (see _moos_write_unit_group): a cold build spent 366 s on 287
+# unit test files compiled one by one, most of it the same precompiled header loaded and the
+# same templates instantiated again. Each test's files sit in a test suite named after the
+# test, which CTest runs with --run_test=<name>; a test's own anonymous namespace stays its
+# own. An OPTIMIZED test, or one outside tests/unit, keeps an executable of its own.
 function(moos_unit_test name)
-  cmake_parse_arguments(T "NEEDS_SHARED;OPTIMIZED" "TIMEOUT" "SOURCES;LIBS;LABELS;ENV" ${ARGN})
-  set(optimized)
-  if(T_OPTIMIZED)
-    set(optimized OPTIMIZED)
-  endif()
-  moos_test_executable(${name} SOURCES ${T_SOURCES} LIBS ${T_LIBS} ${optimized})
-  set(shared_flag)
+  cmake_parse_arguments(T "NEEDS_SHARED;OPTIMIZED" "TIMEOUT"
+                        "SOURCES;LIBS;LABELS;ENV;INCLUDES;DEPENDS" ${ARGN})
+  set(test_args --color_output=no --log_level=warning)
   if(T_NEEDS_SHARED)
-    set(shared_flag NEEDS_SHARED)
+    list(APPEND test_args NEEDS_SHARED)
   endif()
-  set(timeout_arg)
   if(T_TIMEOUT)
-    set(timeout_arg TIMEOUT ${T_TIMEOUT})
+    list(APPEND test_args TIMEOUT ${T_TIMEOUT})
   endif()
-  moos_add_test(${name} COMMAND ${name} --color_output=no --log_level=warning ${shared_flag}
-                ${timeout_arg} LABELS ${T_LABELS} ENV ${T_ENV})
+  file(RELATIVE_PATH folder ${CMAKE_SOURCE_DIR}/tests/unit ${CMAKE_CURRENT_SOURCE_DIR})
+  if(T_OPTIMIZED OR folder MATCHES "^\\.\\.")
+    set(optimized)
+    if(T_OPTIMIZED)
+      set(optimized OPTIMIZED)
+    endif()
+    moos_test_executable(${name} SOURCES ${T_SOURCES} LIBS ${T_LIBS} ${optimized})
+    set(target ${name})
+  else()
+    string(REPLACE "/" "_" target "unit_${folder}")
+    if(NOT TARGET ${target})
+      set(source ${CMAKE_CURRENT_BINARY_DIR}/${target}.cpp)
+      moos_test_executable(${target} SOURCES ${source})
+      # A test file is a header of that unit to GCC, which then warns of every fixture in an
+      # anonymous namespace (-Wsubobject-linkage): harmless, as each is included once.
+      target_compile_options(${target} PRIVATE -Wno-subobject-linkage)
+      # (A deferred call reads its variables when it runs: the values go in as text.)
+      cmake_language(EVAL CODE
+                     "cmake_language(DEFER CALL _moos_write_unit_group [[${target}]] [[${source}]])")
+    endif()
+    set(suite_files)
+    foreach(file IN LISTS T_SOURCES)
+      get_filename_component(file ${file} ABSOLUTE)
+      file(READ ${file} text)
+      if(text MATCHES "BOOST_[A-Z_]*TEST_CASE")
+        list(APPEND suite_files ${file})
+        get_filename_component(dir ${file} DIRECTORY)
+        # Its quoted includes, moved into the generated file, are found from its folder.
+        target_include_directories(${target} PRIVATE ${dir})
+      else()
+        target_sources(${target} PRIVATE ${file})  # a helper of the test, compiled as it is
+      endif()
+    endforeach()
+    set_property(TARGET ${target} APPEND PROPERTY MOOS_UNIT_SUITES ${name})
+    set_property(TARGET ${target} PROPERTY MOOS_UNIT_FILES_${name} ${suite_files})
+    list(PREPEND test_args --run_test=${name})
+  endif()
+  target_link_libraries(${target} PRIVATE ${T_LIBS})
+  if(T_INCLUDES)
+    target_include_directories(${target} PRIVATE ${T_INCLUDES})
+  endif()
+  if(T_DEPENDS)
+    add_dependencies(${target} ${T_DEPENDS})
+  endif()
+  moos_add_test(${name} COMMAND ${target} ${test_args} LABELS ${T_LABELS} ENV ${T_ENV})
+endfunction()
+
+# Writes the translation unit of a folder's unit tests (run at the end of the folder's
+# CMakeLists.txt): first every header the test files include at their top, so that each is
+# parsed once, at file scope; then each test's files, included inside
+# BOOST_AUTO_TEST_SUITE(<test>) (a test of several files gives each its own inner suite, so
+# their anonymous namespaces stay apart). Rewritten only when it changes, so a configure
+# run rebuilds nothing.
+function(_moos_write_unit_group target source)
+  get_property(suites TARGET ${target} PROPERTY MOOS_UNIT_SUITES)
+  set(headers)
+  set(body)
+  foreach(suite IN LISTS suites)
+    get_property(files TARGET ${target} PROPERTY MOOS_UNIT_FILES_${suite})
+    list(LENGTH files count)
+    string(APPEND body "BOOST_AUTO_TEST_SUITE(${suite})\n")
+    foreach(file IN LISTS files)
+      file(READ ${file} text)
+      # The includes of its preamble (blank lines, // comments, #include and #pragma lines):
+      # an #include further down may be inside a string (test_nsplug's missions).
+      string(REGEX MATCH "^([ \t]*(//[^\n]*)?\n|#(include|pragma)[^\n]*\n)*" preamble "${text}")
+      string(REGEX MATCHALL "#include[^\n]*" includes "${preamble}")
+      list(APPEND headers ${includes})
+      get_filename_component(stem ${file} NAME_WE)
+      if(count GREATER 1)
+        string(APPEND body "BOOST_AUTO_TEST_SUITE(${stem})\n#include \"${file}\"\nBOOST_AUTO_TEST_SUITE_END()\n")
+      else()
+        string(APPEND body "#include \"${file}\"\n")
+      endif()
+    endforeach()
+    string(APPEND body "BOOST_AUTO_TEST_SUITE_END()\n")
+  endforeach()
+  list(REMOVE_DUPLICATES headers)
+  list(JOIN headers "\n" headers)
+  set(content "// Generated by moos_unit_test (cmake/ProjectTesting.cmake): the unit tests of\n")
+  string(APPEND content "// ${CMAKE_CURRENT_SOURCE_DIR}, one test suite per test.\n")
+  string(APPEND content "${headers}\n\n${body}")
+  file(WRITE ${source}.new "${content}")
+  configure_file(${source}.new ${source} COPYONLY)
 endfunction()

@@ -55,11 +55,6 @@ std::string joined(const std::vector<std::string>& names, const char* sep = ",")
 // The per-state lists aloghelm and uHelmScope read, each with its count.
 const char* const kGroupVars[] = {"IVPHELM_BHV_ACTIVE", "IVPHELM_BHV_RUNNING", "IVPHELM_BHV_IDLE"};
 
-void addUnique(std::vector<std::string>& names, const std::string& name) {
-  if (!name.empty() && std::find(names.begin(), names.end(), name) == names.end())
-    names.push_back(name);
-}
-
 const char* const kOverrideVars[] = {"MOOS_MANUAL_OVERRIDE", "MOOS_MANUAL_OVERIDE"};
 
 }  // namespace

@@ -22,15 +22,6 @@ std::string behaviorStateName(BehaviorState state) {
   return "unset";
 }
 
-namespace {
-
-void addUnique(std::vector<std::string>& names, const std::string& name) {
-  if (!name.empty() && std::find(names.begin(), names.end(), name) == names.end())
-    names.push_back(name);
-}
-
-}  // namespace
-
 IvPBehavior::IvPBehavior(IvPDomain domain) : m_domain(domain), m_helm_domain(std::move(domain)) {}
 
 bool IvPBehavior::setParam(std::string param, std::string value) {

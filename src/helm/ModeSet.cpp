@@ -23,10 +23,6 @@ class ModeOverlay : public LogicVariables {
   const std::map<std::string, std::string>& m_modes;
 };
 
-void addUnique(std::vector<std::string>& names, const std::string& name) {
-  if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
-}
-
 }  // namespace
 
 void ModeSet::build(const std::vector<ModeDeclaration>& decls, std::vector<FileProblem>& problems) {

@@ -19,3 +19,6 @@ add_library(obstacles STATIC
 target_include_directories(obstacles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(obstacles PUBLIC geometry ivpcore node_report mission_control ufield
                       moos_util PRIVATE project_warnings)
+# Its Impl holds types of the file's anonymous namespace, which GCC warns about
+# (-Wsubobject-linkage) once the file is included into a unity batch.
+set_source_files_properties(AvoidanceFunction.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -17,10 +17,6 @@ bool addCondition(std::vector<LogicCondition>& to, const std::string& text, std:
   return true;
 }
 
-void addUnique(std::vector<std::string>& to, const std::string& name) {
-  if (std::find(to.begin(), to.end(), name) == to.end()) to.push_back(name);
-}
-
 // The original pads each section title to 45 columns and ends its bar with a space.
 std::string sectionHead(const std::string& title) {
   std::string head = "InfoBuffer: (" + title + ")";

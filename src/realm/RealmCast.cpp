@@ -3,8 +3,6 @@
 #include "MBUtils.h"
 
 namespace {
-constexpr const char* kFieldSep = "!Q!";
-constexpr const char* kLineSep = "!Z!";
 
 bool field(const std::string& part, const std::string& name, std::string& value) {
   if (!strBegins(part, name + "=")) return false;

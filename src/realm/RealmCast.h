@@ -8,6 +8,10 @@
 #include <vector>
 
 struct RealmCast {
+  // The separators of a realmcast's text, which the watchcast shares (WatchCast.h).
+  static constexpr const char* kFieldSep = "!Q!";
+  static constexpr const char* kLineSep = "!Z!";
+
   std::string node;
   std::string proc;  // the channel: an app, or MOOSDB_<community>
   unsigned count = 0;

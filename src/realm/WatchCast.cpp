@@ -1,22 +1,19 @@
 #include "WatchCast.h"
 
 #include "MBUtils.h"
-
-namespace {
-constexpr const char* kFieldSep = "!Q!";
-}
+#include "RealmCast.h"
 
 std::string WatchCast::serialize() const {
-  const std::string sep = kFieldSep;
+  const std::string sep = RealmCast::kFieldSep;
   return "node=" + node + sep + "var=" + var + sep + "src=" + source + sep + "comm=" + community +
          sep + "time=" + doubleToString(time, 2) + sep + "val=" + value;
 }
 
 std::optional<WatchCast> WatchCast::parse(const std::string& text) {
   // The value comes last and may hold the separator itself.
-  std::vector<std::string> parts = parseString(text, kFieldSep);
+  std::vector<std::string> parts = parseString(text, RealmCast::kFieldSep);
   if (parts.size() < 6) return std::nullopt;
-  for (size_t i = 6; i < parts.size(); ++i) parts[5] += kFieldSep + parts[i];
+  for (size_t i = 6; i < parts.size(); ++i) parts[5] += RealmCast::kFieldSep + parts[i];
   const char* names[] = {"node=", "var=", "src=", "comm=", "time=", "val="};
   for (int i = 0; i < 6; ++i)
     if (!strBegins(parts[i], names[i])) return std::nullopt;

@@ -1,5 +1,6 @@
 #include "MBUtils.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -35,6 +36,11 @@ std::vector<std::string> parseString(const std::string& str, const std::string& 
     start = pos + separator.size();
   }
   return out;
+}
+
+void addUnique(std::vector<std::string>& names, const std::string& name) {
+  if (!name.empty() && std::find(names.begin(), names.end(), name) == names.end())
+    names.push_back(name);
 }
 
 std::vector<std::string> parseStringQ(const std::string& str, char separator) {

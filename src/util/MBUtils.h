@@ -11,6 +11,9 @@ std::vector<std::string> parseString(const std::string& str, char separator);
 std::vector<std::string> parseString(const std::string& str, const std::string& separator);
 // Like parseString, but separators inside double quotes or inside {}, [] or () pairs do not split.
 std::vector<std::string> parseStringQ(const std::string& str, char separator);
+// Appends `name` to `names` unless it is empty or already there: a list of variable names in
+// the order they were first met.
+void addUnique(std::vector<std::string>& names, const std::string& name);
 
 std::string stripBlankEnds(const std::string& str);
 std::string stripQuotes(const std::string& str);

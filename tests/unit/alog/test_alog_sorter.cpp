@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE test_alog_sorter
 #include <boost/test/unit_test.hpp>
 #include <sstream>
 

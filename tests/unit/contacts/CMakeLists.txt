@@ -5,17 +5,18 @@ foreach(t relative_motion cpa_engine exclusion_filter contact_alert contact_mana
 endforeach()
 
 # The contact behaviors as plugins in a helm (tests/support/PluginHelm.h).
+set(plugins_bhv_avoid_collision BHV_AvoidCollision BHV_ConstantHeading BHV_ConstantSpeed)
+set(plugins_bhv_avd_colregs BHV_AvdColregs BHV_AvdColregsV17 BHV_AvdColregsV19
+    BHV_AvdColregsV22 BHV_ConstantHeading BHV_ConstantSpeed)
+set(plugins_bhv_cut_range BHV_CutRange)
+set(plugins_bhv_shadow BHV_Shadow)
+set(plugins_bhv_trail BHV_Trail)
+set(plugins_bhv_convoy BHV_ConvoyV21 BHV_Convoy)
 foreach(t bhv_avoid_collision bhv_avd_colregs bhv_cut_range bhv_shadow bhv_trail bhv_convoy)
   moos_unit_test(test_${t} SOURCES test_${t}.cpp LIBS helm_test_support contacts
-                 LABELS unit behaviors contacts ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}")
+                 LABELS unit behaviors contacts ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}"
+                 DEPENDS ${plugins_${t}})
 endforeach()
-add_dependencies(test_bhv_avoid_collision BHV_AvoidCollision BHV_ConstantHeading BHV_ConstantSpeed)
-add_dependencies(test_bhv_avd_colregs BHV_AvdColregs BHV_AvdColregsV17 BHV_AvdColregsV19
-                 BHV_AvdColregsV22 BHV_ConstantHeading BHV_ConstantSpeed)
-add_dependencies(test_bhv_cut_range BHV_CutRange)
-add_dependencies(test_bhv_shadow BHV_Shadow)
-add_dependencies(test_bhv_trail BHV_Trail)
-add_dependencies(test_bhv_convoy BHV_ConvoyV21 BHV_Convoy)
 moos_unit_test(test_convoy_core SOURCES test_convoy_core.cpp LIBS convoy_core LABELS unit contacts)
 
 # The apps through InProcessComms.

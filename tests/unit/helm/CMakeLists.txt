@@ -16,8 +16,7 @@ moos_unit_test(test_mode_set_fixtures SOURCES test_mode_set_fixtures.cpp LIBS he
 moos_unit_test(test_info_buffer SOURCES test_info_buffer.cpp LIBS helm LABELS unit)
 moos_unit_test(test_helm_engine SOURCES test_helm_engine.cpp LIBS helm LABELS unit)
 moos_unit_test(test_behavior_loader SOURCES test_behavior_loader.cpp LIBS helm LABELS unit
-               ENV "TEST_BEHAVIOR_DIR=${TEST_BEHAVIOR_DIR}")
-add_dependencies(test_behavior_loader BHV_TestPlugin BHV_NoFactory)
+               ENV "TEST_BEHAVIOR_DIR=${TEST_BEHAVIOR_DIR}" DEPENDS BHV_TestPlugin BHV_NoFactory)
 moos_unit_test(test_visual_hints SOURCES test_visual_hints.cpp LIBS helm LABELS unit)
 moos_unit_test(test_helm_report SOURCES test_helm_report.cpp LIBS helm LABELS unit)
 # The helm's strings against the original's samples in ../shared/spec/original-samples.

@@ -14,7 +14,10 @@ BOOST_AUTO_TEST_CASE(reads_this_test_itself_from_the_real_proc) {
   BOOST_TEST(me.ppid == ::getppid());
   BOOST_TEST(me.uid == ::getuid());
   BOOST_TEST(me.cwd == fs::current_path().string());
-  BOOST_TEST(fs::path(me.exe).filename() == "test_ktm_process_table");
+  // The program this test runs in, as its command line names it.
+  const auto& suite = boost::unit_test::framework::master_test_suite();
+  BOOST_REQUIRE(suite.argc > 0);
+  BOOST_TEST(fs::path(me.exe).filename() == fs::path(suite.argv[0]).filename());
   BOOST_REQUIRE(!me.argv.empty());
   bool found = false;
   for (const ProcessInfo& p : readProcessTable())

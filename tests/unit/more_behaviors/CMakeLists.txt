@@ -10,7 +10,6 @@ moos_unit_test(test_more_behaviors
                        test_opregion.cpp
                LIBS helm_test_support depth_schedule heading_history fixed_turn_core leg_path
                     opregion_core
-               LABELS unit ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}")
-# ivptest::at(), the ivpbuild tests' point evaluation.
-target_include_directories(test_more_behaviors PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit/ivpbuild)
-add_dependencies(test_more_behaviors ${MORE_BEHAVIORS})
+               LABELS unit ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}"
+               # ivptest::at(), the ivpbuild tests' point evaluation.
+               INCLUDES ${CMAKE_SOURCE_DIR}/tests/unit/ivpbuild DEPENDS ${MORE_BEHAVIORS})

@@ -6,8 +6,7 @@ endforeach()
 # The AvoidObstacle behavior, as a class and through the helm with this build's plugins.
 moos_unit_test(test_avoid_obstacle_behavior SOURCES test_avoid_obstacle_behavior.cpp
                LIBS avoid_obstacle_bhv helm_test_support marine_sim marine_pid LABELS unit obstacles
-               ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}")
-add_dependencies(test_avoid_obstacle_behavior behaviors)
+               ENV "IVP_BEHAVIOR_DIRS=${MOOSIVP_BEHAVIOR_OUTPUT_DIR}" DEPENDS behaviors)
 # The apps through InProcessComms, with the Bo-Alpha mission's blocks.
 moos_unit_test(test_obstacle_apps SOURCES test_obstacle_apps.cpp
                LIBS pobstaclemgr_app ufldobstaclesim_app ufldcollobdetect_app
