@@ -115,6 +115,9 @@ function(moos_unit_test name)
       file(READ ${file} text)
       if(text MATCHES "BOOST_[A-Z_]*TEST_CASE")
         list(APPEND suite_files ${file})
+        # Its includes are read into the generated file: an edit re-runs CMake (1 s), so a
+        # header it starts to include is still included at file scope, not in its suite.
+        set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
         get_filename_component(dir ${file} DIRECTORY)
         # Its quoted includes, moved into the generated file, are found from its folder.
         target_include_directories(${target} PRIVATE ${dir})
